@@ -1,0 +1,49 @@
+# The two set-up commands of the README: `make run` and `make test`.
+# Both install the Debian packages the project needs (skipped when present), configure
+# and build into build/, then run the default case or the whole test suite.
+BUILD_DIR    ?= build
+SANITIZE_DIR ?= build-sanitize
+JOBS         ?= $(shell nproc)
+# In CI (CI=true) warnings are errors.
+WERROR       := $(if $(filter true 1 yes,$(CI)),ON,OFF)
+CMAKE_FLAGS  ?=
+
+.PHONY: all deps build run test test-sanitize bench format format-check clean
+
+all: build
+
+deps:
+	@bash tools/install_deps.sh
+
+$(BUILD_DIR)/build.ninja:
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DHGMF_WARNINGS_AS_ERRORS=$(WERROR) $(CMAKE_FLAGS)
+
+build: deps $(BUILD_DIR)/build.ninja
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+run: build
+	$(BUILD_DIR)/hgmf run --out results/default --force
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 600
+
+# Unit tests once under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs this).
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHGMF_SANITIZE=ON \
+	  -DHGMF_BUILD_BENCH=OFF -DHGMF_WARNINGS_AS_ERRORS=$(WERROR)
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -L unit
+
+bench: build
+	@bash tools/install_deps.sh bench
+	bash bench/run_all.sh $(BUILD_DIR)
+
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+format-check:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
+
+clean:
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

@@ -1,0 +1,3 @@
+hgmf_add_module(core
+  SOURCES units.cpp errors.cpp
+  DEPENDS fmt::fmt)

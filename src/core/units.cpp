@@ -1,0 +1,257 @@
+#include "core/units.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+
+namespace hgmf::units {
+namespace {
+
+constexpr Dimension make(int length, int mass, int time, int temperature = 0, int angle = 0) {
+  return {static_cast<std::int8_t>(length), static_cast<std::int8_t>(mass),
+          static_cast<std::int8_t>(time), static_cast<std::int8_t>(temperature),
+          static_cast<std::int8_t>(angle)};
+}
+
+Dimension scaled(const Dimension d, const int power) {
+  return make(d.length * power, d.mass * power, d.time * power, d.temperature * power,
+              d.angle * power);
+}
+
+Dimension combined(const Dimension a, const Dimension b) {
+  return make(a.length + b.length, a.mass + b.mass, a.time + b.time,
+              a.temperature + b.temperature, a.angle + b.angle);
+}
+
+struct Symbol {
+  std::string_view name;
+  double factor;
+  Dimension dimension;
+  bool takes_prefix;
+};
+
+// Units a case file may use.  Symbols without prefixes are listed with their common
+// prefixed forms where a prefix would be ambiguous ("min", "mm").
+constexpr std::array symbols{
+    Symbol{"m", 1.0, make(1, 0, 0), true},
+    Symbol{"g", 1e-3, make(0, 1, 0), true},
+    Symbol{"s", 1.0, make(0, 0, 1), true},
+    Symbol{"min", 60.0, make(0, 0, 1), false},
+    Symbol{"h", 3600.0, make(0, 0, 1), false},
+    Symbol{"N", 1.0, make(1, 1, -2), true},
+    Symbol{"Pa", 1.0, make(-1, 1, -2), true},
+    Symbol{"bar", 1e5, make(-1, 1, -2), false},
+    Symbol{"J", 1.0, make(2, 1, -2), true},
+    Symbol{"W", 1.0, make(2, 1, -3), true},
+    Symbol{"degC", 1.0, make(0, 0, 0, 1), false},
+    Symbol{"K", 1.0, make(0, 0, 0, 1), false},
+    Symbol{"rad", 1.0, make(0, 0, 0, 0, 1), false},
+    Symbol{"deg", pi / 180.0, make(0, 0, 0, 0, 1), false},
+    Symbol{"%", 0.01, make(0, 0, 0), false},
+};
+
+struct Prefix {
+  std::string_view name;
+  double factor;
+};
+constexpr std::array prefixes{Prefix{"G", 1e9}, Prefix{"M", 1e6}, Prefix{"k", 1e3},
+                              Prefix{"c", 1e-2}, Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
+                              Prefix{"\xC2\xB5", 1e-6}, Prefix{"n", 1e-9}};
+
+std::optional<Unit> lookup_symbol(const std::string_view name) {
+  for (const auto& symbol : symbols)
+    if (symbol.name == name) return Unit{symbol.factor, 0.0, symbol.dimension};
+  for (const auto& prefix : prefixes) {
+    if (name.size() <= prefix.name.size() || name.substr(0, prefix.name.size()) != prefix.name)
+      continue;
+    const auto rest = name.substr(prefix.name.size());
+    for (const auto& symbol : symbols)
+      if (symbol.takes_prefix && symbol.name == rest)
+        return Unit{prefix.factor * symbol.factor, 0.0, symbol.dimension};
+  }
+  return std::nullopt;
+}
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  return text;
+}
+
+// Recursive-descent parser over: expr := term (('*'|'/') term)* ; term := atom ('^' int)? ;
+// atom := symbol | '1' | '(' expr ')'.
+class UnitParser {
+ public:
+  explicit UnitParser(const std::string_view text) : text_(text) {}
+
+  Unit parse() {
+    Unit unit = expression();
+    skip_space();
+    if (position_ != text_.size())
+      fail(fmt::format("unexpected '{}'", text_.substr(position_, 1)));
+    return unit;
+  }
+
+ private:
+  Unit expression() {
+    Unit unit = term();
+    for (;;) {
+      skip_space();
+      if (position_ >= text_.size()) break;
+      const char op = text_[position_];
+      if (op != '*' && op != '/') break;
+      ++position_;
+      const Unit right = term();
+      const int sign = op == '*' ? 1 : -1;
+      unit.factor *= std::pow(right.factor, sign);
+      unit.dimension = combined(unit.dimension, scaled(right.dimension, sign));
+      n_factors_ += 1;
+    }
+    return unit;
+  }
+
+  Unit term() {
+    Unit unit = atom();
+    skip_space();
+    if (position_ < text_.size() && text_[position_] == '^') {
+      ++position_;
+      const int power = integer();
+      unit.factor = std::pow(unit.factor, power);
+      unit.dimension = scaled(unit.dimension, power);
+      n_factors_ += 1;
+    }
+    return unit;
+  }
+
+  Unit atom() {
+    skip_space();
+    if (position_ >= text_.size()) fail("a unit symbol is missing");
+    if (text_[position_] == '(') {
+      ++position_;
+      Unit unit = expression();
+      skip_space();
+      if (position_ >= text_.size() || text_[position_] != ')') fail("missing ')'");
+      ++position_;
+      return unit;
+    }
+    if (text_[position_] == '1') {
+      ++position_;
+      return Unit{};
+    }
+    const std::size_t start = position_;
+    while (position_ < text_.size()) {
+      const unsigned char c = static_cast<unsigned char>(text_[position_]);
+      if (std::isalpha(c) || c == '%' || c >= 0x80) ++position_;
+      else break;
+    }
+    const auto name = text_.substr(start, position_ - start);
+    if (name.empty()) fail(fmt::format("unexpected '{}'", text_.substr(start, 1)));
+    const auto unit = lookup_symbol(name);
+    if (!unit) fail(fmt::format("unknown unit '{}'", name));
+    return *unit;
+  }
+
+  int integer() {
+    skip_space();
+    int sign = 1;
+    if (position_ < text_.size() && (text_[position_] == '-' || text_[position_] == '+')) {
+      sign = text_[position_] == '-' ? -1 : 1;
+      ++position_;
+    }
+    int value = 0;
+    const char* first = text_.data() + position_;
+    const auto [end, error] = std::from_chars(first, text_.data() + text_.size(), value);
+    if (error != std::errc{} || end == first) fail("an integer power is expected after '^'");
+    position_ += static_cast<std::size_t>(end - first);
+    return sign * value;
+  }
+
+  void skip_space() {
+    while (position_ < text_.size() && text_[position_] == ' ') ++position_;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument(fmt::format("bad unit '{}': {}", text_, what));
+  }
+
+ public:
+  int n_factors() const { return n_factors_; }
+
+ private:
+  std::string_view text_;
+  std::size_t position_ = 0;
+  int n_factors_ = 0;
+};
+
+}  // namespace
+
+Unit parse_unit(const std::string_view raw) {
+  const auto text = trim(raw);
+  if (text.empty()) return Unit{};
+  UnitParser parser(text);
+  Unit unit = parser.parse();
+  // A lone absolute temperature converts with its offset; inside a compound ("1/K") a
+  // kelvin is an interval, the same size as a degree Celsius.
+  if (parser.n_factors() == 0 && text == "K") unit.offset = -273.15;
+  return unit;
+}
+
+Quantity parse_quantity(const std::string_view raw) {
+  const auto text = trim(raw);
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  // from_chars does not accept a leading '+'.
+  if (first != last && *first == '+') ++first;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc{} || end == first)
+    throw std::invalid_argument(fmt::format("'{}' does not start with a number", text));
+  if (!std::isfinite(value))
+    throw std::invalid_argument(fmt::format("'{}' is not a finite number", text));
+  const auto unit_text = std::string_view(end, static_cast<std::size_t>(last - end));
+  if (!unit_text.empty() && !std::isspace(static_cast<unsigned char>(unit_text.front())) &&
+      unit_text.front() != '%')
+    throw std::invalid_argument(
+        fmt::format("'{}': put a space between the number and its unit", text));
+  const Unit unit = parse_unit(unit_text);
+  return {value * unit.factor + unit.offset, unit.dimension};
+}
+
+double parse_as(const std::string_view text, const std::string_view expected_unit) {
+  const Unit expected = parse_unit(expected_unit);
+  const Quantity quantity = parse_quantity(text);
+  if (quantity.dimension != expected.dimension) {
+    if (quantity.dimension.is_dimensionless())
+      throw std::invalid_argument(fmt::format("'{}' has no unit; expected a quantity in {}",
+                                              trim(text), expected_unit));
+    throw std::invalid_argument(fmt::format("'{}' has the wrong unit; expected a quantity in {}",
+                                            trim(text), expected_unit));
+  }
+  return quantity.value;
+}
+
+std::string describe(const Dimension& dimension) {
+  if (dimension.is_dimensionless()) return "1";
+  std::string text;
+  const auto add = [&](const char* name, const int power) {
+    if (power == 0) return;
+    if (!text.empty()) text += ' ';
+    text += name;
+    if (power != 1) text += fmt::format("^{}", power);
+  };
+  add("m", dimension.length);
+  add("kg", dimension.mass);
+  add("s", dimension.time);
+  add("degC", dimension.temperature);
+  add("rad", dimension.angle);
+  return text;
+}
+
+}  // namespace hgmf::units

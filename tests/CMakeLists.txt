@@ -1,0 +1,28 @@
+# Test tiers (docs/conventions.md): tests/unit/<module>/*.cpp are fast checks of pure
+# functions; tests/verification/<module>/*.cpp compare whole scenarios with analytical
+# solutions (spec section 6); tests/regression/ pins whole runs.  One GoogleTest
+# executable per module and tier, each test registered with CTest and labelled.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(hgmf_add_test_tier tier module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/${module}/*.cpp)
+  if(NOT sources OR NOT TARGET hgmf_${module})
+    return()
+  endif()
+  set(exe ${tier}_${module})
+  add_executable(${exe} ${sources})
+  target_link_libraries(${exe} PRIVATE hgmf_${module} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  hgmf_set_warnings(${exe})
+  gtest_discover_tests(${exe} PROPERTIES LABELS "${tier};${module}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module IN LISTS HGMF_MODULES)
+  hgmf_add_test_tier(unit ${module})
+  hgmf_add_test_tier(verification ${module})
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
