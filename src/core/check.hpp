@@ -5,12 +5,12 @@
 #include <cstdlib>
 
 #ifndef NDEBUG
-#define HGMF_ASSERT(condition)                                                        \
-  do {                                                                                \
-    if (!(condition)) {                                                               \
+#define HGMF_ASSERT(condition)                                                             \
+  do {                                                                                     \
+    if (!(condition)) {                                                                    \
       std::fprintf(stderr, "%s:%d: internal error: %s\n", __FILE__, __LINE__, #condition); \
-      std::abort();                                                                   \
-    }                                                                                 \
+      std::abort();                                                                        \
+    }                                                                                      \
   } while (false)
 #else
 #define HGMF_ASSERT(condition) ((void)0)

@@ -26,8 +26,8 @@ Dimension scaled(const Dimension d, const int power) {
 }
 
 Dimension combined(const Dimension a, const Dimension b) {
-  return make(a.length + b.length, a.mass + b.mass, a.time + b.time,
-              a.temperature + b.temperature, a.angle + b.angle);
+  return make(a.length + b.length, a.mass + b.mass, a.time + b.time, a.temperature + b.temperature,
+              a.angle + b.angle);
 }
 
 struct Symbol {
@@ -61,8 +61,8 @@ struct Prefix {
   std::string_view name;
   double factor;
 };
-constexpr std::array prefixes{Prefix{"G", 1e9}, Prefix{"M", 1e6}, Prefix{"k", 1e3},
-                              Prefix{"c", 1e-2}, Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
+constexpr std::array prefixes{Prefix{"G", 1e9},         Prefix{"M", 1e6},  Prefix{"k", 1e3},
+                              Prefix{"c", 1e-2},        Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
                               Prefix{"\xC2\xB5", 1e-6}, Prefix{"n", 1e-9}};
 
 std::optional<Unit> lookup_symbol(const std::string_view name) {
@@ -80,8 +80,10 @@ std::optional<Unit> lookup_symbol(const std::string_view name) {
 }
 
 std::string_view trim(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   return text;
 }
 
@@ -94,8 +96,7 @@ class UnitParser {
   Unit parse() {
     Unit unit = expression();
     skip_space();
-    if (position_ != text_.size())
-      fail(fmt::format("unexpected '{}'", text_.substr(position_, 1)));
+    if (position_ != text_.size()) fail(fmt::format("unexpected '{}'", text_.substr(position_, 1)));
     return unit;
   }
 
@@ -148,8 +149,10 @@ class UnitParser {
     const std::size_t start = position_;
     while (position_ < text_.size()) {
       const unsigned char c = static_cast<unsigned char>(text_[position_]);
-      if (std::isalpha(c) || c == '%' || c >= 0x80) ++position_;
-      else break;
+      if (std::isalpha(c) || c == '%' || c >= 0x80)
+        ++position_;
+      else
+        break;
     }
     const auto name = text_.substr(start, position_ - start);
     if (name.empty()) fail(fmt::format("unexpected '{}'", text_.substr(start, 1)));
@@ -221,7 +224,27 @@ Quantity parse_quantity(const std::string_view raw) {
     throw std::invalid_argument(
         fmt::format("'{}': put a space between the number and its unit", text));
   const Unit unit = parse_unit(unit_text);
-  return {value * unit.factor + unit.offset, unit.dimension};
+  // A power-of-ten factor is applied by shifting the decimal exponent and reading the
+  // number again, so "0.117 mm" gives the double nearest to 0.000117 (multiplying by 1e-3
+  // would give 0.00011700000000000001).
+  double scaled = value * unit.factor;
+  const double decade = std::round(std::log10(unit.factor));
+  if (std::abs(unit.factor - std::pow(10.0, decade)) <= 1e-15 * unit.factor) {
+    const std::string_view number_text(first, static_cast<std::size_t>(end - first));
+    const auto exponent_at = number_text.find_first_of("eE");
+    long exponent = 0;
+    if (exponent_at != std::string_view::npos) {
+      const char* digits = number_text.data() + exponent_at + 1;
+      if (*digits == '+') ++digits;  // from_chars takes no '+'
+      std::from_chars(digits, number_text.data() + number_text.size(), exponent);
+    }
+    const std::string shifted = fmt::format("{}e{}", number_text.substr(0, exponent_at),
+                                            exponent + static_cast<long>(decade));
+    double reread = 0.0;
+    const auto result = std::from_chars(shifted.data(), shifted.data() + shifted.size(), reread);
+    if (result.ec == std::errc{} && std::isfinite(reread)) scaled = reread;
+  }
+  return {scaled + unit.offset, unit.dimension};
 }
 
 double parse_as(const std::string_view text, const std::string_view expected_unit) {
@@ -229,8 +252,8 @@ double parse_as(const std::string_view text, const std::string_view expected_uni
   const Quantity quantity = parse_quantity(text);
   if (quantity.dimension != expected.dimension) {
     if (quantity.dimension.is_dimensionless())
-      throw std::invalid_argument(fmt::format("'{}' has no unit; expected a quantity in {}",
-                                              trim(text), expected_unit));
+      throw std::invalid_argument(
+          fmt::format("'{}' has no unit; expected a quantity in {}", trim(text), expected_unit));
     throw std::invalid_argument(fmt::format("'{}' has the wrong unit; expected a quantity in {}",
                                             trim(text), expected_unit));
   }

@@ -15,6 +15,13 @@ TEST(Units, LengthsConvertToMetres) {
   EXPECT_DOUBLE_EQ(parse_as("117 um", "m"), 117e-6);
 }
 
+TEST(Units, DecimalInputsGiveTheNearestDouble) {
+  EXPECT_EQ(parse_as("0.117 mm", "m"), 0.000117);
+  EXPECT_EQ(parse_as("1e+2 mm", "m"), 0.1);
+  EXPECT_EQ(parse_as("2.5E-1 mm", "m"), 0.00025);
+  EXPECT_EQ(parse_as("791.59 MPa", "Pa"), 791.59e6);
+}
+
 TEST(Units, CompoundUnits) {
   EXPECT_DOUBLE_EQ(parse_as("2.5e8 N/m^2", "Pa"), 2.5e8);
   EXPECT_DOUBLE_EQ(parse_as("250 MPa", "N/m^2"), 2.5e8);

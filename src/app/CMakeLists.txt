@@ -1,0 +1,11 @@
+# The hgmf executable: one file per subcommand on top of the libraries.
+add_library(hgmf_app STATIC command.cpp cmd_check.cpp)
+target_include_directories(hgmf_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hgmf_app PUBLIC hgmf_io CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)
+target_compile_definitions(hgmf_app PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hgmf_set_warnings(hgmf_app)
+
+add_executable(hgmf main.cpp)
+target_link_libraries(hgmf PRIVATE hgmf_app)
+set_target_properties(hgmf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+hgmf_set_warnings(hgmf)

@@ -1,0 +1,42 @@
+// hgmf: hot granule-medium pressure forming simulator, one executable with subcommands
+// (interface.md).  Exit status: 0 success, 2 bad input, 1 a run that failed.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/command.hpp"
+#include "core/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace hgmf;
+  CLI::App app{"hgmf: hot granule-medium pressure forming of sheet metal (DEM bed + FE sheet)",
+               "hgmf"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hgmf 0.1.0");
+  std::vector<app::Command> commands{
+      app::register_check(app),
+      app::register_show_default(app),
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);
+    return status == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& command : commands)
+      if (command.app->parsed()) return command.run();
+    return 2;
+  } catch (const InputError& error) {
+    fmt::print(stderr, "hgmf: error: {}\n", error.what());
+    return 2;
+  } catch (const RunError& error) {
+    fmt::print(stderr, "hgmf: run failed: {}\n", error.what());
+    return 1;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "hgmf: run failed: {}\n", error.what());
+    return 1;
+  }
+}

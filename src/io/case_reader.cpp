@@ -1,0 +1,390 @@
+#include "io/case_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "core/errors.hpp"
+#include "core/units.hpp"
+#include "io/case_schema.hpp"
+
+namespace hgmf::io {
+namespace {
+
+constexpr std::uintmax_t max_case_file_bytes = 4u << 20;
+
+/// Levenshtein distance, for "did you mean" hints on unknown keys.
+std::size_t edit_distance(const std::string_view a, const std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_key_message(const std::string_view key) {
+  const KeyDeclaration* nearest = nullptr;
+  std::size_t best = 4;  // suggest only close matches
+  for (const auto& declaration : case_schema()) {
+    const std::size_t distance = edit_distance(key, declaration.key);
+    if (distance < best) {
+      best = distance;
+      nearest = &declaration;
+    }
+  }
+  if (nearest) return fmt::format("unknown key; did you mean '{}'?", nearest->key);
+  return "unknown key (`hgmf show-default` lists every key)";
+}
+
+struct ValueSource {
+  std::string file;
+  int line = 0;
+  std::filesystem::path base_directory;  ///< for relative file names
+};
+
+[[noreturn]] void fail(const ValueSource& source, const KeyDeclaration& declaration,
+                       const std::string& problem) {
+  throw InputError(source.file, source.line, declaration.key,
+                   fmt::format("{}; expected {}", problem, describe_expected(declaration)));
+}
+
+void check_range(const ValueSource& source, const KeyDeclaration& declaration, const double value,
+                 const std::string_view shown) {
+  if (!declaration.range.contains(value))
+    fail(source, declaration, fmt::format("{} is out of range", shown));
+}
+
+std::string shown_value(const toml::node& node) {
+  if (const auto* text = node.as_string()) return fmt::format("\"{}\"", text->get());
+  std::ostringstream stream;
+  if (const auto* value = node.as_floating_point())
+    stream << value->get();
+  else if (const auto* integer = node.as_integer())
+    stream << integer->get();
+  else if (const auto* flag = node.as_boolean())
+    stream << (flag->get() ? "true" : "false");
+  else if (node.is_array())
+    stream << "an array";
+  else if (node.is_table())
+    stream << "a table";
+  else
+    stream << "a date or time";
+  return stream.str();
+}
+
+double parse_quantity_node(const ValueSource& source, const KeyDeclaration& declaration,
+                           const toml::node& node) {
+  const auto* text = node.as_string();
+  if (!text) {
+    if (node.is_number())
+      fail(source, declaration, fmt::format("{} has no unit", shown_value(node)));
+    fail(source, declaration, fmt::format("{} is not a quantity", shown_value(node)));
+  }
+  double value = 0.0;
+  try {
+    value = units::parse_as(text->get(), declaration.unit);
+  } catch (const std::invalid_argument& error) {
+    fail(source, declaration, error.what());
+  }
+  check_range(source, declaration, value, fmt::format("\"{}\"", text->get()));
+  return value;
+}
+
+double parse_number_node(const ValueSource& source, const KeyDeclaration& declaration,
+                         const toml::node& node) {
+  double value = 0.0;
+  if (const auto* floating = node.as_floating_point()) {
+    value = floating->get();
+    if (!std::isfinite(value)) fail(source, declaration, "the value is not finite");
+  } else if (const auto* integer = node.as_integer()) {
+    value = static_cast<double>(integer->get());
+  } else if (const auto* text = node.as_string()) {
+    units::Quantity quantity;
+    try {
+      quantity = units::parse_quantity(text->get());
+    } catch (const std::invalid_argument& error) {
+      fail(source, declaration, error.what());
+    }
+    if (!quantity.dimension.is_dimensionless())
+      fail(source, declaration, fmt::format("\"{}\" has a unit", text->get()));
+    value = quantity.value;
+  } else {
+    fail(source, declaration, fmt::format("{} is not a number", shown_value(node)));
+  }
+  check_range(source, declaration, value, shown_value(node));
+  return value;
+}
+
+Value convert(const ValueSource& source, const KeyDeclaration& declaration,
+              const toml::node& node) {
+  switch (declaration.kind) {
+    case KeyKind::quantity:
+      return parse_quantity_node(source, declaration, node);
+    case KeyKind::number:
+      return parse_number_node(source, declaration, node);
+    case KeyKind::integer: {
+      const auto* integer = node.as_integer();
+      if (!integer)
+        fail(source, declaration, fmt::format("{} is not an integer", shown_value(node)));
+      check_range(source, declaration, static_cast<double>(integer->get()), shown_value(node));
+      return std::int64_t{integer->get()};
+    }
+    case KeyKind::boolean: {
+      const auto* flag = node.as_boolean();
+      if (!flag)
+        fail(source, declaration, fmt::format("{} is not true or false", shown_value(node)));
+      return bool{flag->get()};
+    }
+    case KeyKind::choice: {
+      const auto* text = node.as_string();
+      if (!text) fail(source, declaration, fmt::format("{} is not a string", shown_value(node)));
+      const auto& choices = declaration.choices;
+      if (std::find(choices.begin(), choices.end(), text->get()) == choices.end())
+        fail(source, declaration, fmt::format("\"{}\" is not a choice", text->get()));
+      return std::string{text->get()};
+    }
+    case KeyKind::path: {
+      const auto* text = node.as_string();
+      if (!text) fail(source, declaration, fmt::format("{} is not a string", shown_value(node)));
+      std::filesystem::path file = text->get();
+      if (!file.empty() && file.is_relative() && !source.base_directory.empty())
+        file = source.base_directory / file;
+      return file.string();
+    }
+    case KeyKind::quantity_list:
+    case KeyKind::number_list: {
+      const auto* array = node.as_array();
+      if (!array) fail(source, declaration, fmt::format("{} is not an array", shown_value(node)));
+      if (array->empty()) fail(source, declaration, "the array is empty");
+      std::vector<double> values;
+      for (const auto& element : *array)
+        values.push_back(declaration.kind == KeyKind::quantity_list
+                             ? parse_quantity_node(source, declaration, element)
+                             : parse_number_node(source, declaration, element));
+      return values;
+    }
+  }
+  fail(source, declaration, "unsupported key kind");
+}
+
+void assign_from_node(LoadedCase& loaded, const KeyDeclaration& declaration, const toml::node& node,
+                      const ValueSource& source) {
+  declaration.assign(loaded.spec, convert(source, declaration, node));
+  loaded.origins[declaration.key] = ValueOrigin{source.file, source.line};
+}
+
+void read_table(LoadedCase& loaded, const toml::table& table, const std::string& prefix,
+                const std::string& file, const std::filesystem::path& base_directory) {
+  for (const auto& [name, node] : table) {
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : fmt::format("{}.{}", prefix, name.str());
+    const int line = static_cast<int>(node.source().begin.line);
+    const KeyDeclaration* declaration = find_key(key);
+    if (!declaration) {
+      if (const auto* inner = node.as_table()) {
+        const bool is_section =
+            std::any_of(case_schema().begin(), case_schema().end(),
+                        [&](const KeyDeclaration& d) { return d.key.rfind(key + ".", 0) == 0; });
+        if (is_section) {
+          read_table(loaded, *inner, key, file, base_directory);
+          continue;
+        }
+      }
+      throw InputError(file, line, key, unknown_key_message(key));
+    }
+    assign_from_node(loaded, *declaration, node, ValueSource{file, line, base_directory});
+  }
+}
+
+std::string read_text_file(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code error;
+  if (!std::filesystem::exists(file, error))
+    throw InputError(name, 0, {}, "the case file does not exist");
+  if (std::filesystem::is_directory(file, error))
+    throw InputError(name, 0, {}, "is a folder, expected a TOML case file");
+  const auto size = std::filesystem::file_size(file, error);
+  if (error) throw InputError(name, 0, {}, "cannot read the case file: " + error.message());
+  if (size > max_case_file_bytes)
+    throw InputError(name, 0, {}, fmt::format("is {} bytes, too large for a case file", size));
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) throw InputError(name, 0, {}, "cannot open the case file");
+  std::ostringstream content;
+  content << stream.rdbuf();
+  std::string text = content.str();
+  if (text.find('\0') != std::string::npos)
+    throw InputError(name, 0, {}, "is a binary file, expected a TOML case file");
+  return text;
+}
+
+std::string strip_quotes(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') &&
+      text.back() == text.front())
+    text = text.substr(1, text.size() - 2);
+  return std::string(text);
+}
+
+/// The TOML node a --set value stands for, by the key's kind.
+toml::table override_node(const KeyDeclaration& declaration, const std::string_view value_text) {
+  toml::table holder;
+  const std::string stripped = strip_quotes(value_text);
+  const auto as_toml = [&]() -> std::optional<toml::table> {
+    try {
+      return toml::parse(fmt::format("value = {}", value_text));
+    } catch (const toml::parse_error&) {
+      return std::nullopt;
+    }
+  };
+  switch (declaration.kind) {
+    case KeyKind::quantity:
+    case KeyKind::choice:
+    case KeyKind::path:
+      holder.insert("value", stripped);
+      return holder;
+    case KeyKind::number:
+    case KeyKind::integer:
+    case KeyKind::boolean:
+      if (auto parsed = as_toml()) return *parsed;
+      holder.insert("value", stripped);
+      return holder;
+    case KeyKind::quantity_list:
+    case KeyKind::number_list: {
+      if (!stripped.empty() && stripped.front() == '[')
+        if (auto parsed = as_toml()) return *parsed;
+      toml::array array;
+      std::string_view rest = stripped;
+      while (!rest.empty()) {
+        const auto comma = rest.find(',');
+        const std::string element = strip_quotes(rest.substr(0, comma));
+        array.push_back(element);
+        if (comma == std::string_view::npos) break;
+        rest.remove_prefix(comma + 1);
+      }
+      holder.insert("value", std::move(array));
+      return holder;
+    }
+  }
+  return holder;
+}
+
+}  // namespace
+
+CaseSpec default_case() {
+  CaseSpec spec;
+  for (const auto& declaration : case_schema()) {
+    const toml::table parsed = toml::parse(fmt::format("value = {}", declaration.default_toml));
+    declaration.assign(spec,
+                       convert(ValueSource{"default", 0, {}}, declaration, *parsed.get("value")));
+  }
+  return spec;
+}
+
+void apply_override(LoadedCase& loaded, const std::string_view assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string_view::npos)
+    throw InputError("--set", 0, std::string(assignment), "expected KEY=VALUE");
+  const std::string key = strip_quotes(assignment.substr(0, equals));
+  const KeyDeclaration* declaration = find_key(key);
+  if (!declaration) throw InputError("--set", 0, key, unknown_key_message(key));
+  const toml::table holder = override_node(*declaration, assignment.substr(equals + 1));
+  assign_from_node(loaded, *declaration, *holder.get("value"),
+                   ValueSource{"--set", 0, std::filesystem::current_path()});
+}
+
+LoadedCase load_case(const std::optional<std::filesystem::path>& file,
+                     const std::vector<std::string>& overrides) {
+  LoadedCase loaded{default_case(), {}, "built-in default case"};
+  if (file) {
+    const std::string name = file->string();
+    const std::string text = read_text_file(*file);
+    toml::table table;
+    try {
+      table = toml::parse(text, name);
+    } catch (const toml::parse_error& error) {
+      throw InputError(name, static_cast<int>(error.source().begin.line), {},
+                       fmt::format("not valid TOML: {}", error.description()));
+    }
+    read_table(loaded, table, {}, name, file->parent_path());
+    loaded.label = name;
+  }
+  for (const auto& assignment : overrides) apply_override(loaded, assignment);
+  check_consistency(loaded);
+  return loaded;
+}
+
+void check_consistency(const LoadedCase& loaded) {
+  const CaseSpec& spec = loaded.spec;
+  const auto fail_at = [&](const std::string& key, const std::string& message) {
+    const auto origin = loaded.origins.find(key);
+    if (origin == loaded.origins.end()) throw InputError(loaded.label, 0, key, message);
+    throw InputError(origin->second.file, origin->second.line, key, message);
+  };
+  if (spec.sheet.n_thickness_points % 2 == 0)
+    fail_at("sheet.thickness_points",
+            fmt::format("{} is even; Simpson's rule needs an odd number of points",
+                        spec.sheet.n_thickness_points));
+  if (spec.sheet.flow_model == "table" && spec.sheet.flow_table_file.empty())
+    fail_at("sheet.flow_table", "sheet.flow_model = \"table\" needs a flow-curve file here");
+  if (spec.flc.method == "table" && spec.flc.table_file.empty())
+    fail_at("flc.table", "flc.method = \"table\" needs an FLC file here");
+  if (spec.flc.path_ratio_min >= spec.flc.path_ratio_max)
+    fail_at("flc.path_ratio_min", "must be below flc.path_ratio_max");
+  if (spec.bed.real_diameters_m.size() != spec.bed.number_ratio.size())
+    fail_at("bed.number_ratio",
+            fmt::format("has {} entries but bed.particle_diameters has {}",
+                        spec.bed.number_ratio.size(), spec.bed.real_diameters_m.size()));
+
+  // Tool geometry (spec section 4): the fillet of radius R_D is tangent to the face and to
+  // the cone, so the flat die face begins at r = d0/2 + R_D cos(alpha).
+  const ToolsSpec& tools = spec.tools;
+  const double face_start_m = 0.5 * tools.die_opening_diameter_m +
+                              tools.die_fillet_radius_m * std::cos(tools.cone_half_angle_rad);
+  const double blank_radius_m = 0.5 * spec.sheet.blank_diameter_m;
+  if (blank_radius_m <= face_start_m)
+    fail_at("sheet.blank_diameter",
+            fmt::format("a blank of {} mm does not reach the die face, which begins at a "
+                        "diameter of {:.2f} mm",
+                        spec.sheet.blank_diameter_m * 1e3, 2e3 * face_start_m));
+  if (0.5 * tools.chamber_diameter_m >= blank_radius_m)
+    fail_at("tools.chamber_diameter",
+            fmt::format("the chamber ({} mm) is wider than the blank ({} mm): the blank holder "
+                        "would not clamp it",
+                        tools.chamber_diameter_m * 1e3, spec.sheet.blank_diameter_m * 1e3));
+  if (0.5 * tools.chamber_diameter_m < 0.5 * tools.die_opening_diameter_m)
+    fail_at("tools.chamber_diameter", "the chamber is narrower than the die opening");
+  const double cone_bottom_radius_m =
+      0.5 * tools.die_opening_diameter_m - tools.cone_depth_m * std::tan(tools.cone_half_angle_rad);
+  if (cone_bottom_radius_m <= 0.0)
+    fail_at("tools.cone_depth", "the cone closes before this depth; make it shallower");
+  if (spec.process.target_forming_height_m > tools.cone_depth_m)
+    fail_at("process.target_forming_height", "is deeper than the die cone (tools.cone_depth)");
+  if (spec.process.simulated_punch_speed_m_per_s < spec.process.press_punch_speed_m_per_s)
+    fail_at("process.simulated_punch_speed",
+            "is slower than the press (process.punch_speed): nothing to gain");
+
+  // The bed must fit in the chamber: at least a few particles across.
+  double largest_m = 0.0;
+  for (const double diameter : spec.bed.real_diameters_m) largest_m = std::max(largest_m, diameter);
+  largest_m *= spec.bed.size_amplification;
+  if (spec.bed.height_m < 5.0 * largest_m)
+    fail_at("bed.height", fmt::format("the bed is only {:.1f} particle diameters high",
+                                      spec.bed.height_m / largest_m));
+  if (0.5 * tools.chamber_diameter_m < 5.0 * largest_m)
+    fail_at("bed.size_amplification", "the particles are too large for the chamber");
+}
+
+}  // namespace hgmf::io

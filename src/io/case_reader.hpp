@@ -1,0 +1,45 @@
+#pragma once
+// Reading a case: a TOML file and --set overrides, checked against the schema
+// (case_schema.hpp).  Every problem is an hgmf::InputError naming the file, the line, the
+// key and what was expected; nothing is silently ignored.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io/case_spec.hpp"
+
+namespace hgmf::io {
+
+/// Where a key's value came from (for messages about combinations of keys).
+struct ValueOrigin {
+  std::string file;  ///< a case file, "--set" or "default"
+  int line = 0;
+};
+
+struct LoadedCase {
+  CaseSpec spec;
+  std::map<std::string, ValueOrigin, std::less<>> origins;  ///< keys not at their default
+  std::string label;  ///< the case file's path, or "built-in default case"
+};
+
+/// The built-in default case (spec section 4: the conical part at 250 degC).
+[[nodiscard]] CaseSpec default_case();
+
+/// Read a case file (or none: the default case), then apply "KEY=VALUE" overrides in order,
+/// then check the combinations of keys.  Relative file names inside a case file are taken
+/// relative to that file's folder.
+[[nodiscard]] LoadedCase load_case(const std::optional<std::filesystem::path>& file,
+                                   const std::vector<std::string>& overrides);
+
+/// Apply one "KEY=VALUE" override (the value as on the command line: "250 degC", "0.98",
+/// "full", "[1, 2, 1]" or "0.1 mm,0.2 mm" for lists).
+void apply_override(LoadedCase& loaded, std::string_view assignment);
+
+/// Checks across keys (odd number of thickness points, a blank that reaches under the
+/// holder, a chamber that holds the die opening, ...).  Throws InputError.
+void check_consistency(const LoadedCase& loaded);
+
+}  // namespace hgmf::io

@@ -1,0 +1,327 @@
+#include "io/case_schema.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace hgmf::io {
+
+bool Range::contains(const double value) const noexcept {
+  if (min && (min_inclusive ? value < *min : value <= *min)) return false;
+  if (max && (max_inclusive ? value > *max : value >= *max)) return false;
+  return true;
+}
+
+std::string Range::describe(const std::string_view unit) const {
+  const std::string suffix = unit.empty() ? "" : fmt::format(" {}", unit);
+  if (min && max)
+    return fmt::format("in {}{}, {}{}{}", min_inclusive ? '[' : '(', *min, *max,
+                       max_inclusive ? ']' : ')', suffix);
+  if (min) return fmt::format("{} {}{}", min_inclusive ? ">=" : ">", *min, suffix);
+  if (max) return fmt::format("{} {}{}", max_inclusive ? "<=" : "<", *max, suffix);
+  return "any value";
+}
+
+namespace {
+
+Range positive() { return Range{0.0, std::nullopt, false, true}; }
+Range non_negative() { return Range{0.0, std::nullopt, true, true}; }
+Range between(const double low, const double high) { return Range{low, high, true, true}; }
+Range above_below(const double low, const double high) { return Range{low, high, false, false}; }
+Range unbounded() { return Range{}; }
+
+template <class Section, class Field>
+KeyDeclaration declare_key(std::string key, const KeyKind kind, std::string unit,
+                           std::string default_toml, Range range, std::vector<std::string> choices,
+                           std::string help, Section CaseSpec::*section, Field Section::*field) {
+  KeyDeclaration declaration;
+  declaration.key = std::move(key);
+  declaration.kind = kind;
+  declaration.unit = std::move(unit);
+  declaration.default_toml = std::move(default_toml);
+  declaration.range = range;
+  declaration.choices = std::move(choices);
+  declaration.help = std::move(help);
+  declaration.assign = [section, field](CaseSpec& spec, const Value& value) {
+    (spec.*section).*field = std::get<Field>(value);
+  };
+  declaration.read = [section, field](const CaseSpec& spec) -> Value {
+    return (spec.*section).*field;
+  };
+  return declaration;
+}
+
+template <class Section>
+KeyDeclaration quantity(std::string key, double Section::*field, Section CaseSpec::*section,
+                        std::string unit, std::string default_text, Range range, std::string help) {
+  return declare_key(std::move(key), KeyKind::quantity, std::move(unit),
+                     fmt::format("\"{}\"", default_text), range, {}, std::move(help), section,
+                     field);
+}
+
+template <class Section>
+KeyDeclaration number(std::string key, double Section::*field, Section CaseSpec::*section,
+                      std::string default_text, Range range, std::string help) {
+  return declare_key(std::move(key), KeyKind::number, "", std::move(default_text), range, {},
+                     std::move(help), section, field);
+}
+
+template <class Section>
+KeyDeclaration integer(std::string key, std::int64_t Section::*field, Section CaseSpec::*section,
+                       std::string default_text, Range range, std::string help) {
+  return declare_key(std::move(key), KeyKind::integer, "", std::move(default_text), range, {},
+                     std::move(help), section, field);
+}
+
+template <class Section>
+KeyDeclaration boolean(std::string key, bool Section::*field, Section CaseSpec::*section,
+                       std::string default_text, std::string help) {
+  return declare_key(std::move(key), KeyKind::boolean, "", std::move(default_text), unbounded(), {},
+                     std::move(help), section, field);
+}
+
+template <class Section>
+KeyDeclaration choice(std::string key, std::string Section::*field, Section CaseSpec::*section,
+                      std::vector<std::string> choices, std::string help) {
+  std::string default_toml = fmt::format("\"{}\"", choices.front());
+  return declare_key(std::move(key), KeyKind::choice, "", std::move(default_toml), unbounded(),
+                     std::move(choices), std::move(help), section, field);
+}
+
+template <class Section>
+KeyDeclaration path(std::string key, std::string Section::*field, Section CaseSpec::*section,
+                    std::string help) {
+  return declare_key(std::move(key), KeyKind::path, "", "\"\"", unbounded(), {}, std::move(help),
+                     section, field);
+}
+
+template <class Section>
+KeyDeclaration quantity_list(std::string key, std::vector<double> Section::*field,
+                             Section CaseSpec::*section, std::string unit, std::string default_toml,
+                             Range range, std::string help) {
+  return declare_key(std::move(key), KeyKind::quantity_list, std::move(unit),
+                     std::move(default_toml), range, {}, std::move(help), section, field);
+}
+
+template <class Section>
+KeyDeclaration number_list(std::string key, std::vector<double> Section::*field,
+                           Section CaseSpec::*section, std::string default_toml, Range range,
+                           std::string help) {
+  return declare_key(std::move(key), KeyKind::number_list, "", std::move(default_toml), range, {},
+                     std::move(help), section, field);
+}
+
+std::vector<KeyDeclaration> declare_all() {
+  using S = SheetSpec;
+  using F = FlcSpec;
+  using T = ToolsSpec;
+  using B = BedSpec;
+  using P = ProcessSpec;
+  using C = CouplingSpec;
+  constexpr auto sheet = &CaseSpec::sheet;
+  constexpr auto flc = &CaseSpec::flc;
+  constexpr auto tools = &CaseSpec::tools;
+  constexpr auto bed = &CaseSpec::bed;
+  constexpr auto process = &CaseSpec::process;
+  constexpr auto coupling = &CaseSpec::coupling;
+  return {
+      // --- sheet: AA7075-T6, spec section 3 ---
+      quantity("sheet.thickness", &S::thickness_m, sheet, "m", "1.0 mm", positive(),
+               "initial sheet thickness t0 (source)"),
+      quantity("sheet.blank_diameter", &S::blank_diameter_m, sheet, "m", "125 mm", positive(),
+               "blank diameter D0 (source; also studied: 130 mm)"),
+      integer("sheet.elements", &S::n_elements, sheet, "250", between(4, 20000),
+              "number of shell elements along the blank's radius"),
+      integer("sheet.thickness_points", &S::n_thickness_points, sheet, "7", between(3, 31),
+              "Simpson integration points through the thickness (odd)"),
+      quantity("sheet.density", &S::density_kg_per_m3, sheet, "kg/m^3", "2810 kg/m^3", positive(),
+               "sheet density (assumed)"),
+      quantity("sheet.youngs_modulus_20C", &S::youngs_modulus_20C_Pa, sheet, "Pa", "71 GPa",
+               positive(), "Young's modulus at 20 degC; linear in temperature (assumed)"),
+      quantity("sheet.youngs_modulus_300C", &S::youngs_modulus_300C_Pa, sheet, "Pa", "60 GPa",
+               positive(), "Young's modulus at 300 degC (assumed)"),
+      number("sheet.poisson_ratio", &S::poisson_ratio, sheet, "0.33", Range{0.0, 0.5, true, false},
+             "Poisson's ratio (assumed)"),
+      quantity("sheet.r_slope", &S::r_slope_per_C, sheet, "1/degC", "0.0011 1/degC", unbounded(),
+               "normal anisotropy r(t) = r_slope * t + r_intercept, spec eq. 2 (source)"),
+      number("sheet.r_intercept", &S::r_intercept, sheet, "0.4457", unbounded(),
+             "normal anisotropy at 0 degC, spec eq. 2 (source)"),
+      choice("sheet.flow_model", &S::flow_model, sheet, {"power_law", "table"},
+             "flow stress: spec eq. 1 (power_law) or the tabulated curves of sheet.flow_table"),
+      quantity("sheet.strength_coefficient", &S::strength_coefficient_Pa, sheet, "Pa", "791.59 MPa",
+               positive(), "K of spec eq. 1 (source)"),
+      number("sheet.hardening_exponent", &S::hardening_exponent, sheet, "0.1328",
+             above_below(0.0, 1.0), "n of spec eq. 1 (source)"),
+      number("sheet.rate_sensitivity", &S::rate_sensitivity, sheet, "0.0208", between(0.0, 1.0),
+             "m of spec eq. 1 (source)"),
+      quantity("sheet.thermal_softening", &S::thermal_softening_per_C, sheet, "1/degC",
+               "0.0017 1/degC", non_negative(), "b of the factor exp(-b t) in spec eq. 1 (source)"),
+      quantity("sheet.strain_rate_floor", &S::strain_rate_floor_per_s, sheet, "1/s", "1e-5 1/s",
+               positive(), "strain rates below this are raised to it in eq. 1 (assumed)"),
+      path("sheet.flow_table", &S::flow_table_file, sheet,
+           "CSV of flow curves (temperature_C,strain_rate_per_s,plastic_strain,stress_MPa), "
+           "used when sheet.flow_model = \"table\""),
+
+      // --- forming-limit curve ---
+      choice("flc.method", &F::method, flc, {"marciniak_kuczynski", "table"},
+             "Marciniak-Kuczynski with Hill-48 and the flow law, or the table of flc.table"),
+      number("flc.imperfection", &F::imperfection, flc, "0.99", Range{0.0, 1.0, false, true},
+             "M-K thickness imperfection f0 = groove / nominal thickness"),
+      quantity("flc.strain_rate", &F::strain_rate_per_s, flc, "1/s", "0.01 1/s", positive(),
+               "equivalent strain rate of the homogeneous zone in M-K (assumed)"),
+      number("flc.path_ratio_min", &F::path_ratio_min, flc, "-0.5", between(-0.5, 1.0),
+             "smallest strain path ratio eps2/eps1"),
+      number("flc.path_ratio_max", &F::path_ratio_max, flc, "1.0", between(-0.5, 1.0),
+             "largest strain path ratio eps2/eps1"),
+      integer("flc.path_ratios", &F::n_path_ratios, flc, "16", between(2, 201),
+              "number of path ratios from min to max"),
+      number("flc.strain_increment", &F::strain_increment, flc, "0.002", above_below(0.0, 0.1),
+             "M-K major strain increment in the homogeneous zone"),
+      quantity("flc.groove_angle_step", &F::groove_angle_step_rad, flc, "rad", "2 deg", positive(),
+               "groove-angle search step (left side)"),
+      quantity("flc.max_groove_angle", &F::max_groove_angle_rad, flc, "rad", "40 deg",
+               between(0.0, 1.5707963267948966), "largest groove angle searched"),
+      number("flc.localization_ratio", &F::localization_ratio, flc, "10", Range{1.0, {}, false},
+             "necking when the groove's strain increment exceeds this multiple of the zone's"),
+      path("flc.table", &F::table_file, flc,
+           "CSV of a measured FLC (temperature_C,minor_strain,major_strain), for flc.method = "
+           "\"table\""),
+
+      // --- tools: spec section 4 ---
+      quantity("tools.die_opening_diameter", &T::die_opening_diameter_m, tools, "m", "80 mm",
+               positive(), "d0: where the entrance fillet meets the cone (source)"),
+      quantity("tools.die_fillet_radius", &T::die_fillet_radius_m, tools, "m", "5 mm", positive(),
+               "R_D: die entrance fillet (source)"),
+      quantity("tools.cone_half_angle", &T::cone_half_angle_rad, tools, "rad", "15 deg",
+               Range{0.0, 1.5707963267948966, true, false},
+               "conical die wall, generatrix to axis (source)"),
+      quantity("tools.cone_depth", &T::cone_depth_m, tools, "m", "70 mm", positive(),
+               "depth of the cone below the die face (assumed)"),
+      number("tools.holder_gap_ratio", &T::holder_gap_ratio, tools, "1.15", Range{1.0, 5.0, false},
+             "blank-holder gap over t0 (source: 1.10, 1.15, 1.20)"),
+      quantity("tools.holder_edge_radius", &T::holder_edge_radius_m, tools, "m", "1.5 mm",
+               positive(), "round on the blank holder's inner edge (assumed)"),
+      quantity("tools.chamber_diameter", &T::chamber_diameter_m, tools, "m", "90 mm", positive(),
+               "inner diameter of the bed chamber, d0 + 2 R_D (assumed)"),
+      number("tools.friction", &T::sheet_tool_friction, tools, "0.08", between(0.0, 2.0),
+             "Coulomb friction sheet-die and sheet-holder (source)"),
+
+      // --- bed: 5# NMG, spec section 2 ---
+      quantity("bed.height", &B::height_m, bed, "m", "60 mm", positive(),
+               "bed height before the stroke (assumed)"),
+      quantity_list("bed.particle_diameters", &B::real_diameters_m, bed, "m",
+                    "[\"0.117 mm\", \"0.125 mm\", \"0.140 mm\"]", positive(),
+                    "real bead diameters (source)"),
+      number_list("bed.number_ratio", &B::number_ratio, bed, "[1, 2, 1]", positive(),
+                  "number ratio of the diameters (source)"),
+      number("bed.size_amplification", &B::size_amplification, bed, "2.5", Range{0.0, 100.0, false},
+             "simulated diameter over real diameter (source)"),
+      quantity("bed.density", &B::density_kg_per_m3, bed, "kg/m^3", "2600 kg/m^3", positive(),
+               "bead density (source)"),
+      quantity("bed.normal_stiffness", &B::normal_stiffness_N_per_m2, bed, "N/m^2", "2.5e8 N/m^2",
+               positive(),
+               "particle normal stiffness kn, force per overlap per metre of depth (source)"),
+      quantity("bed.shear_stiffness", &B::shear_stiffness_N_per_m2, bed, "N/m^2", "1.0e8 N/m^2",
+               positive(), "particle shear stiffness ks (source)"),
+      number("bed.friction", &B::friction, bed, "0.15", between(0.0, 2.0),
+             "particle-particle friction (source)"),
+      choice("bed.contact_model", &B::contact_model, bed, {"linear", "hertz_mindlin"},
+             "PFC linear contact (source) or Hertz-Mindlin with E and nu"),
+      quantity("bed.youngs_modulus", &B::youngs_modulus_Pa, bed, "Pa", "50 GPa", positive(),
+               "bead Young's modulus, for Hertz-Mindlin (source)"),
+      number("bed.poisson_ratio", &B::poisson_ratio, bed, "0.25", Range{0.0, 0.5, true, false},
+             "bead Poisson ratio, for Hertz-Mindlin (source)"),
+      number("bed.local_damping", &B::local_damping, bed, "0.7", Range{0.0, 1.0, true, false},
+             "PFC local non-viscous damping coefficient"),
+      number("bed.viscous_damping_ratio", &B::viscous_damping_ratio, bed, "0.0",
+             Range{0.0, 1.0, true, false}, "viscous contact damping, fraction of critical"),
+      quantity("bed.wall_normal_stiffness", &B::wall_normal_stiffness_N_per_m2, bed, "N/m^2",
+               "2.5e8 N/m^2", positive(), "wall normal stiffness (assumed: the particle's)"),
+      quantity("bed.wall_shear_stiffness", &B::wall_shear_stiffness_N_per_m2, bed, "N/m^2",
+               "1.0e8 N/m^2", positive(), "wall shear stiffness (assumed: the particle's)"),
+      number("bed.chamber_wall_friction", &B::chamber_wall_friction, bed, "0.15", between(0.0, 2.0),
+             "bead-chamber wall friction (assumed)"),
+      number("bed.sheet_friction", &B::sheet_friction, bed, "0.15", between(0.0, 2.0),
+             "bead-sheet friction (assumed)"),
+      integer("bed.layers", &B::n_layers, bed, "6", between(1, 100),
+              "layers of the under-compaction bed generation (Jiang et al. 2003)"),
+      number("bed.under_compaction", &B::under_compaction, bed, "0.1", Range{0.0, 0.5, true, false},
+             "under-compaction of the lowest layer (Jiang et al. 2003)"),
+      integer("bed.seed", &B::seed, bed, "1", between(0, 2147483647),
+              "random seed: the same seed gives the same bed"),
+      quantity("bed.gravity", &B::gravity_m_per_s2, bed, "m/s^2", "9.81 m/s^2", non_negative(),
+               "gravitational acceleration"),
+      choice("bed.slice", &B::slice, bed, {"half", "full"},
+             "planar DEM slice: half section (axis to wall) or full section"),
+      number("bed.time_step_safety", &B::time_step_safety, bed, "0.2", Range{0.0, 1.0, false},
+             "DEM time step as a fraction of the critical step"),
+
+      // --- process: spec sections 4 and 5 ---
+      quantity("process.temperature", &P::temperature_C, process, "degC", "250 degC",
+               between(20.0, 400.0), "forming temperature, isothermal (source: 200, 250, 300)"),
+      quantity("process.punch_speed", &P::press_punch_speed_m_per_s, process, "m/s", "1 mm/s",
+               positive(), "the press's punch speed, sets the physical strain rate (assumed)"),
+      quantity("process.simulated_punch_speed", &P::simulated_punch_speed_m_per_s, process, "m/s",
+               "0.5 m/s", positive(),
+               "punch speed in the simulation (faster than the press, bed kept quasi-static)"),
+      quantity("process.target_forming_height", &P::target_forming_height_m, process, "m", "45 mm",
+               positive(), "stop when the part's lowest point is this deep"),
+      quantity("process.max_stroke", &P::max_stroke_m, process, "m", "55 mm", positive(),
+               "stop at this punch stroke"),
+      quantity("process.max_punch_force", &P::max_punch_force_N, process, "N", "2000 kN",
+               positive(), "stop at this punch force (whole axisymmetric part)"),
+      boolean("process.stop_at_fracture", &P::stop_at_fracture, process, "true",
+              "stop when the first element crosses the FLC"),
+
+      // --- coupling: spec section 5 ---
+      choice("coupling.scheme", &C::scheme, coupling, {"concurrent", "staggered"},
+             "concurrent (one time loop) or staggered (the source's scheme)"),
+      quantity("coupling.stroke_increment", &C::stroke_increment_m, coupling, "m", "0.5 mm",
+               positive(), "punch increment dS of the staggered scheme"),
+      number("coupling.settle_ratio", &C::settle_ratio, coupling, "1e-3", above_below(0.0, 1.0),
+             "the bed is settled when mean unbalanced force / mean contact force is below this"),
+      number("coupling.fe_equilibrium_tolerance", &C::fe_equilibrium_tolerance, coupling, "1e-3",
+             above_below(0.0, 1.0), "staggered scheme: FE residual over load for equilibrium"),
+  };
+}
+
+}  // namespace
+
+const std::vector<KeyDeclaration>& case_schema() {
+  static const std::vector<KeyDeclaration> schema = declare_all();
+  return schema;
+}
+
+const KeyDeclaration* find_key(const std::string_view key) {
+  const auto& schema = case_schema();
+  const auto found = std::find_if(schema.begin(), schema.end(),
+                                  [key](const KeyDeclaration& d) { return d.key == key; });
+  return found == schema.end() ? nullptr : &*found;
+}
+
+std::string describe_expected(const KeyDeclaration& declaration) {
+  switch (declaration.kind) {
+    case KeyKind::quantity:
+      return fmt::format("a quantity in {} such as {}, {}", declaration.unit,
+                         declaration.default_toml, declaration.range.describe(declaration.unit));
+    case KeyKind::number:
+      return fmt::format("a plain number {}", declaration.range.describe(""));
+    case KeyKind::integer:
+      return fmt::format("an integer {}", declaration.range.describe(""));
+    case KeyKind::boolean:
+      return "true or false";
+    case KeyKind::choice:
+      return fmt::format("one of \"{}\"", fmt::join(declaration.choices, "\", \""));
+    case KeyKind::path:
+      return "a file name (a string)";
+    case KeyKind::quantity_list:
+      return fmt::format("an array of quantities in {}, each {}", declaration.unit,
+                         declaration.range.describe(declaration.unit));
+    case KeyKind::number_list:
+      return fmt::format("an array of plain numbers, each {}", declaration.range.describe(""));
+  }
+  return {};
+}
+
+}  // namespace hgmf::io

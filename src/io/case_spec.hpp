@@ -1,0 +1,115 @@
+#pragma once
+// The case: every input of a run as a validated value struct, SI inside (temperatures in
+// degC).  Each field is declared exactly once, with its key, unit, default, allowed range
+// and help text, in case_schema.cpp; default_case() fills a CaseSpec from that table.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hgmf::io {
+
+/// The AA7075-T6 sheet (spec section 3).
+struct SheetSpec {
+  double thickness_m{};
+  double blank_diameter_m{};
+  std::int64_t n_elements{};
+  std::int64_t n_thickness_points{};
+  double density_kg_per_m3{};
+  double youngs_modulus_20C_Pa{};
+  double youngs_modulus_300C_Pa{};
+  double poisson_ratio{};
+  double r_slope_per_C{};
+  double r_intercept{};
+  std::string flow_model{};  ///< "power_law" (spec eq. 1) or "table"
+  double strength_coefficient_Pa{};
+  double hardening_exponent{};
+  double rate_sensitivity{};
+  double thermal_softening_per_C{};
+  double strain_rate_floor_per_s{};
+  std::string
+      flow_table_file{};  ///< CSV: temperature_C,strain_rate_per_s,plastic_strain,stress_MPa
+};
+
+/// Forming-limit curve: Marciniak-Kuczynski or a user table.
+struct FlcSpec {
+  std::string method{};   ///< or "table"
+  double imperfection{};  ///< f0 = t_groove / t_homogeneous
+  double strain_rate_per_s{};
+  double path_ratio_min{};
+  double path_ratio_max{};
+  std::int64_t n_path_ratios{};
+  double strain_increment{};
+  double groove_angle_step_rad{};
+  double max_groove_angle_rad{};
+  double localization_ratio{};
+  std::string table_file{};  ///< CSV: temperature_C,minor_strain,major_strain
+};
+
+/// Rigid tools of the conical part (spec section 4).
+struct ToolsSpec {
+  double die_opening_diameter_m{};
+  double die_fillet_radius_m{};
+  double cone_half_angle_rad{};
+  double cone_depth_m{};
+  double holder_gap_ratio{};  ///< gap over initial sheet thickness
+  double holder_edge_radius_m{};
+  double chamber_diameter_m{};
+  double sheet_tool_friction{};
+};
+
+/// The granule bed, medium 5# NMG (spec section 2).
+struct BedSpec {
+  double height_m{};
+  std::vector<double> real_diameters_m{};
+  std::vector<double> number_ratio{};
+  double size_amplification{};
+  double density_kg_per_m3{};
+  double normal_stiffness_N_per_m2{};
+  double shear_stiffness_N_per_m2{};
+  double friction{};
+  std::string contact_model{};  ///< or "hertz_mindlin"
+  double youngs_modulus_Pa{};
+  double poisson_ratio{};
+  double local_damping{};
+  double viscous_damping_ratio{};
+  double wall_normal_stiffness_N_per_m2{};
+  double wall_shear_stiffness_N_per_m2{};
+  double chamber_wall_friction{};
+  double sheet_friction{};
+  std::int64_t n_layers{};
+  double under_compaction{};
+  std::int64_t seed{};
+  double gravity_m_per_s2{};
+  std::string slice{};  ///< "half" (axis to chamber wall) or "full"
+  double time_step_safety{};
+};
+
+/// The forming process (spec sections 4 and 5).
+struct ProcessSpec {
+  double temperature_C{};
+  double press_punch_speed_m_per_s{};
+  double simulated_punch_speed_m_per_s{};
+  double target_forming_height_m{};
+  double max_stroke_m{};
+  double max_punch_force_N{};
+  bool stop_at_fracture{};
+};
+
+/// How bed and sheet are coupled (spec section 5).
+struct CouplingSpec {
+  std::string scheme{};  ///< or "staggered"
+  double stroke_increment_m{};
+  double settle_ratio{};
+  double fe_equilibrium_tolerance{};
+};
+
+struct CaseSpec {
+  SheetSpec sheet;
+  FlcSpec flc;
+  ToolsSpec tools;
+  BedSpec bed;
+  ProcessSpec process;
+  CouplingSpec coupling;
+};
+
+}  // namespace hgmf::io

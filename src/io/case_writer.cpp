@@ -1,0 +1,97 @@
+#include "io/case_writer.hpp"
+
+#include <charconv>
+
+#include <fmt/format.h>
+
+#include "io/case_schema.hpp"
+
+namespace hgmf::io {
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + '"';
+}
+
+/// The shortest text that reads back to the same double, in plain or scientific notation.
+std::string shortest(const double value) {
+  char plain[64];
+  char scientific[64];
+  const auto plain_end = std::to_chars(plain, plain + sizeof plain, value).ptr;
+  const auto scientific_end = std::to_chars(scientific, scientific + sizeof scientific, value,
+                                            std::chars_format::scientific)
+                                  .ptr;
+  if (scientific_end - scientific < plain_end - plain)
+    return std::string(scientific, scientific_end);
+  return std::string(plain, plain_end);
+}
+
+std::string si_value_toml(const KeyDeclaration& declaration, const Value& value) {
+  switch (declaration.kind) {
+    case KeyKind::quantity:
+      return quoted(fmt::format("{} {}", shortest(std::get<double>(value)), declaration.unit));
+    case KeyKind::number:
+      return shortest(std::get<double>(value));
+    case KeyKind::integer:
+      return fmt::format("{}", std::get<std::int64_t>(value));
+    case KeyKind::boolean:
+      return std::get<bool>(value) ? "true" : "false";
+    case KeyKind::choice:
+    case KeyKind::path:
+      return quoted(std::get<std::string>(value));
+    case KeyKind::quantity_list:
+    case KeyKind::number_list: {
+      std::string out = "[";
+      const auto& values = std::get<std::vector<double>>(value);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i > 0) out += ", ";
+        out += declaration.kind == KeyKind::quantity_list
+                   ? quoted(fmt::format("{} {}", shortest(values[i]), declaration.unit))
+                   : shortest(values[i]);
+      }
+      return out + "]";
+    }
+  }
+  return {};
+}
+
+template <class ValueText>
+std::string write_tables(const std::string& heading, ValueText value_text) {
+  std::string out = heading;
+  std::string section;
+  for (const auto& declaration : case_schema()) {
+    const auto dot = declaration.key.rfind('.');
+    const std::string key_section = declaration.key.substr(0, dot);
+    const std::string name = declaration.key.substr(dot + 1);
+    if (key_section != section) {
+      section = key_section;
+      out += fmt::format("\n[{}]\n", section);
+    }
+    const std::string assignment = fmt::format("{} = {}", name, value_text(declaration));
+    out += fmt::format("{:<44} # {}\n", assignment, declaration.help);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string resolved_case_toml(const CaseSpec& spec) {
+  return write_tables("# hgmf case, resolved: every key, SI units (temperatures in degC)\n",
+                      [&](const KeyDeclaration& declaration) {
+                        return si_value_toml(declaration, declaration.read(spec));
+                      });
+}
+
+std::string default_case_toml() {
+  return write_tables(
+      "# hgmf built-in default case: the conical part of spec section 4 (250 degC, D0 = 125 mm,\n"
+      "# blank-holder gap 1.15 t0).  Every quantity carries its unit.\n",
+      [](const KeyDeclaration& declaration) { return declaration.default_toml; });
+}
+
+}  // namespace hgmf::io

@@ -1,0 +1,160 @@
+#include "io/case_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/errors.hpp"
+#include "io/case_schema.hpp"
+#include "io/case_writer.hpp"
+
+namespace hgmf::io {
+namespace {
+
+class CaseFile : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("hgmf_test_" + std::to_string(::getpid()) + "_" +
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".toml");
+    std::ofstream(path, std::ios::binary) << text;
+    files_.push_back(path);
+    return path;
+  }
+  void TearDown() override {
+    for (const auto& file : files_) std::filesystem::remove(file);
+  }
+
+  /// The InputError that loading `text` throws.
+  InputError error_for(const std::string& text) {
+    const auto path = write(text);
+    try {
+      (void)load_case(path, {});
+    } catch (const InputError& error) {
+      return error;
+    }
+    ADD_FAILURE() << "no InputError for:\n" << text;
+    return InputError("none");
+  }
+
+ private:
+  std::vector<std::filesystem::path> files_;
+};
+
+TEST_F(CaseFile, DefaultsMatchTheSpec) {
+  const CaseSpec spec = default_case();
+  EXPECT_DOUBLE_EQ(spec.sheet.thickness_m, 1.0e-3);
+  EXPECT_DOUBLE_EQ(spec.sheet.blank_diameter_m, 125e-3);
+  EXPECT_DOUBLE_EQ(spec.tools.die_opening_diameter_m, 80e-3);
+  EXPECT_DOUBLE_EQ(spec.tools.holder_gap_ratio, 1.15);
+  EXPECT_DOUBLE_EQ(spec.process.temperature_C, 250.0);
+  EXPECT_DOUBLE_EQ(spec.bed.normal_stiffness_N_per_m2, 2.5e8);
+  EXPECT_EQ(spec.sheet.n_thickness_points, 7);
+  EXPECT_EQ(spec.bed.real_diameters_m.size(), 3u);
+  EXPECT_EQ(spec.coupling.scheme, "concurrent");
+}
+
+TEST_F(CaseFile, ValuesWithUnitsAreReadInSI) {
+  const auto path = write(
+      "[sheet]\nthickness = \"1.2 mm\"\nblank_diameter = \"13 cm\"\n"
+      "[process]\ntemperature = \"573.15 K\"\n"
+      "[bed]\nnumber_ratio = [1, 1, 2]\nparticle_diameters = [\"0.1 mm\", \"0.2 mm\", \"0.3 "
+      "mm\"]\n");
+  const LoadedCase loaded = load_case(path, {});
+  EXPECT_DOUBLE_EQ(loaded.spec.sheet.thickness_m, 1.2e-3);
+  EXPECT_DOUBLE_EQ(loaded.spec.sheet.blank_diameter_m, 0.13);
+  EXPECT_NEAR(loaded.spec.process.temperature_C, 300.0, 1e-12);
+  EXPECT_EQ(loaded.spec.bed.number_ratio, (std::vector<double>{1, 1, 2}));
+  EXPECT_EQ(loaded.origins.at("sheet.thickness").line, 2);
+}
+
+TEST_F(CaseFile, OverridesGoThroughTheSameChecks) {
+  LoadedCase loaded = load_case(
+      std::nullopt, {"process.temperature=200 degC", "flc.imperfection=0.98", "bed.slice=full",
+                     "bed.number_ratio=1,2,2", "coupling.scheme=\"staggered\""});
+  EXPECT_DOUBLE_EQ(loaded.spec.process.temperature_C, 200.0);
+  EXPECT_DOUBLE_EQ(loaded.spec.flc.imperfection, 0.98);
+  EXPECT_EQ(loaded.spec.bed.slice, "full");
+  EXPECT_EQ(loaded.spec.coupling.scheme, "staggered");
+  EXPECT_THROW(apply_override(loaded, "process.temperature=200"), InputError);
+  EXPECT_THROW(apply_override(loaded, "process.temprature=200 degC"), InputError);
+  EXPECT_THROW(apply_override(loaded, "flc.imperfection=1.5"), InputError);
+  EXPECT_THROW(apply_override(loaded, "sheet.elements=many"), InputError);
+  EXPECT_THROW(apply_override(loaded, "no-equals-sign"), InputError);
+}
+
+TEST_F(CaseFile, UnknownKeyIsNamedWithItsLineAndASuggestion) {
+  const InputError error = error_for("[sheet]\nthickness = \"1 mm\"\nthicknes = \"1 mm\"\n");
+  EXPECT_EQ(error.key(), "sheet.thicknes");
+  EXPECT_EQ(error.line(), 3);
+  EXPECT_NE(error.detail().find("did you mean 'sheet.thickness'"), std::string::npos);
+  EXPECT_EQ(error_for("[sheets]\nthickness = \"1 mm\"\n").key(), "sheets");
+}
+
+TEST_F(CaseFile, MissingUnitWrongUnitAndRange) {
+  InputError missing = error_for("[sheet]\nthickness = 1.0\n");
+  EXPECT_EQ(missing.key(), "sheet.thickness");
+  EXPECT_EQ(missing.line(), 2);
+  EXPECT_NE(missing.detail().find("no unit"), std::string::npos);
+
+  InputError wrong = error_for("[sheet]\n\nthickness = \"1 s\"\n");
+  EXPECT_EQ(wrong.line(), 3);
+  EXPECT_NE(wrong.detail().find("wrong unit"), std::string::npos);
+
+  InputError negative = error_for("[sheet]\nthickness = \"-1 mm\"\n");
+  EXPECT_NE(negative.detail().find("out of range"), std::string::npos);
+
+  InputError string_for_number = error_for("[flc]\nimperfection = \"high\"\n");
+  EXPECT_EQ(string_for_number.key(), "flc.imperfection");
+
+  InputError not_integer = error_for("[sheet]\nelements = 2.5\n");
+  EXPECT_EQ(not_integer.key(), "sheet.elements");
+
+  InputError bad_choice = error_for("[coupling]\nscheme = \"magic\"\n");
+  EXPECT_NE(bad_choice.detail().find("one of"), std::string::npos);
+}
+
+TEST_F(CaseFile, MalformedTruncatedAndBinaryFiles) {
+  EXPECT_GT(error_for("[sheet\nthickness = \"1 mm\"\n").line(), 0);
+  EXPECT_GT(error_for("[sheet]\nthickness = \"1 mm\n").line(), 0);
+  const InputError binary =
+      error_for(std::string("\x7f"
+                            "ELF\0\0\x01\x02",
+                            8));
+  EXPECT_NE(binary.detail().find("binary"), std::string::npos);
+  const InputError invalid_utf8 = error_for("[sheet]\nthickness = \"1 \xff\xfe mm\"\n");
+  EXPECT_GT(invalid_utf8.line(), 0);
+}
+
+TEST_F(CaseFile, CombinationsOfKeysAreChecked) {
+  EXPECT_EQ(error_for("[sheet]\nthickness_points = 6\n").key(), "sheet.thickness_points");
+  EXPECT_EQ(error_for("[sheet]\nblank_diameter = \"70 mm\"\n").key(), "sheet.blank_diameter");
+  EXPECT_EQ(error_for("[tools]\nholder_gap_ratio = 0.9\n").key(), "tools.holder_gap_ratio");
+  EXPECT_EQ(error_for("[bed]\nnumber_ratio = [1, 2]\n").key(), "bed.number_ratio");
+  EXPECT_EQ(error_for("[sheet]\nflow_model = \"table\"\n").key(), "sheet.flow_table");
+}
+
+TEST_F(CaseFile, ResolvedCaseReadsBackToTheSameCase) {
+  LoadedCase loaded = load_case(std::nullopt, {"process.temperature=300 degC", "bed.seed=7"});
+  const auto path = write(resolved_case_toml(loaded.spec));
+  const LoadedCase again = load_case(path, {});
+  EXPECT_EQ(resolved_case_toml(again.spec), resolved_case_toml(loaded.spec));
+}
+
+TEST_F(CaseFile, EveryDefaultPassesItsOwnChecks) {
+  for (const auto& declaration : case_schema()) {
+    SCOPED_TRACE(declaration.key);
+    EXPECT_FALSE(declaration.help.empty());
+    if (declaration.kind == KeyKind::quantity) {
+      EXPECT_FALSE(declaration.unit.empty());
+    }
+  }
+  const auto path = write(default_case_toml());
+  EXPECT_NO_THROW((void)load_case(path, {}));
+}
+
+}  // namespace
+}  // namespace hgmf::io
