@@ -1,0 +1,131 @@
+#include "material/hill48.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hgmf::material {
+
+double hill48_equivalent_stress(const PlaneStress& s, const double r_value) noexcept {
+  const double r = r_value;
+  const double square = s.s11_Pa * s.s11_Pa + s.s22_Pa * s.s22_Pa -
+                        2.0 * r / (1.0 + r) * s.s11_Pa * s.s22_Pa +
+                        2.0 * (1.0 + 2.0 * r) / (1.0 + r) * s.s12_Pa * s.s12_Pa;
+  return std::sqrt(std::max(square, 0.0));
+}
+
+PlaneStress hill48_gradient(const PlaneStress& s, const double r_value) noexcept {
+  const double phi = hill48_equivalent_stress(s, r_value);
+  if (!(phi > 0.0)) return {};
+  const double a = r_value / (1.0 + r_value);
+  const double shear = 2.0 * (1.0 + 2.0 * r_value) / (1.0 + r_value);
+  return {(s.s11_Pa - a * s.s22_Pa) / phi, (s.s22_Pa - a * s.s11_Pa) / phi, shear * s.s12_Pa / phi};
+}
+
+double hill48_equivalent_strain(const StrainIncrement& d, const double r_value) noexcept {
+  const double r = r_value;
+  const double ea = 0.5 * (d.e11 + d.e22);
+  const double eb = 0.5 * (d.e11 - d.e22);
+  const double square = 2.0 * (1.0 + r) * ea * ea +
+                        2.0 * (1.0 + r) / (1.0 + 2.0 * r) * (eb * eb + 0.25 * d.g12 * d.g12);
+  return std::sqrt(std::max(square, 0.0));
+}
+
+PlaneStress hill48_stress_direction(const StrainIncrement& d, const double r_value) noexcept {
+  const double eq = hill48_equivalent_strain(d, r_value);
+  if (!(eq > 0.0)) return {};
+  const double r = r_value;
+  // Inverse of 2 ea = eq * 2/(1+r) sa/phi, 2 eb = eq * 2(1+2r)/(1+r) sb/phi,
+  // g12 = eq * 2(1+2r)/(1+r) s12/phi.
+  const double sa = (1.0 + r) * 0.5 * (d.e11 + d.e22) / eq;
+  const double sb = (1.0 + r) / (1.0 + 2.0 * r) * 0.5 * (d.e11 - d.e22) / eq;
+  const double s12 = (1.0 + r) / (2.0 * (1.0 + 2.0 * r)) * d.g12 / eq;
+  return {sa + sb, sa - sb, s12};
+}
+
+StressUpdate hill48_update(const SheetMaterial& material, const MaterialPointState& before,
+                           const StrainIncrement& increment, const double strain_rate_per_s,
+                           const double temperature_C) noexcept {
+  const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
+  const double nu = material.poisson_ratio;
+  const double r = material.r_value(temperature_C);
+
+  // Elastic predictor in (sa, sb, s12).
+  const double bulk_plane = youngs_modulus / (1.0 - nu);  // sa = bulk_plane * ea
+  const double shear2 = youngs_modulus / (1.0 + nu);      // sb = 2G eb, s12 = G g12
+  const double sa_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
+  const double sa_trial = sa_before + bulk_plane * 0.5 * (increment.e11 + increment.e22);
+  const double sb_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
+                          shear2 * 0.5 * (increment.e11 - increment.e22);
+  const double s12_trial = before.stress.s12_Pa + 0.5 * shear2 * increment.g12;
+
+  const double ca = 2.0 / (1.0 + r);
+  const double cb = 2.0 * (1.0 + 2.0 * r) / (1.0 + r);
+  const double mean_square = ca * sa_trial * sa_trial;
+  const double deviator_square = cb * (sb_trial * sb_trial + s12_trial * s12_trial);
+  const double phi_trial = std::sqrt(mean_square + deviator_square);
+
+  const FlowCurveSlice flow = material.flow_at(strain_rate_per_s, temperature_C);
+  const double eps_p = before.eq_plastic_strain;
+  const FlowValue yield = flow.evaluate(eps_p);
+
+  StressUpdate update;
+  if (!(phi_trial > yield.stress_Pa * (1.0 + 1e-13))) {
+    update.state.stress = {sa_trial + sb_trial, sa_trial - sb_trial, s12_trial};
+    update.state.eq_plastic_strain = eps_p;
+    update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (sa_trial - sa_before);
+    update.eq_plastic_strain_increment = 0.0;
+    update.plastic = false;
+    return update;
+  }
+
+  // Plastic corrector: with the multiplier g = d eps_p / phi, the flow rule gives
+  // sa = sa_trial / (1 + ka g), (sb, s12) = (sb, s12)_trial / (1 + kb g); solve
+  // R(g) = phi(g) - sigma_y(eps_p + g phi(g)) = 0.  R decreases in g for non-negative
+  // hardening, R(0) > 0, so the root is bracketed by [0, g_high) once R(g_high) < 0.
+  const double ka = bulk_plane * 0.5 * ca;
+  const double kb = shear2 * 0.5 * cb;
+  double g = 0.0;
+  double g_low = 0.0;
+  double g_high = std::numeric_limits<double>::infinity();
+  const double tolerance = 1e-12 * yield.stress_Pa;
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double fa = 1.0 / (1.0 + ka * g);
+    const double fb = 1.0 / (1.0 + kb * g);
+    const double phi = std::sqrt(mean_square * fa * fa + deviator_square * fb * fb);
+    const FlowValue value = flow.evaluate(eps_p + g * phi);
+    const double residual = phi - value.stress_Pa;
+    if (std::abs(residual) <= tolerance) break;
+    if (residual > 0.0) {
+      g_low = g;
+    } else {
+      g_high = g;
+    }
+    const double dphi =
+        -(mean_square * ka * fa * fa * fa + deviator_square * kb * fb * fb * fb) / phi;
+    const double slope = dphi - value.slope_Pa * (phi + g * dphi);
+    double g_next = g - residual / slope;
+    if (!(g_next > g_low && g_next < g_high)) {
+      // Newton left the bracket: bisect, or expand when no upper bound is known yet.
+      g_next = std::isfinite(g_high) ? 0.5 * (g_low + g_high) : 2.0 * g_low + 1.0 / ka;
+    }
+    g = g_next;
+  }
+  const double fa = 1.0 / (1.0 + ka * g);
+  const double fb = 1.0 / (1.0 + kb * g);
+  const double sa = sa_trial * fa;
+  const double sb = sb_trial * fb;
+  const double s12 = s12_trial * fb;
+  const double delta_eps_p = g * std::sqrt(mean_square * fa * fa + deviator_square * fb * fb);
+  // Plastic thickness strain -(d e11p + d e22p) = -2 ea_p = -g ca sa (incompressibility).
+  const double plastic_thickness = -g * ca * sa;
+  update.state.stress = {sa + sb, sa - sb, s12};
+  update.state.eq_plastic_strain = eps_p + delta_eps_p;
+  update.thickness_strain_increment =
+      -nu / youngs_modulus * 2.0 * (sa - sa_before) + plastic_thickness;
+  update.eq_plastic_strain_increment = delta_eps_p;
+  update.plastic = true;
+  return update;
+}
+
+}  // namespace hgmf::material

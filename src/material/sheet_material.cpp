@@ -1,0 +1,71 @@
+#include "material/sheet_material.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace hgmf::material {
+
+double SheetMaterial::youngs_modulus_Pa(const double temperature_C) const noexcept {
+  constexpr double t_low = 20.0;
+  constexpr double t_high = 300.0;
+  const double slope = (youngs_modulus_300C_Pa - youngs_modulus_20C_Pa) / (t_high - t_low);
+  return youngs_modulus_20C_Pa + slope * (temperature_C - t_low);
+}
+
+double SheetMaterial::r_value(const double temperature_C) const noexcept {
+  return r_slope_per_C * temperature_C + r_intercept;
+}
+
+double SheetMaterial::flow_stress_Pa(const double eq_plastic_strain, const double strain_rate_per_s,
+                                     const double temperature_C) const {
+  return flow.flow_stress_Pa(eq_plastic_strain, strain_rate_per_s, temperature_C,
+                             youngs_modulus_Pa(temperature_C));
+}
+
+double SheetMaterial::hardening_modulus_Pa(const double eq_plastic_strain,
+                                           const double strain_rate_per_s,
+                                           const double temperature_C) const {
+  return flow.hardening_modulus_Pa(eq_plastic_strain, strain_rate_per_s, temperature_C,
+                                   youngs_modulus_Pa(temperature_C));
+}
+
+FlowCurveSlice SheetMaterial::flow_at(const double strain_rate_per_s,
+                                      const double temperature_C) const noexcept {
+  return flow.at(strain_rate_per_s, temperature_C, youngs_modulus_Pa(temperature_C));
+}
+
+void validate(const SheetMaterial& material) {
+  const auto require = [](const bool ok, const char* what, const double value) {
+    if (!ok) throw InputError(fmt::format("sheet material: {}, got {}", what, value));
+  };
+  require(std::isfinite(material.youngs_modulus_20C_Pa) && material.youngs_modulus_20C_Pa > 0.0,
+          "Young's modulus at 20 degC must be > 0 Pa", material.youngs_modulus_20C_Pa);
+  require(std::isfinite(material.youngs_modulus_300C_Pa) && material.youngs_modulus_300C_Pa > 0.0,
+          "Young's modulus at 300 degC must be > 0 Pa", material.youngs_modulus_300C_Pa);
+  require(material.poisson_ratio > -1.0 && material.poisson_ratio < 0.5,
+          "Poisson's ratio must be in (-1, 0.5)", material.poisson_ratio);
+  require(std::isfinite(material.density_kg_per_m3) && material.density_kg_per_m3 > 0.0,
+          "density must be > 0 kg/m^3", material.density_kg_per_m3);
+  require(std::isfinite(material.r_slope_per_C), "the r slope must be finite",
+          material.r_slope_per_C);
+  require(std::isfinite(material.r_intercept), "the r intercept must be finite",
+          material.r_intercept);
+}
+
+void check_at_temperature(const SheetMaterial& material, const double temperature_C) {
+  const double r = material.r_value(temperature_C);
+  if (!(r > -0.5)) {
+    throw InputError(
+        fmt::format("sheet material: r = {} at {} degC; Hill-48 needs r > -0.5", r, temperature_C));
+  }
+  const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
+  if (!(youngs_modulus > 0.0)) {
+    throw InputError(fmt::format("sheet material: Young's modulus {} Pa at {} degC must be > 0",
+                                 youngs_modulus, temperature_C));
+  }
+}
+
+}  // namespace hgmf::material

@@ -1,0 +1,40 @@
+#pragma once
+// The AA7075-T6 sheet: elasticity E(T), nu, density, the normal anisotropy r(t) of spec
+// equation 2 and the flow curve of spec equation 1 (or tables).  Parameters only, with the
+// derived quantities the FE solver and the FLC code need; the stress update is hill48.hpp.
+#include "material/flow_law.hpp"
+
+namespace hgmf::material {
+
+struct SheetMaterial {
+  FlowCurve flow = FlowCurve::power_law({});
+  double youngs_modulus_20C_Pa = 71e9;   ///< (assumed) linear in T down to ...
+  double youngs_modulus_300C_Pa = 60e9;  ///< ... at 300 degC (linear extrapolation outside)
+  double poisson_ratio = 0.33;           ///< (assumed)
+  double density_kg_per_m3 = 2810.0;     ///< (assumed)
+  double r_slope_per_C = 0.0011;         ///< spec equation 2: r = 0.0011 t + 0.4457 (source)
+  double r_intercept = 0.4457;
+
+  /// E [Pa] at temperature [degC]: the straight line through the 20 and 300 degC values.
+  [[nodiscard]] double youngs_modulus_Pa(double temperature_C) const noexcept;
+  /// Normal anisotropy r (Lankford coefficient, planar isotropy) at temperature [degC].
+  [[nodiscard]] double r_value(double temperature_C) const noexcept;
+  /// Flow stress [Pa] at equivalent plastic strain, strain rate [1/s], temperature [degC].
+  [[nodiscard]] double flow_stress_Pa(double eq_plastic_strain, double strain_rate_per_s,
+                                      double temperature_C) const;
+  /// d(flow stress)/d(equivalent plastic strain) [Pa].
+  [[nodiscard]] double hardening_modulus_Pa(double eq_plastic_strain, double strain_rate_per_s,
+                                            double temperature_C) const;
+  /// The flow curve frozen at a rate and temperature (see FlowCurve::at); refers to `flow`.
+  [[nodiscard]] FlowCurveSlice flow_at(double strain_rate_per_s,
+                                       double temperature_C) const noexcept;
+};
+
+/// Throws hgmf::InputError naming the parameter when the material cannot be used
+/// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values).
+/// Check r > -0.5 at the temperatures of a run with check_at_temperature().
+void validate(const SheetMaterial& material);
+/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex) or E(t) <= 0.
+void check_at_temperature(const SheetMaterial& material, double temperature_C);
+
+}  // namespace hgmf::material

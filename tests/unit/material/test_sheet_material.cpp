@@ -1,0 +1,63 @@
+#include "material/sheet_material.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+
+namespace hgmf::material {
+namespace {
+
+TEST(SheetMaterial, RValueFollowsEquationTwo) {
+  const SheetMaterial material;
+  EXPECT_NEAR(material.r_value(20.0), 0.4677, 1e-12);
+  EXPECT_NEAR(material.r_value(200.0), 0.6657, 1e-12);
+  EXPECT_NEAR(material.r_value(250.0), 0.7207, 1e-12);
+  EXPECT_NEAR(material.r_value(300.0), 0.7757, 1e-12);
+}
+
+TEST(SheetMaterial, YoungsModulusIsLinearBetween20And300C) {
+  const SheetMaterial material;
+  EXPECT_DOUBLE_EQ(material.youngs_modulus_Pa(20.0), 71e9);
+  EXPECT_DOUBLE_EQ(material.youngs_modulus_Pa(300.0), 60e9);
+  EXPECT_NEAR(material.youngs_modulus_Pa(160.0), 65.5e9, 1e-3);
+  EXPECT_NEAR(material.youngs_modulus_Pa(250.0), 71e9 - 11e9 * 230.0 / 280.0, 1e-3);
+}
+
+TEST(SheetMaterial, DefaultsAreThoseOfTheSpec) {
+  const SheetMaterial material;
+  EXPECT_DOUBLE_EQ(material.poisson_ratio, 0.33);
+  EXPECT_DOUBLE_EQ(material.density_kg_per_m3, 2810.0);
+  ASSERT_EQ(material.flow.kind(), FlowCurve::Kind::power_law);
+  EXPECT_DOUBLE_EQ(material.flow.power_law_parameters().hardening_exponent, 0.1328);
+  EXPECT_NO_THROW(validate(material));
+  EXPECT_NO_THROW(check_at_temperature(material, 250.0));
+}
+
+TEST(SheetMaterial, FlowStressUsesTheModulusAtTemperature) {
+  const SheetMaterial material;
+  const double e = material.youngs_modulus_Pa(250.0);
+  EXPECT_DOUBLE_EQ(material.flow_stress_Pa(0.05, 0.01, 250.0),
+                   material.flow.flow_stress_Pa(0.05, 0.01, 250.0, e));
+  EXPECT_DOUBLE_EQ(material.hardening_modulus_Pa(0.05, 0.01, 250.0),
+                   material.flow.hardening_modulus_Pa(0.05, 0.01, 250.0, e));
+  // Initial yield at 250 degC, 0.01/s: A = 791.59 MPa * 0.01^0.0208 * exp(-0.425) = 470 MPa,
+  // E = 61.96 GPa, eps0 = (A/E)^(1/(1-n)) = 3.59e-3, sigma0 = E eps0 = 222 MPa.
+  const double sigma0 = material.flow_stress_Pa(0.0, 0.01, 250.0);
+  EXPECT_NEAR(sigma0, 222e6, 1.5e6);
+}
+
+TEST(SheetMaterial, BadValuesAreInputErrors) {
+  SheetMaterial material;
+  material.poisson_ratio = 0.5;
+  EXPECT_THROW(validate(material), InputError);
+  material = {};
+  material.youngs_modulus_300C_Pa = 0.0;
+  EXPECT_THROW(validate(material), InputError);
+  material = {};
+  material.r_intercept = -1.0;
+  material.r_slope_per_C = 0.0;
+  EXPECT_THROW(check_at_temperature(material, 250.0), InputError);
+}
+
+}  // namespace
+}  // namespace hgmf::material
