@@ -46,6 +46,13 @@ PlaneStress hill48_stress_direction(const StrainIncrement& d, const double r_val
 StressUpdate hill48_update(const SheetMaterial& material, const MaterialPointState& before,
                            const StrainIncrement& increment, const double strain_rate_per_s,
                            const double temperature_C) noexcept {
+  return hill48_update(material, material.flow_at(strain_rate_per_s, temperature_C), before,
+                       increment, temperature_C);
+}
+
+StressUpdate hill48_update(const SheetMaterial& material, const FlowCurveSlice& flow,
+                           const MaterialPointState& before, const StrainIncrement& increment,
+                           const double temperature_C) noexcept {
   const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
   const double nu = material.poisson_ratio;
   const double r = material.r_value(temperature_C);
@@ -65,7 +72,6 @@ StressUpdate hill48_update(const SheetMaterial& material, const MaterialPointSta
   const double deviator_square = cb * (sb_trial * sb_trial + s12_trial * s12_trial);
   const double phi_trial = std::sqrt(mean_square + deviator_square);
 
-  const FlowCurveSlice flow = material.flow_at(strain_rate_per_s, temperature_C);
   const double eps_p = before.eq_plastic_strain;
   const FlowValue yield = flow.evaluate(eps_p);
 

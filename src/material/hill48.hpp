@@ -63,4 +63,12 @@ struct StressUpdate {
                                          const StrainIncrement& increment, double strain_rate_per_s,
                                          double temperature_C) noexcept;
 
+/// The same update with the flow curve already frozen at the point's strain rate and
+/// temperature (material.flow_at(rate, temperature_C)): lets a caller whose points share a
+/// rate reuse the slice and skip its pow()/exp() per call.
+[[nodiscard]] StressUpdate hill48_update(const SheetMaterial& material, const FlowCurveSlice& flow,
+                                         const MaterialPointState& before,
+                                         const StrainIncrement& increment,
+                                         double temperature_C) noexcept;
+
 }  // namespace hgmf::material

@@ -168,3 +168,23 @@ TEST(Hill48Update, PerfectPlasticityReturnsToTheClosedFormPoints) {
 
 }  // namespace
 }  // namespace hgmf::material
+
+namespace hgmf::material {
+namespace {
+
+TEST(Hill48Update, SharedSliceOverloadGivesTheSameUpdate) {
+  const SheetMaterial material;
+  MaterialPointState start;
+  start.stress = {150e6, 60e6, 10e6};
+  start.eq_plastic_strain = 0.05;
+  const StrainIncrement d{2e-3, -1e-3, 5e-4};
+  const StressUpdate a = hill48_update(material, start, d, 0.3, 220.0);
+  const StressUpdate b = hill48_update(material, material.flow_at(0.3, 220.0), start, d, 220.0);
+  EXPECT_EQ(a.state.stress.s11_Pa, b.state.stress.s11_Pa);
+  EXPECT_EQ(a.state.stress.s22_Pa, b.state.stress.s22_Pa);
+  EXPECT_EQ(a.state.eq_plastic_strain, b.state.eq_plastic_strain);
+  EXPECT_EQ(a.thickness_strain_increment, b.thickness_strain_increment);
+}
+
+}  // namespace
+}  // namespace hgmf::material
