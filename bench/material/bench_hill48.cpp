@@ -18,10 +18,13 @@ using hgmf::material::StrainIncrement;
 constexpr double kT = 250.0;
 constexpr double kRate = 0.01;
 
+MaterialPointState on_yield_surface(const SheetMaterial& material) {
+  return hgmf::material::hill48_update(material, {}, {0.05, -0.02, 0.01}, kRate, kT).state;
+}
+
 void run(benchmark::State& bench, const SheetMaterial& material, const StrainIncrement& d) {
-  MaterialPointState state;
-  state.eq_plastic_strain = 0.05;
-  state.stress = {150e6, 60e6, 10e6};
+  // A point on the yield surface after 5 % stretching, so that loading steps are plastic.
+  const MaterialPointState state = on_yield_surface(material);
   for (auto _ : bench) {
     // Reset to the same start so every call does the same work.
     auto update = hgmf::material::hill48_update(material, state, d, kRate, kT);
@@ -54,9 +57,7 @@ void BM_Hill48PlasticTable(benchmark::State& bench) {
 void BM_Hill48PlasticPowerLawSharedSlice(benchmark::State& bench) {
   const SheetMaterial material;
   const auto slice = material.flow_at(kRate, kT);
-  MaterialPointState state;
-  state.eq_plastic_strain = 0.05;
-  state.stress = {150e6, 60e6, 10e6};
+  const MaterialPointState state = on_yield_surface(material);
   for (auto _ : bench) {
     auto update = hgmf::material::hill48_update(material, slice, state, {2e-4, -1e-4, 5e-5}, kT);
     benchmark::DoNotOptimize(update);

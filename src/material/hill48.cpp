@@ -86,34 +86,48 @@ StressUpdate hill48_update(const SheetMaterial& material, const FlowCurveSlice& 
   }
 
   // Plastic corrector: with the multiplier g = d eps_p / phi, the flow rule gives
-  // sa = sa_trial / (1 + ka g), (sb, s12) = (sb, s12)_trial / (1 + kb g); solve
-  // R(g) = phi(g) - sigma_y(eps_p + g phi(g)) = 0.  R decreases in g for non-negative
-  // hardening, R(0) > 0, so the root is bracketed by [0, g_high) once R(g_high) < 0.
+  // sa = sa_trial / (1 + ka g), (sb, s12) = (sb, s12)_trial / (1 + kb g).  Consistency,
+  // phi(g) = sigma_y(eps_p + g phi(g)), is solved in the scaled form
+  //     R(g) = (1 + kb g) (phi(g) - sigma_y) = sqrt(M q^2 + D) - (1 + kb g) sigma_y,
+  // q = (1 + kb g)/(1 + ka g), which is nearly linear in g when the deviatoric part
+  // dominates (phi itself falls like 1/(1 + kb g), which slows Newton on large increments).
+  // R has the sign of phi - sigma_y, decreasing in g for non-negative hardening, R(0) > 0;
+  // each residual sign narrows the bracket [g_low, g_high] that guards the Newton steps.
   const double ka = bulk_plane * 0.5 * ca;
   const double kb = shear2 * 0.5 * cb;
-  double g = 0.0;
+  const double tolerance = 1e-12 * yield.stress_Pa;
   double g_low = 0.0;
   double g_high = std::numeric_limits<double>::infinity();
-  const double tolerance = 1e-12 * yield.stress_Pa;
+  // First Newton step from g = 0, where R = phi_trial - sigma_y and the flow value is known.
+  double g = 0.0;
+  {
+    const double dphi_scaled = mean_square * (kb - ka) / phi_trial;
+    const double slope = dphi_scaled - kb * yield.stress_Pa - yield.slope_Pa * phi_trial;
+    g = -(phi_trial - yield.stress_Pa) / slope;
+    if (!(g > 0.0)) g = (phi_trial - yield.stress_Pa) / (kb * phi_trial);
+  }
   for (int iteration = 0; iteration < 60; ++iteration) {
-    const double fa = 1.0 / (1.0 + ka * g);
-    const double fb = 1.0 / (1.0 + kb * g);
-    const double phi = std::sqrt(mean_square * fa * fa + deviator_square * fb * fb);
-    const FlowValue value = flow.evaluate(eps_p + g * phi);
-    const double residual = phi - value.stress_Pa;
-    if (std::abs(residual) <= tolerance) break;
+    const double a_factor = 1.0 + ka * g;
+    const double b_factor = 1.0 + kb * g;
+    const double q = b_factor / a_factor;
+    const double phi_scaled = std::sqrt(mean_square * q * q + deviator_square);
+    const double delta = g * phi_scaled / b_factor;
+    const FlowValue value = flow.evaluate(eps_p + delta);
+    const double residual = phi_scaled - b_factor * value.stress_Pa;
+    if (std::abs(residual) <= tolerance * b_factor) break;
     if (residual > 0.0) {
       g_low = g;
     } else {
       g_high = g;
     }
-    const double dphi =
-        -(mean_square * ka * fa * fa * fa + deviator_square * kb * fb * fb * fb) / phi;
-    const double slope = dphi - value.slope_Pa * (phi + g * dphi);
+    const double dq = (kb - ka) / (a_factor * a_factor);
+    const double dphi_scaled = mean_square * q * dq / phi_scaled;
+    const double ddelta = phi_scaled / (b_factor * b_factor) + g * dphi_scaled / b_factor;
+    const double slope = dphi_scaled - kb * value.stress_Pa - b_factor * value.slope_Pa * ddelta;
     double g_next = g - residual / slope;
     if (!(g_next > g_low && g_next < g_high)) {
       // Newton left the bracket: bisect, or expand when no upper bound is known yet.
-      g_next = std::isfinite(g_high) ? 0.5 * (g_low + g_high) : 2.0 * g_low + 1.0 / ka;
+      g_next = std::isfinite(g_high) ? 0.5 * (g_low + g_high) : 2.0 * g + 1.0 / kb;
     }
     g = g_next;
   }
