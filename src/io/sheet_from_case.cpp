@@ -1,0 +1,49 @@
+#include "io/sheet_from_case.hpp"
+
+#include "core/errors.hpp"
+#include "io/csv.hpp"
+
+namespace hgmf::io {
+
+material::FlowCurve read_flow_table(const std::string& file) {
+  const CsvColumns table =
+      read_csv_table(file, {"temperature_C", "strain_rate_per_s", "plastic_strain", "stress_MPa"});
+  std::vector<material::FlowTablePoint> points(table.n_rows);
+  const auto& temperature = table.column("temperature_C");
+  const auto& rate = table.column("strain_rate_per_s");
+  const auto& strain = table.column("plastic_strain");
+  const auto& stress = table.column("stress_MPa");
+  for (std::size_t i = 0; i < table.n_rows; ++i)
+    points[i] = {temperature[i], rate[i], strain[i], stress[i] * 1e6};
+  try {
+    return material::FlowCurve::tabulated(std::move(points));
+  } catch (const InputError& error) {
+    throw InputError(file, 0, "sheet.flow_table", error.detail());
+  }
+}
+
+material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
+  const SheetSpec& sheet = spec.sheet;
+  material::SheetMaterial material;
+  if (sheet.flow_model == "table") {
+    material.flow = read_flow_table(sheet.flow_table_file);
+  } else {
+    material::PowerFlowLaw law;
+    law.strength_coefficient_Pa = sheet.strength_coefficient_Pa;
+    law.hardening_exponent = sheet.hardening_exponent;
+    law.rate_sensitivity = sheet.rate_sensitivity;
+    law.thermal_softening_per_C = sheet.thermal_softening_per_C;
+    law.strain_rate_floor_per_s = sheet.strain_rate_floor_per_s;
+    material.flow = material::FlowCurve::power_law(law);
+  }
+  material.youngs_modulus_20C_Pa = sheet.youngs_modulus_20C_Pa;
+  material.youngs_modulus_300C_Pa = sheet.youngs_modulus_300C_Pa;
+  material.poisson_ratio = sheet.poisson_ratio;
+  material.density_kg_per_m3 = sheet.density_kg_per_m3;
+  material.r_slope_per_C = sheet.r_slope_per_C;
+  material.r_intercept = sheet.r_intercept;
+  material::validate(material);
+  return material;
+}
+
+}  // namespace hgmf::io

@@ -1,0 +1,17 @@
+#pragma once
+// The sheet's material model as the case describes it (spec section 3): equation 1 or the
+// user's tabulated flow curves, E(T), nu, density, r(t).
+#include "io/case_spec.hpp"
+#include "material/sheet_material.hpp"
+
+namespace hgmf::io {
+
+/// Builds and validates the material; a flow table is read from sheet.flow_table.  Throws
+/// hgmf::InputError naming the key or the table's file and line.
+[[nodiscard]] material::SheetMaterial make_sheet_material(const CaseSpec& spec);
+
+/// Reads a flow-curve table: CSV with columns temperature_C, strain_rate_per_s,
+/// plastic_strain, stress_MPa (one row per point).
+[[nodiscard]] material::FlowCurve read_flow_table(const std::string& file);
+
+}  // namespace hgmf::io
