@@ -1,0 +1,77 @@
+#pragma once
+// Forming limits by the Marciniak-Kuczynski (M-K) imperfection method with Hill-48 (normal
+// anisotropy r(t)) and the sheet's flow curve including its rate sensitivity (spec eq. 1 or
+// tables).  Rigid-plastic, proportional loading of the homogeneous zone a at a constant
+// equivalent strain rate; a groove b of initial thickness ratio f0 at an initial angle psi0;
+// compatibility along the groove and force equilibrium across it; localisation when the
+// groove's equivalent strain increment exceeds `localization_ratio` times the homogeneous
+// one.  On the left side (path ratio < 0) the initial groove angle is searched for the
+// lowest limit.  See docs/flc.md for the equations and references.
+#include <vector>
+
+#include "material/sheet_material.hpp"
+
+namespace hgmf::flc {
+
+/// The default path ratios rho = d eps2 / d eps1: -0.5, -0.4, ..., 1.0 (16 values).
+[[nodiscard]] std::vector<double> default_path_ratios();
+
+struct MkOptions {
+  /// f0 = initial groove thickness / homogeneous thickness, in (0, 1).
+  double imperfection_f0 = 0.99;
+  /// (assumed) equivalent plastic strain rate of the homogeneous zone [1/s].
+  double strain_rate_per_s = 0.01;
+  /// rho = d eps2 / d eps1 of the homogeneous zone, each in [-1, 1] (exclusive of -1).
+  std::vector<double> path_ratios = default_path_ratios();
+  /// Coarse scan step of the initial groove angle psi0 (groove normal to major axis) [rad].
+  double groove_angle_step_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  /// Largest initial groove angle scanned [rad], in [0, pi/2).
+  double max_groove_angle_rad = 45.0 * 3.14159265358979323846 / 180.0;
+  /// Refine the coarse minimum by golden-section search to this angle tolerance [rad]
+  /// (0: no refinement).
+  double groove_angle_tolerance_rad = 0.25 * 3.14159265358979323846 / 180.0;
+  /// Search the groove angle for rho >= 0 as well (Hill-48's right side is usually
+  /// critical at psi0 = 0, so off by default).
+  bool search_right_side = false;
+  /// Increment of the homogeneous zone's equivalent plastic strain.  Near localisation the
+  /// increment is divided by the current groove/homogeneous increment ratio so that the
+  /// groove's increment stays about this size too.
+  double strain_increment = 1e-3;
+  /// Ratio of equivalent strain increments groove / homogeneous that marks necking.
+  double localization_ratio = 10.0;
+  /// Give up (FlcPoint::localized = false) beyond this homogeneous equivalent strain.
+  double max_eq_strain = 3.0;
+};
+
+/// Throws hgmf::InputError naming the option when an option is out of range.
+void validate(const MkOptions& options);
+
+struct FlcPoint {
+  double path_ratio;        ///< rho = d eps2 / d eps1 of the homogeneous zone
+  double minor_strain;      ///< eps2 (true strain) of the homogeneous zone at necking
+  double major_strain;      ///< eps1 (true strain)
+  double groove_angle_rad;  ///< initial groove angle psi0 giving the lowest limit
+  bool localized = true;    ///< false: no necking up to max_eq_strain (values there)
+};
+
+/// One M-K run at a fixed initial groove angle: the homogeneous strains at localisation.
+[[nodiscard]] FlcPoint marciniak_kuczynski_point(const material::SheetMaterial& material,
+                                                 double temperature_C, double path_ratio,
+                                                 double groove_angle_rad, const MkOptions& options);
+
+/// The M-K limit at one path ratio, with the groove-angle search where options ask for it
+/// (rho < 0, or any rho with search_right_side): the lowest major strain over psi0.
+/// Expects validated options (see validate()).
+[[nodiscard]] FlcPoint marciniak_kuczynski_limit(const material::SheetMaterial& material,
+                                                 double temperature_C, double path_ratio,
+                                                 const MkOptions& options);
+
+/// The M-K forming limit curve at one temperature, one point per path ratio (in the order
+/// of options.path_ratios), with the groove angle searched where asked.  Path ratios run in
+/// parallel (OpenMP); the result does not depend on the thread count.  Throws
+/// hgmf::InputError for bad options or a material unusable at this temperature.
+[[nodiscard]] std::vector<FlcPoint> marciniak_kuczynski_flc(const material::SheetMaterial& material,
+                                                            double temperature_C,
+                                                            const MkOptions& options);
+
+}  // namespace hgmf::flc
