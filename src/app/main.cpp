@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   std::vector<app::Command> commands{
       app::register_check(app),
       app::register_show_default(app),
+      app::register_fld(app),
   };
   try {
     app.parse(argc, argv);

@@ -41,6 +41,8 @@ struct FlcSpec {
   double strain_increment{};
   double groove_angle_step_rad{};
   double max_groove_angle_rad{};
+  double groove_angle_tolerance_rad{};
+  double max_eq_strain{};
   double localization_ratio{};
   std::string table_file{};  ///< CSV: temperature_C,minor_strain,major_strain
 };

@@ -28,3 +28,11 @@ hgmf_cli_test(set_unknown_key 2 "--set: key 'process.temp': unknown key" check -
 hgmf_cli_test(set_value 0 "temperature = \"300 degC\"" check --set "process.temperature=300 degC")
 hgmf_cli_test(small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" check --set "sheet.blank_diameter=70 mm")
 hgmf_cli_test(thin_gap 2 "key 'tools.holder_gap_ratio'" check --set tools.holder_gap_ratio=0.95)
+
+hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld --force)
+hgmf_cli_test(fld_existing_out 2 "already holds results" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice --temperature 250)
+set_tests_properties(cli.fld_existing_out PROPERTIES FIXTURES_REQUIRED fld_twice)
+add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice)
+set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABELS cli)
+hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
+hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)

@@ -1,0 +1,18 @@
+#pragma once
+// The plots and the report are Python scripts (numpy + matplotlib) under tools/; the
+// program runs them on the files it wrote.  A missing Python or a failing script is a
+// warning, never a lost run: the CSV files are written first.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hgmf::app {
+
+/// tools/ of the source tree (or $HGMF_TOOLS_DIR).
+[[nodiscard]] std::filesystem::path tools_directory();
+
+/// Runs `python3 tools/<script> <arguments...>` (Debian's /usr/bin/python3 first); returns whether it succeeded, and prints a
+/// warning with the script's output otherwise.
+bool run_python_tool(const std::string& script, const std::vector<std::string>& arguments);
+
+}  // namespace hgmf::app
