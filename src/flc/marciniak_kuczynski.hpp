@@ -9,6 +9,7 @@
 // lowest limit.  See docs/flc.md for the equations and references.
 #include <vector>
 
+#include "core/constants.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::flc {
@@ -24,12 +25,12 @@ struct MkOptions {
   /// rho = d eps2 / d eps1 of the homogeneous zone, each in [-1, 1] (exclusive of -1).
   std::vector<double> path_ratios = default_path_ratios();
   /// Coarse scan step of the initial groove angle psi0 (groove normal to major axis) [rad].
-  double groove_angle_step_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  double groove_angle_step_rad = 5.0 * pi / 180.0;
   /// Largest initial groove angle scanned [rad], in [0, pi/2).
-  double max_groove_angle_rad = 45.0 * 3.14159265358979323846 / 180.0;
+  double max_groove_angle_rad = 45.0 * pi / 180.0;
   /// Refine the coarse minimum by golden-section search to this angle tolerance [rad]
   /// (0: no refinement).
-  double groove_angle_tolerance_rad = 0.25 * 3.14159265358979323846 / 180.0;
+  double groove_angle_tolerance_rad = 0.25 * pi / 180.0;
   /// Search the groove angle for rho >= 0 as well (Hill-48's right side is usually
   /// critical at psi0 = 0, so off by default).
   bool search_right_side = false;
