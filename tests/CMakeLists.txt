@@ -1,7 +1,7 @@
 # Test tiers (docs/conventions.md): tests/unit/<module>/*.cpp are fast checks of pure
 # functions; tests/verification/<module>/*.cpp compare whole scenarios with analytical
-# solutions (spec section 6); tests/regression/ pins whole runs.  One GoogleTest
-# executable per module and tier, each test registered with CTest and labelled.
+# solutions (spec section 6); tests/cli/ checks the command line.  One GoogleTest executable
+# per module and tier, each test registered with CTest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -15,7 +15,9 @@ function(hgmf_add_test_tier tier module)
   target_link_libraries(${exe} PRIVATE hgmf_${module} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hgmf_set_warnings(${exe})
-  gtest_discover_tests(${exe} PROPERTIES LABELS "${tier};${module}" DISCOVERY_TIMEOUT 60)
+  # Tests are named "<module>.<Suite>.<Test>" (select a module with ctest -R '^dem\.') and
+  # labelled with their tier (ctest -L unit); gtest_discover_tests cannot pass a list of labels.
+  gtest_discover_tests(${exe} TEST_PREFIX "${module}." PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(module IN LISTS HGMF_MODULES)

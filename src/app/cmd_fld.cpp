@@ -45,8 +45,8 @@ void write_curves_csv(const std::filesystem::path& file, const std::vector<flc::
   for (const auto& curve : curves) {
     if ((curve.method == "hill") != hill) continue;
     for (const auto& point : curve.points)
-      table.add_row({curve.temperature_C, point.path_ratio, point.minor_strain,
-                     point.major_strain, curve.method, point.groove_angle_rad * 180.0 / pi,
+      table.add_row({curve.temperature_C, point.path_ratio, point.minor_strain, point.major_strain,
+                     curve.method, point.groove_angle_rad * 180.0 / pi,
                      std::int64_t{point.localized ? 1 : 0}});
   }
   table.write(file);
@@ -60,7 +60,8 @@ int run_fld(const FldOptions& options) {
   for (const auto& text : options.temperatures) temperatures_C.push_back(parse_temperature(text));
   if (temperatures_C.empty()) temperatures_C.push_back(loaded.spec.process.temperature_C);
   const material::SheetMaterial material = io::make_sheet_material(loaded.spec);
-  for (const double temperature : temperatures_C) material::check_at_temperature(material, temperature);
+  for (const double temperature : temperatures_C)
+    material::check_at_temperature(material, temperature);
 
   std::vector<flc::FldCurve> curves;
   if (loaded.spec.flc.method == "table") {
@@ -87,8 +88,8 @@ int run_fld(const FldOptions& options) {
     }
     fmt::print("computed in {:.2f} s; wrote {}\n", seconds, (out / "fld.csv").string());
   }
-  run_python_tool("plots/plot_fld.py",
-                  {(out / "fld.csv").string(), (out / "fld.png").string(), (out / "fld_hill.csv").string()});
+  run_python_tool("plots/plot_fld.py", {(out / "fld.csv").string(), (out / "fld.png").string(),
+                                        (out / "fld_hill.csv").string()});
   return 0;
 }
 

@@ -47,7 +47,8 @@ bool run_python_tool(const std::string& script, const std::vector<std::string>& 
     posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
   }
   pid_t pid = 0;
-  const int error = posix_spawnp(&pid, words.front().c_str(), &actions, nullptr, argv.data(), environ);
+  const int error =
+      posix_spawnp(&pid, words.front().c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   int status = -1;
   if (error == 0) waitpid(pid, &status, 0);
@@ -61,7 +62,8 @@ bool run_python_tool(const std::string& script, const std::vector<std::string>& 
     std::remove(log_name);
   }
   if (error != 0) {
-    fmt::print(stderr, "hgmf: warning: cannot run python3 for {}: {}\n", script, std::strerror(error));
+    fmt::print(stderr, "hgmf: warning: cannot run python3 for {}: {}\n", script,
+               std::strerror(error));
     return false;
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -11,8 +11,8 @@ namespace hgmf::app {
 /// tools/ of the source tree (or $HGMF_TOOLS_DIR).
 [[nodiscard]] std::filesystem::path tools_directory();
 
-/// Runs `python3 tools/<script> <arguments...>` (Debian's /usr/bin/python3 first); returns whether it succeeded, and prints a
-/// warning with the script's output otherwise.
+/// Runs `python3 tools/<script> <arguments...>` (Debian's /usr/bin/python3 first); returns whether
+/// it succeeded, and prints a warning with the script's output otherwise.
 bool run_python_tool(const std::string& script, const std::vector<std::string>& arguments);
 
 }  // namespace hgmf::app

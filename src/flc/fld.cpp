@@ -1,11 +1,8 @@
 #include "flc/fld.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <ostream>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -70,21 +67,6 @@ FormingLimitCurveSet forming_limit_curves(const std::vector<FldCurve>& curves,
     }
   }
   return FormingLimitCurveSet(std::move(selected));
-}
-
-void write_fld_csv(std::ostream& output, const std::vector<FldCurve>& curves) {
-  output << "temperature_C,method,path_ratio,minor_strain,major_strain,groove_angle_deg,"
-            "localized\n";
-  for (const FldCurve& curve : curves) {
-    for (const FlcPoint& p : curve.points) {
-      const std::string angle = std::isfinite(p.groove_angle_rad)
-                                    ? fmt::format("{:.3f}", p.groove_angle_rad * 180.0 / pi)
-                                    : std::string("nan");
-      output << fmt::format("{:g},{},{:.4f},{:.6f},{:.6f},{},{}\n", curve.temperature_C,
-                            curve.method, p.path_ratio, p.minor_strain, p.major_strain, angle,
-                            p.localized ? 1 : 0);
-    }
-  }
 }
 
 }  // namespace hgmf::flc

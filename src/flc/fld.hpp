@@ -1,7 +1,6 @@
 #pragma once
 // The forming limit diagram of `hgmf fld`: M-K curves and Hill's left-side line at a set of
 // temperatures, and fld.csv (format in docs/flc.md).
-#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -35,10 +34,5 @@ struct FldCurve {
 /// The FLCs of one method (default "mk") as a FormingLimitCurveSet for the coupled run.
 [[nodiscard]] FormingLimitCurveSet forming_limit_curves(const std::vector<FldCurve>& curves,
                                                         const std::string& method = "mk");
-
-/// fld.csv: header
-///   temperature_C,method,path_ratio,minor_strain,major_strain,groove_angle_deg,localized
-/// then one row per point, curves in the given order.
-void write_fld_csv(std::ostream& output, const std::vector<FldCurve>& curves);
 
 }  // namespace hgmf::flc

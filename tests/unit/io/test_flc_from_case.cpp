@@ -8,8 +8,8 @@ namespace hgmf::io {
 namespace {
 
 TEST(FlcFromCase, PathRatiosSpanTheCaseRange) {
-  const LoadedCase loaded =
-      load_case(std::nullopt, {"flc.path_ratios=4", "flc.path_ratio_min=-0.3", "flc.imperfection=0.97"});
+  const LoadedCase loaded = load_case(
+      std::nullopt, {"flc.path_ratios=4", "flc.path_ratio_min=-0.3", "flc.imperfection=0.97"});
   const flc::MkOptions options = make_mk_options(loaded.spec);
   ASSERT_EQ(options.path_ratios.size(), 4u);
   EXPECT_DOUBLE_EQ(options.path_ratios.front(), -0.3);
