@@ -36,3 +36,4 @@ add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force 
 set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABELS cli)
 hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
 hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)
+hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
