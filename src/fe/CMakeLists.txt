@@ -1,0 +1,8 @@
+hgmf_add_module(fe
+  SOURCES
+    through_thickness.cpp
+    sheet_mesh.cpp
+    rigid_profile.cpp
+    conical_tooling.cpp
+    sheet_solver.cpp
+  DEPENDS hgmf_core hgmf_material)

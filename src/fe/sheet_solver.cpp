@@ -1,0 +1,574 @@
+#include "fe/sheet_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/check.hpp"
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "fe/shell_kinematics.hpp"
+#include "fe/tool_contact.hpp"
+#include "material/hill48.hpp"
+
+namespace hgmf::fe {
+
+namespace {
+
+std::size_t index(const int i) noexcept { return static_cast<std::size_t>(i); }
+
+/// Von Mises equivalent of an in-plane strain increment with plastic incompressibility
+/// (d_e33 = -d_e11 - d_e22): sqrt(2/3 d_e:d_e) = (2/sqrt 3) sqrt(d_e11^2 + d_e22^2 +
+/// d_e11 d_e22).  Used only for the strain rate that the flow law sees.
+double equivalent_strain_increment(const double e11, const double e22) noexcept {
+  return 1.1547005383792515 * std::sqrt(e11 * e11 + e22 * e22 + e11 * e22);
+}
+
+void require(const bool condition, const char* key, const std::string& message) {
+  if (!condition) throw InputError({}, 0, key, message);
+}
+
+}  // namespace
+
+SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& material,
+                         const SheetSolverSettings& settings)
+    : material_(material),
+      settings_(settings),
+      rule_(simpson_rule(settings.n_thickness_points)),
+      time_scale_(settings.time_scale),
+      damping_per_s_(settings.damping_per_s) {
+  require(mesh.r_m.size() == mesh.z_m.size(), "sheet.mesh", "r and z differ in length");
+  require(mesh.n_nodes() >= 2, "sheet.mesh", "need at least two nodes");
+  require(settings.initial_thickness_m > 0.0, "sheet.thickness", "must be positive");
+  require(settings.time_scale > 0.0, "solver.time_scale", "must be positive");
+  require(settings.stable_step_safety > 0.0 && settings.stable_step_safety <= 1.0,
+          "solver.stable_step_safety", "must lie in (0, 1]");
+  require(settings.damping_per_s >= 0.0, "solver.damping", "must not be negative");
+  require(settings.contact_penalty_factor > 0.0 && settings.contact_penalty_factor < 1.0,
+          "solver.contact_penalty_factor", "must lie in (0, 1)");
+  n_nodes_ = mesh.n_nodes();
+  n_elements_ = mesh.n_elements();
+  n_points_ = settings.n_thickness_points;
+  const auto nodes = index(n_nodes_);
+  const auto elements = index(n_elements_);
+  const auto points = elements * index(n_points_);
+
+  initial_r_m_ = mesh.r_m;
+  initial_z_m_ = mesh.z_m;
+  initial_length_m_.resize(elements);
+  initial_mid_radius_m_.resize(elements);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    require(mesh.r_m[i] >= 0.0, "sheet.mesh", "node radii must not be negative");
+  }
+  std::vector<double> angle(elements);
+  for (std::size_t e = 0; e < elements; ++e) {
+    const ElementGeometry geometry =
+        element_geometry({mesh.r_m[e], mesh.z_m[e]}, {mesh.r_m[e + 1], mesh.z_m[e + 1]});
+    require(geometry.length_m > 0.0, "sheet.mesh", "two nodes coincide");
+    require(geometry.mid_radius_m > 0.0, "sheet.mesh", "an element lies on the axis");
+    initial_length_m_[e] = geometry.length_m;
+    initial_mid_radius_m_[e] = geometry.mid_radius_m;
+    angle[e] = geometry.angle_rad;
+  }
+  // The director starts normal to the meridian: at a node, the mean of its elements' tangent
+  // directions turned by 90 degrees.
+  initial_director_angle_rad_.resize(nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    Vec2 tangent_sum;
+    if (i > 0) tangent_sum += Vec2{std::cos(angle[i - 1]), std::sin(angle[i - 1])};
+    if (i < elements) tangent_sum += Vec2{std::cos(angle[i]), std::sin(angle[i])};
+    initial_director_angle_rad_[i] = std::atan2(tangent_sum.y, tangent_sum.x);
+  }
+
+  // Lumped mass and rotary inertia (row sums of the consistent matrices), with mass scaling
+  // of the elements whose stable step falls below the target.
+  const double temperature_C = settings.temperature_C;
+  const double poisson = material.poisson_ratio;
+  const double plate_modulus_Pa = material.youngs_modulus_Pa(temperature_C) / (1.0 - poisson * poisson);
+  const double density = material.density_kg_per_m3;
+  const double thickness_m = settings.initial_thickness_m;
+  density_scale_.assign(elements, 1.0);
+  mass_kg_.assign(nodes, 0.0);
+  rotary_inertia_kg_m2_.assign(nodes, 0.0);
+  for (std::size_t e = 0; e < elements; ++e) {
+    const double length_m = initial_length_m_[e];
+    if (settings.mass_scaling_target_step_s > 0.0) {
+      const double step_s = settings.stable_step_safety * 2.0 /
+                            element_max_frequency_rad_per_s(length_m, initial_mid_radius_m_[e],
+                                                            plate_modulus_Pa, density);
+      const double ratio = settings.mass_scaling_target_step_s / step_s;
+      density_scale_[e] = std::max(1.0, ratio * ratio);
+    }
+    const double element_density = density * density_scale_[e];
+    const NodeAreaShares shares = node_area_shares(mesh.r_m[e], mesh.r_m[e + 1], length_m);
+    const double rotary_per_area = rotary_inertia_per_area_kg(element_density, thickness_m, length_m);
+    mass_kg_[e] += element_density * thickness_m * shares.node_a_m2;
+    mass_kg_[e + 1] += element_density * thickness_m * shares.node_b_m2;
+    rotary_inertia_kg_m2_[e] += rotary_per_area * shares.node_a_m2;
+    rotary_inertia_kg_m2_[e + 1] += rotary_per_area * shares.node_b_m2;
+    physical_mass_kg_ += density * thickness_m * 2.0 * pi * initial_mid_radius_m_[e] * length_m;
+  }
+
+  fixed_r_.assign(nodes, 0);
+  fixed_z_.assign(nodes, 0);
+  fixed_rotation_.assign(nodes, 0);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    if (mesh.r_m[i] == 0.0) {  // symmetry at the axis: no radial motion, zero slope
+      fixed_r_[i] = 1;
+      fixed_rotation_[i] = 1;
+    }
+  }
+
+  element_pressure_Pa_.assign(elements, 0.0);
+  for (auto* array : {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_,
+                      &external_z_, &external_m_, &internal_r_, &internal_z_, &internal_m_,
+                      &contact_r_, &contact_z_, &contact_m_, &friction_r_, &friction_z_,
+                      &friction_m_, &previous_internal_r_, &previous_internal_z_,
+                      &previous_internal_m_, &rotation_increment_rad_}) {
+    array->assign(nodes, 0.0);
+  }
+
+  state_.r_m = mesh.r_m;
+  state_.z_m = mesh.z_m;
+  state_.rotation_rad.assign(nodes, 0.0);
+  state_.velocity_r_m_per_s.assign(nodes, 0.0);
+  state_.velocity_z_m_per_s.assign(nodes, 0.0);
+  state_.angular_velocity_rad_per_s.assign(nodes, 0.0);
+  state_.thickness_m.assign(elements, thickness_m);
+  state_.transverse_shear_N_per_m.assign(elements, 0.0);
+  state_.length_m = initial_length_m_;
+  state_.mid_radius_m = initial_mid_radius_m_;
+  state_.angle_rad = angle;
+  state_.stress_meridional_Pa.assign(points, 0.0);
+  state_.stress_hoop_Pa.assign(points, 0.0);
+  state_.stress_shear_Pa.assign(points, 0.0);
+  state_.eq_plastic_strain.assign(points, 0.0);
+}
+
+void SheetSolver::set_fixity(const int node, const NodeFixity fixity) {
+  require(node >= 0 && node < n_nodes_, "sheet.fixity", "node index out of range");
+  fixed_r_[index(node)] = fixity.radial ? 1 : 0;
+  fixed_z_[index(node)] = fixity.axial ? 1 : 0;
+  fixed_rotation_[index(node)] = fixity.rotation ? 1 : 0;
+}
+
+int SheetSolver::add_tool(RigidTool tool) {
+  require(!tool.profile.pieces.empty(), "tool", "a tool needs at least one profile piece");
+  require(tool.friction_coefficient >= 0.0, "tool.friction", "must not be negative");
+  tools_.push_back(std::move(tool));
+  tool_reaction_N_.assign(tools_.size(), Vec2{});
+  state_.friction_force_N.resize(tools_.size() * index(n_nodes_), 0.0);
+  return static_cast<int>(tools_.size()) - 1;
+}
+
+void SheetSolver::set_uniform_pressure(const double pressure_Pa) {
+  std::fill(element_pressure_Pa_.begin(), element_pressure_Pa_.end(), pressure_Pa);
+}
+
+void SheetSolver::set_element_pressures(const std::span<const double> pressure_Pa) {
+  require(pressure_Pa.size() == element_pressure_Pa_.size(), "sheet.pressure",
+          "one pressure per element expected");
+  std::copy(pressure_Pa.begin(), pressure_Pa.end(), element_pressure_Pa_.begin());
+}
+
+void SheetSolver::set_nodal_force(const int node, const Vec2 force_N, const double moment_N_m) {
+  HGMF_ASSERT(node >= 0 && node < n_nodes_);
+  nodal_force_r_N_[index(node)] = force_N.x;
+  nodal_force_z_N_[index(node)] = force_N.y;
+  nodal_moment_N_m_[index(node)] = moment_N_m;
+}
+
+void SheetSolver::clear_nodal_forces() noexcept {
+  std::fill(nodal_force_r_N_.begin(), nodal_force_r_N_.end(), 0.0);
+  std::fill(nodal_force_z_N_.begin(), nodal_force_z_N_.end(), 0.0);
+  std::fill(nodal_moment_N_m_.begin(), nodal_moment_N_m_.end(), 0.0);
+}
+
+double SheetSolver::stable_time_step_s() const noexcept {
+  const double poisson = material_.poisson_ratio;
+  const double plate_modulus_Pa =
+      material_.youngs_modulus_Pa(settings_.temperature_C) / (1.0 - poisson * poisson);
+  double step_s = 1e30;
+  for (std::size_t e = 0; e < index(n_elements_); ++e) {
+    const double frequency = element_max_frequency_rad_per_s(
+        state_.length_m[e], state_.mid_radius_m[e], plate_modulus_Pa,
+        material_.density_kg_per_m3 * density_scale_[e]);
+    step_s = std::min(step_s, 2.0 / frequency);
+  }
+  return settings_.stable_step_safety * step_s;
+}
+
+Vec2 SheetSolver::director(const int node) const noexcept {
+  const double angle_rad =
+      initial_director_angle_rad_[index(node)] + state_.rotation_rad[index(node)];
+  return {-std::sin(angle_rad), std::cos(angle_rad)};
+}
+
+double SheetSolver::node_thickness_m(const int node) const noexcept {
+  if (node == 0) return state_.thickness_m.front();
+  if (node == n_nodes_ - 1) return state_.thickness_m.back();
+  return 0.5 * (state_.thickness_m[index(node - 1)] + state_.thickness_m[index(node)]);
+}
+
+Vec2 SheetSolver::node_position_m(const int node) const noexcept {
+  return {state_.r_m[index(node)], state_.z_m[index(node)]};
+}
+
+void SheetSolver::compute_external_forces() {
+  std::copy(nodal_force_r_N_.begin(), nodal_force_r_N_.end(), external_r_.begin());
+  std::copy(nodal_force_z_N_.begin(), nodal_force_z_N_.end(), external_z_.begin());
+  std::copy(nodal_moment_N_m_.begin(), nodal_moment_N_m_.end(), external_m_.begin());
+  // Follower pressure on the +n face: the ring force -p n times the node's share of the
+  // element's ring area, in the current configuration.
+  for (std::size_t e = 0; e < index(n_elements_); ++e) {
+    const double pressure_Pa = element_pressure_Pa_[e];
+    if (pressure_Pa == 0.0) continue;
+    const Vec2 node_a{state_.r_m[e], state_.z_m[e]};
+    const Vec2 node_b{state_.r_m[e + 1], state_.z_m[e + 1]};
+    const Vec2 chord = node_b - node_a;
+    const double length_m = norm(chord);
+    const Vec2 normal = perp(chord / length_m);
+    const NodeAreaShares shares = node_area_shares(node_a.x, node_b.x, length_m);
+    external_r_[e] -= pressure_Pa * normal.x * shares.node_a_m2;
+    external_z_[e] -= pressure_Pa * normal.y * shares.node_a_m2;
+    external_r_[e + 1] -= pressure_Pa * normal.x * shares.node_b_m2;
+    external_z_[e + 1] -= pressure_Pa * normal.y * shares.node_b_m2;
+  }
+}
+
+void SheetSolver::compute_contact_forces(const double dt_s) {
+  std::fill(contact_r_.begin(), contact_r_.end(), 0.0);
+  std::fill(contact_z_.begin(), contact_z_.end(), 0.0);
+  std::fill(contact_m_.begin(), contact_m_.end(), 0.0);
+  std::fill(friction_r_.begin(), friction_r_.end(), 0.0);
+  std::fill(friction_z_.begin(), friction_z_.end(), 0.0);
+  std::fill(friction_m_.begin(), friction_m_.end(), 0.0);
+  const double penalty_per_mass = settings_.contact_penalty_factor / (dt_s * dt_s);
+  for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
+    Vec2 reaction_N;
+    const RigidProfile& profile = tools_[tool].profile;
+    for (int node = 0; node < n_nodes_; ++node) {
+      const std::size_t i = index(node);
+      double& friction_state_N = state_.friction_force_N[tool * index(n_nodes_) + i];
+      // Both faces: the mid-surface plus or minus half the current thickness along the
+      // director; the more deeply penetrating one is in contact.
+      const Vec2 position{state_.r_m[i], state_.z_m[i]};
+      const Vec2 half_thickness = director(node) * (0.5 * node_thickness_m(node));
+      const SurfaceDistance upper = distance_to_profile(profile, position + half_thickness);
+      const SurfaceDistance lower = distance_to_profile(profile, position - half_thickness);
+      const bool upper_face = upper.gap_m < lower.gap_m;
+      const SurfaceDistance& surface = upper_face ? upper : lower;
+      if (surface.gap_m >= 0.0) {
+        friction_state_N = 0.0;
+        continue;
+      }
+      const Vec2 face_offset = upper_face ? half_thickness : -half_thickness;
+      const double angular_velocity = state_.angular_velocity_rad_per_s[i];
+      const Vec2 face_velocity =
+          Vec2{state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]} +
+          perp(face_offset) * angular_velocity;
+      const Vec2 tangent{surface.outward_normal.y, -surface.outward_normal.x};
+      const double stiffness = penalty_per_mass * mass_kg_[i];
+      ToolContactInput input;
+      input.gap_m = surface.gap_m;
+      input.slip_increment_m = dot(face_velocity, tangent) * state_.previous_step_s;
+      input.previous_tangential_force_N = friction_state_N;
+      input.normal_stiffness_N_per_m = stiffness;
+      input.tangential_stiffness_N_per_m = stiffness;
+      input.friction_coefficient = tools_[tool].friction_coefficient;
+      const ToolContactForce force = tool_contact_force(input);
+      friction_state_N = force.tangential_force_N;
+      const Vec2 normal_N = surface.outward_normal * force.normal_force_N;
+      const Vec2 friction_N = tangent * force.tangential_force_N;
+      contact_r_[i] += normal_N.x;
+      contact_z_[i] += normal_N.y;
+      contact_m_[i] += cross(face_offset, normal_N);
+      friction_r_[i] += friction_N.x;
+      friction_z_[i] += friction_N.y;
+      friction_m_[i] += cross(face_offset, friction_N);
+      reaction_N -= normal_N + friction_N;
+    }
+    tool_reaction_N_[tool] = reaction_N;
+  }
+}
+
+void SheetSolver::step(const double dt_s) {
+  HGMF_ASSERT(dt_s > 0.0);
+  compute_external_forces();
+  if (!tools_.empty()) compute_contact_forces(dt_s);
+
+  // Central difference with mass-proportional damping (Belytschko et al. Box 6.1):
+  //   m (v+ - v-) / dt = f - c m (v+ + v-) / 2,
+  // so that the damping force is exactly -c m v^n with v^n the mean velocity, and the
+  // work of every force over the step is f . v^n dt.
+  const double damping_half = 0.5 * damping_per_s_ * dt_s;
+  const double inverse_damped = 1.0 / (1.0 + damping_half);
+  double residual_squared = 0.0;
+  double load_squared = 0.0;
+  EnergyAccount& energy = state_.energy;
+  double kinetic_J = 0.0;
+  double work_internal = 0.0, work_external = 0.0, work_contact = 0.0, work_friction = 0.0,
+         work_damping = 0.0;
+  const auto update = [&](double& velocity, const double mass, const double f_external,
+                          const double f_internal, const double f_contact,
+                          const double f_friction, const bool fixed) {
+    if (fixed) {
+      velocity = 0.0;
+      return;
+    }
+    const double f_applied = f_external + f_contact + f_friction;
+    const double f_total = f_applied - f_internal;
+    residual_squared += f_total * f_total;
+    load_squared += f_applied * f_applied + f_internal * f_internal;
+    const double old_velocity = velocity;
+    velocity = ((1.0 - damping_half) * old_velocity + dt_s * f_total / mass) * inverse_damped;
+    const double mean_velocity = 0.5 * (old_velocity + velocity);
+    work_internal += f_internal * mean_velocity;
+    work_external += f_external * mean_velocity;
+    work_contact += f_contact * mean_velocity;
+    work_friction += f_friction * mean_velocity;
+    work_damping -= damping_per_s_ * mass * mean_velocity * mean_velocity;
+    kinetic_J += 0.5 * mass * velocity * velocity;
+  };
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], internal_r_[i],
+           contact_r_[i], friction_r_[i], fixed_r_[i] != 0);
+    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], internal_z_[i],
+           contact_z_[i], friction_z_[i], fixed_z_[i] != 0);
+  }
+  // Residual over translations only (moments have other units).
+  last_residual_ = std::sqrt(residual_squared / std::max(load_squared, 1e-300));
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    update(state_.angular_velocity_rad_per_s[i], rotary_inertia_kg_m2_[i], external_m_[i],
+           internal_m_[i], contact_m_[i], friction_m_[i], fixed_rotation_[i] != 0);
+  }
+  energy.kinetic_J = kinetic_J;
+  energy.internal_J += work_internal * dt_s;
+  energy.external_J += work_external * dt_s;
+  energy.contact_normal_J += work_contact * dt_s;
+  energy.friction_J += work_friction * dt_s;
+  energy.damping_J += work_damping * dt_s;
+
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    state_.r_m[i] += dt_s * state_.velocity_r_m_per_s[i];
+    state_.z_m[i] += dt_s * state_.velocity_z_m_per_s[i];
+    rotation_increment_rad_[i] = dt_s * state_.angular_velocity_rad_per_s[i];
+    state_.rotation_rad[i] += rotation_increment_rad_[i];
+  }
+  update_elements(dt_s);
+  state_.time_s += dt_s;
+  state_.previous_step_s = dt_s;
+}
+
+void SheetSolver::update_elements(const double dt_s) {
+  std::fill(internal_r_.begin(), internal_r_.end(), 0.0);
+  std::fill(internal_z_.begin(), internal_z_.end(), 0.0);
+  std::fill(internal_m_.begin(), internal_m_.end(), 0.0);
+  const double temperature_C = settings_.temperature_C;
+  const double youngs_Pa = material_.youngs_modulus_Pa(temperature_C);
+  const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_.poisson_ratio));
+  const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
+  const double rate_factor = 1.0 / (dt_s * time_scale_);
+  const std::size_t n_points = index(n_points_);
+  const double* const positions = rule_.position.data();
+  const double* const weights = rule_.weight.data();
+  for (std::size_t e = 0; e < index(n_elements_); ++e) {
+    ElementGeometry before;
+    before.length_m = state_.length_m[e];
+    before.mid_radius_m = state_.mid_radius_m[e];
+    before.angle_rad = state_.angle_rad[e];
+    const ElementGeometry after = element_geometry({state_.r_m[e], state_.z_m[e]},
+                                                   {state_.r_m[e + 1], state_.z_m[e + 1]});
+    const ShellStrainIncrement increment = shell_strain_increment(
+        before, after, rotation_increment_rad_[e], rotation_increment_rad_[e + 1]);
+    const double thickness_m = state_.thickness_m[e];
+    const double half_thickness_m = 0.5 * thickness_m;
+    double thickness_strain = 0.0;
+    double sum_meridional = 0.0, sum_hoop = 0.0, moment_meridional = 0.0, moment_hoop = 0.0;
+    const std::size_t first = e * n_points;
+    for (std::size_t k = 0; k < n_points; ++k) {
+      const double zeta_m = positions[k] * half_thickness_m;
+      material::StrainIncrement strain;
+      strain.e11 = increment.membrane_meridional + zeta_m * increment.curvature_meridional_per_m;
+      strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
+      const double strain_rate_per_s =
+          equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+      material::MaterialPointState before_point;
+      before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
+      before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
+      before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
+      before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
+      const material::StressUpdate updated = material::hill48_update(
+          material_, before_point, strain, strain_rate_per_s, temperature_C);
+      state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
+      state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
+      state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;
+      state_.eq_plastic_strain[first + k] = updated.state.eq_plastic_strain;
+      const double weight = weights[k];
+      thickness_strain += weight * updated.thickness_strain_increment;
+      sum_meridional += weight * updated.state.stress.s11_Pa;
+      sum_hoop += weight * updated.state.stress.s22_Pa;
+      moment_meridional += weight * positions[k] * updated.state.stress.s11_Pa;
+      moment_hoop += weight * positions[k] * updated.state.stress.s22_Pa;
+    }
+    // The thickness follows the plane-stress thickness strain, averaged through the
+    // section (the element keeps one thickness).
+    const double new_thickness_m = thickness_m * std::exp(thickness_strain);
+    state_.thickness_m[e] = new_thickness_m;
+    double& shear_N_per_m = state_.transverse_shear_N_per_m[e];
+    shear_N_per_m += shear_stiffness_per_thickness * new_thickness_m * increment.transverse_shear;
+    StressResultants resultants;
+    resultants.membrane_meridional_N_per_m = new_thickness_m * sum_meridional;
+    resultants.membrane_hoop_N_per_m = new_thickness_m * sum_hoop;
+    const double moment_arm = 0.5 * new_thickness_m * new_thickness_m;
+    resultants.moment_meridional_N = moment_arm * moment_meridional;
+    resultants.moment_hoop_N = moment_arm * moment_hoop;
+    resultants.transverse_shear_N_per_m = shear_N_per_m;
+    const ElementNodalForces forces = element_internal_forces(after, resultants);
+    internal_r_[e] += forces.force_a_N.x;
+    internal_z_[e] += forces.force_a_N.y;
+    internal_m_[e] += forces.moment_a_N_m;
+    internal_r_[e + 1] += forces.force_b_N.x;
+    internal_z_[e + 1] += forces.force_b_N.y;
+    internal_m_[e + 1] += forces.moment_b_N_m;
+    state_.length_m[e] = after.length_m;
+    state_.mid_radius_m[e] = after.mid_radius_m;
+    state_.angle_rad[e] = after.angle_rad;
+  }
+}
+
+void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
+  while (state_.time_s < time_s) {
+    double dt_s = stable_time_step_s();
+    if (max_dt_s > 0.0) dt_s = std::min(dt_s, max_dt_s);
+    const double remaining_s = time_s - state_.time_s;
+    // Avoid a sliver of a step at the end: take the remainder when it is close.
+    if (remaining_s < 1.5 * dt_s) dt_s = remaining_s < dt_s ? remaining_s : 0.5 * remaining_s;
+    if (!(dt_s > 0.0)) break;
+    step(dt_s);
+  }
+}
+
+RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& relaxation) {
+  RelaxationResult result;
+  const double own_damping_per_s = damping_per_s_;
+  const double dt_s = stable_time_step_s();
+  for (result.steps = 0; result.steps < relaxation.max_steps; ++result.steps) {
+    if (relaxation.adaptive_damping) {
+      previous_internal_r_ = internal_r_;
+      previous_internal_z_ = internal_z_;
+      previous_internal_m_ = internal_m_;
+    }
+    step(dt_s);
+    result.residual = last_residual_;
+    if (result.steps > 10 && last_residual_ < relaxation.residual_tolerance) {
+      result.converged = true;
+      break;
+    }
+    if (relaxation.adaptive_damping) {
+      // Underwood (1983): omega^2 ~ (dx . df_int) / (dx . M dx) over the last step, the
+      // Rayleigh quotient of the local tangent stiffness; critical damping c = 2 omega.
+      double stiffness_work = 0.0, inertia_work = 0.0;
+      for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+        const double dr = state_.velocity_r_m_per_s[i];
+        const double dz = state_.velocity_z_m_per_s[i];
+        const double dtheta = state_.angular_velocity_rad_per_s[i];
+        stiffness_work += dr * (internal_r_[i] - previous_internal_r_[i]) +
+                          dz * (internal_z_[i] - previous_internal_z_[i]) +
+                          dtheta * (internal_m_[i] - previous_internal_m_[i]);
+        inertia_work += mass_kg_[i] * (dr * dr + dz * dz) * dt_s +
+                        rotary_inertia_kg_m2_[i] * dtheta * dtheta * dt_s;
+      }
+      const double omega_squared = inertia_work > 0.0 ? stiffness_work / inertia_work : 0.0;
+      const double omega = std::sqrt(std::max(omega_squared, 0.0));
+      damping_per_s_ = std::min(2.0 * omega, 1.8 / dt_s);
+    }
+  }
+  damping_per_s_ = own_damping_per_s;
+  return result;
+}
+
+void SheetSolver::restore(const SheetState& state) {
+  require(state.r_m.size() == index(n_nodes_) && state.thickness_m.size() == index(n_elements_) &&
+              state.stress_meridional_Pa.size() == state_.stress_meridional_Pa.size() &&
+              state.friction_force_N.size() == state_.friction_force_N.size(),
+          "checkpoint", "the state does not belong to this model");
+  state_ = state;
+}
+
+Vec2 SheetSolver::tool_reaction_N(const int tool) const noexcept {
+  return tool_reaction_N_[index(tool)];
+}
+
+Vec2 SheetSolver::node_contact_force_N(const int node) const noexcept {
+  const std::size_t i = index(node);
+  return {contact_r_[i] + friction_r_[i], contact_z_[i] + friction_z_[i]};
+}
+
+double SheetSolver::total_mass_kg() const noexcept {
+  double total = 0.0;
+  for (const double mass : mass_kg_) total += mass;
+  return total;
+}
+
+double SheetSolver::membrane_meridional_N_per_m(const int element) const noexcept {
+  double sum = 0.0;
+  const std::size_t first = index(element) * index(n_points_);
+  for (std::size_t k = 0; k < index(n_points_); ++k) {
+    sum += rule_.weight[k] * state_.stress_meridional_Pa[first + k];
+  }
+  return sum * state_.thickness_m[index(element)];
+}
+
+double SheetSolver::membrane_hoop_N_per_m(const int element) const noexcept {
+  double sum = 0.0;
+  const std::size_t first = index(element) * index(n_points_);
+  for (std::size_t k = 0; k < index(n_points_); ++k) {
+    sum += rule_.weight[k] * state_.stress_hoop_Pa[first + k];
+  }
+  return sum * state_.thickness_m[index(element)];
+}
+
+std::vector<ElementResult> SheetSolver::element_results() const {
+  std::vector<ElementResult> results(index(n_elements_));
+  double arc_m = 0.0;
+  for (std::size_t e = 0; e < results.size(); ++e) {
+    ElementResult& result = results[e];
+    result.initial_radius_m = initial_mid_radius_m_[e];
+    result.initial_z_m = 0.5 * (initial_z_m_[e] + initial_z_m_[e + 1]);
+    result.r_m = 0.5 * (state_.r_m[e] + state_.r_m[e + 1]);
+    result.z_m = 0.5 * (state_.z_m[e] + state_.z_m[e + 1]);
+    const double length_m = std::hypot(state_.r_m[e + 1] - state_.r_m[e],
+                                       state_.z_m[e + 1] - state_.z_m[e]);
+    result.arc_length_m = arc_m + 0.5 * length_m;
+    arc_m += length_m;
+    result.thickness_m = state_.thickness_m[e];
+    result.meridional_strain = std::log(length_m / initial_length_m_[e]);
+    result.hoop_strain = std::log(result.r_m / initial_mid_radius_m_[e]);
+    result.thickness_strain = std::log(result.thickness_m / settings_.initial_thickness_m);
+    result.major_strain = std::max(result.meridional_strain, result.hoop_strain);
+    result.minor_strain = std::min(result.meridional_strain, result.hoop_strain);
+    const std::size_t first = e * index(n_points_);
+    for (std::size_t k = 0; k < index(n_points_); ++k) {
+      const double strain = state_.eq_plastic_strain[first + k];
+      result.eq_plastic_strain += rule_.weight[k] * strain;
+      result.max_eq_plastic_strain = std::max(result.max_eq_plastic_strain, strain);
+    }
+  }
+  return results;
+}
+
+void SheetSolver::face_polyline(const int side, FacePolyline& face) const {
+  face.position_m.resize(index(n_nodes_));
+  face.velocity_m_per_s.resize(index(n_nodes_));
+  const double sign = side >= 0 ? 1.0 : -1.0;
+  for (int node = 0; node < n_nodes_; ++node) {
+    const std::size_t i = index(node);
+    const Vec2 offset = director(node) * (sign * 0.5 * node_thickness_m(node));
+    face.position_m[i] = Vec2{state_.r_m[i], state_.z_m[i]} + offset;
+    face.velocity_m_per_s[i] = Vec2{state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]} +
+                               perp(offset) * state_.angular_velocity_rad_per_s[i];
+  }
+}
+
+}  // namespace hgmf::fe

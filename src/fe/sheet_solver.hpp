@@ -1,0 +1,205 @@
+#pragma once
+// The explicit solver of the axisymmetric sheet: 2-node shell elements
+// (fe/shell_kinematics.hpp), the sheet material per through-thickness point
+// (material/hill48.hpp, a pure update), central-difference time integration with lumped
+// mass and rotary inertia, rigid tools with penalty Coulomb contact on both faces, follower
+// pressure and nodal forces set from outside.  See docs/fe.md.
+//
+// Units: SI.  Forces and moments are those on the whole ring (2 pi r around), in N and
+// N m; a per-length DEM force f [N/m] at radius r becomes f 2 pi r (the coupling does it).
+//
+// Hot data is kept as arrays (SheetState and the force arrays below); nothing is allocated
+// inside step().
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "fe/energy_account.hpp"
+#include "fe/rigid_profile.hpp"
+#include "fe/sheet_mesh.hpp"
+#include "fe/sheet_state.hpp"
+#include "fe/through_thickness.hpp"
+#include "material/sheet_material.hpp"
+
+namespace hgmf::fe {
+
+struct SheetSolverSettings {
+  double initial_thickness_m = 1.0e-3;  ///< t0 (source: 1 mm)
+  double temperature_C = 250.0;         ///< isothermal forming temperature (source: 250 degC)
+  int n_thickness_points = 7;           ///< Simpson points through the thickness (odd)
+  /// Physical time per simulated time (spec section 5): the flow law sees the strain rate
+  /// (equivalent strain increment / dt) / time_scale.
+  double time_scale = 1.0;
+  double stable_step_safety = 0.8;   ///< fraction of the critical step used by stable_time_step_s
+  /// Mass scaling: elements whose stable step is below this get their density raised so
+  /// that it reaches it [s]; 0 switches mass scaling off.
+  double mass_scaling_target_step_s = 0.0;
+  double damping_per_s = 0.0;        ///< mass-proportional damping coefficient c: f = -c m v
+  double shear_correction = 5.0 / 6.0;  ///< transverse shear correction factor k
+  /// Contact penalty k = factor * m_node / dt^2 (normal and tangential): stiff enough that
+  /// penetrations stay small against the step's displacements, soft enough (factor << 1)
+  /// not to lower the stable step (Belytschko et al. section 10.4).
+  double contact_penalty_factor = 0.1;
+};
+
+/// Which of a node's freedoms are held (velocity kept zero).
+struct NodeFixity {
+  bool radial = false;
+  bool axial = false;
+  bool rotation = false;
+};
+
+/// A rigid, fixed tool and its friction with the sheet.
+struct RigidTool {
+  RigidProfile profile;
+  double friction_coefficient = 0.08;  ///< sheet-tool Coulomb friction (source)
+};
+
+/// Per-element results (the quantities of sheet.csv, interface.md).
+struct ElementResult {
+  double initial_radius_m = 0.0;   ///< mid-point radius at the start
+  double initial_z_m = 0.0;
+  double r_m = 0.0;                ///< current mid-point
+  double z_m = 0.0;
+  double arc_length_m = 0.0;       ///< current arc length from the first node to the mid-point
+  double thickness_m = 0.0;
+  double meridional_strain = 0.0;  ///< ln(L / L0) (true strain)
+  double hoop_strain = 0.0;        ///< ln(r / r0)
+  double thickness_strain = 0.0;   ///< ln(t / t0)
+  double major_strain = 0.0;       ///< larger of the in-plane true strains
+  double minor_strain = 0.0;       ///< smaller of them
+  double eq_plastic_strain = 0.0;  ///< through-thickness average
+  double max_eq_plastic_strain = 0.0;  ///< largest over the thickness points
+};
+
+/// The sheet's face as a polyline with velocities (the granule-side wall of the coupling).
+struct FacePolyline {
+  std::vector<Vec2> position_m;
+  std::vector<Vec2> velocity_m_per_s;
+};
+
+struct RelaxationSettings {
+  double residual_tolerance = 1e-4;  ///< out-of-balance force norm over load norm
+  long max_steps = 200000;
+  /// Damping from Underwood's estimate of the lowest active frequency (a Rayleigh quotient
+  /// of the last step's stiffness): c = 2 omega (critical).  Off: the solver's own damping.
+  bool adaptive_damping = true;
+};
+
+struct RelaxationResult {
+  bool converged = false;
+  long steps = 0;
+  double residual = 0.0;  ///< final out-of-balance norm over load norm
+};
+
+class SheetSolver {
+ public:
+  /// Builds the model from the initial meridian.  A node at r = 0 gets the symmetry
+  /// conditions (no radial motion, no rotation).  Throws hgmf::InputError on a bad mesh or
+  /// settings (fewer than one element, nodes not distinct, even point count, ...).
+  SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& material,
+              const SheetSolverSettings& settings);
+
+  // --- set-up -----------------------------------------------------------------------
+  void set_fixity(int node, NodeFixity fixity);
+  /// Adds a tool; returns its index for tool_reaction_N.
+  int add_tool(RigidTool tool);
+  void set_damping_per_s(double damping_per_s) noexcept { damping_per_s_ = damping_per_s; }
+  void set_time_scale(double physical_per_simulated) noexcept { time_scale_ = physical_per_simulated; }
+
+  // --- loads, set before each step ------------------------------------------------------
+  /// Uniform pressure on the +n face (pushes along -n, i.e. downwards for a flat sheet
+  /// meshed outwards), following the deformed surface [Pa].
+  void set_uniform_pressure(double pressure_Pa);
+  /// A pressure per element along the generatrix [Pa] (size n_elements).
+  void set_element_pressures(std::span<const double> pressure_Pa);
+  [[nodiscard]] std::span<const double> element_pressures_Pa() const noexcept { return element_pressure_Pa_; }
+  /// Nodal ring force and moment added to the loads until changed [N, N m].
+  void set_nodal_force(int node, Vec2 force_N, double moment_N_m = 0.0);
+  void clear_nodal_forces() noexcept;
+
+  // --- time integration --------------------------------------------------------------
+  /// Stable step of the current configuration (with mass scaling) times the safety factor.
+  [[nodiscard]] double stable_time_step_s() const noexcept;
+  /// One central-difference step of size dt_s (loads as currently set).
+  void step(double dt_s);
+  /// Steps of at most max_dt_s (0: the stable step) until the simulated time reaches time_s.
+  void advance_to(double time_s, double max_dt_s = 0.0);
+  /// Dynamic relaxation to static equilibrium under the loads as currently set.
+  RelaxationResult relax_to_equilibrium(const RelaxationSettings& relaxation);
+
+  // --- results -----------------------------------------------------------------------
+  [[nodiscard]] const SheetState& state() const noexcept { return state_; }
+  /// Resumes from a checkpointed state of the same model (same mesh, tools, settings).
+  void restore(const SheetState& state);
+  [[nodiscard]] const EnergyAccount& energy() const noexcept { return state_.energy; }
+  [[nodiscard]] double time_s() const noexcept { return state_.time_s; }
+  [[nodiscard]] int n_nodes() const noexcept { return n_nodes_; }
+  [[nodiscard]] int n_elements() const noexcept { return n_elements_; }
+  [[nodiscard]] int n_thickness_points() const noexcept { return n_points_; }
+  [[nodiscard]] Vec2 node_position_m(int node) const noexcept;
+  /// Force the sheet exerts on the tool, summed over the ring [N] (z: the axial force).
+  [[nodiscard]] Vec2 tool_reaction_N(int tool) const noexcept;
+  /// Contact force from all tools on a node during the last step [N].
+  [[nodiscard]] Vec2 node_contact_force_N(int node) const noexcept;
+  /// Out-of-balance force norm over load norm at the start of the last step.
+  [[nodiscard]] double last_residual() const noexcept { return last_residual_; }
+  /// Total lumped mass (with mass scaling) and the physical mass [kg].
+  [[nodiscard]] double total_mass_kg() const noexcept;
+  [[nodiscard]] double physical_mass_kg() const noexcept { return physical_mass_kg_; }
+  [[nodiscard]] std::vector<ElementResult> element_results() const;
+  /// The +n face (side = +1) or the -n face (side = -1): node positions offset by half the
+  /// nodal thickness along the director, and their velocities.  Fills `face` in place.
+  void face_polyline(int side, FacePolyline& face) const;
+  /// Mean stress resultants of an element [N/m]: N_s, N_theta from the stored stresses.
+  [[nodiscard]] double membrane_meridional_N_per_m(int element) const noexcept;
+  [[nodiscard]] double membrane_hoop_N_per_m(int element) const noexcept;
+  [[nodiscard]] const material::SheetMaterial& material() const noexcept { return material_; }
+  [[nodiscard]] const SheetSolverSettings& settings() const noexcept { return settings_; }
+
+ private:
+  void compute_external_forces();
+  void compute_contact_forces(double dt_s);
+  void update_elements(double dt_s);
+  [[nodiscard]] double node_thickness_m(int node) const noexcept;
+  [[nodiscard]] Vec2 director(int node) const noexcept;
+
+  material::SheetMaterial material_;
+  SheetSolverSettings settings_;
+  ThroughThicknessRule rule_;
+  int n_nodes_ = 0;
+  int n_elements_ = 0;
+  int n_points_ = 0;
+  double time_scale_ = 1.0;
+  double damping_per_s_ = 0.0;
+  double physical_mass_kg_ = 0.0;
+
+  // Model (fixed after construction).
+  std::vector<double> initial_r_m_, initial_z_m_;
+  std::vector<double> initial_length_m_, initial_mid_radius_m_;
+  std::vector<double> initial_director_angle_rad_;
+  std::vector<double> density_scale_;  ///< per element, >= 1 with mass scaling
+  std::vector<double> mass_kg_, rotary_inertia_kg_m2_;
+  std::vector<std::uint8_t> fixed_r_, fixed_z_, fixed_rotation_;
+  std::vector<RigidTool> tools_;
+
+  // Loads.
+  std::vector<double> element_pressure_Pa_;
+  std::vector<double> nodal_force_r_N_, nodal_force_z_N_, nodal_moment_N_m_;
+
+  // Force arrays (per node), recomputed every step.
+  std::vector<double> external_r_, external_z_, external_m_;
+  std::vector<double> internal_r_, internal_z_, internal_m_;
+  std::vector<double> contact_r_, contact_z_, contact_m_;     ///< normal contact
+  std::vector<double> friction_r_, friction_z_, friction_m_;  ///< tangential contact
+  std::vector<double> previous_internal_r_, previous_internal_z_, previous_internal_m_;
+  std::vector<double> rotation_increment_rad_;
+  std::vector<Vec2> tool_reaction_N_;
+  double last_residual_ = 0.0;
+
+  SheetState state_;
+};
+
+}  // namespace hgmf::fe
