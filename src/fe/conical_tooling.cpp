@@ -10,7 +10,8 @@ namespace hgmf::fe {
 
 namespace {
 void require_positive(const double value, const char* key) {
-  if (!(value > 0.0)) throw InputError({}, 0, key, "must be positive, got " + std::to_string(value));
+  if (!(value > 0.0))
+    throw InputError({}, 0, key, "must be positive, got " + std::to_string(value));
 }
 double degrees_to_radians(const double degrees) { return degrees * pi / 180.0; }
 }  // namespace
@@ -77,12 +78,12 @@ RigidProfile die_profile(const ConicalToolingParameters& parameters) {
   const DieGeometry die = die_geometry(parameters);
   RigidProfile profile;
   profile.name = "die";
-  profile.pieces.push_back(line_piece({parameters.outer_extent_m, 0.0},
-                                      {die.flat_face_start_radius_m, 0.0}));
+  profile.pieces.push_back(
+      line_piece({parameters.outer_extent_m, 0.0}, {die.flat_face_start_radius_m, 0.0}));
   // From straight above the centre (90 degrees) anticlockwise to the tangent point on the
   // wall (180 - alpha degrees): a sweep of 90 - alpha degrees, material inside.
-  profile.pieces.push_back(arc_piece(die.fillet_centre_m, parameters.die_fillet_radius_m,
-                                     0.5 * pi, 0.5 * pi - alpha_rad));
+  profile.pieces.push_back(arc_piece(die.fillet_centre_m, parameters.die_fillet_radius_m, 0.5 * pi,
+                                     0.5 * pi - alpha_rad));
   profile.pieces.push_back(line_piece(die.fillet_cone_tangent_point_m, die.cone_bottom_m));
   return profile;
 }
@@ -96,8 +97,7 @@ RigidProfile holder_profile(const ConicalToolingParameters& parameters) {
   profile.name = "holder";
   profile.pieces.push_back(line_piece({inner_m, gap_m + height_m}, {inner_m, gap_m + round_m}));
   // From the left of the round's centre (180 degrees) anticlockwise to below it (270).
-  profile.pieces.push_back(
-      arc_piece({inner_m + round_m, gap_m + round_m}, round_m, pi, 0.5 * pi));
+  profile.pieces.push_back(arc_piece({inner_m + round_m, gap_m + round_m}, round_m, pi, 0.5 * pi));
   profile.pieces.push_back(
       line_piece({inner_m + round_m, gap_m}, {parameters.outer_extent_m, gap_m}));
   return profile;

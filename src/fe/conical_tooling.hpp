@@ -10,17 +10,17 @@ namespace hgmf::fe {
 
 /// Parameters of the tooling, SI, defaults of spec section 4 (source values unless noted).
 struct ConicalToolingParameters {
-  double die_opening_diameter_m = 0.080;   ///< d0, where the fillet meets the cone (source)
-  double die_fillet_radius_m = 0.005;      ///< R_D (source)
-  double cone_half_angle_deg = 15.0;       ///< generatrix to axis (source)
-  double cone_depth_m = 0.070;             ///< below the die face (assumed)
-  double holder_gap_m = 1.15e-3;           ///< die face to holder face, 1.15 t0 (source)
-  double holder_inner_radius_m = 0.045;    ///< chamber radius, d0/2 + R_D (assumed)
-  double holder_round_radius_m = 1.5e-3;   ///< round on the holder's inner edge (assumed)
-  double blank_diameter_m = 0.125;         ///< D0 (source)
-  double sheet_thickness_m = 1.0e-3;       ///< t0 (source)
-  double friction_coefficient = 0.08;      ///< sheet-tool Coulomb friction (source)
-  double outer_extent_m = 0.10;            ///< how far the die and holder faces reach out
+  double die_opening_diameter_m = 0.080;  ///< d0, where the fillet meets the cone (source)
+  double die_fillet_radius_m = 0.005;     ///< R_D (source)
+  double cone_half_angle_deg = 15.0;      ///< generatrix to axis (source)
+  double cone_depth_m = 0.070;            ///< below the die face (assumed)
+  double holder_gap_m = 1.15e-3;          ///< die face to holder face, 1.15 t0 (source)
+  double holder_inner_radius_m = 0.045;   ///< chamber radius, d0/2 + R_D (assumed)
+  double holder_round_radius_m = 1.5e-3;  ///< round on the holder's inner edge (assumed)
+  double blank_diameter_m = 0.125;        ///< D0 (source)
+  double sheet_thickness_m = 1.0e-3;      ///< t0 (source)
+  double friction_coefficient = 0.08;     ///< sheet-tool Coulomb friction (source)
+  double outer_extent_m = 0.10;           ///< how far the die and holder faces reach out
 };
 
 /// Derived points of the die (spec section 4: 44.83 mm, -3.71 mm for the defaults).

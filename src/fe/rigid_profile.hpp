@@ -16,12 +16,12 @@ namespace hgmf::fe {
 struct ProfilePiece {
   enum class Kind { line, arc };
   Kind kind = Kind::line;
-  Vec2 start_m;              ///< line start (both kinds: where the piece begins)
-  Vec2 end_m;                ///< line end (both kinds: where the piece ends)
-  Vec2 centre_m;             ///< arc centre
-  double radius_m = 0.0;     ///< arc radius
+  Vec2 start_m;                  ///< line start (both kinds: where the piece begins)
+  Vec2 end_m;                    ///< line end (both kinds: where the piece ends)
+  Vec2 centre_m;                 ///< arc centre
+  double radius_m = 0.0;         ///< arc radius
   double start_angle_rad = 0.0;  ///< arc: angle of start_m seen from the centre
-  double sweep_rad = 0.0;    ///< arc: signed sweep, > 0 anticlockwise (material inside)
+  double sweep_rad = 0.0;        ///< arc: signed sweep, > 0 anticlockwise (material inside)
 };
 
 [[nodiscard]] ProfilePiece line_piece(Vec2 start_m, Vec2 end_m);
@@ -31,9 +31,9 @@ struct ProfilePiece {
 
 /// Answer of the distance query.
 struct SurfaceDistance {
-  double gap_m = 0.0;          ///< signed distance, > 0 in the open, < 0 inside the tool
-  Vec2 outward_normal{0, 1};   ///< unit normal of the surface pointing into the open
-  Vec2 closest_point_m;        ///< nearest point on the surface
+  double gap_m = 0.0;         ///< signed distance, > 0 in the open, < 0 inside the tool
+  Vec2 outward_normal{0, 1};  ///< unit normal of the surface pointing into the open
+  Vec2 closest_point_m;       ///< nearest point on the surface
 };
 
 /// Signed distance of `point_m` to one piece.  Beyond a line's ends the distance is to the

@@ -7,11 +7,10 @@
 namespace hgmf::fe {
 
 SheetMesh straight_meridian_mesh(const double start_r_m, const double start_z_m,
-                                 const double end_r_m, const double end_z_m,
-                                 const int n_elements) {
+                                 const double end_r_m, const double end_z_m, const int n_elements) {
   if (n_elements < 1) {
-    throw InputError({}, 0, "sheet.elements", "need at least one element, got " +
-                                                  std::to_string(n_elements));
+    throw InputError({}, 0, "sheet.elements",
+                     "need at least one element, got " + std::to_string(n_elements));
   }
   if (start_r_m < 0.0 || end_r_m < 0.0 || (start_r_m == end_r_m && start_z_m == end_z_m)) {
     throw InputError({}, 0, "sheet", "the meridian needs two distinct ends at r >= 0");

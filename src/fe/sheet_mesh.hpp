@@ -20,7 +20,7 @@ struct SheetMesh {
 
 /// A straight meridian from `start` to `end` (r, z in m) with equal elements, e.g. a
 /// cylindrical tube segment (r constant).
-[[nodiscard]] SheetMesh straight_meridian_mesh(double start_r_m, double start_z_m,
-                                               double end_r_m, double end_z_m, int n_elements);
+[[nodiscard]] SheetMesh straight_meridian_mesh(double start_r_m, double start_z_m, double end_r_m,
+                                               double end_z_m, int n_elements);
 
 }  // namespace hgmf::fe

@@ -46,6 +46,9 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   require(settings.damping_per_s >= 0.0, "solver.damping", "must not be negative");
   require(settings.contact_penalty_factor > 0.0 && settings.contact_penalty_factor < 1.0,
           "solver.contact_penalty_factor", "must lie in (0, 1)");
+  rate_floor_per_s_ = material.flow.kind() == material::FlowCurve::Kind::power_law
+                          ? material.flow.power_law_parameters().strain_rate_floor_per_s
+                          : 1e-12;  // tables clamp low rates themselves
   n_nodes_ = mesh.n_nodes();
   n_elements_ = mesh.n_elements();
   n_points_ = settings.n_thickness_points;
@@ -84,7 +87,8 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   // of the elements whose stable step falls below the target.
   const double temperature_C = settings.temperature_C;
   const double poisson = material.poisson_ratio;
-  const double plate_modulus_Pa = material.youngs_modulus_Pa(temperature_C) / (1.0 - poisson * poisson);
+  const double plate_modulus_Pa =
+      material.youngs_modulus_Pa(temperature_C) / (1.0 - poisson * poisson);
   const double density = material.density_kg_per_m3;
   const double thickness_m = settings.initial_thickness_m;
   density_scale_.assign(elements, 1.0);
@@ -101,7 +105,8 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
     }
     const double element_density = density * density_scale_[e];
     const NodeAreaShares shares = node_area_shares(mesh.r_m[e], mesh.r_m[e + 1], length_m);
-    const double rotary_per_area = rotary_inertia_per_area_kg(element_density, thickness_m, length_m);
+    const double rotary_per_area =
+        rotary_inertia_per_area_kg(element_density, thickness_m, length_m);
     mass_kg_[e] += element_density * thickness_m * shares.node_a_m2;
     mass_kg_[e + 1] += element_density * thickness_m * shares.node_b_m2;
     rotary_inertia_kg_m2_[e] += rotary_per_area * shares.node_a_m2;
@@ -120,11 +125,11 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   }
 
   element_pressure_Pa_.assign(elements, 0.0);
-  for (auto* array : {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_,
-                      &external_z_, &external_m_, &internal_r_, &internal_z_, &internal_m_,
-                      &contact_r_, &contact_z_, &contact_m_, &friction_r_, &friction_z_,
-                      &friction_m_, &previous_internal_r_, &previous_internal_z_,
-                      &previous_internal_m_, &rotation_increment_rad_}) {
+  for (auto* array :
+       {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_, &external_z_,
+        &external_m_, &internal_r_, &internal_z_, &internal_m_, &contact_r_, &contact_z_,
+        &contact_m_, &friction_r_, &friction_z_, &friction_m_, &previous_internal_r_,
+        &previous_internal_z_, &previous_internal_m_, &rotation_increment_rad_}) {
     array->assign(nodes, 0.0);
   }
 
@@ -264,9 +269,8 @@ void SheetSolver::compute_contact_forces(const double dt_s) {
       }
       const Vec2 face_offset = upper_face ? half_thickness : -half_thickness;
       const double angular_velocity = state_.angular_velocity_rad_per_s[i];
-      const Vec2 face_velocity =
-          Vec2{state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]} +
-          perp(face_offset) * angular_velocity;
+      const Vec2 face_velocity = Vec2{state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]} +
+                                 perp(face_offset) * angular_velocity;
       const Vec2 tangent{surface.outward_normal.y, -surface.outward_normal.x};
       const double stiffness = penalty_per_mass * mass_kg_[i];
       ToolContactInput input;
@@ -310,8 +314,8 @@ void SheetSolver::step(const double dt_s) {
   double work_internal = 0.0, work_external = 0.0, work_contact = 0.0, work_friction = 0.0,
          work_damping = 0.0;
   const auto update = [&](double& velocity, const double mass, const double f_external,
-                          const double f_internal, const double f_contact,
-                          const double f_friction, const bool fixed) {
+                          const double f_internal, const double f_contact, const double f_friction,
+                          const bool fixed) {
     if (fixed) {
       velocity = 0.0;
       return;
@@ -331,10 +335,10 @@ void SheetSolver::step(const double dt_s) {
     kinetic_J += 0.5 * mass * velocity * velocity;
   };
   for (std::size_t i = 0; i < index(n_nodes_); ++i) {
-    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], internal_r_[i],
-           contact_r_[i], friction_r_[i], fixed_r_[i] != 0);
-    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], internal_z_[i],
-           contact_z_[i], friction_z_[i], fixed_z_[i] != 0);
+    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], internal_r_[i], contact_r_[i],
+           friction_r_[i], fixed_r_[i] != 0);
+    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], internal_z_[i], contact_z_[i],
+           friction_z_[i], fixed_z_[i] != 0);
   }
   // Residual over translations only (moments have other units).
   last_residual_ = std::sqrt(residual_squared / std::max(load_squared, 1e-300));
@@ -372,13 +376,20 @@ void SheetSolver::update_elements(const double dt_s) {
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
+  // The flow curve frozen at a strain rate costs two pow and one exp; points whose rate is
+  // within 5 % of the rate of the last frozen slice reuse it (the flow stress then differs
+  // by at most 1.05^m - 1 = 0.1 % for m = 0.0208 of spec equation 1).  Rates below the
+  // floor are all the same rate to the flow law.
+  const double rate_floor_per_s = rate_floor_per_s_;
+  double slice_rate_per_s = rate_floor_per_s;
+  material::FlowCurveSlice slice = material_.flow_at(slice_rate_per_s, temperature_C);
   for (std::size_t e = 0; e < index(n_elements_); ++e) {
     ElementGeometry before;
     before.length_m = state_.length_m[e];
     before.mid_radius_m = state_.mid_radius_m[e];
     before.angle_rad = state_.angle_rad[e];
-    const ElementGeometry after = element_geometry({state_.r_m[e], state_.z_m[e]},
-                                                   {state_.r_m[e + 1], state_.z_m[e + 1]});
+    const ElementGeometry after =
+        element_geometry({state_.r_m[e], state_.z_m[e]}, {state_.r_m[e + 1], state_.z_m[e + 1]});
     const ShellStrainIncrement increment = shell_strain_increment(
         before, after, rotation_increment_rad_[e], rotation_increment_rad_[e + 1]);
     const double thickness_m = state_.thickness_m[e];
@@ -391,15 +402,20 @@ void SheetSolver::update_elements(const double dt_s) {
       material::StrainIncrement strain;
       strain.e11 = increment.membrane_meridional + zeta_m * increment.curvature_meridional_per_m;
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
-      const double strain_rate_per_s =
-          equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+      const double strain_rate_per_s = std::max(
+          rate_floor_per_s, equivalent_strain_increment(strain.e11, strain.e22) * rate_factor);
+      if (strain_rate_per_s > 1.05 * slice_rate_per_s ||
+          strain_rate_per_s < slice_rate_per_s / 1.05) {
+        slice_rate_per_s = strain_rate_per_s;
+        slice = material_.flow_at(slice_rate_per_s, temperature_C);
+      }
       material::MaterialPointState before_point;
       before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
       before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
       before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
-      const material::StressUpdate updated = material::hill48_update(
-          material_, before_point, strain, strain_rate_per_s, temperature_C);
+      const material::StressUpdate updated =
+          material::hill48_update(material_, slice, before_point, strain, temperature_C);
       state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
       state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
       state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;
@@ -538,8 +554,8 @@ std::vector<ElementResult> SheetSolver::element_results() const {
     result.initial_z_m = 0.5 * (initial_z_m_[e] + initial_z_m_[e + 1]);
     result.r_m = 0.5 * (state_.r_m[e] + state_.r_m[e + 1]);
     result.z_m = 0.5 * (state_.z_m[e] + state_.z_m[e + 1]);
-    const double length_m = std::hypot(state_.r_m[e + 1] - state_.r_m[e],
-                                       state_.z_m[e + 1] - state_.z_m[e]);
+    const double length_m =
+        std::hypot(state_.r_m[e + 1] - state_.r_m[e], state_.z_m[e + 1] - state_.z_m[e]);
     result.arc_length_m = arc_m + 0.5 * length_m;
     arc_m += length_m;
     result.thickness_m = state_.thickness_m[e];

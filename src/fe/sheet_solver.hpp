@@ -32,11 +32,11 @@ struct SheetSolverSettings {
   /// Physical time per simulated time (spec section 5): the flow law sees the strain rate
   /// (equivalent strain increment / dt) / time_scale.
   double time_scale = 1.0;
-  double stable_step_safety = 0.8;   ///< fraction of the critical step used by stable_time_step_s
+  double stable_step_safety = 0.8;  ///< fraction of the critical step used by stable_time_step_s
   /// Mass scaling: elements whose stable step is below this get their density raised so
   /// that it reaches it [s]; 0 switches mass scaling off.
   double mass_scaling_target_step_s = 0.0;
-  double damping_per_s = 0.0;        ///< mass-proportional damping coefficient c: f = -c m v
+  double damping_per_s = 0.0;           ///< mass-proportional damping coefficient c: f = -c m v
   double shear_correction = 5.0 / 6.0;  ///< transverse shear correction factor k
   /// Contact penalty k = factor * m_node / dt^2 (normal and tangential): stiff enough that
   /// penetrations stay small against the step's displacements, soft enough (factor << 1)
@@ -59,18 +59,18 @@ struct RigidTool {
 
 /// Per-element results (the quantities of sheet.csv, interface.md).
 struct ElementResult {
-  double initial_radius_m = 0.0;   ///< mid-point radius at the start
+  double initial_radius_m = 0.0;  ///< mid-point radius at the start
   double initial_z_m = 0.0;
-  double r_m = 0.0;                ///< current mid-point
+  double r_m = 0.0;  ///< current mid-point
   double z_m = 0.0;
-  double arc_length_m = 0.0;       ///< current arc length from the first node to the mid-point
+  double arc_length_m = 0.0;  ///< current arc length from the first node to the mid-point
   double thickness_m = 0.0;
-  double meridional_strain = 0.0;  ///< ln(L / L0) (true strain)
-  double hoop_strain = 0.0;        ///< ln(r / r0)
-  double thickness_strain = 0.0;   ///< ln(t / t0)
-  double major_strain = 0.0;       ///< larger of the in-plane true strains
-  double minor_strain = 0.0;       ///< smaller of them
-  double eq_plastic_strain = 0.0;  ///< through-thickness average
+  double meridional_strain = 0.0;      ///< ln(L / L0) (true strain)
+  double hoop_strain = 0.0;            ///< ln(r / r0)
+  double thickness_strain = 0.0;       ///< ln(t / t0)
+  double major_strain = 0.0;           ///< larger of the in-plane true strains
+  double minor_strain = 0.0;           ///< smaller of them
+  double eq_plastic_strain = 0.0;      ///< through-thickness average
   double max_eq_plastic_strain = 0.0;  ///< largest over the thickness points
 };
 
@@ -107,7 +107,9 @@ class SheetSolver {
   /// Adds a tool; returns its index for tool_reaction_N.
   int add_tool(RigidTool tool);
   void set_damping_per_s(double damping_per_s) noexcept { damping_per_s_ = damping_per_s; }
-  void set_time_scale(double physical_per_simulated) noexcept { time_scale_ = physical_per_simulated; }
+  void set_time_scale(double physical_per_simulated) noexcept {
+    time_scale_ = physical_per_simulated;
+  }
 
   // --- loads, set before each step ------------------------------------------------------
   /// Uniform pressure on the +n face (pushes along -n, i.e. downwards for a flat sheet
@@ -115,7 +117,9 @@ class SheetSolver {
   void set_uniform_pressure(double pressure_Pa);
   /// A pressure per element along the generatrix [Pa] (size n_elements).
   void set_element_pressures(std::span<const double> pressure_Pa);
-  [[nodiscard]] std::span<const double> element_pressures_Pa() const noexcept { return element_pressure_Pa_; }
+  [[nodiscard]] std::span<const double> element_pressures_Pa() const noexcept {
+    return element_pressure_Pa_;
+  }
   /// Nodal ring force and moment added to the loads until changed [N, N m].
   void set_nodal_force(int node, Vec2 force_N, double moment_N_m = 0.0);
   void clear_nodal_forces() noexcept;
@@ -175,6 +179,7 @@ class SheetSolver {
   double time_scale_ = 1.0;
   double damping_per_s_ = 0.0;
   double physical_mass_kg_ = 0.0;
+  double rate_floor_per_s_ = 0.0;  ///< strain rates below it are the same to the flow law
 
   // Model (fixed after construction).
   std::vector<double> initial_r_m_, initial_z_m_;

@@ -9,21 +9,21 @@
 namespace hgmf::fe {
 
 struct SheetState {
-  double time_s = 0.0;            ///< simulated time [s]
-  double previous_step_s = 0.0;   ///< size of the last step [s] (slip increments use it)
+  double time_s = 0.0;           ///< simulated time [s]
+  double previous_step_s = 0.0;  ///< size of the last step [s] (slip increments use it)
 
   // Per node.
-  std::vector<double> r_m, z_m;                        ///< mid-surface position [m]
-  std::vector<double> rotation_rad;                    ///< director rotation since the start
+  std::vector<double> r_m, z_m;      ///< mid-surface position [m]
+  std::vector<double> rotation_rad;  ///< director rotation since the start
   std::vector<double> velocity_r_m_per_s, velocity_z_m_per_s;  ///< at the last half step
-  std::vector<double> angular_velocity_rad_per_s;      ///< at the last half step
+  std::vector<double> angular_velocity_rad_per_s;              ///< at the last half step
 
   // Per element.
-  std::vector<double> thickness_m;              ///< current thickness
-  std::vector<double> transverse_shear_N_per_m; ///< shear resultant Q
-  std::vector<double> length_m;                 ///< chord length at the last update
-  std::vector<double> mid_radius_m;             ///< mid-point radius at the last update
-  std::vector<double> angle_rad;                ///< tangent angle at the last update
+  std::vector<double> thickness_m;               ///< current thickness
+  std::vector<double> transverse_shear_N_per_m;  ///< shear resultant Q
+  std::vector<double> length_m;                  ///< chord length at the last update
+  std::vector<double> mid_radius_m;              ///< mid-point radius at the last update
+  std::vector<double> angle_rad;                 ///< tangent angle at the last update
 
   // Per element and through-thickness point, index e * n_points + k (k from the lower face).
   std::vector<double> stress_meridional_Pa;  ///< sigma_11 (element frame)

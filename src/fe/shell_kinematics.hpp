@@ -90,8 +90,8 @@ struct ShellStrainIncrement {
   increment.curvature_meridional_per_m =
       -(rotation_increment_b_rad - rotation_increment_a_rad) / length_mid_m;
   increment.curvature_hoop_per_m = -rotation_mid_rad * std::cos(angle_mid_rad) / radius_mid_m;
-  increment.transverse_shear = angle_change_rad(before.angle_rad, after.angle_rad) -
-                               rotation_mid_rad;
+  increment.transverse_shear =
+      angle_change_rad(before.angle_rad, after.angle_rad) - rotation_mid_rad;
   return increment;
 }
 
@@ -124,9 +124,8 @@ struct ElementNodalForces {
       geometry.tangent * (resultants.membrane_meridional_N_per_m * inverse_length) +
       geometry.normal * (resultants.transverse_shear_N_per_m * inverse_length);
   const Vec2 hoop{resultants.membrane_hoop_N_per_m * inverse_two_radius, 0.0};
-  const double moment_common =
-      -resultants.moment_hoop_N * geometry.tangent.x * inverse_two_radius -
-      0.5 * resultants.transverse_shear_N_per_m;
+  const double moment_common = -resultants.moment_hoop_N * geometry.tangent.x * inverse_two_radius -
+                               0.5 * resultants.transverse_shear_N_per_m;
   const double moment_meridional = resultants.moment_meridional_N * inverse_length;
   ElementNodalForces forces;
   forces.force_a_N = (hoop - membrane) * area_m2;

@@ -9,8 +9,8 @@
 namespace hgmf::fe {
 
 struct ToolContactInput {
-  double gap_m = 0.0;                    ///< signed gap, < 0 when penetrating
-  double slip_increment_m = 0.0;         ///< tangential displacement of the face point over the step
+  double gap_m = 0.0;             ///< signed gap, < 0 when penetrating
+  double slip_increment_m = 0.0;  ///< tangential displacement of the face point over the step
   double previous_tangential_force_N = 0.0;  ///< friction force of the last step along the tangent
   double normal_stiffness_N_per_m = 0.0;
   double tangential_stiffness_N_per_m = 0.0;

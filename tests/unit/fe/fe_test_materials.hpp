@@ -1,0 +1,28 @@
+#pragma once
+// Test materials for the FE tests: an isotropic sheet (r = 1 at every temperature, spec
+// section 3 formula with slope 0) that stays elastic (flow stress coefficient 1e15 Pa) or
+// that yields by a given power law.
+#include "material/flow_law.hpp"
+#include "material/sheet_material.hpp"
+
+namespace hgmf::fe::testing {
+
+inline material::SheetMaterial elastic_isotropic_material() {
+  material::SheetMaterial sheet;
+  material::PowerFlowLaw law;
+  law.strength_coefficient_Pa = 1e15;  // yield strain ~ 1e15 / 7e10: never reached
+  sheet.flow = material::FlowCurve::power_law(law);
+  sheet.r_slope_per_C = 0.0;
+  sheet.r_intercept = 1.0;
+  return sheet;
+}
+
+/// AA7075 flow law of spec equation 1 with a constant r.
+inline material::SheetMaterial plastic_material(const double r_value) {
+  material::SheetMaterial sheet;
+  sheet.r_slope_per_C = 0.0;
+  sheet.r_intercept = r_value;
+  return sheet;
+}
+
+}  // namespace hgmf::fe::testing
