@@ -5,4 +5,5 @@ hgmf_add_module(fe
     rigid_profile.cpp
     conical_tooling.cpp
     sheet_solver.cpp
-  DEPENDS hgmf_core hgmf_material)
+    scenarios/bulge.cpp
+  DEPENDS hgmf_core hgmf_material fmt::fmt)

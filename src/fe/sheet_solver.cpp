@@ -569,6 +569,8 @@ std::vector<ElementResult> SheetSolver::element_results() const {
       const double strain = state_.eq_plastic_strain[first + k];
       result.eq_plastic_strain += rule_.weight[k] * strain;
       result.max_eq_plastic_strain = std::max(result.max_eq_plastic_strain, strain);
+      result.meridional_stress_Pa += rule_.weight[k] * state_.stress_meridional_Pa[first + k];
+      result.hoop_stress_Pa += rule_.weight[k] * state_.stress_hoop_Pa[first + k];
     }
   }
   return results;

@@ -72,6 +72,8 @@ struct ElementResult {
   double minor_strain = 0.0;           ///< smaller of them
   double eq_plastic_strain = 0.0;      ///< through-thickness average
   double max_eq_plastic_strain = 0.0;  ///< largest over the thickness points
+  double meridional_stress_Pa = 0.0;   ///< through-thickness mean of sigma_11, N_s / t
+  double hoop_stress_Pa = 0.0;         ///< through-thickness mean of sigma_22, N_theta / t
 };
 
 /// The sheet's face as a polyline with velocities (the granule-side wall of the coupling).

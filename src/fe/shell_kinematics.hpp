@@ -136,9 +136,17 @@ struct ElementNodalForces {
 }
 
 /// Weights that share a quantity distributed uniformly per unit area over the element's
-/// ring among its two nodes: the row sums of the linear consistent mass matrix of an
-/// axisymmetric element, 2 pi L (2 r_a + r_b) / 6 and 2 pi L (r_a + 2 r_b) / 6 [m^2].
-/// Used for lumped mass, rotary inertia and pressure loads.
+/// ring among its two nodes: each node takes the ring area between itself and the element's
+/// mid-point, 2 pi (L/2) (3 r_a + r_b) / 4 and 2 pi (L/2) (r_a + 3 r_b) / 4 [m^2].  Used for
+/// lumped mass, rotary inertia and pressure loads.
+///
+/// Why not the row sums of the consistent matrix, 2 pi L (2 r_a + r_b) / 6: the one-point
+/// internal forces transmit the membrane force across the element's mid-point, so a node's
+/// load must be that of the area up to the mid-points for a uniform membrane state to be in
+/// equilibrium.  At the axis the row sum gives the pole node pi L^2 / 3 instead of the
+/// pi L^2 / 4 that the cut at L/2 carries, which makes the first element of a pressurised
+/// dome a third steeper than the sphere (N_s = 2 p R / 3 instead of p R / 2); with the
+/// tributary areas a uniformly stressed sphere is in exact discrete equilibrium.
 struct NodeAreaShares {
   double node_a_m2 = 0.0;
   double node_b_m2 = 0.0;
@@ -147,8 +155,8 @@ struct NodeAreaShares {
 [[nodiscard]] inline NodeAreaShares node_area_shares(const double radius_a_m,
                                                      const double radius_b_m,
                                                      const double length_m) noexcept {
-  const double factor = 2.0 * pi * length_m / 6.0;
-  return {factor * (2.0 * radius_a_m + radius_b_m), factor * (radius_a_m + 2.0 * radius_b_m)};
+  const double factor = pi * length_m / 4.0;
+  return {factor * (3.0 * radius_a_m + radius_b_m), factor * (radius_a_m + 3.0 * radius_b_m)};
 }
 
 /// Upper bound of the highest natural frequency of one element with lumped mass [rad/s]:

@@ -76,13 +76,15 @@ TEST(ElasticPlate, ClampedCentreDeflectionWithinTwoPercentOnFineMesh) {
 
 TEST(ElasticPlate, ClampedConvergesWithMeshRefinement) {
   std::vector<double> errors;
-  for (const int n_elements : {5, 10, 20}) {
+  // Coarse meshes, so that the discretisation error stays far above what the relaxation
+  // tolerance leaves (about 1e-5): measured errors 6 %, 0.4 %, 0.03 %.
+  for (const int n_elements : {2, 4, 8}) {
     const PlateRun run = clamped_or_supported_plate(n_elements, 1.0e-3, true);
     ASSERT_TRUE(run.converged);
     errors.push_back(std::abs(run.pole_deflection_m / run.expected_m - 1.0));
   }
-  // One-point elements converge at second order in the element size; demanding an error
-  // ratio above 3 per halving (4 ideally) leaves room for the shear and round-off parts.
+  // A consistent element converges at least at second order in the element size (error
+  // ratio 4 per halving); demanding more than 3 leaves room for the pre-asymptotic range.
   EXPECT_GT(errors[0] / errors[1], 3.0);
   EXPECT_GT(errors[1] / errors[2], 3.0);
 }

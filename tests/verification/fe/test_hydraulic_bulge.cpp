@@ -1,0 +1,180 @@
+// The hydraulic bulge of a clamped circular sheet (a = 40 mm, t0 = 1 mm, AA7075 flow law of
+// spec equation 1 at 250 degC) against membrane theory.
+//
+// Derivations.
+//  - Hill (1950), "A theory of the plastic bulging of a metal diaphragm by lateral
+//    pressure", Phil. Mag. 41: assuming a spherical dome of height h over the clamp radius a
+//    and particle paths that keep the dome spherical, the pole thickness of an isotropic
+//    sheet follows t / t0 = (1 + (h/a)^2)^-2 (spec section 6).  The relation is itself an
+//    approximation: measured and computed pole thicknesses run a few per cent above it at
+//    moderate heights (e.g. Kruglov, Enikeev & Lutfullin 2002 derive a corrected relation
+//    for this reason); we accept 3.5 % on t / t0 for h/a <= 0.4.
+//  - Equilibrium of a small cap at the pole, where the stress state is equibiaxial
+//    (sigma_1 = sigma_2 = sigma_b by symmetry): p pi rho^2 = sigma_b t 2 pi rho (rho / R)
+//    for a cap of base radius rho on a sphere of radius R, so sigma_b = p R / (2 t).
+//  - Hill-48 in plane stress with normal anisotropy r: phi^2 = s1^2 + s2^2 - 2r/(1+r) s1 s2,
+//    so under equibiaxial stress phi = sigma_b sqrt(2 / (1 + r)), i.e. the pole stress is
+//    sigma_b = k sigma_y with k = sqrt((1 + r) / 2); the work-conjugate equivalent strain of
+//    the equibiaxial increment d e1 = d e2 = -d e3 / 2 is d eps_p = k |d e3|.  At the same
+//    pole geometry the bulge pressure scales with sigma_b:
+//      p_r / p_1 = k sigma_y(k |e3|) / sigma_y(|e3|) = k^(1 + n)  (power law of exponent n),
+//    0.849 for r = 0.5 and n = 0.1328.
+//  - Plastic incompressibility: the true strains of each element satisfy
+//    ln(L/L0) + ln(r/r0) + ln(t/t0) = elastic volume strain = (1 - 2 nu) (s1 + s2) / E.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../../unit/fe/fe_test_materials.hpp"
+#include "fe/scenarios/bulge.hpp"
+
+namespace hgmf::fe {
+namespace {
+
+constexpr double clamp_radius_m = 0.040;
+constexpr double stop_height_m = 0.016;  // h/a = 0.4: a moderate dome, before instability
+
+BulgeResult bulge_run(const double r_value) {
+  BulgeParameters parameters;
+  parameters.material = testing::plastic_material(r_value);
+  parameters.clamp_radius_m = clamp_radius_m;
+  // 2 mm elements: the pole thickness differs from a 1 mm mesh by < 0.2 % (checked), and
+  // the run stays well under a second.
+  parameters.element_size_m = 2e-3;
+  parameters.max_pole_height_m = stop_height_m;
+  parameters.n_output_points = 100;
+  return run_bulge(parameters);
+}
+
+const BulgeResult& isotropic_run() {
+  static const BulgeResult result = bulge_run(1.0);
+  return result;
+}
+
+const BulgeResult& anisotropic_run() {
+  static const BulgeResult result = bulge_run(0.5);
+  return result;
+}
+
+/// Radius of curvature at the pole from a least-squares fit of z0 - z = r^2 / (2 R) to the
+/// nodes within a/4 of the axis.
+double pole_radius_of_curvature_m(const BulgeResult& run) {
+  double sum_r4 = 0.0, sum_r2_dz = 0.0;
+  for (const Vec2 node : run.nodes_m) {
+    if (node.x > 0.25 * clamp_radius_m || node.x == 0.0) continue;
+    const double drop_m = node.y - run.nodes_m.front().y;
+    sum_r4 += node.x * node.x * node.x * node.x;
+    sum_r2_dz += node.x * node.x * drop_m;
+  }
+  return sum_r4 / (2.0 * sum_r2_dz);
+}
+
+/// Physical equivalent strain rate at the pole over the last output interval: k |d ln t/dt|.
+double pole_strain_rate_per_s(const BulgeResult& run, const double k) {
+  const BulgeHistoryPoint& last = run.history[run.history.size() - 1];
+  const BulgeHistoryPoint& before = run.history[run.history.size() - 2];
+  return k * std::abs(std::log(last.pole_thickness_m / before.pole_thickness_m)) /
+         (last.time_s - before.time_s);
+}
+
+/// Pressure at pole height h, interpolated linearly in the history.
+double pressure_at_height_Pa(const BulgeResult& run, const double height_m) {
+  for (std::size_t i = 1; i < run.history.size(); ++i) {
+    const BulgeHistoryPoint& a = run.history[i - 1];
+    const BulgeHistoryPoint& b = run.history[i];
+    if (b.pole_height_m >= height_m) {
+      const double fraction = (height_m - a.pole_height_m) / (b.pole_height_m - a.pole_height_m);
+      return a.pressure_Pa + fraction * (b.pressure_Pa - a.pressure_Pa);
+    }
+  }
+  return run.history.back().pressure_Pa;
+}
+
+TEST(HydraulicBulge, PoleThicknessFollowsHillsMembraneRelation) {
+  const BulgeResult& run = isotropic_run();
+  ASSERT_EQ(run.stop_reason, "pole height reached");
+  int n_compared = 0;
+  for (const BulgeHistoryPoint& point : run.history) {
+    const double relative_height = point.pole_height_m / clamp_radius_m;
+    if (relative_height < 0.1) continue;  // below it the dome is still elastic-plastic bending
+    const double hill = std::pow(1.0 + relative_height * relative_height, -2.0);
+    EXPECT_NEAR(point.pole_thickness_m / 1.0e-3 / hill, 1.0, 0.035) << "h/a = " << relative_height;
+    ++n_compared;
+  }
+  EXPECT_GT(n_compared, 20);
+}
+
+TEST(HydraulicBulge, PoleEquilibriumEqualsFlowStress) {
+  const BulgeResult& run = isotropic_run();
+  const double pressure_Pa = run.history.back().pressure_Pa;
+  const double thickness_m = run.sheet.front().thickness_m;
+  const double pole_stress_Pa = pressure_Pa * pole_radius_of_curvature_m(run) / (2.0 * thickness_m);
+  const material::SheetMaterial sheet = testing::plastic_material(1.0);
+  const double flow_Pa = sheet.flow_stress_Pa(run.sheet.front().eq_plastic_strain,
+                                              pole_strain_rate_per_s(run, 1.0), 250.0);
+  // 2 %: the curvature fit over a/4 (the dome is not exactly spherical there) and the
+  // damping and inertia forces (kinetic/internal energy ~1e-4) each stay below 1 %.
+  EXPECT_NEAR(pole_stress_Pa / flow_Pa, 1.0, 0.02);
+  // The stored pole stresses are themselves equibiaxial and on the yield surface.
+  EXPECT_NEAR(run.sheet.front().hoop_stress_Pa / run.sheet.front().meridional_stress_Pa, 1.0, 0.01);
+}
+
+TEST(HydraulicBulge, Hill48PoleStressIsReducedForRBelowOne) {
+  const BulgeResult& run = anisotropic_run();
+  const double r_value = 0.5;
+  const double k = std::sqrt((1.0 + r_value) / 2.0);
+  const double pressure_Pa = run.history.back().pressure_Pa;
+  const double thickness_m = run.sheet.front().thickness_m;
+  const double pole_stress_Pa = pressure_Pa * pole_radius_of_curvature_m(run) / (2.0 * thickness_m);
+  const material::SheetMaterial sheet = testing::plastic_material(r_value);
+  const double flow_Pa = sheet.flow_stress_Pa(run.sheet.front().eq_plastic_strain,
+                                              pole_strain_rate_per_s(run, k), 250.0);
+  EXPECT_NEAR(pole_stress_Pa / (k * flow_Pa), 1.0, 0.02);  // tolerance as for r = 1
+}
+
+TEST(HydraulicBulge, Hill48LowersTheBulgePressureByPlaneStressRatio) {
+  const double k = std::sqrt((1.0 + 0.5) / 2.0);
+  const double expected = std::pow(k, 1.0 + 0.1328);
+  for (const double height_m : {0.008, 0.012, 0.015}) {
+    const double ratio = pressure_at_height_Pa(anisotropic_run(), height_m) /
+                         pressure_at_height_Pa(isotropic_run(), height_m);
+    // 2 %: the dome shapes at equal height differ slightly with r (the pole thickness by
+    // under 1 %) and the strain rates by the ratio k, worth k^m - 1 = 0.3 % in stress.
+    EXPECT_NEAR(ratio / expected, 1.0, 0.02) << "h = " << height_m;
+  }
+}
+
+TEST(HydraulicBulge, PlasticVolumeIsConserved) {
+  const BulgeResult& run = isotropic_run();
+  const material::SheetMaterial sheet = testing::plastic_material(1.0);
+  const double youngs_Pa = sheet.youngs_modulus_Pa(250.0);
+  for (const ElementResult& element : run.sheet) {
+    const double volume_strain =
+        element.meridional_strain + element.hoop_strain + element.thickness_strain;
+    const double elastic_volume_strain = (1.0 - 2.0 * sheet.poisson_ratio) *
+                                         (element.meridional_stress_Pa + element.hoop_stress_Pa) /
+                                         youngs_Pa;
+    // Strains reach 0.2 here; 2e-4 allows for the one-thickness-per-element average of the
+    // through-thickness strain increments (bending makes them differ across the section).
+    EXPECT_NEAR(volume_strain, elastic_volume_strain, 2e-4) << "r0 = " << element.initial_radius_m;
+  }
+}
+
+TEST(HydraulicBulge, EnergyAccountClosesAndRunIsQuasiStatic) {
+  const BulgeResult& run = isotropic_run();
+  // The account is an exact identity of the central-difference scheme (energy_account.hpp);
+  // what remains is round-off accumulated over ~4e4 steps: 1e-9 of the external work.
+  EXPECT_LT(std::abs(run.energy.residual_J()), 1e-9 * run.energy.external_J);
+  EXPECT_GT(run.energy.internal_J, 0.9 * run.energy.external_J);
+  // Quasi-static: kinetic energy a small fraction of the internal energy once yielding has
+  // set in (the usual explicit-analysis criterion is a few per cent).
+  for (const BulgeHistoryPoint& point : run.history) {
+    if (point.pole_height_m > 0.004) {
+      EXPECT_LT(point.kinetic_to_internal, 0.01);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hgmf::fe
