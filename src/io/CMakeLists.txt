@@ -1,4 +1,5 @@
 hgmf_add_module(io
   SOURCES case_schema.cpp case_reader.cpp case_writer.cpp sheet_from_case.cpp flc_from_case.cpp
+          tooling_from_case.cpp
           atomic_file.cpp csv.cpp
-  DEPENDS hgmf_core hgmf_material hgmf_flc fmt::fmt PkgConfig::TOMLPP)
+  DEPENDS hgmf_core hgmf_material hgmf_flc hgmf_fe fmt::fmt PkgConfig::TOMLPP)

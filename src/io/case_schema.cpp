@@ -125,6 +125,8 @@ std::vector<KeyDeclaration> declare_all() {
   constexpr auto bed = &CaseSpec::bed;
   constexpr auto process = &CaseSpec::process;
   constexpr auto coupling = &CaseSpec::coupling;
+  using U = BulgeSpec;
+  constexpr auto bulge = &CaseSpec::bulge;
   return {
       // --- sheet: AA7075-T6, spec section 3 ---
       quantity("sheet.thickness", &S::thickness_m, sheet, "m", "1.0 mm", positive(),
@@ -279,6 +281,27 @@ std::vector<KeyDeclaration> declare_all() {
                positive(), "stop at this punch force (whole axisymmetric part)"),
       boolean("process.stop_at_fracture", &P::stop_at_fracture, process, "true",
               "stop when the first element crosses the FLC"),
+
+      // --- bulge: FE only, the sheet under a rising uniform pressure ---
+      choice("bulge.setup", &U::setup, bulge, {"clamped", "tooling"},
+             "clamped at a circle (hydraulic bulge test) or in the conical-part tooling"),
+      quantity("bulge.clamp_diameter", &U::clamp_diameter_m, bulge, "m", "80 mm", positive(),
+               "diameter of the clamping circle (clamped setup): the die opening"),
+      quantity("bulge.max_pressure", &U::max_pressure_Pa, bulge, "Pa", "20 MPa", positive(),
+               "the pressure ramp ends here (assumed)"),
+      quantity("bulge.pressure_rate", &U::pressure_rate_Pa_per_s, bulge, "Pa/s", "0.1 MPa/s",
+               positive(),
+               "physical pressure rate, sets the strain rate of the flow law (assumed)"),
+      quantity("bulge.element_size", &U::element_size_m, bulge, "m", "0.5 mm", positive(),
+               "target element length along the radius"),
+      number("bulge.ramp_periods", &U::ramp_periods, bulge, "40", Range{1.0, 1e4, true, true},
+             "simulated ramp length in periods of the sheet's lowest membrane mode"),
+      quantity("bulge.max_pole_height", &U::max_pole_height_m, bulge, "m", "50 mm", positive(),
+               "stop when the pole has moved this far"),
+      number("bulge.min_pole_thickness_ratio", &U::min_pole_thickness_ratio, bulge, "0.5",
+             above_below(0.0, 1.0), "stop when the pole has thinned to this fraction (burst)"),
+      integer("bulge.output_points", &U::n_output_points, bulge, "200", between(2, 100000),
+              "rows of history.csv over the ramp"),
 
       // --- coupling: spec section 5 ---
       choice("coupling.scheme", &C::scheme, coupling, {"concurrent", "staggered"},

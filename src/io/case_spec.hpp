@@ -105,6 +105,20 @@ struct CouplingSpec {
   double fe_equilibrium_tolerance{};
 };
 
+/// `hgmf bulge`: the sheet under a rising uniform pressure (FE only), the fluid-medium
+/// baseline.
+struct BulgeSpec {
+  std::string setup{};  ///< "clamped" (hydraulic bulge test) or "tooling" (the conical part)
+  double clamp_diameter_m{};
+  double max_pressure_Pa{};
+  double pressure_rate_Pa_per_s{};
+  double element_size_m{};
+  double ramp_periods{};
+  double max_pole_height_m{};
+  double min_pole_thickness_ratio{};
+  std::int64_t n_output_points{};
+};
+
 struct CaseSpec {
   SheetSpec sheet;
   FlcSpec flc;
@@ -112,6 +126,7 @@ struct CaseSpec {
   BedSpec bed;
   ProcessSpec process;
   CouplingSpec coupling;
+  BulgeSpec bulge;
 };
 
 }  // namespace hgmf::io

@@ -37,3 +37,5 @@ set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABEL
 hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
 hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)
 hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
+hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge --force)
+hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge_bad)
