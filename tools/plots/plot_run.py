@@ -1,0 +1,304 @@
+#!/usr/bin/env python3
+"""Plots of one `hgmf run`: forming limit diagram with the strain loci, thickness, forming
+height and punch force, bead pressure, part contour and force chains.
+
+    python3 tools/plots/plot_run.py RESULT_DIR [--out DIR] [--temperature DEGC]
+
+Reads from RESULT_DIR (interface.md): history.csv, sheet.csv, pressure.csv, summary.json,
+and when present fld.csv (the FLC; the curve at the process temperature of case.toml or
+--temperature is drawn) and contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m).
+Writes PNGs into --out (default RESULT_DIR): fld_strains.png, fld_strains_stages.png,
+thickness.png, history.png, pressure.png, contour.png, force_chains_stage<N>.png.  A figure
+whose input is missing is skipped with a note; a malformed input is an error (status 2).
+"""
+import argparse
+import math
+import pathlib
+import re
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import plot_common as pc  # noqa: E402
+from plot_common import np, plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+SHEET_COLUMNS = ("stage", "forming_height_mm", "initial_radius_mm", "r_mm", "z_mm", "arc_mm",
+                 "thickness_mm", "major_strain", "minor_strain")
+HISTORY_COLUMNS = ("stroke_mm", "forming_height_mm", "punch_force_kN")
+PRESSURE_COLUMNS = ("stage", "forming_height_mm", "r_mm", "pressure_MPa")
+FLD_COLUMNS = ("temperature_C", "minor_strain", "major_strain")
+CONTACT_COLUMNS = ("x1_mm", "y1_mm", "x2_mm", "y2_mm", "force_N_per_m")
+
+
+def process_temperature(result_dir: pathlib.Path):
+    """process.temperature from the run's resolved case.toml ("250 degC" or "523.15 K")."""
+    case = result_dir / "case.toml"
+    if not case.is_file():
+        return None
+    try:
+        import tomllib
+        data = tomllib.loads(case.read_text(encoding="utf-8"))
+    except Exception:  # an unreadable case only loses the default temperature
+        return None
+    value = data.get("process", {}).get("temperature")
+    if isinstance(value, (int, float)):
+        return float(value)
+    match = re.fullmatch(r"\s*([-+0-9.eE]+)\s*(degC|K)?\s*", str(value or ""))
+    if not match:
+        return None
+    number = float(match.group(1))
+    return number - 273.15 if match.group(2) == "K" else number
+
+
+def flc_at(fld, temperature):
+    """The FLC (minor, major) at the tabulated temperature closest to `temperature`."""
+    temperatures = np.unique(fld["temperature_C"])
+    chosen = temperatures[0] if temperature is None else \
+        temperatures[np.argmin(np.abs(temperatures - temperature))]
+    rows = fld["temperature_C"] == chosen
+    order = np.argsort(fld["minor_strain"][rows])
+    return chosen, fld["minor_strain"][rows][order], fld["major_strain"][rows][order]
+
+
+def stages_of(sheet):
+    stages = np.unique(sheet["stage"])
+    heights = [float(sheet["forming_height_mm"][sheet["stage"] == s][0]) for s in stages]
+    return stages, np.array(heights)
+
+
+def fracture_point(sheet, summary):
+    """(minor, major) of the element that fractured, at the stage nearest the fracture height."""
+    fracture = (summary or {}).get("fracture") or {}
+    if not pc.is_true(fracture.get("predicted", False)):
+        return None
+    stages, heights = stages_of(sheet)
+    height = fracture.get("forming_height_mm")
+    stage = stages[-1] if height is None else stages[np.argmin(np.abs(heights - height))]
+    rows = np.flatnonzero(sheet["stage"] == stage)
+    radius = fracture.get("initial_radius_mm")
+    if radius is None:
+        index = rows[np.argmax(sheet["major_strain"][rows])]
+    else:
+        index = rows[np.argmin(np.abs(sheet["initial_radius_mm"][rows] - radius))]
+    return sheet["minor_strain"][index], sheet["major_strain"][index], fracture
+
+
+def draw_flc(ax, flc):
+    if flc is not None:
+        temperature, minor, major = flc
+        ax.plot(minor, major, "k-", lw=2.0, label=f"FLC at {temperature:g} °C")
+
+
+def fld_axes(ax):
+    ax.set_xlabel("minor true strain ε₂")
+    ax.set_ylabel("major true strain ε₁")
+    ax.axvline(0.0, color="0.5", lw=0.8)
+
+
+def plot_fld(sheet, flc, summary, out, written):
+    stages, heights = stages_of(sheet)
+    fig, ax = plt.subplots(figsize=(8.0, 6.0))
+    for stage in stages[:-1]:
+        rows = sheet["stage"] == stage
+        ax.scatter(sheet["minor_strain"][rows], sheet["major_strain"][rows], s=6, color="0.75",
+                   zorder=1)
+    if len(stages) > 1:
+        ax.scatter([], [], s=6, color="0.75", label="earlier stages")
+    last = sheet["stage"] == stages[-1]
+    points = ax.scatter(sheet["minor_strain"][last], sheet["major_strain"][last], s=14,
+                        c=sheet["initial_radius_mm"][last], cmap="viridis", zorder=2,
+                        label=f"last stage, H = {heights[-1]:.3g} mm")
+    fig.colorbar(points, ax=ax).set_label("initial radius (mm)")
+    draw_flc(ax, flc)
+    marked = fracture_point(sheet, summary)
+    if marked is not None:
+        minor, major, fracture = marked
+        ax.scatter([minor], [major], marker="X", s=160, color="red", edgecolor="k", zorder=3,
+                   label=f"predicted fracture: {fracture.get('zone', '?')}, "
+                         f"H = {fracture.get('forming_height_mm', float('nan')):.3g} mm")
+    fld_axes(ax)
+    ax.set_title("Forming limit diagram: principal strains of every element")
+    ax.legend(loc="upper left")
+    pc.save(fig, out, "fld_strains.png", written)
+
+
+def plot_fld_stages(sheet, flc, out, written, max_panels=12):
+    stages, heights = stages_of(sheet)
+    chosen = np.unique(np.linspace(0, len(stages) - 1, min(max_panels, len(stages))).round().astype(int))
+    n = len(chosen)
+    columns = min(4, n)
+    rows = math.ceil(n / columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns + 1.0, 2.9 * rows + 0.6),
+                             sharex=True, sharey=True, squeeze=False)
+    low, high = np.min(sheet["initial_radius_mm"]), np.max(sheet["initial_radius_mm"])
+    for ax, index in zip(axes.flat, chosen):
+        selected = sheet["stage"] == stages[index]
+        points = ax.scatter(sheet["minor_strain"][selected], sheet["major_strain"][selected], s=6,
+                            c=sheet["initial_radius_mm"][selected], cmap="viridis", vmin=low,
+                            vmax=high)
+        draw_flc(ax, flc)
+        ax.set_title(f"stage {int(stages[index])}, H = {heights[index]:.3g} mm", fontsize=9)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("minor strain ε₂")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("major strain ε₁")
+    fig.colorbar(points, ax=axes, shrink=0.8).set_label("initial radius (mm)")
+    fig.suptitle("Strain loci per saved stage")
+    pc.save(fig, out, "fld_strains_stages.png", written)
+
+
+def plot_thickness(sheet, summary, out, written):
+    stages, heights = stages_of(sheet)
+    colours = pc.stage_colours(len(stages))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12.0, 4.8), sharey=True)
+    for stage, colour in zip(stages, colours):
+        rows = sheet["stage"] == stage
+        order = np.argsort(sheet["initial_radius_mm"][rows])
+        left.plot(sheet["initial_radius_mm"][rows][order], sheet["thickness_mm"][rows][order],
+                  color=colour, lw=1.3)
+        order = np.argsort(sheet["arc_mm"][rows])
+        right.plot(sheet["arc_mm"][rows][order], sheet["thickness_mm"][rows][order], color=colour,
+                   lw=1.3)
+    if summary and summary.get("min_thickness_mm") is not None:
+        left.scatter([summary.get("min_thickness_initial_radius_mm", np.nan)],
+                     [summary["min_thickness_mm"]], marker="v", s=70, color="red", zorder=3,
+                     label=f"thinnest: {summary['min_thickness_mm']:.3g} mm")
+        left.legend(loc="lower left")
+    left.set_xlabel("initial radius (mm)")
+    right.set_xlabel("current arc length along the generatrix from the pole (mm)")
+    left.set_ylabel("thickness (mm)")
+    left.set_title("Thickness against initial radius")
+    right.set_title("Thickness against current arc length")
+    pc.stage_colorbar(fig, [left, right], heights, "forming height H (mm)")
+    pc.save(fig, out, "thickness.png", written)
+
+
+def plot_history(history, summary, out, written):
+    has_flange = "flange_diameter_ratio" in history and isinstance(history["flange_diameter_ratio"], np.ndarray)
+    n = 3 if has_flange else 2
+    fig, axes = plt.subplots(n, 1, figsize=(7.5, 2.6 * n + 0.5), sharex=True)
+    stroke = history["stroke_mm"]
+    axes[0].plot(stroke, history["forming_height_mm"], "C0-", lw=1.6, label="forming height")
+    axes[1].plot(stroke, history["punch_force_kN"], "C3-", lw=1.6, label="punch force")
+    fracture = (summary or {}).get("fracture") or {}
+    if pc.is_true(fracture.get("predicted", False)) and fracture.get("forming_height_mm") is not None:
+        axes[0].axhline(fracture["forming_height_mm"], color="red", ls="--", lw=1.0,
+                        label=f"predicted fracture at H = {fracture['forming_height_mm']:.3g} mm")
+    axes[0].set_ylabel("forming height H (mm)")
+    axes[1].set_ylabel("punch force (kN)")
+    if has_flange:
+        axes[2].plot(stroke, history["flange_diameter_ratio"], "C2-", lw=1.6, label="D_w / D0")
+        axes[2].set_ylabel("flange diameter ratio D_w/D0")
+    for ax in axes:
+        ax.legend(loc="best")
+    axes[-1].set_xlabel("punch stroke (mm)")
+    axes[0].set_title("Forming height, punch force and flange draw-in against stroke")
+    pc.save(fig, out, "history.png", written)
+
+
+def plot_pressure(pressure, out, written):
+    stages = np.unique(pressure["stage"])
+    colours = pc.stage_colours(len(stages), "plasma")
+    fig, ax = plt.subplots()
+    heights = []
+    for stage, colour in zip(stages, colours):
+        rows = pressure["stage"] == stage
+        order = np.argsort(pressure["r_mm"][rows])
+        heights.append(pressure["forming_height_mm"][rows][0])
+        ax.plot(pressure["r_mm"][rows][order], pressure["pressure_MPa"][rows][order], color=colour,
+                lw=1.3)
+    pc.stage_colorbar(fig, ax, heights, "forming height H (mm)", "plasma")
+    ax.set_xlabel("radius r (mm)")
+    ax.set_ylabel("bead pressure on the sheet (MPa)")
+    ax.set_title("Bead pressure on the sheet per stage")
+    pc.save(fig, out, "pressure.png", written)
+
+
+def plot_contour(sheet, out, written):
+    stages, heights = stages_of(sheet)
+    colours = pc.stage_colours(len(stages))
+    fig, ax = plt.subplots(figsize=(8.0, 6.0))
+    for stage, colour in zip(stages, colours):
+        rows = sheet["stage"] == stage
+        order = np.argsort(sheet["initial_radius_mm"][rows])
+        ax.plot(sheet["r_mm"][rows][order], sheet["z_mm"][rows][order], color=colour, lw=1.4)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.axhline(0.0, color="0.4", lw=0.8, ls=":")
+    ax.set_xlabel("radius r (mm)")
+    ax.set_ylabel("height z (mm), die face at 0")
+    ax.set_title("Generatrix contour of the part per stage (mid-surface)")
+    pc.stage_colorbar(fig, ax, heights, "forming height H (mm)")
+    pc.save(fig, out, "contour.png", written)
+
+
+def plot_force_chains(path, out, written):
+    contacts = pc.read_table(path, CONTACT_COLUMNS)
+    stage = re.fullmatch(r"contacts_stage(\d+)\.csv", path.name).group(1)
+    # Strong chains drawn last, on top of the weak network.
+    order = np.argsort(np.abs(contacts["force_N_per_m"]))
+    contacts = {name: values[order] for name, values in contacts.items()
+                if isinstance(values, np.ndarray)}
+    force = np.abs(contacts["force_N_per_m"])
+    segments = np.stack([np.column_stack([contacts["x1_mm"], contacts["y1_mm"]]),
+                         np.column_stack([contacts["x2_mm"], contacts["y2_mm"]])], axis=1)
+    peak = float(force.max()) if force.size and force.max() > 0 else 1.0
+    fig, ax = plt.subplots(figsize=(7.0, 7.0))
+    lines = LineCollection(segments, linewidths=0.2 + 3.0 * force / peak, cmap="inferno_r",
+                           norm=plt.Normalize(0.0, peak))
+    lines.set_array(force)
+    ax.add_collection(lines)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.grid(False)
+    fig.colorbar(lines, ax=ax, shrink=0.8).set_label("contact normal force (N/m), also line width")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(f"Force chains, stage {int(stage)} ({len(force)} contacts)")
+    pc.save(fig, out, f"force_chains_stage{stage}.png", written)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("result_dir", type=pathlib.Path)
+    parser.add_argument("--out", type=pathlib.Path, help="output folder (default: RESULT_DIR)")
+    parser.add_argument("--temperature", type=float, help="FLC temperature in degC "
+                        "(default: process.temperature of case.toml)")
+    args = parser.parse_args()
+    result_dir = args.result_dir
+    if not result_dir.is_dir():
+        raise pc.PlotInputError(f"{result_dir}: is not a folder")
+    out = args.out or result_dir
+    written = []
+    summary = pc.read_json(result_dir / "summary.json")
+
+    flc = None
+    if (result_dir / "fld.csv").is_file():
+        temperature = args.temperature if args.temperature is not None else process_temperature(result_dir)
+        flc = flc_at(pc.read_table(result_dir / "fld.csv", FLD_COLUMNS), temperature)
+
+    if (result_dir / "sheet.csv").is_file():
+        sheet = pc.read_table(result_dir / "sheet.csv", SHEET_COLUMNS)
+        if pc.n_rows(sheet) == 0:
+            raise pc.PlotInputError(f"{result_dir / 'sheet.csv'}: no rows")
+        plot_fld(sheet, flc, summary, out, written)
+        plot_fld_stages(sheet, flc, out, written)
+        plot_thickness(sheet, summary, out, written)
+        plot_contour(sheet, out, written)
+    else:
+        print(f"plot_run: no sheet.csv in {result_dir}; FLD, thickness and contour skipped")
+    if (result_dir / "history.csv").is_file():
+        plot_history(pc.read_table(result_dir / "history.csv", HISTORY_COLUMNS), summary, out, written)
+    else:
+        print(f"plot_run: no history.csv in {result_dir}; history skipped")
+    if (result_dir / "pressure.csv").is_file():
+        plot_pressure(pc.read_table(result_dir / "pressure.csv", PRESSURE_COLUMNS), out, written)
+    for path in sorted(result_dir.glob("contacts_stage*.csv")):
+        if re.fullmatch(r"contacts_stage(\d+)\.csv", path.name):
+            plot_force_chains(path, out, written)
+    return written
+
+
+if __name__ == "__main__":
+    pc.run_main(main)
