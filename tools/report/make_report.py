@@ -1,0 +1,381 @@
+#!/usr/bin/env python3
+"""One self-contained HTML page for an hgmf result folder: a run, a sweep, or the folder of
+another subcommand (fld, compress, pressure-test, bulge).
+
+    python3 tools/report/make_report.py DIR [--out FILE]
+
+The page (default DIR/report.html) holds: the summary (summary.json of a run, or sweep.csv
+of a sweep, one row per case), every PNG in DIR with a caption (known file names have one,
+others show their name), the warnings of run.log (lines containing "warning"), the timing,
+the resolved case (case.toml) and the list of files.  Images are embedded as base64 data
+URIs and the style sheet is inline, so the page works offline, mailed or archived alone.
+A small inline script marks the page with data-images-ok="true" once every image decoded
+(used by the test; harmless otherwise).  Only the Python standard library is needed.
+"""
+import argparse
+import base64
+import csv
+import datetime
+import html
+import json
+import math
+import os
+import pathlib
+import sys
+import tempfile
+
+# Known figures in the order they are shown, with their captions.  Unknown PNGs follow,
+# sorted by name, captioned by their file name.
+CAPTIONS = {
+    "fld_strains.png": "Forming limit diagram: the FLC at the process temperature and the "
+                       "principal strains of every element (last stage coloured by initial radius, "
+                       "earlier stages grey, the predicted fracture marked).",
+    "fld_strains_stages.png": "Strain loci of the saved stages on the FLD, coloured by initial radius.",
+    "history.png": "Forming height, punch force and flange diameter ratio against punch stroke.",
+    "thickness.png": "Wall thickness along the generatrix per stage, against initial radius and "
+                     "against current arc length; the thinnest point marked.",
+    "contour.png": "Generatrix contour (mid-surface) of the part per stage.",
+    "pressure.png": "Bead pressure on the sheet against radius per stage.",
+    "fld.png": "Forming limit curves (Marciniak–Kuczynski) of the sheet.",
+    "compression.png": "Confined uniaxial compression of the bed: axial stress against axial "
+                       "strain (simulated, fitted, measured) and porosity.",
+    "sensors.png": "Pressure-transfer test: wall pressures against height with Janssen fits, "
+                   "bottom pressures against radius, per load.",
+    "sweep_window.png": "Process window: safe and fracturing cases over the varied keys.",
+}
+PREFIX_CAPTIONS = {
+    "force_chains_stage": "Force chains of the bed at stage {}: contact lines, width and colour "
+                          "by normal force.",
+    "sweep_vs_": "Summary scalars of every case against {}.",
+}
+# summary.json keys: label and unit.
+SUMMARY_FIELDS = [
+    ("forming_height_mm", "Forming height H", "mm"),
+    ("stroke_mm", "Punch stroke", "mm"),
+    ("punch_force_max_kN", "Largest punch force", "kN"),
+    ("min_thickness_mm", "Thinnest wall", "mm"),
+    ("min_thickness_initial_radius_mm", "Thinnest wall at initial radius", "mm"),
+    ("thickness_difference_mm", "Wall-thickness difference (largest − smallest)", "mm"),
+    ("flange_diameter_ratio", "Flange diameter ratio D_w/D0", ""),
+    ("max_flc_ratio", "Largest major strain over the FLC", ""),
+    ("fracture.predicted", "Fracture predicted", ""),
+    ("fracture.forming_height_mm", "Fracture at forming height", "mm"),
+    ("fracture.initial_radius_mm", "Fracture at initial radius", "mm"),
+    ("fracture.zone", "Fracture zone", ""),
+    ("coupling", "Coupling scheme", ""),
+    ("particles", "Particles", ""),
+    ("elements", "Sheet elements", ""),
+    ("wall_time_s", "Wall time", "s"),
+]
+
+STYLE = """
+:root { --ink: #1d2430; --muted: #5b6474; --line: #d9dee7; --band: #f4f6fa; --accent: #2b5fab;
+        --bad: #b3261e; --good: #1e7b34; }
+* { box-sizing: border-box; }
+body { margin: 0; font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+       color: var(--ink); background: #fff; }
+header { background: var(--ink); color: #fff; padding: 18px 32px; }
+header h1 { margin: 0; font-size: 22px; font-weight: 600; }
+header p { margin: 4px 0 0; color: #c9d1de; font-size: 13px; }
+main { max-width: 1200px; margin: 0 auto; padding: 8px 32px 48px; }
+nav { margin: 16px 0; font-size: 14px; }
+nav a { margin-right: 14px; color: var(--accent); text-decoration: none; }
+h2 { font-size: 18px; margin: 32px 0 10px; padding-bottom: 4px; border-bottom: 2px solid var(--line); }
+table { border-collapse: collapse; font-size: 14px; }
+th, td { padding: 5px 10px; border-bottom: 1px solid var(--line); text-align: left; vertical-align: top; }
+th { background: var(--band); font-weight: 600; }
+td.number { text-align: right; font-variant-numeric: tabular-nums; }
+tr.failed td { color: var(--bad); }
+td.fracture { color: var(--bad); font-weight: 600; }
+td.safe { color: var(--good); }
+.scroll { overflow-x: auto; max-width: 100%; }
+figure { margin: 18px 0 28px; }
+figure img { max-width: 100%; height: auto; border: 1px solid var(--line); border-radius: 4px; }
+figcaption { color: var(--muted); font-size: 14px; margin-top: 6px; }
+figcaption code, td code { font-size: 12px; }
+pre { background: var(--band); border: 1px solid var(--line); border-radius: 4px; padding: 12px;
+      overflow-x: auto; font-size: 12.5px; line-height: 1.4; }
+ul.warnings li { color: var(--bad); font-family: ui-monospace, monospace; font-size: 13px; }
+.muted { color: var(--muted); }
+"""
+
+# Marks the page once every image has decoded (a broken data URI leaves naturalWidth 0).
+CHECK_IMAGES = """
+window.addEventListener("load", function () {
+  var images = Array.prototype.slice.call(document.images);
+  var decoded = images.filter(function (img) { return img.complete && img.naturalWidth > 0; });
+  document.body.setAttribute("data-images-decoded", decoded.length + "/" + images.length);
+  document.body.setAttribute("data-images-ok", decoded.length === images.length ? "true" : "false");
+});
+"""
+
+
+class ReportInputError(Exception):
+    pass
+
+
+def esc(value) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def format_value(value) -> str:
+    """Numbers to 4 significant digits (the exact value is in the files), booleans as yes/no."""
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return "–" if math.isnan(value) else f"{value:.4g}"
+    return str(value)
+
+
+def flatten(data, prefix=""):
+    out = {}
+    for key, value in data.items():
+        if isinstance(value, dict):
+            out.update(flatten(value, f"{prefix}{key}."))
+        else:
+            out[f"{prefix}{key}"] = value
+    return out
+
+
+def caption_of(name: str) -> str:
+    if name in CAPTIONS:
+        return CAPTIONS[name]
+    stem = name[:-len(".png")]
+    if stem.startswith("force_chains_stage") and stem[len("force_chains_stage"):].isdigit():
+        return PREFIX_CAPTIONS["force_chains_stage"].format(int(stem[len("force_chains_stage"):]))
+    if stem.startswith("sweep_vs_") and len(stem) > len("sweep_vs_"):
+        # plot_sweep.py wrote the key's dots as '_'; case keys are "section.key".
+        return PREFIX_CAPTIONS["sweep_vs_"].format(stem[len("sweep_vs_"):].replace("_", ".", 1))
+    return name
+
+
+def figure_order(paths):
+    known = list(CAPTIONS)
+    def key(path):
+        name = path.name
+        if name in CAPTIONS:
+            return (0, known.index(name), name)
+        for rank, prefix in enumerate(PREFIX_CAPTIONS):
+            if name.startswith(prefix):
+                return (1, rank, name)
+        return (2, 0, name)
+    return sorted(paths, key=key)
+
+
+def read_summary(folder: pathlib.Path):
+    path = folder / "summary.json"
+    if not path.is_file():
+        return None
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as error:
+        raise ReportInputError(f"{path}:{error.lineno}: not valid JSON: {error.msg}") from None
+
+
+def read_sweep(folder: pathlib.Path):
+    path = folder / "sweep.csv"
+    if not path.is_file():
+        return None
+    with path.open(newline="", encoding="utf-8-sig") as stream:
+        rows = [row for row in csv.reader(stream) if row]
+    if not rows:
+        raise ReportInputError(f"{path}: is empty; expected a header row")
+    return rows[0], rows[1:]
+
+
+def summary_section(summary) -> str:
+    flat = flatten(summary)
+    rows = []
+    shown = set()
+    for key, label, unit in SUMMARY_FIELDS:
+        if key in flat:
+            shown.add(key)
+            value = flat[key]
+            css = ""
+            if key == "fracture.predicted":
+                css = " fracture" if value else " safe"
+            rows.append(f'<tr><th>{esc(label)}</th><td class="number{css}" title="{esc(value)}">'
+                        f"{esc(format_value(value))}</td><td>{esc(unit)}</td>"
+                        f"<td class=\"muted\"><code>{esc(key)}</code></td></tr>")
+    for key, value in flat.items():  # keys added later to summary.json still show
+        if key not in shown:
+            rows.append(f'<tr><th>{esc(key)}</th><td class="number" title="{esc(value)}">'
+                        f"{esc(format_value(value))}</td><td></td>"
+                        f"<td class=\"muted\"><code>{esc(key)}</code></td></tr>")
+    return ("<table><tr><th>quantity</th><th>value</th><th>unit</th><th>key in summary.json</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+def parse_cell(text: str):
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def sweep_section(header, rows) -> str:
+    status_index = header.index("status") if "status" in header else None
+    fracture_index = header.index("fracture_predicted") if "fracture_predicted" in header else None
+    head = "".join(f"<th>{esc(name)}</th>" for name in header)
+    body = []
+    for row in rows:
+        failed = status_index is not None and status_index < len(row) and \
+            row[status_index].strip().lower() == "failed"
+        cells = []
+        for index, text in enumerate(row):
+            value = parse_cell(text)
+            css = "number" if isinstance(value, float) else ""
+            if index == fracture_index and text.strip():
+                css += " fracture" if text.strip().lower() in ("true", "1") else " safe"
+            shown = format_value(value) if isinstance(value, float) else text
+            cells.append(f'<td class="{css.strip()}">{esc(shown)}</td>')
+        body.append(f'<tr class="{"failed" if failed else ""}">{"".join(cells)}</tr>')
+    n_failed = sum(1 for row in rows if status_index is not None and status_index < len(row)
+                   and row[status_index].strip().lower() == "failed")
+    return (f"<p>{len(rows)} cases, {n_failed} failed.</p><div class=\"scroll\"><table><tr>{head}</tr>"
+            + "".join(body) + "</table></div>")
+
+
+def figures_section(folder: pathlib.Path) -> str:
+    parts = []
+    for path in figure_order(folder.glob("*.png")):
+        data = base64.b64encode(path.read_bytes()).decode("ascii")
+        caption = caption_of(path.name)
+        parts.append(f'<figure id="{esc(path.stem)}"><img alt="{esc(path.name)}" '
+                     f'src="data:image/png;base64,{data}"><figcaption>{esc(caption)} '
+                     f"<code>{esc(path.name)}</code></figcaption></figure>")
+    return "".join(parts) or '<p class="muted">No PNG figures in this folder.</p>'
+
+
+def warnings_section(folder: pathlib.Path) -> str:
+    log = folder / "run.log"
+    if not log.is_file():
+        return '<p class="muted">No run.log in this folder.</p>'
+    lines = [line.rstrip() for line in log.read_text(encoding="utf-8", errors="replace").splitlines()
+             if "warning" in line.lower()]
+    if not lines:
+        return '<p class="safe">No warnings in run.log.</p>'
+    items = "".join(f"<li>{esc(line)}</li>" for line in lines)
+    return f"<p>{len(lines)} warning line(s) in run.log:</p><ul class=\"warnings\">{items}</ul>"
+
+
+def duration(seconds: float) -> str:
+    seconds = float(seconds)
+    hours, rest = divmod(math.floor(seconds + 0.5), 3600)
+    minutes, secs = divmod(rest, 60)
+    return f"{seconds:.4g} s ({hours}:{minutes:02d}:{secs:02d})"
+
+
+def timing_section(summary, sweep) -> str:
+    rows = []
+    if summary is not None:
+        if "wall_time_s" in summary:
+            rows.append(("Wall time of the run", duration(summary["wall_time_s"])))
+        for key, label in (("particles", "Particles"), ("elements", "Sheet elements")):
+            if key in summary:
+                rows.append((label, format_value(summary[key])))
+    if sweep is not None:
+        header, cases = sweep
+        if "wall_time_s" in header:
+            index = header.index("wall_time_s")
+            times = [float(row[index]) for row in cases
+                     if index < len(row) and isinstance(parse_cell(row[index]), float)]
+            if times:
+                rows.append(("Wall time, all cases", duration(sum(times))))
+                rows.append(("Wall time, longest case", duration(max(times))))
+    if not rows:
+        return '<p class="muted">No timing recorded in this folder.</p>'
+    return "<table>" + "".join(f"<tr><th>{esc(a)}</th><td>{esc(b)}</td></tr>" for a, b in rows) + "</table>"
+
+
+def case_section(folder: pathlib.Path) -> str:
+    case = folder / "case.toml"
+    if not case.is_file():
+        return '<p class="muted">No case.toml in this folder.</p>'
+    return f"<pre>{esc(case.read_text(encoding='utf-8', errors='replace'))}</pre>"
+
+
+def files_section(folder: pathlib.Path, report_name: str) -> str:
+    rows = []
+    for path in sorted(folder.iterdir()):
+        if path.name == report_name or path.name.startswith("."):
+            continue
+        if path.is_dir():
+            sub_report = path / "report.html"
+            link = (f' <a href="{esc(path.name)}/report.html">report</a>' if sub_report.is_file() else "")
+            rows.append(f"<tr><td><code>{esc(path.name)}/</code>{link}</td><td>folder</td></tr>")
+        else:
+            rows.append(f"<tr><td><code>{esc(path.name)}</code></td>"
+                        f"<td class=\"number\">{path.stat().st_size / 1024:.1f} KiB</td></tr>")
+    return ("<p class=\"muted\">ParaView: open the <code>.pvd</code> files (File → Open) for the "
+            "time series; see docs/outputs.md.</p><table><tr><th>file</th><th>size</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+def render(folder: pathlib.Path, report_name: str = "report.html") -> str:
+    summary = read_summary(folder)
+    sweep = read_sweep(folder)
+    kind = "run" if summary is not None else "sweep" if sweep is not None else "results folder"
+    sections = []
+    if summary is not None:
+        sections.append(("summary", "Summary", summary_section(summary)))
+    if sweep is not None:
+        sections.append(("summary", "Cases of the sweep", sweep_section(*sweep)))
+    sections += [
+        ("figures", "Figures", figures_section(folder)),
+        ("warnings", "Warnings", warnings_section(folder)),
+        ("timing", "Timing", timing_section(summary, sweep)),
+        ("case", "Case as resolved (case.toml)", case_section(folder)),
+        ("files", "Files", files_section(folder, report_name)),
+    ]
+    generated = datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
+    nav = "".join(f'<a href="#{anchor}">{esc(title)}</a>' for anchor, title, _ in sections)
+    body = "".join(f'<section id="{anchor}"><h2>{esc(title)}</h2>{content}</section>'
+                   for anchor, title, content in sections)
+    title = f"hgmf {kind}: {folder.resolve().name}"
+    return (f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+            f"<title>{esc(title)}</title><style>{STYLE}</style></head>\n<body>"
+            f"<header><h1>{esc(title)}</h1><p>{esc(str(folder.resolve()))} · report generated "
+            f"{esc(generated)}</p></header><main><nav>{nav}</nav>{body}</main>"
+            f"<script>{CHECK_IMAGES}</script></body></html>\n")
+
+
+def write_atomically(path: pathlib.Path, text: str):
+    """Whole or not at all, like the program's result files."""
+    descriptor, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(descriptor, "w", encoding="utf-8") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        mask = os.umask(0)  # mkstemp makes 0600; give the report a new file's usual mode
+        os.umask(mask)
+        os.chmod(temporary, 0o666 & ~mask)
+        os.replace(temporary, path)
+    except BaseException:
+        pathlib.Path(temporary).unlink(missing_ok=True)
+        raise
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folder", type=pathlib.Path)
+    parser.add_argument("--out", type=pathlib.Path, help="the HTML file (default FOLDER/report.html)")
+    args = parser.parse_args()
+    try:
+        if not args.folder.is_dir():
+            raise ReportInputError(f"{args.folder}: is not a folder")
+        out = args.out or args.folder / "report.html"
+        write_atomically(out, render(args.folder, out.name))
+    except ReportInputError as error:
+        print(f"make_report: {error}", file=sys.stderr)
+        return 2
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
