@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(cmake ninja-build g++ pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev
           libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
-          python3 python3-numpy python3-matplotlib clang-format)
+          python3 python3-numpy python3-matplotlib clang-format chromium)
 if [[ "${1:-}" == bench ]]; then
   packages+=(lammps)
 fi

@@ -20,8 +20,8 @@ namespace {
 
 fe::BulgeParameters bulge_parameters(const io::CaseSpec& spec) {
   fe::BulgeParameters parameters;
-  parameters.setup =
-      spec.bulge.setup == "tooling" ? fe::BulgeSetup::conical_tooling : fe::BulgeSetup::clamped_circle;
+  parameters.setup = spec.bulge.setup == "tooling" ? fe::BulgeSetup::conical_tooling
+                                                   : fe::BulgeSetup::clamped_circle;
   parameters.clamp_radius_m = 0.5 * spec.bulge.clamp_diameter_m;
   parameters.tooling = io::make_tooling(spec);
   parameters.sheet_thickness_m = spec.sheet.thickness_m;
@@ -47,11 +47,12 @@ int run_bulge_command(const CommonOptions& options) {
 
   ProgressDisplay progress(options.quiet, "bulge");
   const fe::BulgeResult result = fe::run_bulge(
-      parameters, [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+      parameters,
+      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
 
-  io::CsvTable history({"time_s", "pressure_MPa", "pole_height_mm", "pole_thickness_mm",
-                        "kinetic_to_internal"});
+  io::CsvTable history(
+      {"time_s", "pressure_MPa", "pole_height_mm", "pole_thickness_mm", "kinetic_to_internal"});
   for (const auto& point : result.history)
     history.add_row({point.time_s, point.pressure_Pa * 1e-6, point.pole_height_m * 1e3,
                      point.pole_thickness_m * 1e3, point.kinetic_to_internal});
@@ -84,8 +85,9 @@ int run_bulge_command(const CommonOptions& options) {
 Command register_bulge(CLI::App& parent) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* command = parent.add_subcommand(
-      "bulge", "FE only: the sheet under a rising uniform pressure (hydraulic bulge, or the "
-               "fluid-medium baseline in the conical tooling)");
+      "bulge",
+      "FE only: the sheet under a rising uniform pressure (hydraulic bulge, or the "
+      "fluid-medium baseline in the conical tooling)");
   add_common_options(*command, *options, true);
   command->footer("bulge.setup = \"clamped\" (default) or \"tooling\"; see hgmf show-default.");
   return {command, [options]() { return run_bulge_command(*options); }};

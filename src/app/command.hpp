@@ -48,5 +48,6 @@ Command register_check(CLI::App& parent);
 Command register_show_default(CLI::App& parent);
 Command register_fld(CLI::App& parent);
 Command register_bulge(CLI::App& parent);
+Command register_report(CLI::App& parent);
 
 }  // namespace hgmf::app

@@ -16,10 +16,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "hgmf 0.1.0");
   std::vector<app::Command> commands{
-      app::register_check(app),
-      app::register_show_default(app),
-      app::register_fld(app),
-      app::register_bulge(app),
+      app::register_check(app), app::register_show_default(app), app::register_fld(app),
+      app::register_bulge(app), app::register_report(app),
   };
   try {
     app.parse(argc, argv);

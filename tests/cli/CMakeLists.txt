@@ -39,3 +39,4 @@ hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --
 hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
 hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge --force)
 hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge_bad)
+hgmf_cli_test(report_not_a_folder 2 "is not a result folder" report ${cases}/valid.toml)

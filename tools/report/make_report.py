@@ -37,6 +37,8 @@ CAPTIONS = {
     "contour.png": "Generatrix contour (mid-surface) of the part per stage.",
     "pressure.png": "Bead pressure on the sheet against radius per stage.",
     "fld.png": "Forming limit curves (Marciniak–Kuczynski) of the sheet.",
+    "bulge_pressure.png": "Bulge: pressure against pole height (FE only, uniform pressure).",
+    "bulge_thickness.png": "Bulge: pole thickness against pole height, with Hill's (1950) membrane relation.",
     "compression.png": "Confined uniaxial compression of the bed: axial stress against axial "
                        "strain (simulated, fitted, measured) and porosity.",
     "sensors.png": "Pressure-transfer test: wall pressures against height with Janssen fits, "
