@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -337,8 +338,11 @@ std::string pvd_document(const std::span<const PvdEntry> entries) {
 }
 
 std::vector<PvdEntry> read_pvd_entries(const std::filesystem::path& pvd_path) {
+  std::error_code error;
+  if (!std::filesystem::exists(pvd_path, error)) return {};
   std::ifstream stream(pvd_path, std::ios::binary);
-  if (!stream) return {};
+  // An existing series that cannot be read must not be silently replaced by an empty one.
+  if (!stream) throw InputError(pvd_path.string(), 0, {}, "cannot be read");
   std::ostringstream content;
   content << stream.rdbuf();
   const std::string text = content.str();

@@ -133,7 +133,7 @@ struct PvdEntry {
 [[nodiscard]] std::string pvd_document(std::span<const PvdEntry> entries);
 
 /// Read the entries of a .pvd written by pvd_document (for --resume).  A missing file gives
-/// no entries; a file that is not such a collection is an hgmf::InputError.
+/// no entries; a file that cannot be read or is not such a collection is an hgmf::InputError.
 [[nodiscard]] std::vector<PvdEntry> read_pvd_entries(const std::filesystem::path& pvd_path);
 
 /// A time series kept in one .pvd file, rewritten atomically whenever a stage is added, so
