@@ -92,7 +92,9 @@ def write_run(folder: pathlib.Path, n_stages=5, n_elements=60):
     (folder / "summary.json").write_text(json.dumps(summary, indent=2))
     (folder / "case.toml").write_text(
         "# resolved case\n[sheet]\nthickness = \"0.001 m\"  # initial sheet thickness\n"
-        "blank_diameter = \"0.125 m\"\n\n[process]\ntemperature = \"250 degC\"  # forming\n")
+        "blank_diameter = \"0.125 m\"\n\n[tools]\ndie_opening_diameter = \"0.08 m\"\n"
+        "die_fillet_radius = \"0.005 m\"\ncone_half_angle = \"0.2617993877991494 rad\"\n"
+        "cone_depth = \"0.07 m\"\n\n[process]\ntemperature = \"250 degC\"  # forming\n")
     (folder / "run.log").write_text(
         "hgmf run: default case\nstage 1: H = 8 mm\n"
         "warning: bed porosity spreads 4.2 % over its height\n"

@@ -71,6 +71,10 @@ def test_run(work):
                          "history.png", "pressure.png", "contour.png",
                          "force_chains_stage1.png", "force_chains_stage3.png"])
     check("wrote" in result.stdout, "plot_run.py does not list what it wrote")
+    check("FLC at 250 degC (process temperature 250 degC)" in result.stdout,
+          f"FLC not taken at the temperature of case.toml: {result.stdout}")
+    hotter = run("plot_run.py", folder, "--out", work / "hotter", "--temperature", "290")
+    check("FLC at 300 degC" in hotter.stdout, f"--temperature 290 should pick 300: {hotter.stdout}")
     # Without the optional inputs the run figures still come; without sheet.csv they are skipped.
     for optional in ("fld.csv", "contacts_stage1.csv", "contacts_stage3.csv", "case.toml"):
         (folder / optional).unlink()

@@ -5,6 +5,7 @@ height and punch force, bead pressure, part contour and force chains.
     python3 tools/plots/plot_run.py RESULT_DIR [--out DIR] [--temperature DEGC]
 
 Reads from RESULT_DIR (interface.md): history.csv, sheet.csv, pressure.csv, summary.json,
+case.toml (the process temperature, and the die outline drawn on the contour),
 and when present fld.csv (the FLC; the curve at the process temperature of case.toml or
 --temperature is drawn) and contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m).
 Writes PNGs into --out (default RESULT_DIR): fld_strains.png, fld_strains_stages.png,
@@ -30,24 +31,65 @@ FLD_COLUMNS = ("temperature_C", "minor_strain", "major_strain")
 CONTACT_COLUMNS = ("x1_mm", "y1_mm", "x2_mm", "y2_mm", "force_N_per_m")
 
 
-def process_temperature(result_dir: pathlib.Path):
-    """process.temperature from the run's resolved case.toml ("250 degC" or "523.15 K")."""
+def read_case(result_dir: pathlib.Path):
+    """The run's resolved case.toml as a dict, or None (missing or unreadable: the figures
+    that need it lose only the die outline or the default FLC temperature)."""
     case = result_dir / "case.toml"
     if not case.is_file():
         return None
     try:
         import tomllib
-        data = tomllib.loads(case.read_text(encoding="utf-8"))
-    except Exception:  # an unreadable case only loses the default temperature
+        return tomllib.loads(case.read_text(encoding="utf-8"))
+    except Exception:  # noqa: BLE001  (tomllib missing before Python 3.11, or bad TOML)
         return None
-    value = data.get("process", {}).get("temperature")
+
+
+# Factors to the units the plots use: mm, degrees Celsius, radians.
+UNIT_FACTORS = {"m": 1e3, "mm": 1.0, "rad": 1.0, "deg": math.pi / 180, "degC": 1.0, "": 1.0}
+
+
+def case_value(case, section, key):
+    """A case value as a number in mm / rad / degC ("0.08 m" -> 80, "250 degC" -> 250,
+    "523.15 K" -> 250), or None."""
+    value = (case or {}).get(section, {}).get(key)
     if isinstance(value, (int, float)):
         return float(value)
-    match = re.fullmatch(r"\s*([-+0-9.eE]+)\s*(degC|K)?\s*", str(value or ""))
+    match = re.fullmatch(r"\s*([-+0-9.eE]+)\s*(\S*)\s*", str(value or ""))
     if not match:
         return None
-    number = float(match.group(1))
-    return number - 273.15 if match.group(2) == "K" else number
+    number, unit = float(match.group(1)), match.group(2)
+    if unit == "K":
+        return number - 273.15
+    return number * UNIT_FACTORS[unit] if unit in UNIT_FACTORS else None
+
+
+def die_profile_mm(case):
+    """(r, z) of the die surface in mm (spec 4): the flat face at z = 0, the entrance fillet
+    R_D tangent to it and to the cone wall, which meets it at r = d0/2 and narrows at the
+    half-cone angle down to the cone depth.  None without the tool keys."""
+    d0 = case_value(case, "tools", "die_opening_diameter")
+    fillet = case_value(case, "tools", "die_fillet_radius")
+    angle = case_value(case, "tools", "cone_half_angle")
+    depth = case_value(case, "tools", "cone_depth")
+    blank = case_value(case, "sheet", "blank_diameter")
+    if None in (d0, fillet, angle, depth):
+        return None
+    centre_r, centre_z = d0 / 2 + fillet * math.cos(angle), -fillet
+    # The fillet from the cone tangent point (at angle pi - alpha seen from the centre) up to
+    # the face tangent point (straight above the centre).
+    arc = np.linspace(math.pi - angle, 0.5 * math.pi, 20)
+    fillet_r, fillet_z = centre_r + fillet * np.cos(arc), centre_z + fillet * np.sin(arc)
+    tangent_z = -fillet * (1 - math.sin(angle))
+    bottom_r = d0 / 2 - (depth + tangent_z) * math.tan(angle)
+    outer = max(centre_r, (blank or d0 * 1.6) / 2 + 5.0)
+    r = np.concatenate([[bottom_r], fillet_r, [outer]])
+    z = np.concatenate([[-depth], fillet_z, [0.0]])
+    return r, z
+
+
+def process_temperature(result_dir: pathlib.Path):
+    """process.temperature from the run's resolved case.toml, in degC."""
+    return case_value(read_case(result_dir), "process", "temperature")
 
 
 def flc_at(fld, temperature):
@@ -216,10 +258,14 @@ def plot_pressure(pressure, out, written):
     pc.save(fig, out, "pressure.png", written)
 
 
-def plot_contour(sheet, out, written):
+def plot_contour(sheet, case, out, written):
     stages, heights = stages_of(sheet)
     colours = pc.stage_colours(len(stages))
     fig, ax = plt.subplots(figsize=(8.0, 6.0))
+    die = die_profile_mm(case)
+    if die is not None:
+        ax.plot(*die, color="0.35", lw=2.2, label="die surface (case.toml)")
+        ax.legend(loc="lower right")
     for stage, colour in zip(stages, colours):
         rows = sheet["stage"] == stage
         order = np.argsort(sheet["initial_radius_mm"][rows])
@@ -277,6 +323,8 @@ def main():
     if (result_dir / "fld.csv").is_file():
         temperature = args.temperature if args.temperature is not None else process_temperature(result_dir)
         flc = flc_at(pc.read_table(result_dir / "fld.csv", FLD_COLUMNS), temperature)
+        print(f"plot_run: FLC at {flc[0]:g} degC (process temperature "
+              f"{'unknown' if temperature is None else f'{temperature:g} degC'})")
 
     if (result_dir / "sheet.csv").is_file():
         sheet = pc.read_table(result_dir / "sheet.csv", SHEET_COLUMNS)
@@ -285,7 +333,7 @@ def main():
         plot_fld(sheet, flc, summary, out, written)
         plot_fld_stages(sheet, flc, out, written)
         plot_thickness(sheet, summary, out, written)
-        plot_contour(sheet, out, written)
+        plot_contour(sheet, read_case(result_dir), out, written)
     else:
         print(f"plot_run: no sheet.csv in {result_dir}; FLD, thickness and contour skipped")
     if (result_dir / "history.csv").is_file():
