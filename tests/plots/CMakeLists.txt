@@ -4,7 +4,7 @@
 # python3 earlier on PATH may not.
 find_program(HGMF_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(HGMF_PYTHON3 NAMES python3)
-foreach(which IN ITEMS run sensors compression sweep1 sweep2)
+foreach(which IN ITEMS run sensors compression sweep1 sweep2 sweep_words)
   add_test(NAME plots.${which}
            COMMAND ${HGMF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py
                    ${CMAKE_CURRENT_BINARY_DIR}/work ${which})

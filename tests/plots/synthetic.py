@@ -132,10 +132,13 @@ SWEEP_SCALARS = ["forming_height_mm", "stroke_mm", "punch_force_max_kN", "min_th
                  "wall_time_s", "particles", "elements"]
 
 
-def write_sweep(folder: pathlib.Path, n_keys: int):
+def write_sweep(folder: pathlib.Path, n_keys: int, word_key: bool = False):
+    """A sweep over process.temperature and (n_keys = 2) tools.holder_gap_ratio, or with
+    word_key the word-valued coupling.scheme in place of the gap."""
     folder.mkdir(parents=True, exist_ok=True)
     temperatures = [200.0, 250.0, 300.0]
     gaps = [1.10, 1.15, 1.20] if n_keys == 2 else [1.15]
+    schemes = {1.10: "staggered", 1.15: "concurrent", 1.20: "staggered"}
     rows = []
     for temperature in temperatures:
         for gap in gaps:
@@ -149,9 +152,10 @@ def write_sweep(folder: pathlib.Path, n_keys: int):
                       28.0 if fracture else "", "concurrent", 1000.0, 28800, 60]
             if status == "failed":
                 values = [""] * len(values)
-            key_values = [temperature, gap] if n_keys == 2 else [temperature]
+            second = schemes[gap] if word_key else gap
+            key_values = [temperature, second] if n_keys == 2 else [temperature]
             rows.append(key_values + values + [status])
-    keys = ["process.temperature", "tools.holder_gap_ratio"][:n_keys]
+    keys = ["process.temperature", "coupling.scheme" if word_key else "tools.holder_gap_ratio"][:n_keys]
     write_csv(folder / "sweep.csv", keys + SWEEP_SCALARS + ["status"], rows)
     (folder / "case.toml").write_text("[process]\ntemperature = \"250 degC\"\n")
 

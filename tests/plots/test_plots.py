@@ -4,7 +4,7 @@ on them and checks its figures: every expected PNG exists, is a PNG that decodes
 sensible size and is not blank.  Also checks numbers the scripts print and that bad input is
 refused with exit status 2 and a message naming the problem.
 
-    python3 tests/plots/test_plots.py WORK_DIR run|sensors|compression|sweep1|sweep2
+    python3 tests/plots/test_plots.py WORK_DIR run|sensors|compression|sweep1|sweep2|sweep_words
 """
 import pathlib
 import shutil
@@ -117,13 +117,17 @@ def test_compression(work):
     check("missing.csv" in bad.stderr and "does not exist" in bad.stderr, bad.stderr)
 
 
-def test_sweep(work, n_keys):
-    synthetic.write_sweep(work, n_keys)
+def test_sweep(work, n_keys, word_key=False):
+    synthetic.write_sweep(work, n_keys, word_key)
     run("plot_sweep.py", work / "sweep.csv")
     names = ["sweep_window.png", "sweep_vs_process_temperature.png"]
     if n_keys == 2:
-        names.append("sweep_vs_tools_holder_gap_ratio.png")
+        names.append("sweep_vs_coupling_scheme.png" if word_key
+                     else "sweep_vs_tools_holder_gap_ratio.png")
     expect_exactly(work, names)
+    (work / "no_key.csv").write_text("forming_height_mm,status\n30,ok\n")
+    bad = run("plot_sweep.py", work / "no_key.csv", "--out", work / "bad", expect=2)
+    check("no varied key" in bad.stderr, f"missing key not reported: {bad.stderr}")
 
 
 def main():
@@ -133,7 +137,8 @@ def main():
     target.mkdir(parents=True)
     {"run": lambda: test_run(target), "sensors": lambda: test_sensors(target),
      "compression": lambda: test_compression(target),
-     "sweep1": lambda: test_sweep(target, 1), "sweep2": lambda: test_sweep(target, 2)}[which]()
+     "sweep1": lambda: test_sweep(target, 1), "sweep2": lambda: test_sweep(target, 2),
+     "sweep_words": lambda: test_sweep(target, 2, word_key=True)}[which]()
     if failures:
         print(f"{len(failures)} check(s) failed")
         return 1

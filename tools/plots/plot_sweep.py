@@ -5,7 +5,7 @@ against every varied key.
     python3 tools/plots/plot_sweep.py sweep.csv [--out DIR]
 
 sweep.csv: one row per case; first the varied keys (columns named by the case key, with a
-dot: `process.temperature`), then the summary.json scalars (forming_height_mm,
+dot: `process.temperature`; numbers, or words such as `coupling.scheme`), then the summary.json scalars (forming_height_mm,
 punch_force_max_kN, ..., fracture_predicted, fracture_zone, fracture_forming_height_mm, ...)
 and `status` (ok / failed).  Writes into --out (default: the CSV's folder):
   sweep_window.png        safe (circle) or fracture (cross, coloured by zone) per case; with
@@ -29,6 +29,34 @@ ZONE_COLOURS = dict(zip(ZONES, ["C0", "C1", "C3", "C4", "C5"]))
 NOT_SCALARS = {"status", "fracture_predicted", "fracture_zone", "coupling", "particles",
                "elements"}
 UNITS = {"_mm": "mm", "_kN": "kN", "_s": "s", "_C": "°C", "_MPa": "MPa"}
+
+
+# Varied keys whose values are words (coupling.scheme = staggered, concurrent): their values
+# are plotted at positions 0, 1, ... and the axis ticks carry the words.
+CATEGORIES = {}
+
+
+def encode_categories(table, keys):
+    for key in keys:
+        if not isinstance(table[key], np.ndarray):
+            words = list(dict.fromkeys(table[key]))  # in the order of the sweep
+            CATEGORIES[key] = words
+            table[key] = np.array([words.index(word) for word in table[key]], dtype=float)
+
+
+def shown(key, value) -> str:
+    return CATEGORIES[key][int(value)] if key in CATEGORIES else f"{value:g}"
+
+
+def key_axis(ax, key, axis="x"):
+    """Label an axis with a varied key; word-valued keys get their words as ticks."""
+    (ax.set_xlabel if axis == "x" else ax.set_ylabel)(key)
+    if key in CATEGORIES:
+        positions = range(len(CATEGORIES[key]))
+        if axis == "x":
+            ax.set_xticks(positions, CATEGORIES[key])
+        else:
+            ax.set_yticks(positions, CATEGORIES[key])
 
 
 def label_of(name: str) -> str:
@@ -83,7 +111,7 @@ def plot_window(table, keys, out, written):
             ax.plot(table[keys[0]][order], fracture_height[order], "r:", lw=1.0,
                     label="fracture forming height")
         ax.legend(loc="best")
-        ax.set_xlabel(keys[0])
+        key_axis(ax, keys[0])
         ax.set_ylabel("forming height H (mm)")
         ax.set_title("Process window: safe or fracture per case")
     else:
@@ -91,8 +119,8 @@ def plot_window(table, keys, out, written):
         fig, axes = plt.subplots(1, len(pairs), figsize=(7.0 * len(pairs), 5.2), squeeze=False)
         for ax, (x_key, y_key) in zip(axes[0], pairs):
             window_markers(ax, table[x_key], table[y_key], status, fracture, zones, height)
-            ax.set_xlabel(x_key)
-            ax.set_ylabel(y_key)
+            key_axis(ax, x_key)
+            key_axis(ax, y_key, "y")
             ax.set_title(f"Process window over {x_key} and {y_key}")
             ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
             ax.margins(0.15)
@@ -120,8 +148,8 @@ def plot_scalars(table, keys, out, written):
                 order = np.argsort(table[key][selected])
                 ax.plot(table[key][selected][order], table[name][selected][order], "o-",
                         color=f"C{index % 10}", ms=4, lw=1.2,
-                        label=None if group is None else f"{group_key} = {group:g}")
-            ax.set_xlabel(key)
+                        label=None if group is None else f"{group_key} = {shown(group_key, group)}")
+            key_axis(ax, key)
             ax.set_ylabel(label_of(name))
             if group_key:
                 ax.legend(fontsize=7, loc="best")
@@ -142,10 +170,7 @@ def main():
     if not keys:
         raise pc.PlotInputError(f"{args.sweep}: no varied key (a column named like "
                                 "process.temperature)")
-    text_keys = [key for key in keys if not isinstance(table[key], np.ndarray)]
-    if text_keys:
-        raise pc.PlotInputError(f"{args.sweep}: varied key(s) {', '.join(text_keys)} are not "
-                                "numbers; only numeric keys can be plotted")
+    encode_categories(table, keys)
     if pc.n_rows(table) == 0:
         raise pc.PlotInputError(f"{args.sweep}: no cases")
     out = args.out or args.sweep.parent
