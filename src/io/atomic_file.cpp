@@ -5,8 +5,8 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstring>
 #include <string>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -17,8 +17,8 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string_view what,
                        const int error_number) {
-  throw RunError(
-      fmt::format("cannot write '{}': {}: {}", path.string(), what, std::strerror(error_number)));
+  throw RunError(fmt::format("cannot write '{}': {}: {}", path.string(), what,
+                             std::generic_category().message(error_number)));
 }
 
 /// Closes a file descriptor and removes the temporary file unless released: every early
