@@ -40,3 +40,10 @@ hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.
 hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge --force)
 hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge_bad)
 hgmf_cli_test(report_not_a_folder 2 "is not a result folder" report ${cases}/valid.toml)
+
+# Every case shipped in cases/ is valid (a smoke test of the examples).
+file(GLOB shipped_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
+foreach(case_file IN LISTS shipped_cases)
+  get_filename_component(case_name ${case_file} NAME_WE)
+  hgmf_cli_test(case_${case_name} 0 "hgmf case, resolved" check ${case_file})
+endforeach()
