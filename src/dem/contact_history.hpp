@@ -1,0 +1,27 @@
+#pragma once
+// The shear spring of a contact is history: it lives as long as the contact and must turn
+// with it.  This header holds the one rule that turns it (Luding 2008, "Cohesive, frictional
+// powders", eq. 17 and the text around it; also LAMMPS gran/hooke/history and PFC):
+// project the stored shear force onto the current tangent plane and rescale it to its old
+// length, so a contact that rolls rigidly keeps its force.  In 2D the tangent plane is a
+// line; the same formula holds in 3D.  The storage (per pair of particle ids and per
+// particle-wall-segment key) is owned by NeighbourLists, which calls this function at its one
+// update point (force_stage.cpp) and carries the springs across list rebuilds.
+#include <cmath>
+
+#include "core/vec2.hpp"
+
+namespace hgmf::dem {
+
+/// Turns a stored shear force into the plane normal to `unit_normal`, keeping its magnitude.
+[[nodiscard]] inline Vec2 rotate_shear_into_tangent_plane(const Vec2 shear_N_per_m,
+                                                          const Vec2 unit_normal) noexcept {
+  const double old_length2 = norm2(shear_N_per_m);
+  if (old_length2 == 0.0) return shear_N_per_m;
+  const Vec2 projected = shear_N_per_m - dot(shear_N_per_m, unit_normal) * unit_normal;
+  const double new_length2 = norm2(projected);
+  if (new_length2 == 0.0) return {};
+  return projected * std::sqrt(old_length2 / new_length2);
+}
+
+}  // namespace hgmf::dem

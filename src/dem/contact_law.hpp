@@ -1,0 +1,139 @@
+#pragma once
+// Contact laws as pure functions of value structs (style R1).  One law serves every
+// contact kind: particle-particle and particle-wall differ only in how the kinematics are
+// measured (style R3).  The law is chosen once, outside the contact loop (ContactModel
+// below, resolved with std::visit around the whole loop; style R4).
+//
+// Sign convention: the normal n points from body i towards body j (or the wall).  The
+// relative velocity is that of i's contact point with respect to j's.  All forces are 2D,
+// per metre of depth [N/m].
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+#include "core/vec2.hpp"
+#include "dem/damping.hpp"
+
+namespace hgmf::dem {
+
+/// What a contact law needs to know about one contact at one time step.
+struct ContactKinematics {
+  double overlap_m = 0.0;                ///< [m], > 0 while touching
+  Vec2 normal{};                         ///< unit vector from i towards j
+  double approach_speed_m_per_s = 0.0;   ///< [m/s] (v_i - v_j) . n at the contact, > 0 closing
+  Vec2 tangential_velocity_m_per_s{};    ///< [m/s] tangential part of v_i - v_j at the contact
+  double effective_mass_kg_per_m = 0.0;  ///< [kg/m] m_i m_j / (m_i + m_j); m_i against a wall
+  /// [N/m] stored shear spring force on i, already turned into the current tangent line
+  /// (contact_history.hpp does that turn, before the law is called).
+  Vec2 shear_force_N_per_m{};
+  double time_step_s = 0.0;  ///< [s]
+};
+
+struct ContactResult {
+  Vec2 force_on_i_N_per_m{};          ///< [N/m] total force on i (j gets the opposite)
+  Vec2 shear_force_N_per_m{};         ///< [N/m] new stored shear spring force on i
+  double normal_force_N_per_m = 0.0;  ///< [N/m] compressive normal force, >= 0
+  bool sliding = false;               ///< the Coulomb limit was reached this step
+};
+
+/// Parameters of the PFC linear model for one contact (already mixed from the two bodies).
+struct LinearContactParams {
+  double normal_stiffness_N_per_m2 = 0.0;  ///< contact kn (series value)
+  double shear_stiffness_N_per_m2 = 0.0;   ///< contact ks (series value)
+  double friction = 0.0;                   ///< mu
+  double normal_damping_ratio = 0.0;
+  double shear_damping_ratio = 0.0;
+  bool dashpot_tension_cutoff = true;
+};
+
+/// Applies the Coulomb cap |Fs| <= mu Fn to a trial shear force; shared by both laws.
+struct CappedShear {
+  Vec2 force_N_per_m;
+  bool sliding;
+};
+[[nodiscard]] inline CappedShear coulomb_cap(const Vec2 trial_shear_N_per_m,
+                                             const double limit_N_per_m) noexcept {
+  const double magnitude2 = norm2(trial_shear_N_per_m);
+  if (magnitude2 <= limit_N_per_m * limit_N_per_m) return {trial_shear_N_per_m, false};
+  const double scale = magnitude2 > 0.0 ? limit_N_per_m / std::sqrt(magnitude2) : 0.0;
+  return {trial_shear_N_per_m * scale, true};
+}
+
+/// PFC linear contact model (Cundall & Strack 1979; Itasca PFC "linear model"):
+///   Fn = kn delta (never tensile) + normal dashpot,
+///   Fs <- Fs - ks (v_t dt)   (incremental shear spring),  |Fs| <= mu kn delta (sliding),
+///   shear dashpot only while not sliding (PFC dashpot mode).
+[[nodiscard]] inline ContactResult linear_pfc_contact(const LinearContactParams& params,
+                                                      const ContactKinematics& state) noexcept {
+  const double spring_normal = params.normal_stiffness_N_per_m2 * state.overlap_m;
+  double normal = spring_normal;
+  if (params.normal_damping_ratio > 0.0) {
+    normal += dashpot_coefficient(params.normal_damping_ratio, state.effective_mass_kg_per_m,
+                                  params.normal_stiffness_N_per_m2) *
+              state.approach_speed_m_per_s;
+    if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
+  }
+  const Vec2 trial = state.shear_force_N_per_m - params.shear_stiffness_N_per_m2 *
+                                                     state.time_step_s *
+                                                     state.tangential_velocity_m_per_s;
+  const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
+  Vec2 shear_total = shear.force_N_per_m;
+  if (params.shear_damping_ratio > 0.0 && !shear.sliding) {
+    shear_total -= dashpot_coefficient(params.shear_damping_ratio, state.effective_mass_kg_per_m,
+                                       params.shear_stiffness_N_per_m2) *
+                   state.tangential_velocity_m_per_s;
+  }
+  return {shear_total - normal * state.normal, shear.force_N_per_m, std::max(normal, 0.0),
+          shear.sliding};
+}
+
+/// Parameters of the Hertz-Mindlin option for one contact.  2D convention of PFC2D: a disk
+/// is treated as a sphere for the contact formulas and the force is taken per metre of
+/// depth (a disk of unit thickness).
+struct HertzMindlinParams {
+  double effective_modulus_Pa = 0.0;        ///< E* (material.hpp)
+  double effective_shear_modulus_Pa = 0.0;  ///< G* (material.hpp)
+  double effective_radius_m = 0.0;          ///< R* = R_i R_j / (R_i + R_j); R_i against a wall
+  double friction = 0.0;
+  double normal_damping_ratio = 0.0;
+  double shear_damping_ratio = 0.0;
+  bool dashpot_tension_cutoff = true;
+};
+
+/// Hertz normal force Fn = 4/3 E* sqrt(R*) delta^1.5 with the Mindlin no-slip tangential
+/// stiffness kt = 8 G* sqrt(R* delta) used incrementally (Mindlin 1949; Di Renzo & Di Maio
+/// 2004), Coulomb capped; dashpots from the tangent stiffnesses dFn/d delta = 2 E* sqrt(R* delta).
+[[nodiscard]] inline ContactResult hertz_mindlin_contact(const HertzMindlinParams& params,
+                                                         const ContactKinematics& state) noexcept {
+  const double contact_half_width = std::sqrt(params.effective_radius_m * state.overlap_m);
+  const double spring_normal =
+      4.0 / 3.0 * params.effective_modulus_Pa * contact_half_width * state.overlap_m;
+  const double normal_tangent_stiffness = 2.0 * params.effective_modulus_Pa * contact_half_width;
+  const double shear_stiffness = 8.0 * params.effective_shear_modulus_Pa * contact_half_width;
+  double normal = spring_normal;
+  if (params.normal_damping_ratio > 0.0) {
+    normal += dashpot_coefficient(params.normal_damping_ratio, state.effective_mass_kg_per_m,
+                                  normal_tangent_stiffness) *
+              state.approach_speed_m_per_s;
+    if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
+  }
+  const Vec2 trial = state.shear_force_N_per_m -
+                     shear_stiffness * state.time_step_s * state.tangential_velocity_m_per_s;
+  const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
+  Vec2 shear_total = shear.force_N_per_m;
+  if (params.shear_damping_ratio > 0.0 && !shear.sliding) {
+    shear_total -= dashpot_coefficient(params.shear_damping_ratio, state.effective_mass_kg_per_m,
+                                       shear_stiffness) *
+                   state.tangential_velocity_m_per_s;
+  }
+  return {shear_total - normal * state.normal, shear.force_N_per_m, std::max(normal, 0.0),
+          shear.sliding};
+}
+
+/// Model choice, made once per run.  The stiffness, friction and elastic constants come from
+/// the materials; damping from DampingParams.
+struct LinearModel {};
+struct HertzMindlinModel {};
+using ContactModel = std::variant<LinearModel, HertzMindlinModel>;
+
+}  // namespace hgmf::dem

@@ -1,0 +1,245 @@
+#include "dem/dem_system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "dem/force_stage.hpp"
+#include "dem/integrator.hpp"
+
+namespace hgmf::dem {
+
+DemSystem::DemSystem(const DemSettings& settings) : settings_(settings) {}
+
+MaterialIndex DemSystem::add_material(const Material& material) {
+  materials_.push_back(material);
+  table_stale_ = true;
+  return static_cast<MaterialIndex>(materials_.size() - 1);
+}
+
+void DemSystem::set_material(const MaterialIndex index, const Material& material) {
+  materials_.at(index) = material;
+  table_stale_ = true;
+}
+
+void DemSystem::set_damping(const DampingParams& damping) {
+  settings_.damping = damping;
+  table_stale_ = true;
+}
+
+ParticleId DemSystem::add_particle(const Vec2 position_m, const double radius_m,
+                                   const MaterialIndex material, const Vec2 velocity_m_per_s,
+                                   const double spin_rad_per_s) {
+  if (material >= materials_.size()) throw InputError("add_particle: unknown material index");
+  if (!(radius_m > 0.0)) throw InputError("add_particle: the radius must be positive");
+  lists_stale_ = true;
+  return particles_.add(position_m, radius_m, materials_[material].density_kg_per_m3, material,
+                        velocity_m_per_s, spin_rad_per_s);
+}
+
+WallId DemSystem::add_wall(Wall wall) {
+  walls_.push_back(std::move(wall));
+  lists_stale_ = true;
+  return walls_.size() - 1;
+}
+
+void DemSystem::remove_wall(const WallId id) {
+  walls_.at(id).active = false;
+  walls_.at(id).force_N_per_m = {};
+  lists_stale_ = true;
+}
+
+void DemSystem::set_wall_vertices(const WallId id, const std::span<const Vec2> positions_m,
+                                  const std::span<const Vec2> velocities_m_per_s) {
+  Wall& target = walls_.at(id);
+  if (target.shape != WallShape::polyline || positions_m.size() != target.vertices_m.size() ||
+      velocities_m_per_s.size() != target.vertices_m.size()) {
+    throw InputError("set_wall_vertices: a polyline wall and one position and velocity per vertex");
+  }
+  std::copy(positions_m.begin(), positions_m.end(), target.vertices_m.begin());
+  std::copy(velocities_m_per_s.begin(), velocities_m_per_s.end(),
+            target.vertex_velocity_m_per_s.begin());
+}
+
+double DemSystem::recommended_time_step_s(const double safety) const {
+  if (particles_.size() == 0) throw InputError("recommended_time_step_s: no particles");
+  const double min_mass =
+      *std::min_element(particles_.mass_kg_per_m.begin(), particles_.mass_kg_per_m.end());
+  const double min_radius =
+      *std::min_element(particles_.radius_m.begin(), particles_.radius_m.end());
+  double max_stiffness = 0.0;
+  const bool hertz = std::holds_alternative<HertzMindlinModel>(settings_.contact_model);
+  const double reference_overlap = 0.01 * min_radius;
+  const auto hertz_stiffness = [&](const HertzMindlinParams& params, const double radius) {
+    const double half_width = std::sqrt(radius * reference_overlap);
+    return std::max(2.0 * params.effective_modulus_Pa, 8.0 * params.effective_shear_modulus_Pa) *
+           half_width;
+  };
+  for (const Material& a : materials_) {
+    for (const Material& b : materials_) {
+      if (hertz) {
+        max_stiffness = std::max(
+            max_stiffness, hertz_stiffness(hertz_pair_params(a, b, settings_.damping), min_radius));
+      } else {
+        const LinearContactParams params = linear_pair_params(a, b, settings_.damping);
+        max_stiffness = std::max(
+            {max_stiffness, params.normal_stiffness_N_per_m2, params.shear_stiffness_N_per_m2});
+      }
+    }
+    for (const Wall& w : walls_) {
+      if (!w.active) continue;
+      if (hertz) {
+        max_stiffness = std::max(
+            max_stiffness,
+            hertz_stiffness(hertz_wall_params(a, w.material, min_radius, settings_.damping),
+                            min_radius));
+      } else {
+        const LinearContactParams params = linear_wall_params(a, w.material, settings_.damping);
+        max_stiffness = std::max(
+            {max_stiffness, params.normal_stiffness_N_per_m2, params.shear_stiffness_N_per_m2});
+      }
+    }
+  }
+  return safety * std::sqrt(min_mass / max_stiffness);
+}
+
+void DemSystem::prepare_first_step() {
+  if (table_stale_) {
+    table_ = make_contact_parameter_table(materials_, settings_.damping);
+    table_stale_ = false;
+  }
+  if (settings_.time_step_s <= 0.0) {
+    settings_.time_step_s = recommended_time_step_s(settings_.time_step_safety);
+  }
+  if (settings_.neighbour_skin_m <= 0.0 && particles_.size() > 0) {
+    settings_.neighbour_skin_m =
+        0.4 * *std::min_element(particles_.radius_m.begin(), particles_.radius_m.end());
+  }
+}
+
+void DemSystem::rebuild_lists() {
+  prepare_first_step();
+  const double skin = settings_.neighbour_skin_m;
+  double max_radius = 0.0;
+  for (const double r : particles_.radius_m) max_radius = std::max(max_radius, r);
+  const std::vector<ParticleId> old_ids = particles_.id;
+  build_cell_grid(particles_.position_m, 2.0 * max_radius + skin, grid_);
+  if (settings_.reorder_for_locality) {
+    // New index k holds the particle listed k-th by the grid: cells become contiguous
+    // runs of indices, so neighbours are near each other in memory.
+    const std::vector<std::uint32_t> new_to_old = grid_.particles;
+    particles_.permute(new_to_old);
+    for (std::size_t k = 0; k < grid_.particles.size(); ++k) {
+      grid_.particles[k] = static_cast<std::uint32_t>(k);
+    }
+  }
+  PairList new_pairs;
+  build_pair_list(particles_, grid_, skin, new_pairs);
+  transfer_pair_history(pairs_, old_ids, particles_, new_pairs);
+  pairs_ = std::move(new_pairs);
+  WallContactList new_walls;
+  build_wall_list(particles_, grid_, walls_, skin, new_walls);
+  transfer_wall_history(wall_contacts_, old_ids, particles_, new_walls);
+  wall_contacts_ = std::move(new_walls);
+
+  particles_.position_at_build_m = particles_.position_m;
+  wall_vertices_at_build_.resize(walls_.size());
+  arc_centre_at_build_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    wall_vertices_at_build_[w] = walls_[w].vertices_m;
+    arc_centre_at_build_[w] = walls_[w].arc.centre_m;
+  }
+  max_displacement_m_ = 0.0;
+  lists_stale_ = false;
+  ++n_list_builds_;
+}
+
+double DemSystem::wall_displacement_since_build_m() const {
+  double largest2 = 0.0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& current = walls_[w];
+    if (!current.active) continue;
+    if (current.shape == WallShape::arc) {
+      largest2 = std::max(largest2, norm2(current.arc.centre_m - arc_centre_at_build_[w]));
+      continue;
+    }
+    const std::vector<Vec2>& reference = wall_vertices_at_build_[w];
+    for (std::size_t k = 0; k < current.vertices_m.size(); ++k) {
+      largest2 = std::max(largest2, norm2(current.vertices_m[k] - reference[k]));
+    }
+  }
+  return std::sqrt(largest2);
+}
+
+void DemSystem::step(const std::size_t n_steps) {
+  if (particles_.size() == 0) throw InputError("DemSystem::step: no particles");
+  prepare_first_step();
+  const int threads = settings_.n_threads > 0 ? settings_.n_threads : omp_get_max_threads();
+  const double dt = settings_.time_step_s;
+  const double skin = settings_.neighbour_skin_m;
+  for (std::size_t s = 0; s < n_steps; ++s) {
+    if (table_stale_) prepare_first_step();
+    // A list stays valid while no pair can have closed its gap by a skin: two particles
+    // approach by at most twice the largest displacement, a particle and a wall by the
+    // sum of the two largest displacements.
+    if (lists_stale_ || wall_vertices_at_build_.size() != walls_.size()) rebuild_lists();
+    const double wall_displacement = wall_displacement_since_build_m();
+    if (2.0 * max_displacement_m_ >= skin || max_displacement_m_ + wall_displacement >= skin) {
+      rebuild_lists();
+    }
+    for (Wall& w : walls_) {
+      if (w.active) update_wall_velocity(w);
+    }
+    compute_pair_forces(settings_.contact_model, table_, particles_, dt, threads, pairs_);
+    compute_wall_forces(settings_.contact_model, table_, particles_, dt, threads, walls_,
+                        wall_contacts_);
+    const double max_displacement2 =
+        integrate_particles(particles_, pairs_, wall_contacts_, settings_.gravity_m_per_s2,
+                            settings_.damping.local_damping, dt, threads);
+    max_displacement_m_ = std::sqrt(max_displacement2);
+    for (Wall& w : walls_) {
+      if (w.active) advance_rigid_wall(w, dt);
+    }
+    time_s_ += dt;
+    if (!std::isfinite(max_displacement_m_)) {
+      throw RunError(
+          "DEM diverged (non-finite particle position) at t = " + std::to_string(time_s_) + " s");
+    }
+  }
+}
+
+double DemSystem::settling_ratio() const {
+  double unbalanced = 0.0;
+  for (const Vec2 force : particles_.force_N_per_m) unbalanced += norm(force);
+  double contact = 0.0;
+  std::size_t n_contacts = 0;
+  for (std::size_t e = 0; e < pairs_.n_entries(); ++e) {
+    if (pairs_.normal_force_N_per_m[e] > 0.0) {
+      contact += norm(pairs_.force_N_per_m[e]);
+      ++n_contacts;
+    }
+  }
+  for (std::size_t e = 0; e < wall_contacts_.n_entries(); ++e) {
+    if (wall_contacts_.normal_force_N_per_m[e] > 0.0) {
+      contact += norm(wall_contacts_.force_N_per_m[e]);
+      ++n_contacts;
+    }
+  }
+  if (n_contacts == 0 || contact == 0.0) return std::numeric_limits<double>::infinity();
+  return (unbalanced / static_cast<double>(particles_.size())) /
+         (contact / static_cast<double>(n_contacts));
+}
+
+double DemSystem::kinetic_energy_J_per_m() const {
+  double energy = 0.0;
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    energy += 0.5 * particles_.mass_kg_per_m[p] * norm2(particles_.velocity_m_per_s[p]) +
+              0.5 / particles_.inv_inertia[p] * particles_.spin_rad_per_s[p] *
+                  particles_.spin_rad_per_s[p];
+  }
+  return energy;
+}
+
+}  // namespace hgmf::dem

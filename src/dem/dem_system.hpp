@@ -1,0 +1,128 @@
+#pragma once
+// The composition of the DEM stages into one step() (style R3):
+//   cell grid -> Verlet lists (when stale) -> pair forces -> wall forces -> gather and
+//   integrate -> wall motion.
+// Everything a caller needs from outside (adding particles and walls, driving walls,
+// setting the deformable polyline's vertices, reading forces) goes through this class.
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "dem/cell_list.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/contact_parameters.hpp"
+#include "dem/damping.hpp"
+#include "dem/material.hpp"
+#include "dem/neighbour_lists.hpp"
+#include "dem/particle_store.hpp"
+#include "dem/wall.hpp"
+
+namespace hgmf::dem {
+
+using WallId = std::size_t;
+
+struct DemSettings {
+  ContactModel contact_model = LinearModel{};
+  DampingParams damping{};
+  Vec2 gravity_m_per_s2{0.0, -9.81};
+  /// [s]; 0 chooses recommended_time_step_s(time_step_safety) at the first step.
+  double time_step_s = 0.0;
+  double time_step_safety = 0.2;
+  /// Verlet skin [m]: pairs with a gap below it are listed.  0 picks 0.4 x the smallest
+  /// radius at the first list build.
+  double neighbour_skin_m = 0.0;
+  /// Sort particles along the cell grid at each list build (memory locality).  Particle
+  /// indices change then; ids do not.
+  bool reorder_for_locality = true;
+  /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
+  int n_threads = 0;
+};
+
+class DemSystem {
+ public:
+  explicit DemSystem(const DemSettings& settings = {});
+
+  MaterialIndex add_material(const Material& material);
+  /// Changes a material's parameters (calibration runs); takes effect at the next step.
+  void set_material(MaterialIndex index, const Material& material);
+  [[nodiscard]] const std::vector<Material>& materials() const noexcept { return materials_; }
+
+  ParticleId add_particle(Vec2 position_m, double radius_m, MaterialIndex material,
+                          Vec2 velocity_m_per_s = {}, double spin_rad_per_s = 0.0);
+  WallId add_wall(Wall wall);
+  /// Deactivates a wall (its id stays valid; it exerts no force any more).
+  void remove_wall(WallId id);
+  [[nodiscard]] Wall& wall(WallId id) { return walls_.at(id); }
+  [[nodiscard]] const Wall& wall(WallId id) const { return walls_.at(id); }
+  [[nodiscard]] std::span<const Wall> walls() const noexcept { return walls_; }
+  [[nodiscard]] std::size_t n_walls() const noexcept { return walls_.size(); }
+  /// Sets a deformable (drive = external) polyline wall's vertex positions and velocities
+  /// for the next step.  Sizes must match the wall's vertex count.
+  void set_wall_vertices(WallId id, std::span<const Vec2> positions_m,
+                         std::span<const Vec2> velocities_m_per_s);
+
+  /// Advances n_steps time steps.
+  void step(std::size_t n_steps = 1);
+
+  [[nodiscard]] const ParticleStore& particles() const noexcept { return particles_; }
+  /// Write access to the particle state (positions, velocities...).  Marks the neighbour
+  /// lists stale, so the next step rebuilds them.
+  [[nodiscard]] ParticleStore& edit_particles() noexcept {
+    lists_stale_ = true;
+    return particles_;
+  }
+  [[nodiscard]] const PairList& pair_contacts() const noexcept { return pairs_; }
+  [[nodiscard]] const WallContactList& wall_contacts() const noexcept { return wall_contacts_; }
+
+  [[nodiscard]] double time_s() const noexcept { return time_s_; }
+  [[nodiscard]] double time_step_s() const noexcept { return settings_.time_step_s; }
+  void set_time_step(double time_step_s) noexcept { settings_.time_step_s = time_step_s; }
+  [[nodiscard]] const DemSettings& settings() const noexcept { return settings_; }
+  void set_damping(const DampingParams& damping);
+  void set_gravity(Vec2 gravity_m_per_s2) noexcept {
+    settings_.gravity_m_per_s2 = gravity_m_per_s2;
+  }
+  void set_n_threads(int n_threads) noexcept { settings_.n_threads = n_threads; }
+  [[nodiscard]] double neighbour_skin_m() const noexcept { return settings_.neighbour_skin_m; }
+  [[nodiscard]] std::size_t n_list_builds() const noexcept { return n_list_builds_; }
+
+  /// safety x sqrt(m_min / k_max): the stiffest contact stiffness (pairs and walls, normal
+  /// or shear) against the lightest particle (a Hertz contact uses its tangent stiffness at
+  /// an overlap of 1 % of the smallest radius).  [s]
+  [[nodiscard]] double recommended_time_step_s(double safety) const;
+
+  /// Settling measure: mean unbalanced force over mean contact force (both over the last
+  /// step).  A bed in equilibrium tends to 0; +infinity when there is no contact.
+  [[nodiscard]] double settling_ratio() const;
+
+  /// Total kinetic energy per metre of depth (translation + rotation) [J/m], with the
+  /// half-step velocities of the leapfrog.
+  [[nodiscard]] double kinetic_energy_J_per_m() const;
+
+  /// Rebuilds the neighbour lists now (also reorders the particles if so set).
+  void rebuild_lists();
+
+ private:
+  void prepare_first_step();
+  [[nodiscard]] double wall_displacement_since_build_m() const;
+
+  DemSettings settings_;
+  std::vector<Material> materials_;
+  ContactParameterTable table_;
+  bool table_stale_ = true;
+  ParticleStore particles_;
+  std::vector<Wall> walls_;
+  std::vector<std::vector<Vec2>> wall_vertices_at_build_;
+  std::vector<Vec2> arc_centre_at_build_;
+  CellGrid grid_;
+  PairList pairs_;
+  WallContactList wall_contacts_;
+  bool lists_stale_ = true;
+  double max_displacement_m_ = 0.0;
+  double time_s_ = 0.0;
+  std::size_t n_list_builds_ = 0;
+};
+
+}  // namespace hgmf::dem

@@ -1,0 +1,197 @@
+#include "dem/neighbour_lists.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hgmf::dem {
+
+namespace {
+
+void resize_pair_payload(PairList& list) {
+  const std::size_t n = list.partner.size();
+  list.shear_N_per_m.assign(n, Vec2{});
+  list.force_N_per_m.assign(n, Vec2{});
+  list.normal_force_N_per_m.assign(n, 0.0);
+  list.torque_i_N.assign(n, 0.0);
+  list.torque_j_N.assign(n, 0.0);
+}
+
+void build_reverse_index(const std::size_t n_particles, PairList& list) {
+  list.reverse_offset.assign(n_particles + 1, 0);
+  for (const std::uint32_t j : list.partner) ++list.reverse_offset[j + 1];
+  for (std::size_t p = 0; p < n_particles; ++p) {
+    list.reverse_offset[p + 1] += list.reverse_offset[p];
+  }
+  list.reverse_entry.resize(list.partner.size());
+  std::vector<std::uint32_t> fill(list.reverse_offset.begin(), list.reverse_offset.end() - 1);
+  // Entries visited in increasing order, so each particle's reverse entries increase.
+  for (std::size_t e = 0; e < list.partner.size(); ++e) {
+    list.reverse_entry[fill[list.partner[e]]++] = static_cast<std::uint32_t>(e);
+  }
+}
+
+std::uint64_t pair_key(const ParticleId a, const ParticleId b) noexcept {
+  return (static_cast<std::uint64_t>(a) << 32U) | b;
+}
+
+}  // namespace
+
+void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const double skin_m,
+                     PairList& list) {
+  const std::size_t n = particles.size();
+  list.offset.assign(n + 1, 0);
+  list.partner.clear();
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 xi = particles.position_m[i];
+    const double reach_i = particles.radius_m[i] + skin_m;
+    const std::size_t cx = grid.cell_x(xi.x);
+    const std::size_t cy = grid.cell_y(xi.y);
+    candidates.clear();
+    for (std::size_t y = (cy > 0 ? cy - 1 : 0); y <= std::min(cy + 1, grid.n_y - 1); ++y) {
+      for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
+        const std::size_t cell = y * grid.n_x + x;
+        for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
+          const std::uint32_t j = grid.particles[k];
+          if (j <= i) continue;
+          const double reach = reach_i + particles.radius_m[j];
+          if (norm2(particles.position_m[j] - xi) < reach * reach) candidates.push_back(j);
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    list.partner.insert(list.partner.end(), candidates.begin(), candidates.end());
+    list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
+  }
+  resize_pair_payload(list);
+  build_reverse_index(n, list);
+}
+
+void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
+                     const std::span<const Wall> walls, const double skin_m,
+                     WallContactList& list) {
+  struct Candidate {
+    std::uint32_t particle, wall, segment;
+  };
+  std::vector<Candidate> found;
+  double max_radius = 0.0;
+  for (const double r : particles.radius_m) max_radius = std::max(max_radius, r);
+  const double reach_all = max_radius + skin_m;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    if (!wall.active) continue;
+    for (std::size_t s = 0; s < wall.n_segments(); ++s) {
+      const Box box = wall_segment_bounds(wall, s);
+      const std::size_t x0 = grid.cell_x(box.low.x - reach_all);
+      const std::size_t x1 = grid.cell_x(box.high.x + reach_all);
+      const std::size_t y0 = grid.cell_y(box.low.y - reach_all);
+      const std::size_t y1 = grid.cell_y(box.high.y + reach_all);
+      for (std::size_t y = y0; y <= y1; ++y) {
+        for (std::size_t x = x0; x <= x1; ++x) {
+          const std::size_t cell = y * grid.n_x + x;
+          for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
+            const std::uint32_t p = grid.particles[k];
+            const Vec2 centre = particles.position_m[p];
+            const WallPoint closest = wall_closest_point(wall, s, centre);
+            const double reach = particles.radius_m[p] + skin_m;
+            if (norm2(closest.point_m - centre) < reach * reach) {
+              found.push_back({p, static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(s)});
+            }
+          }
+        }
+      }
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.particle != b.particle) return a.particle < b.particle;
+    if (a.wall != b.wall) return a.wall < b.wall;
+    return a.segment < b.segment;
+  });
+  const std::size_t n = particles.size();
+  const std::size_t m = found.size();
+  list.offset.assign(n + 1, 0);
+  list.particle.resize(m);
+  list.wall.resize(m);
+  list.segment.resize(m);
+  for (std::size_t e = 0; e < m; ++e) {
+    list.particle[e] = found[e].particle;
+    list.wall[e] = found[e].wall;
+    list.segment[e] = found[e].segment;
+    ++list.offset[found[e].particle + 1];
+  }
+  for (std::size_t p = 0; p < n; ++p) list.offset[p + 1] += list.offset[p];
+  list.shear_N_per_m.assign(m, Vec2{});
+  list.force_N_per_m.assign(m, Vec2{});
+  list.normal_force_N_per_m.assign(m, 0.0);
+  list.torque_N.assign(m, 0.0);
+  list.contact_point_m.assign(m, Vec2{});
+  list.parameter.assign(m, 0.0);
+}
+
+void transfer_pair_history(const PairList& old_list, const std::span<const ParticleId> old_ids,
+                           const ParticleStore& particles, PairList& new_list) {
+  // Old springs keyed by (smaller id, larger id), oriented as the force on the smaller id.
+  struct Spring {
+    std::uint64_t key;
+    Vec2 shear;
+  };
+  std::vector<Spring> springs;
+  const std::size_t n_old = old_list.offset.empty() ? 0 : old_list.offset.size() - 1;
+  for (std::size_t i = 0; i < n_old; ++i) {
+    for (std::uint32_t e = old_list.offset[i]; e < old_list.offset[i + 1]; ++e) {
+      const Vec2 shear = old_list.shear_N_per_m[e];
+      if (shear == Vec2{}) continue;
+      const ParticleId a = old_ids[i];
+      const ParticleId b = old_ids[old_list.partner[e]];
+      springs.push_back(a < b ? Spring{pair_key(a, b), shear} : Spring{pair_key(b, a), -shear});
+    }
+  }
+  if (springs.empty()) return;
+  std::sort(springs.begin(), springs.end(),
+            [](const Spring& x, const Spring& y) { return x.key < y.key; });
+  for (std::size_t i = 0; i + 1 < new_list.offset.size(); ++i) {
+    for (std::uint32_t e = new_list.offset[i]; e < new_list.offset[i + 1]; ++e) {
+      const ParticleId a = particles.id[i];
+      const ParticleId b = particles.id[new_list.partner[e]];
+      const std::uint64_t key = a < b ? pair_key(a, b) : pair_key(b, a);
+      const auto found = std::lower_bound(
+          springs.begin(), springs.end(), key,
+          [](const Spring& spring, const std::uint64_t value) { return spring.key < value; });
+      if (found == springs.end() || found->key != key) continue;
+      new_list.shear_N_per_m[e] = a < b ? found->shear : -found->shear;
+    }
+  }
+}
+
+void transfer_wall_history(const WallContactList& old_list,
+                           const std::span<const ParticleId> old_ids,
+                           const ParticleStore& particles, WallContactList& new_list) {
+  struct Spring {
+    ParticleId id;
+    std::uint32_t wall, segment;
+    Vec2 shear;
+  };
+  const auto less = [](const Spring& a, const Spring& b) {
+    if (a.id != b.id) return a.id < b.id;
+    if (a.wall != b.wall) return a.wall < b.wall;
+    return a.segment < b.segment;
+  };
+  std::vector<Spring> springs;
+  for (std::size_t e = 0; e < old_list.n_entries(); ++e) {
+    if (old_list.shear_N_per_m[e] == Vec2{}) continue;
+    springs.push_back({old_ids[old_list.particle[e]], old_list.wall[e], old_list.segment[e],
+                       old_list.shear_N_per_m[e]});
+  }
+  if (springs.empty()) return;
+  std::sort(springs.begin(), springs.end(), less);
+  for (std::size_t e = 0; e < new_list.n_entries(); ++e) {
+    const Spring probe{particles.id[new_list.particle[e]], new_list.wall[e], new_list.segment[e],
+                       Vec2{}};
+    const auto found = std::lower_bound(springs.begin(), springs.end(), probe, less);
+    if (found != springs.end() && !less(probe, *found)) {
+      new_list.shear_N_per_m[e] = found->shear;
+    }
+  }
+}
+
+}  // namespace hgmf::dem

@@ -1,0 +1,54 @@
+#include "dem/particle_store.hpp"
+
+#include "core/check.hpp"
+
+namespace hgmf::dem {
+
+ParticleId ParticleStore::add(const Vec2 position, const double radius,
+                              const double density_kg_per_m3, const MaterialIndex material_index,
+                              const Vec2 velocity, const double spin) {
+  const auto new_id = static_cast<ParticleId>(size());
+  const double mass = disk_mass_kg_per_m(density_kg_per_m3, radius);
+  position_m.push_back(position);
+  velocity_m_per_s.push_back(velocity);
+  spin_rad_per_s.push_back(spin);
+  force_N_per_m.push_back({});
+  torque_N.push_back(0.0);
+  radius_m.push_back(radius);
+  mass_kg_per_m.push_back(mass);
+  inv_mass_m_per_kg.push_back(1.0 / mass);
+  inv_inertia.push_back(1.0 / disk_inertia_kg_m(mass, radius));
+  material.push_back(material_index);
+  id.push_back(new_id);
+  position_at_build_m.push_back(position);
+  index_of_id.push_back(new_id);
+  return new_id;
+}
+
+namespace {
+template <class T>
+void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old) {
+  std::vector<T> reordered(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) reordered[k] = values[new_to_old[k]];
+  values.swap(reordered);
+}
+}  // namespace
+
+void ParticleStore::permute(const std::span<const std::uint32_t> new_to_old) {
+  HGMF_ASSERT(new_to_old.size() == size());
+  apply_permutation(position_m, new_to_old);
+  apply_permutation(velocity_m_per_s, new_to_old);
+  apply_permutation(spin_rad_per_s, new_to_old);
+  apply_permutation(force_N_per_m, new_to_old);
+  apply_permutation(torque_N, new_to_old);
+  apply_permutation(radius_m, new_to_old);
+  apply_permutation(mass_kg_per_m, new_to_old);
+  apply_permutation(inv_mass_m_per_kg, new_to_old);
+  apply_permutation(inv_inertia, new_to_old);
+  apply_permutation(material, new_to_old);
+  apply_permutation(id, new_to_old);
+  apply_permutation(position_at_build_m, new_to_old);
+  for (std::size_t k = 0; k < size(); ++k) index_of_id[id[k]] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace hgmf::dem

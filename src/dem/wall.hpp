@@ -1,0 +1,95 @@
+#pragma once
+// Walls: rigid line segments, polylines and circular arcs, and deformable polylines whose
+// vertices are set from outside (the sheet in the coupled run).  A wall answers one query,
+// the closest point of one of its segments to a point with the wall's velocity there
+// (style R3); the contact law is the same as for particle pairs.  Every wall reports the
+// force the particles exert on it, per segment and per vertex.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "dem/material.hpp"
+#include "dem/narrow_phase.hpp"
+#include "dem/servo.hpp"
+
+namespace hgmf::dem {
+
+/// How a wall moves.
+enum class WallDrive {
+  fixed,     ///< does not move
+  velocity,  ///< rigid translation at Wall::velocity_m_per_s
+  servo,     ///< rigid translation at the servo speed (servo.hpp), along servo.direction
+  external,  ///< polyline whose vertex positions and velocities the caller sets each step
+};
+
+enum class WallShape { polyline, arc };
+
+/// The closest point of one wall segment to a point.
+struct WallPoint {
+  Vec2 point_m;
+  Vec2 velocity_m_per_s;
+  double parameter;  ///< along the segment (0 at its first vertex, 1 at its second)
+};
+
+struct Wall {
+  WallShape shape = WallShape::polyline;
+  std::vector<Vec2> vertices_m;               ///< polyline vertices (open chain)
+  std::vector<Vec2> vertex_velocity_m_per_s;  ///< polyline vertex velocities
+  Arc arc{};                                  ///< arc geometry (shape == arc)
+  WallMaterial material{};
+  WallDrive drive = WallDrive::fixed;
+  Vec2 velocity_m_per_s{};  ///< rigid-wall velocity (drive velocity; the servo writes it)
+  ServoControl servo{};
+  bool active = true;  ///< removed walls stay in the list (ids stay valid) but do nothing
+
+  // Results of the last step: forces the particles exert on the wall [N/m].
+  Vec2 force_N_per_m{};
+  std::vector<Vec2> segment_force_N_per_m;
+  std::vector<Vec2> vertex_force_N_per_m;  ///< each contact force split linearly between
+                                           ///< its segment's two vertices
+  std::size_t n_contacts = 0;
+
+  [[nodiscard]] std::size_t n_segments() const noexcept {
+    return shape == WallShape::arc ? 1 : (vertices_m.size() < 2 ? 0 : vertices_m.size() - 1);
+  }
+  /// Compressive force along the servo direction: -F . direction (the bed pushes back).
+  [[nodiscard]] double pushing_force_N_per_m(Vec2 direction) const noexcept {
+    return -dot(force_N_per_m, direction);
+  }
+  /// Length of the wall [m] (polyline length or arc length).
+  [[nodiscard]] double length_m() const noexcept;
+};
+
+/// A rigid line segment from a to b.  Contact is two-sided (a capsule of zero radius).
+[[nodiscard]] Wall make_segment_wall(Vec2 a_m, Vec2 b_m, const WallMaterial& material);
+/// A rigid (or, with drive = external, deformable) open polyline.
+[[nodiscard]] Wall make_polyline_wall(std::span<const Vec2> vertices_m,
+                                      const WallMaterial& material);
+/// A rigid circular arc.
+[[nodiscard]] Wall make_arc_wall(const Arc& arc, const WallMaterial& material);
+
+/// Closest point of segment `segment` of `wall` to `point`.
+[[nodiscard]] WallPoint wall_closest_point(const Wall& wall, std::size_t segment, Vec2 point);
+
+/// At a convex vertex of a polyline two segments meet the same closest point; only one of
+/// them may count it.  A contact at the start vertex of a segment belongs to the previous
+/// segment; one at the end vertex belongs to this segment unless the point projects into
+/// the next one (then the next segment's interior contact is the real one).
+[[nodiscard]] bool wall_segment_owns_contact(const Wall& wall, std::size_t segment, Vec2 point,
+                                             double parameter);
+
+/// Axis-aligned bounding box of a segment of a wall.
+struct Box {
+  Vec2 low;
+  Vec2 high;
+};
+[[nodiscard]] Box wall_segment_bounds(const Wall& wall, std::size_t segment);
+
+/// The servo and prescribed-velocity update, and the rigid motion over one step.
+/// measured forces are those of the previous step.
+void update_wall_velocity(Wall& wall);
+void advance_rigid_wall(Wall& wall, double time_step_s);
+
+}  // namespace hgmf::dem

@@ -1,0 +1,43 @@
+// Mixing of body parameters into contact parameters (spec section 2).
+#include <gtest/gtest.h>
+
+#include "dem/contact_parameters.hpp"
+#include "dem/material.hpp"
+
+namespace hgmf::dem {
+namespace {
+
+TEST(SeriesStiffness, TwoEqualBodiesGiveHalf) {
+  EXPECT_DOUBLE_EQ(series_stiffness(2.5e8, 2.5e8), 1.25e8);
+}
+
+TEST(SeriesStiffness, UnequalBodiesFollowInverseSum) {
+  // 1/k = 1/2e8 + 1/6e8 = 4/6e8 -> k = 1.5e8.
+  EXPECT_NEAR(series_stiffness(2e8, 6e8), 1.5e8, 1e-6);
+}
+
+TEST(ContactParameters, WallContactUsesSeriesStiffnessAndWallFriction) {
+  Material particle;
+  particle.normal_stiffness_N_per_m2 = 2e8;
+  particle.shear_stiffness_N_per_m2 = 1e8;
+  particle.friction = 0.5;
+  WallMaterial wall;
+  wall.normal_stiffness_N_per_m2 = 6e8;
+  wall.shear_stiffness_N_per_m2 = 1e8;
+  wall.friction = 0.1;
+  const LinearContactParams params = linear_wall_params(particle, wall, DampingParams{});
+  EXPECT_NEAR(params.normal_stiffness_N_per_m2, 1.5e8, 1e-6);
+  EXPECT_NEAR(params.shear_stiffness_N_per_m2, 5e7, 1e-6);
+  EXPECT_DOUBLE_EQ(params.friction, 0.1);
+}
+
+TEST(ContactParameters, PairFrictionIsTheSmaller) {
+  Material a;
+  a.friction = 0.3;
+  Material b;
+  b.friction = 0.15;
+  EXPECT_DOUBLE_EQ(linear_pair_params(a, b, DampingParams{}).friction, 0.15);
+}
+
+}  // namespace
+}  // namespace hgmf::dem

@@ -1,0 +1,64 @@
+// Results do not depend on the number of threads (style R6): a bed poured with friction,
+// damping, walls and many list rebuilds, run with 1 and with 2 threads, ends with every
+// particle's position, velocity and spin bit-identical.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "dem/dem_system.hpp"
+#include "dem/random.hpp"
+
+namespace hgmf::dem {
+namespace {
+
+struct State {
+  std::vector<Vec2> position, velocity;
+  std::vector<double> spin;
+};
+
+State run(const int n_threads) {
+  DemSettings settings;
+  settings.n_threads = n_threads;
+  settings.damping.normal_damping_ratio = 0.2;
+  settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: many contacts quickly
+  DemSystem system(settings);
+  const MaterialIndex m = system.add_material(Material{});
+  const double width = 6e-3;
+  system.add_wall(make_segment_wall({0, 0}, {width, 0}, WallMaterial{}));
+  system.add_wall(make_segment_wall({0, 0}, {0, 0.05}, WallMaterial{}));
+  system.add_wall(make_segment_wall({width, 0}, {width, 0.05}, WallMaterial{}));
+  Random random(5);
+  for (int row = 0; row < 20; ++row) {
+    for (int col = 0; col < 18; ++col) {
+      system.add_particle({1.7e-4 + 3.3e-4 * col + random.uniform(0, 2e-5), 2e-4 + 3.4e-4 * row},
+                          random.uniform(1.3e-4, 1.6e-4), m,
+                          {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
+    }
+  }
+  system.step(4000);
+  EXPECT_GT(system.n_list_builds(), 3U);
+  State state;
+  const ParticleStore& p = system.particles();
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t k = p.index_of_id[id];
+    state.position.push_back(p.position_m[k]);
+    state.velocity.push_back(p.velocity_m_per_s[k]);
+    state.spin.push_back(p.spin_rad_per_s[k]);
+  }
+  return state;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+  const State one = run(1);
+  const State two = run(2);
+  ASSERT_EQ(one.position.size(), two.position.size());
+  for (std::size_t k = 0; k < one.position.size(); ++k) {
+    // Exact comparison on purpose: the gather order is fixed, so no rounding may differ.
+    EXPECT_EQ(one.position[k], two.position[k]) << "particle " << k;
+    EXPECT_EQ(one.velocity[k], two.velocity[k]) << "particle " << k;
+    EXPECT_EQ(one.spin[k], two.spin[k]) << "particle " << k;
+  }
+}
+
+}  // namespace
+}  // namespace hgmf::dem
