@@ -176,7 +176,9 @@ double DemSystem::wall_displacement_since_build_m() const {
 void DemSystem::step(const std::size_t n_steps) {
   if (particles_.size() == 0) throw InputError("DemSystem::step: no particles");
   prepare_first_step();
-  const int threads = settings_.n_threads > 0 ? settings_.n_threads : omp_get_max_threads();
+  const int threads = particles_.size() < settings_.min_particles_for_threads ? 1
+                      : settings_.n_threads > 0                               ? settings_.n_threads
+                                                : omp_get_max_threads();
   const double dt = settings_.time_step_s;
   const double skin = settings_.neighbour_skin_m;
   for (std::size_t s = 0; s < n_steps; ++s) {

@@ -38,6 +38,10 @@ struct DemSettings {
   bool reorder_for_locality = true;
   /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
   int n_threads = 0;
+  /// Below this many particles a step runs on one thread: the cost of starting and joining
+  /// threads (three parallel loops a step) outweighs the work, the more so on a loaded
+  /// machine.  Results are the same either way.
+  std::size_t min_particles_for_threads = 2000;
 };
 
 class DemSystem {

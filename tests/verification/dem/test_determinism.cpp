@@ -19,6 +19,7 @@ struct State {
 State run(const int n_threads) {
   DemSettings settings;
   settings.n_threads = n_threads;
+  settings.min_particles_for_threads = 0;  // really use the threads on this small bed
   settings.damping.normal_damping_ratio = 0.2;
   settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: many contacts quickly
   DemSystem system(settings);
