@@ -6,6 +6,8 @@ hgmf_add_module(dem
     wall.cpp
     contact_parameters.cpp
     force_stage.cpp
-    integrator.cpp
     dem_system.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
+# No fused multiply-add contraction: the one-thread scatter and the many-thread gather
+# must round identically (determinism across thread counts, style R6).
+target_compile_options(hgmf_dem PRIVATE -ffp-contract=off -fno-math-errno)

@@ -18,7 +18,14 @@ namespace hgmf::dem {
                                                           const Vec2 unit_normal) noexcept {
   const double old_length2 = norm2(shear_N_per_m);
   if (old_length2 == 0.0) return shear_N_per_m;
-  const Vec2 projected = shear_N_per_m - dot(shear_N_per_m, unit_normal) * unit_normal;
+  const double normal_part = dot(shear_N_per_m, unit_normal);
+  const Vec2 projected = shear_N_per_m - normal_part * unit_normal;
+  // The rescale factor is 1 / sqrt(1 - q) with q = sin^2 of the angle the contact turned.
+  // Per time step q is tiny (1e-12 in quasi-static runs), and the series
+  // 1 + q/2 + 3q^2/8 + 5q^3/16 is exact to rounding for q < 1e-4 (the next term,
+  // 35q^4/128 < 3e-17); it saves a square root in the hottest loop.
+  const double q = normal_part * normal_part / old_length2;
+  if (q < 1e-4) return projected * (1.0 + q * (0.5 + q * (0.375 + q * 0.3125)));
   const double new_length2 = norm2(projected);
   if (new_length2 == 0.0) return {};
   return projected * std::sqrt(old_length2 / new_length2);

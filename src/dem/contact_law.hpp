@@ -18,11 +18,14 @@ namespace hgmf::dem {
 
 /// What a contact law needs to know about one contact at one time step.
 struct ContactKinematics {
-  double overlap_m = 0.0;                ///< [m], > 0 while touching
-  Vec2 normal{};                         ///< unit vector from i towards j
-  double approach_speed_m_per_s = 0.0;   ///< [m/s] (v_i - v_j) . n at the contact, > 0 closing
-  Vec2 tangential_velocity_m_per_s{};    ///< [m/s] tangential part of v_i - v_j at the contact
-  double effective_mass_kg_per_m = 0.0;  ///< [kg/m] m_i m_j / (m_i + m_j); m_i against a wall
+  double overlap_m = 0.0;               ///< [m], > 0 while touching
+  Vec2 normal{};                        ///< unit vector from i towards j
+  double approach_speed_m_per_s = 0.0;  ///< [m/s] (v_i - v_j) . n at the contact, > 0 closing
+  Vec2 tangential_velocity_m_per_s{};   ///< [m/s] tangential part of v_i - v_j at the contact
+  /// sqrt of the effective mass m_i m_j / (m_i + m_j) (m_i against a wall) [sqrt(kg/m)]:
+  /// the dashpots need only its root, c = 2 zeta sqrt(k) sqrt(m), and it is fixed per pair,
+  /// so the neighbour list keeps it per entry.
+  double sqrt_effective_mass = 0.0;
   /// [N/m] stored shear spring force on i, already turned into the current tangent line
   /// (contact_history.hpp does that turn, before the law is called).
   Vec2 shear_force_N_per_m{};
@@ -59,18 +62,38 @@ struct CappedShear {
   return {trial_shear_N_per_m * scale, true};
 }
 
+/// The linear law's parameters with the dashpot factors 2 zeta sqrt(k) worked out once per
+/// material pair (the contact loop then needs no square root for them).
+struct PreparedLinearContact {
+  double normal_stiffness_N_per_m2 = 0.0;
+  double shear_stiffness_N_per_m2 = 0.0;
+  double friction = 0.0;
+  double normal_dashpot_factor = 0.0;  ///< 2 zeta_n sqrt(kn): c_n = factor sqrt(m_eff)
+  double shear_dashpot_factor = 0.0;   ///< 2 zeta_s sqrt(ks)
+  bool dashpot_tension_cutoff = true;
+};
+
+[[nodiscard]] inline PreparedLinearContact prepare_linear_contact(
+    const LinearContactParams& params) noexcept {
+  return {params.normal_stiffness_N_per_m2,
+          params.shear_stiffness_N_per_m2,
+          params.friction,
+          2.0 * params.normal_damping_ratio * std::sqrt(params.normal_stiffness_N_per_m2),
+          2.0 * params.shear_damping_ratio * std::sqrt(params.shear_stiffness_N_per_m2),
+          params.dashpot_tension_cutoff};
+}
+
 /// PFC linear contact model (Cundall & Strack 1979; Itasca PFC "linear model"):
-///   Fn = kn delta (never tensile) + normal dashpot,
+///   Fn = kn delta (never tensile) + normal dashpot c_n v_n,  c_n = 2 zeta_n sqrt(m_eff kn),
 ///   Fs <- Fs - ks (v_t dt)   (incremental shear spring),  |Fs| <= mu kn delta (sliding),
-///   shear dashpot only while not sliding (PFC dashpot mode).
-[[nodiscard]] inline ContactResult linear_pfc_contact(const LinearContactParams& params,
+///   shear dashpot -c_s v_t only while not sliding (PFC dashpot mode).
+[[nodiscard]] inline ContactResult linear_pfc_contact(const PreparedLinearContact& params,
                                                       const ContactKinematics& state) noexcept {
   const double spring_normal = params.normal_stiffness_N_per_m2 * state.overlap_m;
   double normal = spring_normal;
-  if (params.normal_damping_ratio > 0.0) {
-    normal += dashpot_coefficient(params.normal_damping_ratio, state.effective_mass_kg_per_m,
-                                  params.normal_stiffness_N_per_m2) *
-              state.approach_speed_m_per_s;
+  if (params.normal_dashpot_factor > 0.0) {
+    normal +=
+        params.normal_dashpot_factor * state.sqrt_effective_mass * state.approach_speed_m_per_s;
     if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
   }
   const Vec2 trial = state.shear_force_N_per_m - params.shear_stiffness_N_per_m2 *
@@ -78,13 +101,18 @@ struct CappedShear {
                                                      state.tangential_velocity_m_per_s;
   const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
   Vec2 shear_total = shear.force_N_per_m;
-  if (params.shear_damping_ratio > 0.0 && !shear.sliding) {
-    shear_total -= dashpot_coefficient(params.shear_damping_ratio, state.effective_mass_kg_per_m,
-                                       params.shear_stiffness_N_per_m2) *
+  if (params.shear_dashpot_factor > 0.0 && !shear.sliding) {
+    shear_total -= (params.shear_dashpot_factor * state.sqrt_effective_mass) *
                    state.tangential_velocity_m_per_s;
   }
   return {shear_total - normal * state.normal, shear.force_N_per_m, std::max(normal, 0.0),
           shear.sliding};
+}
+
+/// The same law from the plain parameters (tests, one-off uses).
+[[nodiscard]] inline ContactResult linear_pfc_contact(const LinearContactParams& params,
+                                                      const ContactKinematics& state) noexcept {
+  return linear_pfc_contact(prepare_linear_contact(params), state);
 }
 
 /// Parameters of the Hertz-Mindlin option for one contact.  2D convention of PFC2D: a disk
@@ -112,9 +140,8 @@ struct HertzMindlinParams {
   const double shear_stiffness = 8.0 * params.effective_shear_modulus_Pa * contact_half_width;
   double normal = spring_normal;
   if (params.normal_damping_ratio > 0.0) {
-    normal += dashpot_coefficient(params.normal_damping_ratio, state.effective_mass_kg_per_m,
-                                  normal_tangent_stiffness) *
-              state.approach_speed_m_per_s;
+    normal += 2.0 * params.normal_damping_ratio * std::sqrt(normal_tangent_stiffness) *
+              state.sqrt_effective_mass * state.approach_speed_m_per_s;
     if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
   }
   const Vec2 trial = state.shear_force_N_per_m -
@@ -122,8 +149,8 @@ struct HertzMindlinParams {
   const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
   Vec2 shear_total = shear.force_N_per_m;
   if (params.shear_damping_ratio > 0.0 && !shear.sliding) {
-    shear_total -= dashpot_coefficient(params.shear_damping_ratio, state.effective_mass_kg_per_m,
-                                       shear_stiffness) *
+    shear_total -= (2.0 * params.shear_damping_ratio * std::sqrt(shear_stiffness) *
+                    state.sqrt_effective_mass) *
                    state.tangential_velocity_m_per_s;
   }
   return {shear_total - normal * state.normal, shear.force_N_per_m, std::max(normal, 0.0),

@@ -57,7 +57,7 @@ ContactParameterTable make_contact_parameter_table(const std::span<const Materia
   table.damping = damping;
   for (const Material& a : materials) {
     for (const Material& b : materials) {
-      table.linear.push_back(linear_pair_params(a, b, damping));
+      table.linear.push_back(prepare_linear_contact(linear_pair_params(a, b, damping)));
       table.hertz.push_back(hertz_pair_params(a, b, damping));
     }
   }

@@ -16,11 +16,11 @@ struct ContactParameterTable {
   std::size_t n_materials = 0;
   std::vector<Material> materials;
   DampingParams damping{};
-  std::vector<LinearContactParams> linear;  ///< n_materials^2, row-major
-  std::vector<HertzMindlinParams> hertz;    ///< n_materials^2, effective radius left 0
+  std::vector<PreparedLinearContact> linear;  ///< n_materials^2, row-major
+  std::vector<HertzMindlinParams> hertz;      ///< n_materials^2, effective radius left 0
 
-  [[nodiscard]] const LinearContactParams& linear_pair(const std::size_t a,
-                                                       const std::size_t b) const noexcept {
+  [[nodiscard]] const PreparedLinearContact& linear_pair(const std::size_t a,
+                                                         const std::size_t b) const noexcept {
     return linear[a * n_materials + b];
   }
   [[nodiscard]] const HertzMindlinParams& hertz_pair(const std::size_t a,

@@ -7,7 +7,6 @@
 
 #include "core/errors.hpp"
 #include "dem/force_stage.hpp"
-#include "dem/integrator.hpp"
 
 namespace hgmf::dem {
 
@@ -194,12 +193,12 @@ void DemSystem::step(const std::size_t n_steps) {
     for (Wall& w : walls_) {
       if (w.active) update_wall_velocity(w);
     }
-    compute_pair_forces(settings_.contact_model, table_, particles_, dt, threads, pairs_);
     compute_wall_forces(settings_.contact_model, table_, particles_, dt, threads, walls_,
                         wall_contacts_);
-    const double max_displacement2 =
-        integrate_particles(particles_, pairs_, wall_contacts_, settings_.gravity_m_per_s2,
-                            settings_.damping.local_damping, dt, threads);
+    const double max_displacement2 = compute_pair_forces_and_integrate(
+        settings_.contact_model, table_,
+        {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads, particles_,
+        pairs_, wall_contacts_);
     max_displacement_m_ = std::sqrt(max_displacement2);
     for (Wall& w : walls_) {
       if (w.active) advance_rigid_wall(w, dt);

@@ -1,5 +1,7 @@
 #include "dem/force_stage.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,7 +20,8 @@ struct LinearKernel {
   }
   ContactResult wall(const std::size_t mi, double /*radius*/, const WallMaterial& wall_material,
                      const ContactKinematics& state) const noexcept {
-    return linear_pfc_contact(linear_wall_params(table.materials[mi], wall_material, table.damping),
+    return linear_pfc_contact(prepare_linear_contact(linear_wall_params(
+                                  table.materials[mi], wall_material, table.damping)),
                               state);
   }
 };
@@ -38,68 +41,186 @@ struct HertzKernel {
   }
 };
 
+// Raw views of the arrays the pair loop streams through (hoisted out of the loops).
+struct PairArrays {
+  Vec2* position;
+  Vec2* velocity;
+  double* spin;
+  Vec2* net_force;
+  double* net_torque;
+  const double* radius;
+  const double* mass;
+  const double* inv_mass;
+  const double* inv_inertia;
+  const MaterialIndex* material;
+  const Vec2* at_build;
+  const std::uint32_t* offset;
+  const std::uint32_t* partner;
+  const std::uint32_t* reverse_offset;
+  const std::uint32_t* reverse_entry;
+  const double* sqrt_mass;
+  Vec2* shear;
+  Vec2* force;
+  double* normal_force;
+  double* torque_i;
+  double* torque_j;
+  const std::uint32_t* wall_offset;
+  const Vec2* wall_force;
+  const double* wall_torque;
+};
+
+// The moving particle i of a pair evaluation, loaded once per particle.
+struct FirstBody {
+  Vec2 position;
+  Vec2 velocity;
+  double spin;
+  double radius;
+  MaterialIndex material;
+};
+
+struct PairContribution {
+  Vec2 force_on_i;
+  double torque_i;
+  double torque_j;
+};
+
+// Evaluates one pair entry: geometry, kinematics, the law, the history update.  Returns
+// false when the disks do not touch (the entry is then cleared).
 template <class Kernel>
-void pair_loop(const Kernel kernel, const ParticleStore& particles, const double time_step_s,
-               const int n_threads, PairList& list) {
+inline bool evaluate_pair(const Kernel& kernel, const PairArrays& a, const double time_step_s,
+                          const FirstBody& body, const std::uint32_t e, PairContribution& out) {
+  const std::uint32_t j = a.partner[e];
+  const double rj = a.radius[j];
+  const Vec2 offset_ij = a.position[j] - body.position;
+  const double reach = body.radius + rj;
+  const double distance2 = norm2(offset_ij);
+  if (distance2 >= reach * reach) {
+    a.shear[e] = Vec2{};  // contact lost: its history ends
+    a.force[e] = Vec2{};
+    a.normal_force[e] = 0.0;
+    return false;
+  }
+  const double distance = std::sqrt(distance2);
+  const Vec2 normal = offset_ij * (1.0 / distance);
+  const double overlap = reach - distance;
+  // Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
+  const double arm_i = body.radius - 0.5 * overlap;
+  const double arm_j = rj - 0.5 * overlap;
+  const Vec2 relative =
+      body.velocity - a.velocity[j] + (body.spin * arm_i + a.spin[j] * arm_j) * perp(normal);
+  const double approach = dot(relative, normal);
+  const ContactKinematics state{overlap,        normal,
+                                approach,       relative - approach * normal,
+                                a.sqrt_mass[e], rotate_shear_into_tangent_plane(a.shear[e], normal),
+                                time_step_s};
+  const ContactResult result = kernel.pair(body.material, a.material[j], body.radius, rj, state);
+  a.shear[e] = result.shear_force_N_per_m;
+  a.force[e] = result.force_on_i_N_per_m;
+  a.normal_force[e] = result.normal_force_N_per_m;
+  const double lever = cross(normal, result.force_on_i_N_per_m);
+  out = {result.force_on_i_N_per_m, arm_i * lever, arm_j * lever};
+  return true;
+}
+
+template <class Kernel>
+double pair_loop_and_integrate(const Kernel kernel, const IntegrationParams& integration,
+                               const int n_threads, ParticleStore& particles, PairList& list,
+                               const WallContactList& wall_contacts) {
   const std::size_t n = particles.size();
-  const Vec2* const position = particles.position_m.data();
-  const Vec2* const velocity = particles.velocity_m_per_s.data();
-  const double* const spin = particles.spin_rad_per_s.data();
-  const double* const radius = particles.radius_m.data();
-  const double* const mass = particles.mass_kg_per_m.data();
-  const MaterialIndex* const material = particles.material.data();
-  const std::uint32_t* const offset = list.offset.data();
-  const std::uint32_t* const partner = list.partner.data();
-  Vec2* const shear = list.shear_N_per_m.data();
-  Vec2* const force = list.force_N_per_m.data();
-  double* const normal_force = list.normal_force_N_per_m.data();
-  double* const torque_i = list.torque_i_N.data();
-  double* const torque_j = list.torque_j_N.data();
-#pragma omp parallel for schedule(static) num_threads(n_threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 xi = position[i];
-    const Vec2 vi = velocity[i];
-    const double wi = spin[i];
-    const double ri = radius[i];
-    for (std::uint32_t e = offset[i]; e < offset[i + 1]; ++e) {
-      const std::uint32_t j = partner[e];
-      const Vec2 offset_ij = position[j] - xi;
-      const double reach = ri + radius[j];
-      const double distance2 = norm2(offset_ij);
-      if (distance2 >= reach * reach) {
-        shear[e] = Vec2{};  // contact lost: its history ends
-        force[e] = Vec2{};
-        normal_force[e] = 0.0;
-        torque_i[e] = 0.0;
-        torque_j[e] = 0.0;
-        continue;
+  const PairArrays a{particles.position_m.data(),
+                     particles.velocity_m_per_s.data(),
+                     particles.spin_rad_per_s.data(),
+                     particles.force_N_per_m.data(),
+                     particles.torque_N.data(),
+                     particles.radius_m.data(),
+                     particles.mass_kg_per_m.data(),
+                     particles.inv_mass_m_per_kg.data(),
+                     particles.inv_inertia.data(),
+                     particles.material.data(),
+                     particles.position_at_build_m.data(),
+                     list.offset.data(),
+                     list.partner.data(),
+                     list.reverse_offset.data(),
+                     list.reverse_entry.data(),
+                     list.sqrt_effective_mass.data(),
+                     list.shear_N_per_m.data(),
+                     list.force_N_per_m.data(),
+                     list.normal_force_N_per_m.data(),
+                     list.torque_i_N.data(),
+                     list.torque_j_N.data(),
+                     wall_contacts.offset.data(),
+                     wall_contacts.force_N_per_m.data(),
+                     wall_contacts.torque_N.data()};
+  const double dt = integration.time_step_s;
+  double max_displacement2 = 0.0;
+#pragma omp parallel num_threads(n_threads) reduction(max : max_displacement2)
+  {
+    const auto n_blocks = static_cast<std::size_t>(omp_get_num_threads());
+    const auto block = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = block * n / n_blocks;
+    const std::size_t end = (block + 1) * n / n_blocks;
+    PairContribution contribution{};
+    if (n_blocks > 1) {
+      // Phase A: contacts reaching into a later block.
+      for (std::size_t i = begin; i < end; ++i) {
+        const FirstBody body{a.position[i], a.velocity[i], a.spin[i], a.radius[i], a.material[i]};
+        for (std::uint32_t e = a.offset[i]; e < a.offset[i + 1]; ++e) {
+          if (a.partner[e] < end) continue;
+          if (!evaluate_pair(kernel, a, dt, body, e, contribution)) contribution = {};
+          a.torque_i[e] = contribution.torque_i;
+          a.torque_j[e] = contribution.torque_j;
+        }
       }
-      const double distance = std::sqrt(distance2);
-      const Vec2 normal = offset_ij / distance;
-      const double overlap = reach - distance;
-      // Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
-      const double arm_i = ri - 0.5 * overlap;
-      const double arm_j = radius[j] - 0.5 * overlap;
-      const Vec2 relative = vi - velocity[j] + (wi * arm_i + spin[j] * arm_j) * perp(normal);
-      const double approach = dot(relative, normal);
-      const double mi = mass[i];
-      const double mj = mass[j];
-      const ContactKinematics state{overlap,
-                                    normal,
-                                    approach,
-                                    relative - approach * normal,
-                                    mi * mj / (mi + mj),
-                                    rotate_shear_into_tangent_plane(shear[e], normal),
-                                    time_step_s};
-      const ContactResult result = kernel.pair(material[i], material[j], ri, radius[j], state);
-      shear[e] = result.shear_force_N_per_m;
-      force[e] = result.force_on_i_N_per_m;
-      normal_force[e] = result.normal_force_N_per_m;
-      const double lever = cross(normal, result.force_on_i_N_per_m);
-      torque_i[e] = arm_i * lever;
-      torque_j[e] = arm_j * lever;
+#pragma omp barrier
+    }
+    // Phase B.  Start: gravity, then what earlier blocks sent (the first reverse entries).
+    const std::uint32_t first_entry_of_block = a.offset[begin];
+    for (std::size_t p = begin; p < end; ++p) {
+      Vec2 force = a.mass[p] * integration.gravity_m_per_s2;
+      double torque = 0.0;
+      for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
+        const std::uint32_t e = a.reverse_entry[k];
+        if (e >= first_entry_of_block) break;  // entries of this block come later
+        force -= a.force[e];
+        torque += a.torque_j[e];
+      }
+      a.net_force[p] = force;
+      a.net_torque[p] = torque;
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      const FirstBody body{a.position[i], a.velocity[i], a.spin[i], a.radius[i], a.material[i]};
+      Vec2 force_i = a.net_force[i];
+      double torque_i = a.net_torque[i];
+      for (std::uint32_t e = a.offset[i]; e < a.offset[i + 1]; ++e) {
+        const std::uint32_t j = a.partner[e];
+        if (j >= end) {  // evaluated in phase A
+          force_i += a.force[e];
+          torque_i += a.torque_i[e];
+          continue;
+        }
+        if (!evaluate_pair(kernel, a, dt, body, e, contribution)) continue;
+        force_i += contribution.force_on_i;
+        torque_i += contribution.torque_i;
+        a.net_force[j] -= contribution.force_on_i;
+        a.net_torque[j] += contribution.torque_j;
+      }
+      for (std::uint32_t e = a.wall_offset[i]; e < a.wall_offset[i + 1]; ++e) {
+        force_i += a.wall_force[e];
+        torque_i += a.wall_torque[e];
+      }
+      a.net_force[i] = force_i;
+      a.net_torque[i] = torque_i;
+      // Particle i is complete and nothing later in this block reads it: integrate it.
+      const ParticleMotion moved =
+          advance_particle(integration, {body.position, body.velocity, body.spin}, force_i,
+                           torque_i, a.inv_mass[i], a.inv_inertia[i]);
+      a.position[i] = moved.position_m;
+      a.velocity[i] = moved.velocity_m_per_s;
+      a.spin[i] = moved.spin_rad_per_s;
+      max_displacement2 = std::max(max_displacement2, norm2(moved.position_m - a.at_build[i]));
     }
   }
+  return max_displacement2;
 }
 
 template <class Kernel>
@@ -134,7 +255,7 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles, const double
                                   normal,
                                   approach,
                                   relative - approach * normal,
-                                  particles.mass_kg_per_m[p],
+                                  std::sqrt(particles.mass_kg_per_m[p]),
                                   rotate_shear_into_tangent_plane(list.shear_N_per_m[e], normal),
                                   time_step_s};
     const ContactResult result = kernel.wall(particles.material[p], radius, wall.material, state);
@@ -169,16 +290,20 @@ void accumulate_wall_results(const WallContactList& list, const std::span<Wall> 
 
 }  // namespace
 
-void compute_pair_forces(const ContactModel& model, const ContactParameterTable& table,
-                         const ParticleStore& particles, const double time_step_s,
-                         const int n_threads, PairList& list) {
-  std::visit(
+double compute_pair_forces_and_integrate(const ContactModel& model,
+                                         const ContactParameterTable& table,
+                                         const IntegrationParams& integration, const int n_threads,
+                                         ParticleStore& particles, PairList& pairs,
+                                         const WallContactList& wall_contacts) {
+  return std::visit(
       [&](const auto& chosen) {
         using Chosen = std::decay_t<decltype(chosen)>;
         if constexpr (std::is_same_v<Chosen, LinearModel>) {
-          pair_loop(LinearKernel{table}, particles, time_step_s, n_threads, list);
+          return pair_loop_and_integrate(LinearKernel{table}, integration, n_threads, particles,
+                                         pairs, wall_contacts);
         } else {
-          pair_loop(HertzKernel{table}, particles, time_step_s, n_threads, list);
+          return pair_loop_and_integrate(HertzKernel{table}, integration, n_threads, particles,
+                                         pairs, wall_contacts);
         }
       },
       model);

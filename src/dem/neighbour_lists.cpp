@@ -64,6 +64,14 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
     list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
   }
   resize_pair_payload(list);
+  list.sqrt_effective_mass.resize(list.partner.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double mi = particles.mass_kg_per_m[i];
+    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
+      const double mj = particles.mass_kg_per_m[list.partner[e]];
+      list.sqrt_effective_mass[e] = std::sqrt(mi * mj / (mi + mj));
+    }
+  }
   build_reverse_index(n, list);
 }
 

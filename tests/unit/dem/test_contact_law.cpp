@@ -14,7 +14,7 @@ ContactKinematics touching(const double overlap) {
   ContactKinematics state;
   state.overlap_m = overlap;
   state.normal = {1.0, 0.0};
-  state.effective_mass_kg_per_m = 1e-4;
+  state.sqrt_effective_mass = 1e-2;  // m_eff = 1e-4 kg/m
   state.time_step_s = 1e-7;
   return state;
 }

@@ -15,8 +15,8 @@ namespace {
 TEST(ShearRotation, RigidlyRolledContactKeepsItsForce) {
   const LinearContactParams params{1.25e8, 5e7, 0.5, 0.0, 0.0, true};
   ContactKinematics state;
-  state.overlap_m = 4e-6;  // Fn = 500 N/m, cap 250 N/m
-  state.effective_mass_kg_per_m = 1e-4;
+  state.overlap_m = 4e-6;            // Fn = 500 N/m, cap 250 N/m
+  state.sqrt_effective_mass = 1e-2;  // m_eff = 1e-4 kg/m
   state.time_step_s = 1e-7;
   state.normal = {1.0, 0.0};
   Vec2 shear{0.0, 120.0};

@@ -1,0 +1,274 @@
+// The DEM reference bench (bench/README.md, interface.md):
+//   build/bench/dem_bench [--threads N] [--steps K] [--lammps-data FILE]
+// 28,800 disks (0.2925 / 0.3125 / 0.35 mm, 1:2:1, 2600 kg/m^3) packed dense in a 60 mm wide
+// box about 44 mm high; contact kn 2.5e8 N/m, ks 1e8 N/m (per metre of depth: the body
+// values are twice that, two bodies in series), friction 0.15, normal viscous damping
+// ratio 0.2, gravity, the top wall moving down at 0.01 m/s, dt = 1.6e-7 s.  Prints the
+// bed's figures, the particle-steps per second and the peak memory per particle; the last
+// line is `particle_steps_per_s <value>`.  Without --threads it measures 1 and 2 threads.
+// --lammps-data writes the initial state as a LAMMPS data file (bench/lammps/run.sh).
+#include <fmt/core.h>
+#include <sys/resource.h>
+
+#include <time.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/constants.hpp"
+#include "dem/dem_system.hpp"
+#include "reference_bed.hpp"
+
+namespace {
+
+using namespace hgmf;
+using namespace hgmf::dem;
+
+constexpr double contact_normal_stiffness = 2.5e8;  // [N/m per m depth]
+constexpr double contact_shear_stiffness = 1e8;
+constexpr double friction = 0.15;
+constexpr double density = 2600.0;
+constexpr double damping_ratio = 0.2;
+constexpr double time_step = 1.6e-7;
+constexpr double skin = 5e-5;  // [m], 0.16 of the mean diameter; LAMMPS gets the same
+constexpr double top_speed = 0.01;
+
+double peak_rss_kB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss);
+}
+
+void write_lammps_data(const std::string& path, const bench::ReferenceBed& bed,
+                       const bench::ReferenceBedParams& params) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) {
+    fmt::print(stderr, "cannot write {}\n", path);
+    std::exit(2);
+  }
+  fmt::print(file, "hgmf dem_bench reference bed (SI units, 2D, per metre of depth)\n\n");
+  fmt::print(file, "{} atoms\n1 atom types\n\n", bed.centres_m.size());
+  // A little room outside the walls; z is the periodic unit slab of a 2D run.
+  fmt::print(file, "{:.10g} {:.10g} xlo xhi\n", -1e-3, params.width_m + 1e-3);
+  fmt::print(file, "{:.10g} {:.10g} ylo yhi\n", -1e-3, params.height_m + 2e-3);
+  fmt::print(file, "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n");
+  for (std::size_t k = 0; k < bed.centres_m.size(); ++k) {
+    // id type diameter density x y z; the density is reset by `set density/disc`.
+    fmt::print(file, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", k + 1, 2.0 * bed.radii_m[k],
+               density, bed.centres_m[k].x, bed.centres_m[k].y);
+  }
+  std::fclose(file);
+}
+
+/// The bench system: the reference bed in its box, the top wall moving down.
+struct BenchSystem {
+  DemSystem system;
+  WallId top;
+};
+
+BenchSystem make_system(const bench::ReferenceBed& bed, const bench::ReferenceBedParams& params,
+                        const double particle_friction, const DampingParams& damping) {
+  DemSettings settings;
+  settings.damping = damping;
+  settings.time_step_s = time_step;
+  settings.neighbour_skin_m = skin;
+  BenchSystem bench_system{DemSystem(settings), 0};
+  DemSystem& system = bench_system.system;
+  Material material;
+  material.normal_stiffness_N_per_m2 = 2.0 * contact_normal_stiffness;  // two in series
+  material.shear_stiffness_N_per_m2 = 2.0 * contact_shear_stiffness;
+  material.friction = particle_friction;
+  material.density_kg_per_m3 = density;
+  const MaterialIndex m = system.add_material(material);
+  WallMaterial wall_material;
+  wall_material.normal_stiffness_N_per_m2 = 2.0 * contact_normal_stiffness;
+  wall_material.shear_stiffness_N_per_m2 = 2.0 * contact_shear_stiffness;
+  wall_material.friction = particle_friction;
+  const double w = params.width_m;
+  const double h = params.height_m;
+  system.add_wall(make_segment_wall({-1e-3, 0.0}, {w + 1e-3, 0.0}, wall_material));
+  system.add_wall(make_segment_wall({0.0, -1e-3}, {0.0, h + 1e-3}, wall_material));
+  system.add_wall(make_segment_wall({w, -1e-3}, {w, h + 1e-3}, wall_material));
+  bench_system.top = system.add_wall(make_segment_wall({-1e-3, h}, {w + 1e-3, h}, wall_material));
+  for (std::size_t k = 0; k < bed.centres_m.size(); ++k) {
+    system.add_particle(bed.centres_m[k], bed.radii_m[k], m);
+  }
+  return bench_system;
+}
+
+/// The geometric packing is jammed but not in force balance.  Let it find its balance in
+/// the closed box, frictionless (so no shear history is left that LAMMPS could not be
+/// handed) and with PFC local damping, until the settling ratio is below 1e-3; the bench
+/// then starts from these positions at rest in both codes.  Returns the steps taken.
+std::size_t relax_bed(bench::ReferenceBed& bed, const bench::ReferenceBedParams& params,
+                      const int n_threads) {
+  BenchSystem relaxing =
+      make_system(bed, params, 0.0, DampingParams{0.7, damping_ratio, 0.0, false});
+  relaxing.system.set_n_threads(n_threads);
+  relaxing.system.set_gravity({});
+  std::size_t steps = 0;
+  const std::size_t chunk = 200;
+  do {
+    relaxing.system.step(chunk);
+    steps += chunk;
+  } while (relaxing.system.settling_ratio() > 1e-3 && steps < 20000);
+  const ParticleStore& p = relaxing.system.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) bed.centres_m[p.id[k]] = p.position_m[k];
+  return steps;
+}
+
+/// The relaxed bed takes a minute to make; it is kept in a cache file beside the
+/// executable, tagged with the parameters it was made from (it is deterministic, so the
+/// cache only saves time).
+std::string cache_tag(const bench::ReferenceBedParams& params) {
+  return fmt::format("hgmf-dem-bench-bed v1 {} {:.17g} {:.17g} {} {}", params.n_particles,
+                     params.width_m, params.height_m, params.seed, params.n_sweeps);
+}
+
+bool read_cached_bed(const std::string& path, const bench::ReferenceBedParams& params,
+                     bench::ReferenceBed& bed) {
+  std::FILE* file = std::fopen(path.c_str(), "r");
+  if (file == nullptr) return false;
+  char line[256] = {};
+  const bool tag_ok = std::fgets(line, sizeof line, file) != nullptr &&
+                      std::string(line) == cache_tag(params) + "\n";
+  bool ok = tag_ok;
+  for (std::size_t k = 0; ok && k < bed.centres_m.size(); ++k) {
+    ok = std::fscanf(file, "%lf %lf %lf", &bed.centres_m[k].x, &bed.centres_m[k].y,
+                     &bed.radii_m[k]) == 3;
+  }
+  std::fclose(file);
+  return ok;
+}
+
+void write_cached_bed(const std::string& path, const bench::ReferenceBedParams& params,
+                      const bench::ReferenceBed& bed) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) return;
+  fmt::print(file, "{}\n", cache_tag(params));
+  for (std::size_t k = 0; k < bed.centres_m.size(); ++k) {
+    fmt::print(file, "{:.17g} {:.17g} {:.17g}\n", bed.centres_m[k].x, bed.centres_m[k].y,
+               bed.radii_m[k]);
+  }
+  std::fclose(file);
+}
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+double time_steps(DemSystem& system, const int n_threads, const std::size_t n_steps) {
+  system.set_n_threads(n_threads);
+  system.step(1);  // untimed: thread start-up
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  system.step(n_steps);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  const double cpu = process_cpu_seconds() - cpu_start;
+  const double particle_steps =
+      static_cast<double>(system.particles().size()) * static_cast<double>(n_steps);
+  // CPU time shows how much of the wall time the machine's load took away.
+  fmt::print("threads {}: wall {:.3f} s, cpu {:.3f} s ({:.4g} particle-steps per cpu-second)\n",
+             n_threads, elapsed.count(), cpu, particle_steps / cpu);
+  return particle_steps / elapsed.count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int threads = 0;
+  std::size_t steps = 2000;
+  std::string lammps_data;
+  for (int k = 1; k < argc; ++k) {
+    const std::string argument = argv[k];
+    if (argument == "--threads" && k + 1 < argc) {
+      threads = std::atoi(argv[++k]);
+    } else if (argument == "--steps" && k + 1 < argc) {
+      steps = static_cast<std::size_t>(std::atol(argv[++k]));
+    } else if (argument == "--lammps-data" && k + 1 < argc) {
+      lammps_data = argv[++k];
+    } else {
+      fmt::print(stderr, "usage: dem_bench [--threads N] [--steps K] [--lammps-data FILE]\n");
+      return 2;
+    }
+  }
+  const double rss_at_start = peak_rss_kB();
+  const bench::ReferenceBedParams params;
+  const std::string executable = argv[0];
+  const std::string cache_path =
+      executable.substr(0, executable.find_last_of('/') + 1) + "dem_bench_bed.cache";
+  bench::ReferenceBed relaxed{std::vector<Vec2>(params.n_particles),
+                              std::vector<double>(params.n_particles)};
+  const auto build_start = std::chrono::steady_clock::now();
+  std::size_t relax_steps = 0;
+  const bool cached = read_cached_bed(cache_path, params, relaxed);
+  if (!cached) {
+    relaxed = bench::make_reference_bed(params);
+    relax_steps = relax_bed(relaxed, params, threads > 0 ? threads : 2);
+    write_cached_bed(cache_path, params, relaxed);
+  }
+  const std::chrono::duration<double> build_time = std::chrono::steady_clock::now() - build_start;
+  if (!lammps_data.empty()) write_lammps_data(lammps_data, relaxed, params);
+
+  // LAMMPS has no local damping and lets the dashpot pull (no limit_damping): the same here.
+  BenchSystem bench_system =
+      make_system(relaxed, params, friction, DampingParams{0.0, damping_ratio, 0.0, false});
+  DemSystem& system = bench_system.system;
+  const WallId top_id = bench_system.top;
+  system.wall(top_id).drive = WallDrive::velocity;
+  system.wall(top_id).velocity_m_per_s = {0.0, -top_speed};
+  const double w = params.width_m;
+  const double h = params.height_m;
+  double solid_area = 0.0;
+  for (const double r : relaxed.radii_m) solid_area += pi * r * r;
+  system.step(1);
+  std::size_t contacts = 0;
+  for (const double f : system.pair_contacts().normal_force_N_per_m) contacts += f > 0.0;
+  const double n = static_cast<double>(relaxed.centres_m.size());
+  fmt::print("dem_bench: {} disks, box {:.1f} x {:.1f} mm, {}\n", relaxed.centres_m.size(), 1e3 * w,
+             1e3 * h,
+             cached ? fmt::format("bed read from {}", cache_path)
+                    : fmt::format("bed packed and relaxed ({} steps) in {:.1f} s", relax_steps,
+                                  build_time.count()));
+  fmt::print(
+      "porosity {:.4f}, contacts per particle {:.2f}, mean vertical stress on top {:.2f} MPa\n",
+      1.0 - solid_area / (w * h), 2.0 * static_cast<double>(contacts) / n,
+      1e-6 * system.wall(top_id).pushing_force_N_per_m({0.0, -1.0}) / w);
+  fmt::print(
+      "kn {:.3g} N/m, ks {:.3g} N/m per contact, mu {}, damping ratio {}, dt {:.3g} s, "
+      "skin {:.3g} m, {} steps\n",
+      contact_normal_stiffness, contact_shear_stiffness, friction, damping_ratio, time_step, skin,
+      steps);
+  std::vector<int> thread_counts;
+  if (threads > 0) {
+    thread_counts.push_back(threads);
+  } else {
+    thread_counts = {1, 2};
+  }
+  double last = 0.0;
+  double one_thread = 0.0;
+  for (const int count : thread_counts) {
+    last = time_steps(system, count, steps);
+    if (count == 1) one_thread = last;
+    fmt::print("threads {}: {:.4g} particle-steps/s{}\n", count, last,
+               count > 1 && one_thread > 0.0
+                   ? fmt::format(" ({:.2f} x one thread)", last / one_thread)
+                   : "");
+  }
+  const double peak = peak_rss_kB();
+  fmt::print("list builds {}, settling ratio {:.3g}, top wall stress {:.2f} MPa\n",
+             system.n_list_builds(), system.settling_ratio(),
+             1e-6 * system.wall(top_id).pushing_force_N_per_m({0.0, -1.0}) / w);
+  fmt::print(
+      "peak memory {:.0f} kB = {:.0f} bytes per particle ({:.0f} bytes above the "
+      "start-up footprint)\n",
+      peak, 1024.0 * peak / n, 1024.0 * (peak - rss_at_start) / n);
+  fmt::print("particle_steps_per_s {:.6g}\n", last);
+  return 0;
+}
