@@ -7,6 +7,8 @@ hgmf_add_module(dem
     contact_parameters.cpp
     force_stage.cpp
     dem_system.cpp
+    bed_generation.cpp
+    measurements.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: the one-thread scatter and the many-thread gather
 # must round identically (determinism across thread counts, style R6).

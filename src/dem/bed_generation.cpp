@@ -1,0 +1,247 @@
+#include "dem/bed_generation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "dem/random.hpp"
+
+namespace hgmf::dem {
+
+namespace {
+
+/// Area of a disk below height y: r^2 (asin(h/r) + pi/2) + h sqrt(r^2 - h^2), h = y - y_c.
+double disk_area_below(const double y, const double centre_y, const double radius) noexcept {
+  const double h = std::clamp(y - centre_y, -radius, radius);
+  return radius * radius * (std::asin(h / radius) + 0.5 * pi) +
+         h * std::sqrt(std::max(radius * radius - h * h, 0.0));
+}
+
+bool overlaps_walls(const DemSystem& system, const Vec2 centre, const double radius) {
+  for (const Wall& wall : system.walls()) {
+    if (!wall.active) continue;
+    for (std::size_t s = 0; s < wall.n_segments(); ++s) {
+      if (norm2(wall_closest_point(wall, s, centre).point_m - centre) < radius * radius) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Runs until the settling ratio falls below `ratio` (checked every 100 steps) or the
+/// step budget is used; returns the steps taken.
+std::size_t settle(DemSystem& system, const double ratio, const std::size_t max_steps) {
+  std::size_t steps = 0;
+  while (steps < max_steps) {
+    system.step(100);
+    steps += 100;
+    if (system.settling_ratio() < ratio) break;
+  }
+  return steps;
+}
+
+/// Zeroes all velocities and spins (the end of a quasi-static generation stage).
+void stop_particles(DemSystem& system) {
+  ParticleStore& p = system.edit_particles();
+  std::fill(p.velocity_m_per_s.begin(), p.velocity_m_per_s.end(), Vec2{});
+  std::fill(p.spin_rad_per_s.begin(), p.spin_rad_per_s.end(), 0.0);
+}
+
+double bed_top(const DemSystem& system, const double floor_y) {
+  double top = floor_y;
+  const ParticleStore& p = system.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) top = std::max(top, p.position_m[k].y + p.radius_m[k]);
+  return top;
+}
+
+}  // namespace
+
+double disk_area_between(const double y0_m, const double y1_m, const double centre_y_m,
+                         const double radius_m) noexcept {
+  return disk_area_below(y1_m, centre_y_m, radius_m) - disk_area_below(y0_m, centre_y_m, radius_m);
+}
+
+std::vector<double> particle_diameters(const BedGenerationParams& params, const std::size_t n,
+                                       const std::uint64_t seed) {
+  if (params.real_diameters_m.empty() ||
+      params.real_diameters_m.size() != params.number_ratio.size()) {
+    throw InputError("bed generation: one number ratio per diameter");
+  }
+  const double total = std::accumulate(params.number_ratio.begin(), params.number_ratio.end(), 0.0);
+  std::vector<double> diameters;
+  double cumulative = 0.0;
+  for (std::size_t c = 0; c < params.real_diameters_m.size(); ++c) {
+    cumulative += params.number_ratio[c];
+    // Counts by rounding the cumulative share: they add up to n exactly.
+    const auto upto =
+        static_cast<std::size_t>(std::llround(cumulative / total * static_cast<double>(n)));
+    while (diameters.size() < upto) {
+      diameters.push_back(params.size_amplification * params.real_diameters_m[c]);
+    }
+  }
+  Random random(seed);
+  for (std::size_t k = diameters.size(); k > 1; --k) {
+    const auto other =
+        std::min(static_cast<std::size_t>(random.uniform() * static_cast<double>(k)), k - 1);
+    std::swap(diameters[k - 1], diameters[other]);
+  }
+  return diameters;
+}
+
+BedReport measure_bed(const DemSystem& system, const double x_min_m, const double x_max_m,
+                      const double floor_y_m, const std::size_t n_bands) {
+  BedReport report;
+  const ParticleStore& p = system.particles();
+  report.n_particles = p.size();
+  report.bed_top_m = bed_top(system, floor_y_m);
+  double max_diameter = 0.0;
+  for (const double r : p.radius_m) max_diameter = std::max(max_diameter, 2.0 * r);
+  // The rough top surface is left out: bands reach up to one diameter below the top.
+  const double top = std::max(report.bed_top_m - max_diameter, floor_y_m);
+  const double width = x_max_m - x_min_m;
+  const double band_height =
+      (top - floor_y_m) / static_cast<double>(std::max<std::size_t>(n_bands, 1));
+  std::vector<double> solid(n_bands, 0.0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    for (std::size_t b = 0; b < n_bands; ++b) {
+      const double y0 = floor_y_m + band_height * static_cast<double>(b);
+      solid[b] += disk_area_between(y0, y0 + band_height, p.position_m[k].y, p.radius_m[k]);
+    }
+  }
+  const double band_area = width * band_height;
+  double total_solid = 0.0;
+  for (std::size_t b = 0; b < n_bands; ++b) {
+    report.band_porosity.push_back(1.0 - solid[b] / band_area);
+    total_solid += solid[b];
+  }
+  report.porosity = 1.0 - total_solid / (band_area * static_cast<double>(n_bands));
+  double variance = 0.0;
+  for (const double value : report.band_porosity) {
+    variance += (value - report.porosity) * (value - report.porosity);
+  }
+  report.porosity_spread =
+      std::sqrt(variance / static_cast<double>(std::max<std::size_t>(n_bands, 1)));
+  return report;
+}
+
+BedReport generate_bed(DemSystem& system, const MaterialIndex material,
+                       const BedGenerationParams& params, const ProgressCallback& progress) {
+  if (params.n_layers == 0 || params.n_particles == 0 || !(params.x_max_m > params.x_min_m)) {
+    throw InputError("bed generation: needs particles, layers and a container width");
+  }
+  const double width = params.x_max_m - params.x_min_m;
+  const std::vector<double> diameters = particle_diameters(params, params.n_particles, params.seed);
+  const double max_diameter = *std::max_element(diameters.begin(), diameters.end());
+  Random random(params.seed ^ 0x5DEECE66DULL);
+  const Material& body = system.materials().at(material);
+  WallMaterial platen_material;
+  platen_material.normal_stiffness_N_per_m2 = body.normal_stiffness_N_per_m2;
+  platen_material.shear_stiffness_N_per_m2 = body.shear_stiffness_N_per_m2;
+  platen_material.friction = 0.0;  // the temporary platen only pushes down
+  std::size_t steps = 0;
+  double target_top = params.floor_y_m;
+  std::size_t placed = 0;
+  const std::size_t n_layers = params.n_layers;
+  for (std::size_t layer = 0; layer < n_layers; ++layer) {
+    const std::size_t end = params.n_particles * (layer + 1) / n_layers;
+    double solid_area = 0.0;
+    for (std::size_t k = placed; k < end; ++k)
+      solid_area += 0.25 * pi * diameters[k] * diameters[k];
+    // Jiang et al. (2003): U_k falls linearly from U_1 at the bottom to 0 at the top.
+    const double under_compaction = n_layers > 1 ? params.bottom_under_compaction *
+                                                       static_cast<double>(n_layers - 1 - layer) /
+                                                       static_cast<double>(n_layers - 1)
+                                                 : 0.0;
+    const double layer_porosity = params.target_porosity * (1.0 + under_compaction);
+    target_top += solid_area / ((1.0 - layer_porosity) * width);
+    // Random sequential placement at a loose solid fraction (0.35) above the bed.
+    const double zone_bottom =
+        system.particles().size() > 0 ? bed_top(system, params.floor_y_m) : params.floor_y_m;
+    double zone_height = solid_area / (0.35 * width) + max_diameter;
+    std::vector<Vec2> layer_centres;
+    for (std::size_t k = placed; k < end; ++k) {
+      const double radius = 0.5 * diameters[k];
+      bool done = false;
+      while (!done) {
+        for (int attempt = 0; attempt < 2000 && !done; ++attempt) {
+          const Vec2 centre{
+              random.uniform(params.x_min_m + radius, params.x_max_m - radius),
+              random.uniform(zone_bottom + radius, zone_bottom + zone_height - radius)};
+          bool free = !overlaps_walls(system, centre, radius);
+          for (std::size_t q = 0; free && q < layer_centres.size(); ++q) {
+            const double reach = radius + 0.5 * diameters[placed + q];
+            free = norm2(layer_centres[q] - centre) >= reach * reach;
+          }
+          if (free) {
+            layer_centres.push_back(centre);
+            done = true;
+          }
+        }
+        if (!done) zone_height *= 1.2;  // crowded: give the layer more room
+      }
+    }
+    for (std::size_t q = 0; q < layer_centres.size(); ++q) {
+      system.add_particle(layer_centres[q], 0.5 * diameters[placed + q], material);
+    }
+    placed = end;
+    // The platen comes down from above the layer to the layer's target top, then holds.
+    const double start_y = zone_bottom + zone_height + 0.5 * max_diameter;
+    Wall platen = make_segment_wall({params.x_min_m - max_diameter, start_y},
+                                    {params.x_max_m + max_diameter, start_y}, platen_material);
+    platen.drive = WallDrive::velocity;
+    platen.velocity_m_per_s = {0.0, -params.platen_speed_m_per_s};
+    const WallId platen_id = system.add_wall(platen);
+    const double travel_steps = (start_y - target_top) /
+                                (params.platen_speed_m_per_s * system.recommended_time_step_s(0.2));
+    std::size_t layer_steps = 0;
+    while (system.wall(platen_id).vertices_m[0].y > target_top &&
+           layer_steps < params.max_steps_per_stage) {
+      const double remaining = system.wall(platen_id).vertices_m[0].y - target_top;
+      const double step_travel =
+          params.platen_speed_m_per_s *
+          (system.time_step_s() > 0.0 ? system.time_step_s() : system.recommended_time_step_s(0.2));
+      const auto chunk =
+          static_cast<std::size_t>(std::clamp(std::floor(remaining / step_travel), 1.0, 100.0));
+      system.step(chunk);
+      layer_steps += chunk;
+      report_progress(progress,
+                      (static_cast<double>(layer) +
+                       0.8 * std::min(1.0, static_cast<double>(layer_steps) / travel_steps)) /
+                          static_cast<double>(n_layers),
+                      "bed generation: compacting layer");
+    }
+    system.wall(platen_id).drive = WallDrive::fixed;
+    layer_steps += settle(system, params.settled_ratio, params.max_steps_per_stage);
+    // Unload slowly: a platen pulled away at once would let the compacted layer spring up
+    // and throw its top particles (gravity takes milliseconds, i.e. 1e4-1e5 steps, to
+    // bring them back).  Raise it until nothing touches it, then stop the bed.
+    system.wall(platen_id).drive = WallDrive::velocity;
+    system.wall(platen_id).velocity_m_per_s = {0.0, params.platen_release_speed_m_per_s};
+    for (std::size_t k = 0; k < params.max_steps_per_stage; k += 10) {
+      system.step(10);
+      layer_steps += 10;
+      if (system.wall(platen_id).n_contacts == 0) break;
+    }
+    system.remove_wall(platen_id);
+    stop_particles(system);
+    steps += layer_steps;
+    report_progress(progress, static_cast<double>(layer + 1) / static_cast<double>(n_layers),
+                    "bed generation: layer done");
+  }
+  // Under gravity alone the contact forces are small and the ratio falls slowly; the bed
+  // is already at rest (stopped after the last layer), so a bounded settle suffices.
+  const std::size_t final_steps =
+      settle(system, params.settled_ratio, params.max_final_settle_steps);
+  steps += final_steps;
+  report_progress(progress, 1.0, "bed generation: settled");
+  BedReport report = measure_bed(system, params.x_min_m, params.x_max_m, params.floor_y_m,
+                                 params.n_porosity_bands);
+  report.n_steps = steps;
+  report.final_settling_ratio = system.settling_ratio();
+  return report;
+}
+
+}  // namespace hgmf::dem
