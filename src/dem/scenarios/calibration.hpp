@@ -1,0 +1,79 @@
+#pragma once
+// Calibration of the contact stiffnesses kn and ks to a measured confined-compression
+// curve (spec section 2; `hgmf calibrate --measured FILE`).  One bed is generated and
+// reused for every trial; each trial compresses a copy of it with trial stiffnesses to the
+// largest measured strain, and the error is the root mean square of the stress
+// differences at the measured strains (simulated stress interpolated linearly).  kn is
+// found by golden-section search in log kn with ks/kn fixed, then ks/kn by golden-section
+// search with kn fixed; the two searches alternate for a few rounds.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "dem/progress.hpp"
+#include "dem/scenarios/confined_compression.hpp"
+
+namespace hgmf::dem {
+
+struct MeasuredPoint {
+  double axial_strain = 0.0;
+  double axial_stress_Pa = 0.0;
+};
+
+struct CalibrationParams {
+  ConfinedCompressionParams compression{};       ///< the initial guess is compression.box.material
+  double normal_stiffness_min_N_per_m2 = 2.5e7;  ///< search range of the body kn
+  double normal_stiffness_max_N_per_m2 = 2.5e9;
+  bool fit_shear_stiffness = true;  ///< false: ks/kn stays at the initial guess's ratio
+  double shear_ratio_min = 0.1;     ///< search range of ks/kn
+  double shear_ratio_max = 1.0;
+  std::size_t n_search_steps = 14;  ///< golden-section steps per search
+  std::size_t n_rounds = 2;         ///< kn then ks/kn, repeated
+};
+
+struct CalibrationResult {
+  double normal_stiffness_N_per_m2 = 0.0;  ///< fitted body kn
+  double shear_stiffness_N_per_m2 = 0.0;   ///< fitted body ks
+  double rms_error_Pa = 0.0;
+  double relative_rms_error = 0.0;  ///< rms error / rms measured stress
+  std::vector<CurvePoint> fitted_curve;
+  std::size_t n_simulations = 0;
+};
+
+[[nodiscard]] CalibrationResult calibrate_stiffness(const CalibrationParams& params,
+                                                    std::span<const MeasuredPoint> measured,
+                                                    const ProgressCallback& progress = {});
+
+/// Linear interpolation of a curve's stress at a strain (clamped to the curve's ends).
+[[nodiscard]] double stress_at_strain(std::span<const CurvePoint> curve, double axial_strain);
+
+/// Golden-section minimisation of f on [low, high]; returns the best abscissa found.
+template <class Function>
+[[nodiscard]] double golden_section_minimum(Function&& f, double low, double high,
+                                            const std::size_t n_steps) {
+  constexpr double inverse_golden = 0.6180339887498949;
+  double a = low;
+  double b = high;
+  double c = b - inverse_golden * (b - a);
+  double d = a + inverse_golden * (b - a);
+  double fc = f(c);
+  double fd = f(d);
+  for (std::size_t k = 0; k < n_steps; ++k) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - inverse_golden * (b - a);
+      fc = f(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + inverse_golden * (b - a);
+      fd = f(d);
+    }
+  }
+  return fc < fd ? c : d;
+}
+
+}  // namespace hgmf::dem

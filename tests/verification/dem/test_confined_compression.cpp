@@ -1,0 +1,42 @@
+// Confined compression: the stress rises with the strain and the porosity falls by the
+// volume change (the particles are rigid apart from small overlaps, so the porosity follows
+// 1 - A_s / (W h) exactly by construction; the stress curve is the physics).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "dem/scenarios/confined_compression.hpp"
+
+namespace hgmf::dem {
+namespace {
+
+ConfinedCompressionParams small_compression() {
+  ConfinedCompressionParams params;
+  params.box.width_m = 4e-3;
+  params.box.n_particles = 200;
+  params.box.n_layers = 2;
+  params.indenter_speed_m_per_s = 0.2;
+  params.max_axial_strain = 0.02;
+  params.n_points = 10;
+  return params;
+}
+
+TEST(ConfinedCompression, StressRisesAndPorosityFalls) {
+  const ConfinedCompressionResult result = run_confined_compression(small_compression());
+  ASSERT_EQ(result.curve.size(), 11U);
+  for (const CurvePoint& point : result.curve) {
+    std::printf("strain %.4f stress %.3f MPa porosity %.4f\n", point.axial_strain,
+                1e-6 * point.axial_stress_Pa, point.porosity);
+  }
+  // Once the indenter bears on the bed the stress grows with every strain increment: the
+  // bed is loaded monotonically at a quasi-static speed.
+  for (std::size_t k = 5; k < result.curve.size(); ++k) {
+    EXPECT_GT(result.curve[k].axial_stress_Pa, result.curve[k - 1].axial_stress_Pa);
+    EXPECT_LT(result.curve[k].porosity, result.curve[k - 1].porosity);
+  }
+  // 2 % strain of a dense bed with contact stiffness 1.25e8 N/m: of the order of MPa.
+  EXPECT_GT(result.curve.back().axial_stress_Pa, 0.5e6);
+}
+
+}  // namespace
+}  // namespace hgmf::dem
