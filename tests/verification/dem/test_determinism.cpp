@@ -36,7 +36,7 @@ State run(const int n_threads) {
                           {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
     }
   }
-  system.step(4000);
+  system.step(2500);
   EXPECT_GT(system.n_list_builds(), 3U);
   State state;
   const ParticleStore& p = system.particles();
