@@ -1,0 +1,34 @@
+#pragma once
+// The shear spring of a contact is history: it lives as long as the contact and must turn
+// with it.  This header holds the one rule that turns it (Luding 2008, "Cohesive, frictional
+// powders", eq. 17 and the text around it; also LAMMPS gran/hooke/history and PFC):
+// project the stored shear force onto the current tangent plane and rescale it to its old
+// length, so a contact that rolls rigidly keeps its force.  In 2D the tangent plane is a
+// line; the same formula holds in 3D.  The storage (per pair of particle ids and per
+// particle-wall-segment key) is owned by NeighbourLists, which calls this function at its one
+// update point (force_stage.cpp) and carries the springs across list rebuilds.
+#include <cmath>
+
+#include "core/vec2.hpp"
+
+namespace hgmf::dem {
+
+/// Turns a stored shear force into the plane normal to `unit_normal`, keeping its magnitude.
+[[nodiscard]] inline Vec2 rotate_shear_into_tangent_plane(const Vec2 shear_N_per_m,
+                                                          const Vec2 unit_normal) noexcept {
+  const double old_length2 = norm2(shear_N_per_m);
+  if (old_length2 == 0.0) return shear_N_per_m;
+  const double normal_part = dot(shear_N_per_m, unit_normal);
+  const Vec2 projected = shear_N_per_m - normal_part * unit_normal;
+  // The rescale factor is 1 / sqrt(1 - q) with q = sin^2 of the angle the contact turned.
+  // Per time step q is tiny (1e-12 in quasi-static runs), and the series
+  // 1 + q/2 + 3q^2/8 + 5q^3/16 is exact to rounding for q < 1e-4 (the next term,
+  // 35q^4/128 < 3e-17); it saves a square root in the hottest loop.
+  const double q = normal_part * normal_part / old_length2;
+  if (q < 1e-4) return projected * (1.0 + q * (0.5 + q * (0.375 + q * 0.3125)));
+  const double new_length2 = norm2(projected);
+  if (new_length2 == 0.0) return {};
+  return projected * std::sqrt(old_length2 / new_length2);
+}
+
+}  // namespace hgmf::dem
