@@ -15,10 +15,16 @@ int main(int argc, char** argv) {
                "hgmf"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hgmf 0.1.0");
-  std::vector<app::Command> commands{
-      app::register_check(app), app::register_show_default(app), app::register_fld(app),
-      app::register_bulge(app), app::register_report(app),
-  };
+  // One line per subcommand, in the order --help lists them.
+  std::vector<app::Command> commands;
+  commands.push_back(app::register_check(app));
+  commands.push_back(app::register_show_default(app));
+  commands.push_back(app::register_fld(app));
+  commands.push_back(app::register_bulge(app));
+  commands.push_back(app::register_compress(app));
+  commands.push_back(app::register_calibrate(app));
+  commands.push_back(app::register_pressure_test(app));
+  commands.push_back(app::register_report(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -25,8 +25,10 @@ std::string folder_part(const std::string& key, const std::string& value) {
   std::string part = fmt::format("{}-", key.substr(key.rfind('.') + 1));
   for (const char c : value) {
     const auto u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || c == '.' || c == '-' || c == '_') part += c;
-    else if (c == '/') part.append("per");
+    if (std::isalnum(u) || c == '.' || c == '-' || c == '_')
+      part += c;
+    else if (c == '/')
+      part.append("per");
   }
   return part;
 }
@@ -40,7 +42,8 @@ VariedKey parse_vary(const std::string& argument) {
   VariedKey varied{trimmed(argument.substr(0, equals)), {}};
   const io::KeyDeclaration* declaration = io::find_key(varied.key);
   if (!declaration) throw InputError("--vary", 0, varied.key, "unknown key");
-  if (declaration->kind == io::KeyKind::quantity_list || declaration->kind == io::KeyKind::number_list)
+  if (declaration->kind == io::KeyKind::quantity_list ||
+      declaration->kind == io::KeyKind::number_list)
     throw InputError("--vary", 0, varied.key, "a list-valued key cannot be varied");
   std::string rest = argument.substr(equals + 1);
   std::size_t start = 0;

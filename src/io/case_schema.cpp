@@ -127,6 +127,10 @@ std::vector<KeyDeclaration> declare_all() {
   constexpr auto coupling = &CaseSpec::coupling;
   using U = BulgeSpec;
   constexpr auto bulge = &CaseSpec::bulge;
+  using Q = CompressionSpec;
+  constexpr auto compression = &CaseSpec::compression;
+  using R = PressureTestSpec;
+  constexpr auto pressure_test = &CaseSpec::pressure_test;
   return {
       // --- sheet: AA7075-T6, spec section 3 ---
       quantity("sheet.thickness", &S::thickness_m, sheet, "m", "1.0 mm", positive(),
@@ -302,6 +306,55 @@ std::vector<KeyDeclaration> declare_all() {
              above_below(0.0, 1.0), "stop when the pole has thinned to this fraction (burst)"),
       integer("bulge.output_points", &U::n_output_points, bulge, "200", between(2, 100000),
               "rows of history.csv over the ramp"),
+
+      // --- compression / calibration: the bed's calibration test, spec section 2 ---
+      quantity("compression.cylinder_diameter", &Q::cylinder_diameter_m, compression, "m", "10 mm",
+               positive(), "inner diameter of the rigid cylinder (assumed)"),
+      integer("compression.particles", &Q::n_particles, compression, "1500", between(10, 10000000),
+              "particles in the cylinder's 2D slice (assumed)"),
+      integer("compression.layers", &Q::n_layers, compression, "5", between(1, 100),
+              "layers of the bed generation"),
+      quantity("compression.indenter_speed", &Q::indenter_speed_m_per_s, compression, "m/s",
+               "0.05 m/s", positive(), "indenter speed (slow enough to stay quasi-static)"),
+      number("compression.max_axial_strain", &Q::max_axial_strain, compression, "0.05",
+             above_below(0.0, 0.5), "the test ends at this axial strain"),
+      quantity("compression.max_axial_stress", &Q::max_axial_stress_Pa, compression, "Pa", "30 MPa",
+               positive(), "... or at this axial stress"),
+      integer("compression.points", &Q::n_points, compression, "50", between(2, 100000),
+              "points of the strain-stress curve"),
+      quantity("compression.calibration_kn_min", &Q::calibration_normal_stiffness_min_N_per_m2,
+               compression, "N/m^2", "2.5e7 N/m^2", positive(),
+               "calibrate: lower end of the kn search"),
+      quantity("compression.calibration_kn_max", &Q::calibration_normal_stiffness_max_N_per_m2,
+               compression, "N/m^2", "2.5e9 N/m^2", positive(),
+               "calibrate: upper end of the kn search"),
+      boolean("compression.calibrate_ks", &Q::calibrate_shear_stiffness, compression, "true",
+              "calibrate: fit ks too (else ks/kn stays at the case's ratio)"),
+      number("compression.calibration_ks_ratio_min", &Q::calibration_shear_ratio_min, compression,
+             "0.1", above_below(0.0, 10.0), "calibrate: lower end of the ks/kn search"),
+      number("compression.calibration_ks_ratio_max", &Q::calibration_shear_ratio_max, compression,
+             "1.0", above_below(0.0, 10.0), "calibrate: upper end of the ks/kn search"),
+      integer("compression.calibration_search_steps", &Q::calibration_search_steps, compression,
+              "14", between(2, 200), "calibrate: golden-section steps per search"),
+      integer("compression.calibration_rounds", &Q::calibration_rounds, compression, "2",
+              between(1, 20), "calibrate: rounds of the kn and ks/kn searches"),
+
+      // --- pressure-transfer test, spec section 2 ---
+      quantity("pressure_test.cylinder_diameter", &R::cylinder_diameter_m, pressure_test, "m",
+               "40 mm", positive(), "inner diameter of the cylinder (assumed)"),
+      integer("pressure_test.particles", &R::n_particles, pressure_test, "28800",
+              between(10, 10000000), "particles in the cylinder's 2D slice (source: about 28,800)"),
+      integer("pressure_test.layers", &R::n_layers, pressure_test, "10", between(1, 100),
+              "layers of the bed generation"),
+      quantity_list("pressure_test.loads", &R::loads_Pa, pressure_test, "Pa",
+                    "[\"5 MPa\", \"10 MPa\", \"15 MPa\", \"20 MPa\"]", positive(),
+                    "indenter pressures the bed is loaded to, in order (assumed)"),
+      integer("pressure_test.radial_sensors", &R::n_radial_sensors, pressure_test, "12",
+              between(1, 1000), "wall-pressure sensors at heights along the axis (source: 12)"),
+      integer("pressure_test.axial_sensors", &R::n_axial_sensors, pressure_test, "12",
+              between(1, 1000), "bottom-pressure sensors at radii from the axis (source: 12)"),
+      quantity("pressure_test.servo_max_speed", &R::servo_max_speed_m_per_s, pressure_test, "m/s",
+               "0.05 m/s", positive(), "speed limit of the indenter's servo"),
 
       // --- coupling: spec section 5 ---
       choice("coupling.scheme", &C::scheme, coupling, {"concurrent", "staggered"},

@@ -119,6 +119,36 @@ struct BulgeSpec {
   std::int64_t n_output_points{};
 };
 
+/// `hgmf compress` and `hgmf calibrate`: confined uniaxial compression of the bed in a rigid
+/// cylinder (its 2D slice: a box of the cylinder's diameter).
+struct CompressionSpec {
+  double cylinder_diameter_m{};
+  std::int64_t n_particles{};
+  std::int64_t n_layers{};
+  double indenter_speed_m_per_s{};
+  double max_axial_strain{};
+  double max_axial_stress_Pa{};
+  std::int64_t n_points{};
+  double calibration_normal_stiffness_min_N_per_m2{};
+  double calibration_normal_stiffness_max_N_per_m2{};
+  bool calibrate_shear_stiffness{};
+  double calibration_shear_ratio_min{};
+  double calibration_shear_ratio_max{};
+  std::int64_t calibration_search_steps{};
+  std::int64_t calibration_rounds{};
+};
+
+/// `hgmf pressure-test`: the pressure-transfer test of spec section 2.
+struct PressureTestSpec {
+  double cylinder_diameter_m{};
+  std::int64_t n_particles{};
+  std::int64_t n_layers{};
+  std::vector<double> loads_Pa{};
+  std::int64_t n_radial_sensors{};
+  std::int64_t n_axial_sensors{};
+  double servo_max_speed_m_per_s{};
+};
+
 struct CaseSpec {
   SheetSpec sheet;
   FlcSpec flc;
@@ -127,6 +157,8 @@ struct CaseSpec {
   ProcessSpec process;
   CouplingSpec coupling;
   BulgeSpec bulge;
+  CompressionSpec compression;
+  PressureTestSpec pressure_test;
 };
 
 }  // namespace hgmf::io

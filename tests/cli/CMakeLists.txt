@@ -47,3 +47,17 @@ foreach(case_file IN LISTS shipped_cases)
   get_filename_component(case_name ${case_file} NAME_WE)
   hgmf_cli_test(case_${case_name} 0 "hgmf case, resolved" check ${case_file})
 endforeach()
+
+# The DEM commands on small beds (the full-size runs are benchmarks).
+set(small_compression --set compression.particles=150 --set compression.points=4
+    --set compression.max_axial_strain=0.004 --set "compression.cylinder_diameter=4 mm")
+hgmf_cli_test(compress_small 0 "compressed to axial strain 0.004" compress ${small_compression} --out ${CMAKE_CURRENT_BINARY_DIR}/compress --force)
+hgmf_cli_test(calibrate_small 0 "fitted kn = " calibrate ${small_compression} --set compression.calibrate_ks=false
+              --set compression.calibration_search_steps=2 --set compression.calibration_rounds=1
+              --measured ${cases}/measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate --force)
+hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_none)
+hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_bad)
+hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
+              --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
+              --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_test --force)
+hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_bad)

@@ -41,6 +41,9 @@ double particle_area_m2(const DemSystem& system) {
 BoxBed make_box_bed(const BoxBedParams& params, const ProgressCallback& progress) {
   DemSettings settings;
   settings.damping = params.damping;
+  settings.contact_model = params.contact_model;
+  settings.gravity_m_per_s2 = params.gravity_m_per_s2;
+  settings.time_step_safety = params.time_step_safety;
   settings.n_threads = params.n_threads;
   BoxBed box{DemSystem(settings), 0, 0, 0, 0, params.width_m, {}};
   box.material = box.system.add_material(params.material);
@@ -49,6 +52,9 @@ BoxBed make_box_bed(const BoxBedParams& params, const ProgressCallback& progress
   bed.n_layers = params.n_layers;
   bed.seed = params.seed;
   bed.size_amplification = params.size_amplification;
+  bed.real_diameters_m = params.real_diameters_m;
+  bed.number_ratio = params.number_ratio;
+  bed.bottom_under_compaction = params.bottom_under_compaction;
   bed.x_min_m = 0.0;
   bed.x_max_m = params.width_m;
   bed.floor_y_m = 0.0;

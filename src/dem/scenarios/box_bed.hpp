@@ -27,6 +27,14 @@ struct BoxBedParams {
   std::size_t n_layers = 5;
   std::uint64_t seed = 1;
   double size_amplification = 2.5;
+  /// Real bead diameters and their number ratio (spec section 2: 0.117, 0.125, 0.140 mm,
+  /// 1 : 2 : 1), and the under-compaction of the lowest layer (Jiang et al. 2003).
+  std::vector<double> real_diameters_m = BedGenerationParams{}.real_diameters_m;
+  std::vector<double> number_ratio = BedGenerationParams{}.number_ratio;
+  double bottom_under_compaction = BedGenerationParams{}.bottom_under_compaction;
+  ContactModel contact_model = LinearModel{};
+  Vec2 gravity_m_per_s2{0.0, -9.81};
+  double time_step_safety = 0.2;  ///< fraction of the critical time step
   int n_threads = 0;
 };
 

@@ -1,0 +1,132 @@
+// `hgmf compress [CASE]`: confined uniaxial compression of the bed in a rigid cylinder
+// (compression.csv), and `hgmf calibrate [CASE] --measured FILE`: kn and ks fitted to a
+// measured curve (calibration.json and the fitted curve).
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/command.hpp"
+#include "app/progress_display.hpp"
+#include "app/python_tools.hpp"
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/bed_from_case.hpp"
+#include "io/case_writer.hpp"
+#include "io/csv.hpp"
+#include "io/dem_outputs.hpp"
+
+namespace hgmf::app {
+namespace {
+
+void print_bed(const dem::BedReport& bed) {
+  fmt::print("bed: {} particles, porosity {:.4f} (spread over height {:.4f}), top at {:.2f} mm\n",
+             bed.n_particles, bed.porosity, bed.porosity_spread, bed.bed_top_m * 1e3);
+}
+
+int run_compress(const CommonOptions& options) {
+  apply_threads(options);
+  const io::LoadedCase loaded = load_case(options);
+  dem::ConfinedCompressionParams params = io::make_compression_params(loaded.spec);
+  params.box.n_threads = options.threads;
+  const auto out = prepare_output_folder(options);
+  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  ProgressDisplay progress(options.quiet, "compress");
+  const dem::ConfinedCompressionResult result = dem::run_confined_compression(
+      params, [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+  progress.finish();
+  io::write_compression_csv(out / "compression.csv", result.curve);
+  if (!options.quiet) {
+    print_bed(result.bed);
+    const auto& last = result.curve.back();
+    fmt::print("compressed to axial strain {:.4f}: axial stress {:.3f} MPa, porosity {:.4f}; wrote {}\n",
+               last.axial_strain, last.axial_stress_Pa * 1e-6, last.porosity,
+               (out / "compression.csv").string());
+  }
+  run_python_tool("plots/plot_compression.py", {(out / "compression.csv").string(), "--out", out.string()});
+  return 0;
+}
+
+struct CalibrateOptions {
+  CommonOptions common;
+  std::string measured_file;
+};
+
+int run_calibrate(const CalibrateOptions& options) {
+  apply_threads(options.common);
+  const io::LoadedCase loaded = load_case(options.common);
+  dem::CalibrationParams params = io::make_calibration_params(loaded.spec);
+  params.compression.box.n_threads = options.common.threads;
+  const io::CsvColumns measured_table =
+      io::read_csv_table(options.measured_file, {"axial_strain", "axial_stress_MPa"});
+  std::vector<dem::MeasuredPoint> measured(measured_table.n_rows);
+  const auto& strain = measured_table.column("axial_strain");
+  const auto& stress = measured_table.column("axial_stress_MPa");
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    if (strain[i] < 0.0 || strain[i] > 0.5)
+      throw InputError(options.measured_file, static_cast<int>(i + 2), "axial_strain",
+                       fmt::format("{} is not an axial strain in [0, 0.5]", strain[i]));
+    measured[i] = {strain[i], stress[i] * 1e6};
+  }
+  // The simulated test goes as far as the measured curve does.
+  double largest_strain = 0.0;
+  for (const auto& point : measured) largest_strain = std::max(largest_strain, point.axial_strain);
+  params.compression.max_axial_strain = std::max(largest_strain, 1e-6);
+
+  const auto out = prepare_output_folder(options.common);
+  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  ProgressDisplay progress(options.common.quiet, "calibrate");
+  const dem::CalibrationResult result = dem::calibrate_stiffness(
+      params, measured,
+      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+  progress.finish();
+
+  io::write_compression_csv(out / "compression_fitted.csv", result.fitted_curve);
+  const nlohmann::json report = {
+      {"normal_stiffness_N_per_m2", result.normal_stiffness_N_per_m2},
+      {"shear_stiffness_N_per_m2", result.shear_stiffness_N_per_m2},
+      {"shear_to_normal_ratio", result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2},
+      {"rms_error_MPa", result.rms_error_Pa * 1e-6},
+      {"relative_rms_error", result.relative_rms_error},
+      {"simulations", result.n_simulations},
+      {"measured_file", options.measured_file},
+      {"measured_points", measured.size()},
+      {"fitted_curve", "compression_fitted.csv"}};
+  io::write_file_atomically(out / "calibration.json", report.dump(2) + "\n");
+  if (!options.common.quiet)
+    fmt::print("fitted kn = {:.4g} N/m^2, ks = {:.4g} N/m^2 (ks/kn = {:.3f}); rms error {:.4f} MPa "
+               "({:.2f} % of the measured stresses), {} simulations; wrote {}\n",
+               result.normal_stiffness_N_per_m2, result.shear_stiffness_N_per_m2,
+               result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2,
+               result.rms_error_Pa * 1e-6, 100.0 * result.relative_rms_error, result.n_simulations,
+               (out / "calibration.json").string());
+  run_python_tool("plots/plot_compression.py",
+                  {(out / "compression_fitted.csv").string(), "--measured", options.measured_file,
+                   "--out", out.string()});
+  return 0;
+}
+
+}  // namespace
+
+Command register_compress(CLI::App& parent) {
+  auto options = std::make_shared<CommonOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "compress", "DEM: confined uniaxial compression of the bed in a rigid cylinder");
+  add_common_options(*command, *options, true);
+  command->footer("Keys: compression.* and bed.* (hgmf show-default).");
+  return {command, [options]() { return run_compress(*options); }};
+}
+
+Command register_calibrate(CLI::App& parent) {
+  auto options = std::make_shared<CalibrateOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "calibrate", "DEM: fit kn and ks to a measured confined-compression curve");
+  add_common_options(*command, options->common, true);
+  command->add_option("--measured", options->measured_file,
+                      "CSV with columns axial_strain,axial_stress_MPa")
+      ->required();
+  command->footer("Keys: compression.* (search ranges) and bed.* (hgmf show-default).");
+  return {command, [options]() { return run_calibrate(*options); }};
+}
+
+}  // namespace hgmf::app

@@ -1,0 +1,81 @@
+// `hgmf pressure-test [CASE]`: the bed's pressure-transfer test (spec section 2): the
+// indenter loads the bed to each pressure; radial sensors on the wall and axial sensors on
+// the bottom are read (sensors.csv), with the force balance (stages.csv) and the contact
+// network at each load (contacts_stage<N>.csv).
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "app/command.hpp"
+#include "app/progress_display.hpp"
+#include "app/python_tools.hpp"
+#include "io/atomic_file.hpp"
+#include "io/bed_from_case.hpp"
+#include "io/case_writer.hpp"
+#include "io/csv.hpp"
+#include "io/dem_outputs.hpp"
+
+namespace hgmf::app {
+namespace {
+
+int run_pressure_test(const CommonOptions& options) {
+  apply_threads(options);
+  const io::LoadedCase loaded = load_case(options);
+  dem::PressureTransferParams params = io::make_pressure_test_params(loaded.spec);
+  params.box.n_threads = options.threads;
+  const auto out = prepare_output_folder(options);
+  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  ProgressDisplay progress(options.quiet, "pressure-test");
+  const dem::PressureTransferResult result = dem::run_pressure_transfer(
+      params, [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+  progress.finish();
+
+  io::write_sensors_csv(out / "sensors.csv", result.sensors);
+  // Force balance per load: the indenter's force equals the bottom's reaction plus the side
+  // walls' frictional support, less the bed's weight.
+  io::CsvTable stages({"load_MPa", "indenter_pressure_MPa", "indenter_force_N_per_m",
+                       "bottom_force_N_per_m", "wall_support_N_per_m", "bed_weight_N_per_m",
+                       "balance_error", "settling_ratio", "steps"});
+  for (std::size_t i = 0; i < result.stages.size(); ++i) {
+    const auto& stage = result.stages[i];
+    const double balance_error =
+        (stage.bottom_force_N_per_m + stage.side_wall_support_N_per_m - stage.bed_weight_N_per_m -
+         stage.indenter_force_N_per_m) /
+        stage.indenter_force_N_per_m;
+    stages.add_row({stage.load_Pa * 1e-6, stage.indenter_pressure_Pa * 1e-6,
+                    stage.indenter_force_N_per_m, stage.bottom_force_N_per_m,
+                    stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m, balance_error,
+                    stage.settling_ratio, static_cast<std::int64_t>(stage.n_steps)});
+    if (!stage.contacts.empty())
+      io::write_contacts_csv(out / fmt::format("contacts_stage{}.csv", i + 1), stage.contacts);
+    if (!options.quiet)
+      fmt::print("load {:6.2f} MPa: indenter {:.3f} MPa; force balance: indenter {:.1f} N/m = "
+                 "bottom {:.1f} + walls {:.1f} - weight {:.2f} (error {:+.2e})\n",
+                 stage.load_Pa * 1e-6, stage.indenter_pressure_Pa * 1e-6,
+                 stage.indenter_force_N_per_m, stage.bottom_force_N_per_m,
+                 stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m, balance_error);
+  }
+  stages.write(out / "stages.csv");
+  if (!options.quiet)
+    fmt::print("bed: {} particles, height {:.2f} mm, porosity {:.4f}; wrote {}\n", result.n_particles,
+               result.bed_height_m * 1e3, result.bed.porosity, (out / "sensors.csv").string());
+  run_python_tool("plots/plot_sensors.py",
+                  {(out / "sensors.csv").string(), "--out", out.string(), "--diameter-mm",
+                   fmt::format("{}", loaded.spec.pressure_test.cylinder_diameter_m * 1e3)});
+  run_python_tool("plots/plot_run.py", {out.string()});  // the force chains per load
+  return 0;
+}
+
+}  // namespace
+
+Command register_pressure_test(CLI::App& parent) {
+  auto options = std::make_shared<CommonOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "pressure-test", "DEM: the bed's pressure-transfer test (wall and bottom pressure sensors)");
+  add_common_options(*command, *options, true);
+  command->footer("Keys: pressure_test.* and bed.* (hgmf show-default).");
+  return {command, [options]() { return run_pressure_test(*options); }};
+}
+
+}  // namespace hgmf::app
