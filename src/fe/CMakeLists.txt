@@ -6,4 +6,4 @@ hgmf_add_module(fe
     conical_tooling.cpp
     sheet_solver.cpp
     scenarios/bulge.cpp
-  DEPENDS hgmf_core hgmf_material fmt::fmt)
+  DEPENDS hgmf_core hgmf_material fmt::fmt OpenMP::OpenMP_CXX)

@@ -25,8 +25,10 @@ ProfilePiece arc_piece(const Vec2 centre_m, const double radius_m, const double 
   piece.start_angle_rad = start_angle_rad;
   piece.sweep_rad = sweep_rad;
   const double end_angle_rad = start_angle_rad + sweep_rad;
-  piece.start_m = centre_m + radius_m * Vec2{std::cos(start_angle_rad), std::sin(start_angle_rad)};
-  piece.end_m = centre_m + radius_m * Vec2{std::cos(end_angle_rad), std::sin(end_angle_rad)};
+  piece.start_direction = {std::cos(start_angle_rad), std::sin(start_angle_rad)};
+  piece.end_direction = {std::cos(end_angle_rad), std::sin(end_angle_rad)};
+  piece.start_m = centre_m + radius_m * piece.start_direction;
+  piece.end_m = centre_m + radius_m * piece.end_direction;
   return piece;
 }
 
@@ -53,13 +55,27 @@ SurfaceDistance distance_to_line(const ProfilePiece& piece, const Vec2 point_m) 
 
 SurfaceDistance distance_to_arc(const ProfilePiece& piece, const Vec2 point_m) noexcept {
   const Vec2 from_centre = point_m - piece.centre_m;
-  const double angle_rad = std::atan2(from_centre.y, from_centre.x);
-  // Angle from the start in the sweep's sense, centred on the arc's middle so that points
-  // beyond either end come out below 0 or above the sweep.
-  const double relative_rad =
-      std::remainder(angle_rad - piece.start_angle_rad - 0.5 * piece.sweep_rad, 2.0 * pi) +
-      0.5 * piece.sweep_rad;
-  const double fraction = relative_rad / piece.sweep_rad;
+  // Where the point lies along the sweep: before the start (< 0), within it, or past the
+  // end (> 1).  Arcs of at most a half turn (all tool fillets) decide it with two cross
+  // products; longer arcs need the angle.
+  double fraction = 0.5;
+  const double sense = piece.sweep_rad >= 0.0 ? 1.0 : -1.0;
+  if (std::abs(piece.sweep_rad) <= pi) {
+    const bool after_start = sense * cross(piece.start_direction, from_centre) >= 0.0;
+    const bool before_end = sense * cross(from_centre, piece.end_direction) >= 0.0;
+    if (!(after_start && before_end)) {
+      // Outside the sector: nearer to whichever end point is closer.
+      fraction = norm2(point_m - piece.start_m) <= norm2(point_m - piece.end_m) ? -1.0 : 2.0;
+    }
+  } else {
+    const double angle_rad = std::atan2(from_centre.y, from_centre.x);
+    // Angle from the start in the sweep's sense, centred on the arc's middle so that points
+    // beyond either end come out below 0 or above the sweep.
+    const double relative_rad =
+        std::remainder(angle_rad - piece.start_angle_rad - 0.5 * piece.sweep_rad, 2.0 * pi) +
+        0.5 * piece.sweep_rad;
+    fraction = relative_rad / piece.sweep_rad;
+  }
   // An anticlockwise arc has its material inside the circle (a convex tool corner), a
   // clockwise one outside (a concave corner).
   const double inside_sign = piece.sweep_rad >= 0.0 ? 1.0 : -1.0;

@@ -22,6 +22,8 @@ struct ProfilePiece {
   double radius_m = 0.0;         ///< arc radius
   double start_angle_rad = 0.0;  ///< arc: angle of start_m seen from the centre
   double sweep_rad = 0.0;        ///< arc: signed sweep, > 0 anticlockwise (material inside)
+  Vec2 start_direction{1, 0};    ///< arc: unit vector from the centre to start_m
+  Vec2 end_direction{1, 0};      ///< arc: unit vector from the centre to end_m
 };
 
 [[nodiscard]] ProfilePiece line_piece(Vec2 start_m, Vec2 end_m);

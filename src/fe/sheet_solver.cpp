@@ -32,7 +32,7 @@ void require(const bool condition, const char* key, const std::string& message) 
 
 SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& material,
                          const SheetSolverSettings& settings)
-    : material_(material),
+    : material_(std::make_unique<const material::SheetMaterial>(material)),
       settings_(settings),
       rule_(simpson_rule(settings.n_thickness_points)),
       time_scale_(settings.time_scale),
@@ -44,6 +44,7 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   require(settings.stable_step_safety > 0.0 && settings.stable_step_safety <= 1.0,
           "solver.stable_step_safety", "must lie in (0, 1]");
   require(settings.damping_per_s >= 0.0, "solver.damping", "must not be negative");
+  require(settings.n_threads >= 1, "solver.threads", "must be at least 1");
   require(settings.contact_penalty_factor > 0.0 && settings.contact_penalty_factor < 1.0,
           "solver.contact_penalty_factor", "must lie in (0, 1)");
   rate_floor_per_s_ = material.flow.kind() == material::FlowCurve::Kind::power_law
@@ -97,9 +98,10 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   for (std::size_t e = 0; e < elements; ++e) {
     const double length_m = initial_length_m_[e];
     if (settings.mass_scaling_target_step_s > 0.0) {
-      const double step_s = settings.stable_step_safety * 2.0 /
-                            element_max_frequency_rad_per_s(length_m, initial_mid_radius_m_[e],
-                                                            plate_modulus_Pa, density);
+      const double step_s =
+          settings.stable_step_safety * 2.0 /
+          element_max_frequency_rad_per_s(length_m, std::max(mesh.r_m[e], mesh.r_m[e + 1]),
+                                          plate_modulus_Pa, density);
       const double ratio = settings.mass_scaling_target_step_s / step_s;
       density_scale_[e] = std::max(1.0, ratio * ratio);
     }
@@ -125,6 +127,10 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   }
 
   element_pressure_Pa_.assign(elements, 0.0);
+  for (auto* array : {&element_force_a_r_, &element_force_a_z_, &element_moment_a_,
+                      &element_force_b_r_, &element_force_b_z_, &element_moment_b_}) {
+    array->assign(elements, 0.0);
+  }
   for (auto* array :
        {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_, &external_z_,
         &external_m_, &internal_r_, &internal_z_, &internal_m_, &contact_r_, &contact_z_,
@@ -148,6 +154,7 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   state_.stress_hoop_Pa.assign(points, 0.0);
   state_.stress_shear_Pa.assign(points, 0.0);
   state_.eq_plastic_strain.assign(points, 0.0);
+  build_rate_slices();
 }
 
 void SheetSolver::set_fixity(const int node, const NodeFixity fixity) {
@@ -190,14 +197,14 @@ void SheetSolver::clear_nodal_forces() noexcept {
 }
 
 double SheetSolver::stable_time_step_s() const noexcept {
-  const double poisson = material_.poisson_ratio;
+  const double poisson = material_->poisson_ratio;
   const double plate_modulus_Pa =
-      material_.youngs_modulus_Pa(settings_.temperature_C) / (1.0 - poisson * poisson);
+      material_->youngs_modulus_Pa(settings_.temperature_C) / (1.0 - poisson * poisson);
   double step_s = 1e30;
   for (std::size_t e = 0; e < index(n_elements_); ++e) {
     const double frequency = element_max_frequency_rad_per_s(
-        state_.length_m[e], state_.mid_radius_m[e], plate_modulus_Pa,
-        material_.density_kg_per_m3 * density_scale_[e]);
+        state_.length_m[e], std::max(state_.r_m[e], state_.r_m[e + 1]), plate_modulus_Pa,
+        material_->density_kg_per_m3 * density_scale_[e]);
     step_s = std::min(step_s, 2.0 / frequency);
   }
   return settings_.stable_step_safety * step_s;
@@ -364,26 +371,47 @@ void SheetSolver::step(const double dt_s) {
   state_.previous_step_s = dt_s;
 }
 
+int SheetSolver::rate_bucket(const double strain_rate_per_s) const noexcept {
+  if (!(strain_rate_per_s > rate_floor_per_s_)) return 0;
+  const double steps = std::log(strain_rate_per_s / rate_floor_per_s_) * inverse_log_rate_ratio_;
+  return std::min(static_cast<int>(steps) + 1, static_cast<int>(rate_slices_.size()) - 1);
+}
+
+void SheetSolver::build_rate_slices() {
+  // Bucket 0 is the floor itself; bucket k >= 1 covers [floor q^(k-1), floor q^k) and is
+  // frozen at its geometric centre floor q^(k - 1/2), q = 1.05: a point's rate is then
+  // within a factor q^(1/2) of its own, which changes the flow stress of equation 1 by at
+  // most q^(m/2) - 1 = 0.05 % (m = 0.0208).  600 buckets span 12 decades above the floor.
+  constexpr double ratio = 1.05;
+  constexpr int n_buckets = 600;
+  inverse_log_rate_ratio_ = 1.0 / std::log(ratio);
+  rate_slices_.clear();
+  rate_slices_.reserve(n_buckets);
+  rate_slices_.push_back(material_->flow_at(rate_floor_per_s_, settings_.temperature_C));
+  for (int k = 1; k < n_buckets; ++k) {
+    const double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 0.5);
+    rate_slices_.push_back(material_->flow_at(rate_per_s, settings_.temperature_C));
+  }
+}
+
 void SheetSolver::update_elements(const double dt_s) {
-  std::fill(internal_r_.begin(), internal_r_.end(), 0.0);
-  std::fill(internal_z_.begin(), internal_z_.end(), 0.0);
-  std::fill(internal_m_.begin(), internal_m_.end(), 0.0);
   const double temperature_C = settings_.temperature_C;
-  const double youngs_Pa = material_.youngs_modulus_Pa(temperature_C);
-  const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_.poisson_ratio));
+  const double youngs_Pa = material_->youngs_modulus_Pa(temperature_C);
+  const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_->poisson_ratio));
   const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
   const double rate_factor = 1.0 / (dt_s * time_scale_);
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
-  // The flow curve frozen at a strain rate costs two pow and one exp; points whose rate is
-  // within 5 % of the rate of the last frozen slice reuse it (the flow stress then differs
-  // by at most 1.05^m - 1 = 0.1 % for m = 0.0208 of spec equation 1).  Rates below the
-  // floor are all the same rate to the flow law.
-  const double rate_floor_per_s = rate_floor_per_s_;
-  double slice_rate_per_s = rate_floor_per_s;
-  material::FlowCurveSlice slice = material_.flow_at(slice_rate_per_s, temperature_C);
-  for (std::size_t e = 0; e < index(n_elements_); ++e) {
+  const material::SheetMaterial& sheet = *material_;
+  const long n_elements = n_elements_;
+  // Elements are independent; each writes its own slots of the element force arrays, which
+  // are gathered to the nodes in a fixed order below, so the result does not depend on the
+  // number of threads.
+#pragma omp parallel for schedule(static) \
+    num_threads(settings_.n_threads) if (settings_.n_threads > 1)
+  for (long element = 0; element < n_elements; ++element) {
+    const auto e = static_cast<std::size_t>(element);
     ElementGeometry before;
     before.length_m = state_.length_m[e];
     before.mid_radius_m = state_.mid_radius_m[e];
@@ -402,20 +430,18 @@ void SheetSolver::update_elements(const double dt_s) {
       material::StrainIncrement strain;
       strain.e11 = increment.membrane_meridional + zeta_m * increment.curvature_meridional_per_m;
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
-      const double strain_rate_per_s = std::max(
-          rate_floor_per_s, equivalent_strain_increment(strain.e11, strain.e22) * rate_factor);
-      if (strain_rate_per_s > 1.05 * slice_rate_per_s ||
-          strain_rate_per_s < slice_rate_per_s / 1.05) {
-        slice_rate_per_s = strain_rate_per_s;
-        slice = material_.flow_at(slice_rate_per_s, temperature_C);
-      }
+      // The physical strain rate (spec section 5): simulated rate over the time scale.
+      const double strain_rate_per_s =
+          equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+      const material::FlowCurveSlice& slice =
+          rate_slices_[static_cast<std::size_t>(rate_bucket(strain_rate_per_s))];
       material::MaterialPointState before_point;
       before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
       before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
       before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
       const material::StressUpdate updated =
-          material::hill48_update(material_, slice, before_point, strain, temperature_C);
+          material::hill48_update(sheet, slice, before_point, strain, temperature_C);
       state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
       state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
       state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;
@@ -441,15 +467,30 @@ void SheetSolver::update_elements(const double dt_s) {
     resultants.moment_hoop_N = moment_arm * moment_hoop;
     resultants.transverse_shear_N_per_m = shear_N_per_m;
     const ElementNodalForces forces = element_internal_forces(after, resultants);
-    internal_r_[e] += forces.force_a_N.x;
-    internal_z_[e] += forces.force_a_N.y;
-    internal_m_[e] += forces.moment_a_N_m;
-    internal_r_[e + 1] += forces.force_b_N.x;
-    internal_z_[e + 1] += forces.force_b_N.y;
-    internal_m_[e + 1] += forces.moment_b_N_m;
+    element_force_a_r_[e] = forces.force_a_N.x;
+    element_force_a_z_[e] = forces.force_a_N.y;
+    element_moment_a_[e] = forces.moment_a_N_m;
+    element_force_b_r_[e] = forces.force_b_N.x;
+    element_force_b_z_[e] = forces.force_b_N.y;
+    element_moment_b_[e] = forces.moment_b_N_m;
     state_.length_m[e] = after.length_m;
     state_.mid_radius_m[e] = after.mid_radius_m;
     state_.angle_rad[e] = after.angle_rad;
+  }
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    internal_r_[i] = 0.0;
+    internal_z_[i] = 0.0;
+    internal_m_[i] = 0.0;
+    if (i > 0) {
+      internal_r_[i] += element_force_b_r_[i - 1];
+      internal_z_[i] += element_force_b_z_[i - 1];
+      internal_m_[i] += element_moment_b_[i - 1];
+    }
+    if (i < index(n_elements_)) {
+      internal_r_[i] += element_force_a_r_[i];
+      internal_z_[i] += element_force_a_z_[i];
+      internal_m_[i] += element_moment_a_[i];
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 // Hot data is kept as arrays (SheetState and the force arrays below); nothing is allocated
 // inside step().
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "fe/sheet_mesh.hpp"
 #include "fe/sheet_state.hpp"
 #include "fe/through_thickness.hpp"
+#include "material/flow_law.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::fe {
@@ -42,6 +44,8 @@ struct SheetSolverSettings {
   /// penetrations stay small against the step's displacements, soft enough (factor << 1)
   /// not to lower the stable step (Belytschko et al. section 10.4).
   double contact_penalty_factor = 0.1;
+  /// Threads for the element loop (OpenMP); results are identical for any count.
+  int n_threads = 1;
 };
 
 /// Which of a node's freedoms are held (velocity kept zero).
@@ -162,7 +166,7 @@ class SheetSolver {
   /// Mean stress resultants of an element [N/m]: N_s, N_theta from the stored stresses.
   [[nodiscard]] double membrane_meridional_N_per_m(int element) const noexcept;
   [[nodiscard]] double membrane_hoop_N_per_m(int element) const noexcept;
-  [[nodiscard]] const material::SheetMaterial& material() const noexcept { return material_; }
+  [[nodiscard]] const material::SheetMaterial& material() const noexcept { return *material_; }
   [[nodiscard]] const SheetSolverSettings& settings() const noexcept { return settings_; }
 
  private:
@@ -172,7 +176,12 @@ class SheetSolver {
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
   [[nodiscard]] Vec2 director(int node) const noexcept;
 
-  material::SheetMaterial material_;
+  [[nodiscard]] int rate_bucket(double strain_rate_per_s) const noexcept;
+  void build_rate_slices();
+
+  // Held by pointer so that the frozen flow slices, which refer into it, stay valid when the
+  // solver is moved (the solver is move-only).
+  std::unique_ptr<const material::SheetMaterial> material_;
   SheetSolverSettings settings_;
   ThroughThicknessRule rule_;
   int n_nodes_ = 0;
@@ -182,6 +191,8 @@ class SheetSolver {
   double damping_per_s_ = 0.0;
   double physical_mass_kg_ = 0.0;
   double rate_floor_per_s_ = 0.0;  ///< strain rates below it are the same to the flow law
+  double inverse_log_rate_ratio_ = 0.0;
+  std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
 
   // Model (fixed after construction).
   std::vector<double> initial_r_m_, initial_z_m_;
@@ -203,6 +214,9 @@ class SheetSolver {
   std::vector<double> friction_r_, friction_z_, friction_m_;  ///< tangential contact
   std::vector<double> previous_internal_r_, previous_internal_z_, previous_internal_m_;
   std::vector<double> rotation_increment_rad_;
+  // Per element: internal forces of the last update, gathered to the nodes.
+  std::vector<double> element_force_a_r_, element_force_a_z_, element_moment_a_;
+  std::vector<double> element_force_b_r_, element_force_b_z_, element_moment_b_;
   std::vector<Vec2> tool_reaction_N_;
   double last_residual_ = 0.0;
 

@@ -161,14 +161,17 @@ struct NodeAreaShares {
 
 /// Upper bound of the highest natural frequency of one element with lumped mass [rad/s]:
 /// the membrane bound 2 c / L of a bar chain (Belytschko et al. section 6.3) with the hoop
-/// stiffness added, c^2 = E / (rho (1 - nu^2)).  With rotary inertia scaled as in
-/// `rotary_inertia_per_area` the transverse shear and rotational modes stay below it.
+/// stiffness added, c^2 = E / (rho (1 - nu^2)): omega^2 = c^2 (4 / L^2 + 1 / r_o^2) with
+/// r_o the element's outer node radius.  (The hoop term of a node at radius r is c^2 / r^2;
+/// next to the axis the node at r = L carries it, the axis node is held radially.)  With
+/// rotary inertia scaled as in `rotary_inertia_per_area_kg` the transverse shear and
+/// rotational modes stay below it.
 [[nodiscard]] inline double element_max_frequency_rad_per_s(
-    const double length_m, const double mid_radius_m, const double plate_modulus_Pa,
+    const double length_m, const double outer_radius_m, const double plate_modulus_Pa,
     const double density_kg_per_m3) noexcept {
   const double wave_speed_squared = plate_modulus_Pa / density_kg_per_m3;
   return std::sqrt(wave_speed_squared *
-                   (4.0 / (length_m * length_m) + 1.0 / (mid_radius_m * mid_radius_m)));
+                   (4.0 / (length_m * length_m) + 1.0 / (outer_radius_m * outer_radius_m)));
 }
 
 /// Rotary inertia per unit area [kg]: rho t^3 / 12 for a thick element, scaled up to
