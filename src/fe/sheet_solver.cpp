@@ -133,9 +133,10 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   }
   for (auto* array :
        {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_, &external_z_,
-        &external_m_, &internal_r_, &internal_z_, &internal_m_, &contact_r_, &contact_z_,
-        &contact_m_, &friction_r_, &friction_z_, &friction_m_, &previous_internal_r_,
-        &previous_internal_z_, &previous_internal_m_, &rotation_increment_rad_}) {
+        &external_m_, &state_.internal_force_r_N, &state_.internal_force_z_N,
+        &state_.internal_moment_N_m, &contact_r_, &contact_z_, &contact_m_, &friction_r_,
+        &friction_z_, &friction_m_, &previous_internal_r_, &previous_internal_z_,
+        &previous_internal_m_, &rotation_increment_rad_}) {
     array->assign(nodes, 0.0);
   }
 
@@ -342,16 +343,16 @@ void SheetSolver::step(const double dt_s) {
     kinetic_J += 0.5 * mass * velocity * velocity;
   };
   for (std::size_t i = 0; i < index(n_nodes_); ++i) {
-    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], internal_r_[i], contact_r_[i],
-           friction_r_[i], fixed_r_[i] != 0);
-    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], internal_z_[i], contact_z_[i],
-           friction_z_[i], fixed_z_[i] != 0);
+    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], state_.internal_force_r_N[i],
+           contact_r_[i], friction_r_[i], fixed_r_[i] != 0);
+    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], state_.internal_force_z_N[i],
+           contact_z_[i], friction_z_[i], fixed_z_[i] != 0);
   }
   // Residual over translations only (moments have other units).
   last_residual_ = std::sqrt(residual_squared / std::max(load_squared, 1e-300));
   for (std::size_t i = 0; i < index(n_nodes_); ++i) {
     update(state_.angular_velocity_rad_per_s[i], rotary_inertia_kg_m2_[i], external_m_[i],
-           internal_m_[i], contact_m_[i], friction_m_[i], fixed_rotation_[i] != 0);
+           state_.internal_moment_N_m[i], contact_m_[i], friction_m_[i], fixed_rotation_[i] != 0);
   }
   energy.kinetic_J = kinetic_J;
   energy.internal_J += work_internal * dt_s;
@@ -477,21 +478,7 @@ void SheetSolver::update_elements(const double dt_s) {
     state_.mid_radius_m[e] = after.mid_radius_m;
     state_.angle_rad[e] = after.angle_rad;
   }
-  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
-    internal_r_[i] = 0.0;
-    internal_z_[i] = 0.0;
-    internal_m_[i] = 0.0;
-    if (i > 0) {
-      internal_r_[i] += element_force_b_r_[i - 1];
-      internal_z_[i] += element_force_b_z_[i - 1];
-      internal_m_[i] += element_moment_b_[i - 1];
-    }
-    if (i < index(n_elements_)) {
-      internal_r_[i] += element_force_a_r_[i];
-      internal_z_[i] += element_force_a_z_[i];
-      internal_m_[i] += element_moment_a_[i];
-    }
-  }
+  gather_internal_forces();
 }
 
 void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
@@ -512,9 +499,9 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
   const double dt_s = stable_time_step_s();
   for (result.steps = 0; result.steps < relaxation.max_steps; ++result.steps) {
     if (relaxation.adaptive_damping) {
-      previous_internal_r_ = internal_r_;
-      previous_internal_z_ = internal_z_;
-      previous_internal_m_ = internal_m_;
+      previous_internal_r_ = state_.internal_force_r_N;
+      previous_internal_z_ = state_.internal_force_z_N;
+      previous_internal_m_ = state_.internal_moment_N_m;
     }
     step(dt_s);
     result.residual = last_residual_;
@@ -530,9 +517,9 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
         const double dr = state_.velocity_r_m_per_s[i];
         const double dz = state_.velocity_z_m_per_s[i];
         const double dtheta = state_.angular_velocity_rad_per_s[i];
-        stiffness_work += dr * (internal_r_[i] - previous_internal_r_[i]) +
-                          dz * (internal_z_[i] - previous_internal_z_[i]) +
-                          dtheta * (internal_m_[i] - previous_internal_m_[i]);
+        stiffness_work += dr * (state_.internal_force_r_N[i] - previous_internal_r_[i]) +
+                          dz * (state_.internal_force_z_N[i] - previous_internal_z_[i]) +
+                          dtheta * (state_.internal_moment_N_m[i] - previous_internal_m_[i]);
         inertia_work += mass_kg_[i] * (dr * dr + dz * dz) * dt_s +
                         rotary_inertia_kg_m2_[i] * dtheta * dtheta * dt_s;
       }
@@ -551,6 +538,24 @@ void SheetSolver::restore(const SheetState& state) {
               state.friction_force_N.size() == state_.friction_force_N.size(),
           "checkpoint", "the state does not belong to this model");
   state_ = state;
+}
+
+void SheetSolver::gather_internal_forces() noexcept {
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    state_.internal_force_r_N[i] = 0.0;
+    state_.internal_force_z_N[i] = 0.0;
+    state_.internal_moment_N_m[i] = 0.0;
+    if (i > 0) {
+      state_.internal_force_r_N[i] += element_force_b_r_[i - 1];
+      state_.internal_force_z_N[i] += element_force_b_z_[i - 1];
+      state_.internal_moment_N_m[i] += element_moment_b_[i - 1];
+    }
+    if (i < index(n_elements_)) {
+      state_.internal_force_r_N[i] += element_force_a_r_[i];
+      state_.internal_force_z_N[i] += element_force_a_z_[i];
+      state_.internal_moment_N_m[i] += element_moment_a_[i];
+    }
+  }
 }
 
 Vec2 SheetSolver::tool_reaction_N(const int tool) const noexcept {

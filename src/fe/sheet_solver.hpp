@@ -173,6 +173,7 @@ class SheetSolver {
   void compute_external_forces();
   void compute_contact_forces(double dt_s);
   void update_elements(double dt_s);
+  void gather_internal_forces() noexcept;
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
   [[nodiscard]] Vec2 director(int node) const noexcept;
 
@@ -209,7 +210,6 @@ class SheetSolver {
 
   // Force arrays (per node), recomputed every step.
   std::vector<double> external_r_, external_z_, external_m_;
-  std::vector<double> internal_r_, internal_z_, internal_m_;
   std::vector<double> contact_r_, contact_z_, contact_m_;     ///< normal contact
   std::vector<double> friction_r_, friction_z_, friction_m_;  ///< tangential contact
   std::vector<double> previous_internal_r_, previous_internal_z_, previous_internal_m_;

@@ -17,6 +17,9 @@ struct SheetState {
   std::vector<double> rotation_rad;  ///< director rotation since the start
   std::vector<double> velocity_r_m_per_s, velocity_z_m_per_s;  ///< at the last half step
   std::vector<double> angular_velocity_rad_per_s;              ///< at the last half step
+  /// Internal nodal forces of the current configuration [N, N m]: a function of the rest
+  /// of the state, kept in it so that a restored run continues bit for bit.
+  std::vector<double> internal_force_r_N, internal_force_z_N, internal_moment_N_m;
 
   // Per element.
   std::vector<double> thickness_m;               ///< current thickness

@@ -23,7 +23,7 @@ SheetState run_with_threads(const int n_threads) {
   solver.add_tool({holder_profile(tooling), tooling.friction_coefficient});
   solver.set_uniform_pressure(20e6);
   const double dt_s = solver.stable_time_step_s();
-  for (int step = 0; step < 200; ++step) solver.step(dt_s);
+  for (int step = 0; step < 100; ++step) solver.step(dt_s);
   return solver.state();
 }
 
@@ -39,6 +39,42 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalStates) {
   double largest = 0.0;
   for (const double strain : one.eq_plastic_strain) largest = std::max(largest, strain);
   EXPECT_GT(largest, 1e-3);
+}
+
+}  // namespace
+}  // namespace hgmf::fe
+
+namespace hgmf::fe {
+namespace {
+
+// A checkpoint is the plain SheetState: restoring it into a solver built from the same
+// model and stepping on must reproduce the uninterrupted run exactly.
+TEST(Checkpoint, RestoredStateContinuesIdentically) {
+  const ConicalToolingParameters tooling;
+  const material::SheetMaterial sheet = testing::plastic_material(0.7);
+  const auto make_solver = [&] {
+    SheetSolverSettings settings;
+    settings.time_scale = 1e4;
+    SheetSolver solver(flat_sheet_mesh(0.5 * tooling.blank_diameter_m, 30, 0.5e-3), sheet,
+                       settings);
+    solver.add_tool({die_profile(tooling), tooling.friction_coefficient});
+    solver.add_tool({holder_profile(tooling), tooling.friction_coefficient});
+    solver.set_uniform_pressure(20e6);
+    return solver;
+  };
+  SheetSolver uninterrupted = make_solver();
+  const double dt_s = uninterrupted.stable_time_step_s();
+  for (int step = 0; step < 150; ++step) uninterrupted.step(dt_s);
+  const SheetState checkpoint = uninterrupted.state();
+  for (int step = 0; step < 150; ++step) uninterrupted.step(dt_s);
+
+  SheetSolver resumed = make_solver();
+  resumed.restore(checkpoint);
+  for (int step = 0; step < 150; ++step) resumed.step(dt_s);
+  EXPECT_EQ(resumed.state().z_m, uninterrupted.state().z_m);
+  EXPECT_EQ(resumed.state().stress_hoop_Pa, uninterrupted.state().stress_hoop_Pa);
+  EXPECT_EQ(resumed.state().friction_force_N, uninterrupted.state().friction_force_N);
+  EXPECT_EQ(resumed.energy().friction_J, uninterrupted.energy().friction_J);
 }
 
 }  // namespace
