@@ -1,10 +1,12 @@
 // Speed of the sheet solver: element-integration-point updates per second for the
-// 250-element blank of the default conical part (D0 = 125 mm, t0 = 1 mm, 7 Simpson points,
-// AA7075 at 250 degC), in the die under the blank holder, pressed by a pressure that has
-// made it plastic.  One step = external loads, contact with both tools, the central-
-// difference update and 250 x 7 Hill-48 updates.  Prints figures; asserts nothing.
+// 250-element blank of the default conical part (D0 = 125 mm, t0 = 1 mm, 0.25 mm elements,
+// 7 Simpson points, AA7075 at 250 degC) in the die under the blank holder.  Two phases are
+// timed: an elastic start under a small pressure, and a forming phase in which the pressure
+// ramps up and pushes the free span into the die (the share of points that yield per step
+// is printed).  One step = external loads, contact with both tools, the central-difference
+// update and 250 x 7 Hill-48 updates.  Prints figures; asserts nothing.
 //
-//   build/bench/bench_sheet [--steps N]
+//   build/bench/bench_sheet [--steps N] [--threads T]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,14 +30,17 @@ double seconds_for(SheetSolver& solver, const long n_steps, const double dt_s) {
 
 int main(int argc, char** argv) {
   long n_steps = 20000;
+  int n_threads = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--steps") == 0) n_steps = std::atol(argv[i + 1]);
+    if (std::strcmp(argv[i], "--threads") == 0) n_threads = std::atoi(argv[i + 1]);
   }
   const hgmf::fe::ConicalToolingParameters tooling;
   const int n_elements = 250;
   hgmf::fe::SheetSolverSettings settings;
   settings.time_scale = 1e4;  // the flow law sees press-like strain rates
   settings.damping_per_s = 2e4;
+  settings.n_threads = n_threads;
   SheetSolver solver(hgmf::fe::flat_sheet_mesh(0.5 * tooling.blank_diameter_m, n_elements,
                                                0.5 * tooling.sheet_thickness_m),
                      hgmf::material::SheetMaterial{}, settings);
@@ -48,6 +53,7 @@ int main(int argc, char** argv) {
     pressures[e] = r_mid < tooling.holder_inner_radius_m ? 8e6 : 0.0;
   }
   const double dt_s = solver.stable_time_step_s();
+  const double points = static_cast<double>(n_elements) * solver.n_thickness_points();
 
   // Elastic phase: the first steps under a small pressure.
   std::vector<double> small(pressures);
@@ -56,20 +62,36 @@ int main(int argc, char** argv) {
   const long elastic_steps = n_steps / 4;
   const double elastic_s = seconds_for(solver, elastic_steps, dt_s);
 
-  // Plastic phase: full pressure; warm up until the free span yields, then time it.
-  solver.set_element_pressures(pressures);
-  (void)seconds_for(solver, n_steps / 2, dt_s);
-  const double plastic_s = seconds_for(solver, n_steps, dt_s);
-  int n_plastic = 0;
-  for (const auto& element : solver.element_results()) n_plastic += element.eq_plastic_strain > 0.0;
-
-  const double points = static_cast<double>(n_elements) * solver.n_thickness_points();
-  std::printf("sheet: %d elements x %d points, dt = %.3g s, %d elements plastic at the end\n",
-              n_elements, solver.n_thickness_points(), dt_s, n_plastic);
+  // Forming phase: the pressure ramps up from zero over the timed steps, so the free span
+  // keeps yielding as it is pushed into the die; sample how many points yield per step.
+  double forming_s = 0.0;
+  long n_yielding = 0, n_sampled_steps = 0;
+  std::vector<double> strain_before;
+  std::vector<double> ramped(pressures.size());
+  const long chunk = 100;
+  for (long done = 0; done < n_steps; done += chunk) {
+    const double fraction = static_cast<double>(done) / static_cast<double>(n_steps);
+    for (std::size_t e = 0; e < ramped.size(); ++e) ramped[e] = 1.5 * fraction * pressures[e];
+    solver.set_element_pressures(ramped);
+    forming_s += seconds_for(solver, chunk - 1, dt_s);
+    strain_before = solver.state().eq_plastic_strain;
+    forming_s += seconds_for(solver, 1, dt_s);
+    for (std::size_t k = 0; k < strain_before.size(); ++k) {
+      n_yielding += solver.state().eq_plastic_strain[k] > strain_before[k] ? 1 : 0;
+    }
+    ++n_sampled_steps;
+  }
+  const double plastic_s = forming_s;
+  std::printf(
+      "sheet: %d elements x %d points, %d thread(s), dt = %.3g s; forming phase: "
+      "%.0f %% of the points yield per step, pole %.2f mm down\n",
+      n_elements, solver.n_thickness_points(), n_threads, dt_s,
+      100.0 * static_cast<double>(n_yielding) / (static_cast<double>(n_sampled_steps) * points),
+      -1e3 * (solver.node_position_m(0).y - 0.5 * tooling.sheet_thickness_m));
   std::printf("elastic_steps_per_s %.0f\n", static_cast<double>(elastic_steps) / elastic_s);
   std::printf("elastic_point_updates_per_s %.4g\n",
               points * static_cast<double>(elastic_steps) / elastic_s);
-  std::printf("steps_per_s %.0f\n", static_cast<double>(n_steps) / plastic_s);
+  std::printf("forming_steps_per_s %.0f\n", static_cast<double>(n_steps) / plastic_s);
   std::printf("point_updates_per_s %.4g\n", points * static_cast<double>(n_steps) / plastic_s);
   return 0;
 }

@@ -171,6 +171,8 @@ int SheetSolver::add_tool(RigidTool tool) {
   tools_.push_back(std::move(tool));
   tool_reaction_N_.assign(tools_.size(), Vec2{});
   state_.friction_force_N.resize(tools_.size() * index(n_nodes_), 0.0);
+  contact_clearance_m_.assign(tools_.size() * index(n_nodes_), -1.0);  // query at once
+  contact_query_thickness_m_.assign(tools_.size() * index(n_nodes_), 0.0);
   return static_cast<int>(tools_.size()) - 1;
 }
 
@@ -257,20 +259,34 @@ void SheetSolver::compute_contact_forces(const double dt_s) {
   std::fill(friction_z_.begin(), friction_z_.end(), 0.0);
   std::fill(friction_m_.begin(), friction_m_.end(), 0.0);
   const double penalty_per_mass = settings_.contact_penalty_factor / (dt_s * dt_s);
-  for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
-    Vec2 reaction_N;
-    const RigidProfile& profile = tools_[tool].profile;
-    for (int node = 0; node < n_nodes_; ++node) {
-      const std::size_t i = index(node);
-      double& friction_state_N = state_.friction_force_N[tool * index(n_nodes_) + i];
-      // Both faces: the mid-surface plus or minus half the current thickness along the
-      // director; the more deeply penetrating one is in contact.
-      const Vec2 position{state_.r_m[i], state_.z_m[i]};
-      const Vec2 half_thickness = director(node) * (0.5 * node_thickness_m(node));
+  std::fill(tool_reaction_N_.begin(), tool_reaction_N_.end(), Vec2{});
+  const std::size_t n_nodes = index(n_nodes_);
+  for (int node = 0; node < n_nodes_; ++node) {
+    const std::size_t i = index(node);
+    const double thickness_m = node_thickness_m(node);
+    // Both faces: the mid-surface plus or minus half the current thickness along the
+    // director; the more deeply penetrating one is in contact.
+    const Vec2 position{state_.r_m[i], state_.z_m[i]};
+    const Vec2 half_thickness = director(node) * (0.5 * thickness_m);
+    for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
+      const std::size_t slot = tool * n_nodes + i;
+      double& friction_state_N = state_.friction_force_N[slot];
+      // Skip the query while the faces are certainly clear of the tool: the clearance at
+      // the last query, less the motion of the face points since (see step) and half the
+      // change of thickness, is still positive.  The skipped query would have found an
+      // open gap, so the result is the same.
+      if (contact_clearance_m_[slot] -
+              0.5 * std::abs(thickness_m - contact_query_thickness_m_[slot]) >
+          0.0) {
+        continue;
+      }
+      const RigidProfile& profile = tools_[tool].profile;
       const SurfaceDistance upper = distance_to_profile(profile, position + half_thickness);
       const SurfaceDistance lower = distance_to_profile(profile, position - half_thickness);
       const bool upper_face = upper.gap_m < lower.gap_m;
       const SurfaceDistance& surface = upper_face ? upper : lower;
+      contact_clearance_m_[slot] = surface.gap_m;
+      contact_query_thickness_m_[slot] = thickness_m;
       if (surface.gap_m >= 0.0) {
         friction_state_N = 0.0;
         continue;
@@ -298,9 +314,23 @@ void SheetSolver::compute_contact_forces(const double dt_s) {
       friction_r_[i] += friction_N.x;
       friction_z_[i] += friction_N.y;
       friction_m_[i] += cross(face_offset, friction_N);
-      reaction_N -= normal_N + friction_N;
+      tool_reaction_N_[tool] -= normal_N + friction_N;
     }
-    tool_reaction_N_[tool] = reaction_N;
+  }
+}
+
+void SheetSolver::shrink_contact_clearances(const double dt_s) noexcept {
+  // A face point x + (t/2) d moves by at most dt (|v| + |omega| t/2) in a step (the
+  // director turns by omega dt); the signed distance to a tool changes by no more.
+  const std::size_t n_nodes = index(n_nodes_);
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    const double speed = std::hypot(state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]) +
+                         std::abs(state_.angular_velocity_rad_per_s[i]) * 0.5 *
+                             node_thickness_m(static_cast<int>(i));
+    const double motion_m = speed * dt_s;
+    for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
+      contact_clearance_m_[tool * n_nodes + i] -= motion_m;
+    }
   }
 }
 
@@ -367,6 +397,7 @@ void SheetSolver::step(const double dt_s) {
     rotation_increment_rad_[i] = dt_s * state_.angular_velocity_rad_per_s[i];
     state_.rotation_rad[i] += rotation_increment_rad_[i];
   }
+  if (!tools_.empty()) shrink_contact_clearances(dt_s);
   update_elements(dt_s);
   state_.time_s += dt_s;
   state_.previous_step_s = dt_s;
@@ -538,6 +569,7 @@ void SheetSolver::restore(const SheetState& state) {
               state.friction_force_N.size() == state_.friction_force_N.size(),
           "checkpoint", "the state does not belong to this model");
   state_ = state;
+  std::fill(contact_clearance_m_.begin(), contact_clearance_m_.end(), -1.0);  // query again
 }
 
 void SheetSolver::gather_internal_forces() noexcept {

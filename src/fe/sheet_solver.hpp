@@ -173,6 +173,7 @@ class SheetSolver {
   void compute_external_forces();
   void compute_contact_forces(double dt_s);
   void update_elements(double dt_s);
+  void shrink_contact_clearances(double dt_s) noexcept;
   void gather_internal_forces() noexcept;
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
   [[nodiscard]] Vec2 director(int node) const noexcept;
@@ -218,6 +219,9 @@ class SheetSolver {
   std::vector<double> element_force_a_r_, element_force_a_z_, element_moment_a_;
   std::vector<double> element_force_b_r_, element_force_b_z_, element_moment_b_;
   std::vector<Vec2> tool_reaction_N_;
+  // Per tool and node: a lower bound of the faces' gap, and the thickness it was measured
+  // with (a cache that skips queries far from the tools; not part of the state).
+  std::vector<double> contact_clearance_m_, contact_query_thickness_m_;
   double last_residual_ = 0.0;
 
   SheetState state_;
