@@ -554,9 +554,11 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
         inertia_work += mass_kg_[i] * (dr * dr + dz * dz) * dt_s +
                         rotary_inertia_kg_m2_[i] * dtheta * dtheta * dt_s;
       }
+      // A non-positive quotient (yielding, contact opening) carries no frequency: keep the
+      // last damping rather than switching it off.
       const double omega_squared = inertia_work > 0.0 ? stiffness_work / inertia_work : 0.0;
-      const double omega = std::sqrt(std::max(omega_squared, 0.0));
-      damping_per_s_ = std::min(2.0 * omega, 1.8 / dt_s);
+      if (omega_squared > 0.0)
+        damping_per_s_ = std::min(2.0 * std::sqrt(omega_squared), 1.8 / dt_s);
     }
   }
   damping_per_s_ = own_damping_per_s;

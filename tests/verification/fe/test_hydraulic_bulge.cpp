@@ -25,10 +25,14 @@
 //    ln(L/L0) + ln(r/r0) + ln(t/t0) = elastic volume strain = (1 - 2 nu) (s1 + s2) / E.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "../../unit/fe/fe_test_materials.hpp"
+#include "core/errors.hpp"
 #include "fe/scenarios/bulge.hpp"
 
 namespace hgmf::fe {
@@ -180,6 +184,45 @@ TEST(HydraulicBulge, EnergyAccountClosesAndRunIsQuasiStatic) {
       EXPECT_LT(point.kinetic_to_internal, 0.01);
     }
   }
+}
+
+}  // namespace
+}  // namespace hgmf::fe
+
+namespace hgmf::fe {
+namespace {
+
+TEST(BulgeDriver, ReportsProgressWithTheQuasiStaticCheck) {
+  BulgeParameters parameters;
+  parameters.element_size_m = 5e-3;  // 8 elements: only the reporting is checked here
+  parameters.max_pole_height_m = 3e-3;
+  parameters.n_output_points = 20;
+  std::vector<double> fractions;
+  std::string last_line;
+  const BulgeResult result =
+      run_bulge(parameters, [&](const double fraction, std::string_view what) {
+        fractions.push_back(fraction);
+        last_line = std::string(what);
+      });
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_GT(fractions.front(), 0.0);
+  EXPECT_LE(fractions.back(), 1.0);
+  EXPECT_NE(last_line.find("kinetic/internal"), std::string::npos);
+  EXPECT_EQ(result.history.size(), fractions.size() + 1);  // plus the initial row
+  // Physical time runs at the time scale: the history's times are simulated time times it.
+  EXPECT_GT(result.time_scale, 1.0);
+  EXPECT_GT(result.history.back().time_s, 0.0);
+}
+
+TEST(BulgeDriver, RejectsInvalidTooling) {
+  BulgeParameters parameters;
+  parameters.setup = BulgeSetup::conical_tooling;
+  parameters.tooling.blank_diameter_m = 0.085;  // falls into the die opening
+  EXPECT_THROW((void)run_bulge(parameters), InputError);
+  parameters.tooling.blank_diameter_m = 0.125;
+  parameters.tooling.holder_gap_m = 0.8e-3;  // thinner than the 1 mm sheet
+  EXPECT_THROW((void)run_bulge(parameters), InputError);
 }
 
 }  // namespace
