@@ -49,7 +49,7 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
           "solver.contact_penalty_factor", "must lie in (0, 1)");
   rate_floor_per_s_ = material.flow.kind() == material::FlowCurve::Kind::power_law
                           ? material.flow.power_law_parameters().strain_rate_floor_per_s
-                          : 1e-12;  // tables clamp low rates themselves
+                          : 1e-8;  // tables clamp rates outside their range themselves
   n_nodes_ = mesh.n_nodes();
   n_elements_ = mesh.n_elements();
   n_points_ = settings.n_thickness_points;
@@ -413,12 +413,15 @@ void SheetSolver::build_rate_slices() {
   // Bucket 0 is the floor itself; bucket k >= 1 covers [floor q^(k-1), floor q^k) and is
   // frozen at its geometric centre floor q^(k - 1/2), q = 1.05: a point's rate is then
   // within a factor q^(1/2) of its own, which changes the flow stress of equation 1 by at
-  // most q^(m/2) - 1 = 0.05 % (m = 0.0208).  600 buckets span 12 decades above the floor.
+  // most q^(m/2) - 1 = 0.05 % (m = 0.0208).  The buckets reach 1e6 1/s, far above any
+  // forming rate; faster points use the top bucket.
   constexpr double ratio = 1.05;
-  constexpr int n_buckets = 600;
+  constexpr double top_rate_per_s = 1e6;
+  const int n_buckets =
+      2 + static_cast<int>(std::ceil(std::log(top_rate_per_s / rate_floor_per_s_) / std::log(ratio)));
   inverse_log_rate_ratio_ = 1.0 / std::log(ratio);
   rate_slices_.clear();
-  rate_slices_.reserve(n_buckets);
+  rate_slices_.reserve(static_cast<std::size_t>(n_buckets));
   rate_slices_.push_back(material_->flow_at(rate_floor_per_s_, settings_.temperature_C));
   for (int k = 1; k < n_buckets; ++k) {
     const double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 0.5);
