@@ -520,6 +520,9 @@ void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
     double dt_s = stable_time_step_s();
     if (max_dt_s > 0.0) dt_s = std::min(dt_s, max_dt_s);
     const double remaining_s = time_s - state_.time_s;
+    // Round-off can leave a remainder of a few ulp: no step for that (a tiny step would
+    // also make the contact penalty m / dt^2 enormous).
+    if (remaining_s <= 1e-9 * dt_s) break;
     // Avoid a sliver of a step at the end: take the remainder when it is close.
     if (remaining_s < 1.5 * dt_s) dt_s = remaining_s < dt_s ? remaining_s : 0.5 * remaining_s;
     if (!(dt_s > 0.0)) break;

@@ -14,21 +14,23 @@ namespace {
 // of radius; rotating about a point on the axis at the element's own radius keeps the
 // mid-point radius, so every increment must vanish.
 TEST(ShellKinematics, RigidRotationInTheMeridianPlaneGivesNoMeridionalStrain) {
-  const Vec2 a{0.010, 0.0}, b{0.012, 0.0};
-  const ElementGeometry before = element_geometry(a, b);
-  const double angle = 0.3;
-  const Vec2 centre{0.011, 0.0};
-  const auto rotate = [&](const Vec2 p) {
-    const Vec2 d = p - centre;
-    return centre + Vec2{d.x * std::cos(angle) - d.y * std::sin(angle),
-                         d.x * std::sin(angle) + d.y * std::cos(angle)};
-  };
-  const ElementGeometry after = element_geometry(rotate(a), rotate(b));
-  const ShellStrainIncrement increment = shell_strain_increment(before, after, angle, angle);
-  EXPECT_NEAR(increment.membrane_meridional, 0.0, 1e-14);
-  EXPECT_NEAR(increment.membrane_hoop, 0.0, 1e-14);
-  EXPECT_NEAR(increment.curvature_meridional_per_m, 0.0, 1e-12);
-  EXPECT_NEAR(increment.transverse_shear, 0.0, 1e-14);
+  // Large angles too, across +-pi, where the tangent angle wraps around.
+  for (const double angle : {0.3, 1.5, 2.8, -2.8}) {
+    const Vec2 a{0.010, 0.0}, b{0.012, 0.0};
+    const ElementGeometry before = element_geometry(a, b);
+    const Vec2 centre{0.011, 0.0};
+    const auto rotate = [&](const Vec2 p) {
+      const Vec2 d = p - centre;
+      return centre + Vec2{d.x * std::cos(angle) - d.y * std::sin(angle),
+                           d.x * std::sin(angle) + d.y * std::cos(angle)};
+    };
+    const ElementGeometry after = element_geometry(rotate(a), rotate(b));
+    const ShellStrainIncrement increment = shell_strain_increment(before, after, angle, angle);
+    EXPECT_NEAR(increment.membrane_meridional, 0.0, 1e-14) << angle;
+    EXPECT_NEAR(increment.membrane_hoop, 0.0, 1e-14) << angle;
+    EXPECT_NEAR(increment.curvature_meridional_per_m, 0.0, 1e-12) << angle;
+    EXPECT_NEAR(increment.transverse_shear, 0.0, 1e-14) << angle;
+  }
 }
 
 TEST(ShellKinematics, StretchGivesLogarithmicStrains) {
