@@ -156,6 +156,7 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   state_.stress_shear_Pa.assign(points, 0.0);
   state_.eq_plastic_strain.assign(points, 0.0);
   build_rate_slices();
+  penalty_reference_step_s_ = stable_time_step_s();
 }
 
 void SheetSolver::set_fixity(const int node, const NodeFixity fixity) {
@@ -251,14 +252,18 @@ void SheetSolver::compute_external_forces() {
   }
 }
 
-void SheetSolver::compute_contact_forces(const double dt_s) {
+void SheetSolver::compute_contact_forces() {
   std::fill(contact_r_.begin(), contact_r_.end(), 0.0);
   std::fill(contact_z_.begin(), contact_z_.end(), 0.0);
   std::fill(contact_m_.begin(), contact_m_.end(), 0.0);
   std::fill(friction_r_.begin(), friction_r_.end(), 0.0);
   std::fill(friction_z_.begin(), friction_z_.end(), 0.0);
   std::fill(friction_m_.begin(), friction_m_.end(), 0.0);
-  const double penalty_per_mass = settings_.contact_penalty_factor / (dt_s * dt_s);
+  // The penalty is fixed by the stable step of the initial mesh, not by the step taken, so
+  // that a caller changing dt does not change the contact stiffness under an existing
+  // penetration.  Steps at or below that reference keep omega dt = sqrt(factor) << 2.
+  const double penalty_per_mass =
+      settings_.contact_penalty_factor / (penalty_reference_step_s_ * penalty_reference_step_s_);
   std::fill(tool_reaction_N_.begin(), tool_reaction_N_.end(), Vec2{});
   const std::size_t n_nodes = index(n_nodes_);
   for (int node = 0; node < n_nodes_; ++node) {
@@ -337,7 +342,7 @@ void SheetSolver::shrink_contact_clearances(const double dt_s) noexcept {
 void SheetSolver::step(const double dt_s) {
   HGMF_ASSERT(dt_s > 0.0);
   compute_external_forces();
-  if (!tools_.empty()) compute_contact_forces(dt_s);
+  if (!tools_.empty()) compute_contact_forces();
 
   // Central difference with mass-proportional damping (Belytschko et al. Box 6.1):
   //   m (v+ - v-) / dt = f - c m (v+ + v-) / 2,
@@ -418,7 +423,8 @@ void SheetSolver::build_rate_slices() {
   constexpr double ratio = 1.05;
   constexpr double top_rate_per_s = 1e6;
   const int n_buckets =
-      2 + static_cast<int>(std::ceil(std::log(top_rate_per_s / rate_floor_per_s_) / std::log(ratio)));
+      2 +
+      static_cast<int>(std::ceil(std::log(top_rate_per_s / rate_floor_per_s_) / std::log(ratio)));
   inverse_log_rate_ratio_ = 1.0 / std::log(ratio);
   rate_slices_.clear();
   rate_slices_.reserve(static_cast<std::size_t>(n_buckets));

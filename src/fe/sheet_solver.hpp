@@ -40,9 +40,10 @@ struct SheetSolverSettings {
   double mass_scaling_target_step_s = 0.0;
   double damping_per_s = 0.0;           ///< mass-proportional damping coefficient c: f = -c m v
   double shear_correction = 5.0 / 6.0;  ///< transverse shear correction factor k
-  /// Contact penalty k = factor * m_node / dt^2 (normal and tangential): stiff enough that
-  /// penetrations stay small against the step's displacements, soft enough (factor << 1)
-  /// not to lower the stable step (Belytschko et al. section 10.4).
+  /// Contact penalty k = factor * m_node / dt0^2 (normal and tangential), dt0 the stable
+  /// step of the initial mesh: stiff enough that penetrations stay small against the step's
+  /// displacements, soft enough (factor << 1) not to lower the stable step (Belytschko et
+  /// al. section 10.4).
   double contact_penalty_factor = 0.1;
   /// Threads for the element loop (OpenMP); results are identical for any count.
   int n_threads = 1;
@@ -171,7 +172,7 @@ class SheetSolver {
 
  private:
   void compute_external_forces();
-  void compute_contact_forces(double dt_s);
+  void compute_contact_forces();
   void update_elements(double dt_s);
   void shrink_contact_clearances(double dt_s) noexcept;
   void gather_internal_forces() noexcept;
@@ -192,7 +193,8 @@ class SheetSolver {
   double time_scale_ = 1.0;
   double damping_per_s_ = 0.0;
   double physical_mass_kg_ = 0.0;
-  double rate_floor_per_s_ = 0.0;  ///< strain rates below it are the same to the flow law
+  double penalty_reference_step_s_ = 0.0;  ///< stable step of the initial mesh [s]
+  double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law
   double inverse_log_rate_ratio_ = 0.0;
   std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
 
