@@ -15,6 +15,7 @@
 // pressure on the sheet equals the axial forces on the die and the holder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../../unit/fe/fe_test_materials.hpp"
@@ -138,6 +139,20 @@ TEST(ConicalTooling, ToolReactionsBalanceThePressureAtEquilibrium) {
   const double reactions_N = solver.tool_reaction_N(die).y + solver.tool_reaction_N(holder).y;
   // At an out-of-balance force of 1e-5 of the loads the balance holds to well under 1 %.
   EXPECT_NEAR(reactions_N / pressure_force_N, 1.0, 0.01);
+  // Penalty contact lets the faces sink in by F / k, k = 0.1 m / dt0^2 ~ 1 / L and the node
+  // force ~ L, so the depth scales with L^2: about 1 % of t on this 2 mm mesh where the
+  // membrane wraps the die fillet (0.9 % measured), 1/64 of that on the 0.25 mm default.
+  FacePolyline upper, lower;
+  solver.face_polyline(+1, upper);
+  solver.face_polyline(-1, lower);
+  double deepest_m = 0.0;
+  for (const RigidProfile& profile : {die_profile(tooling), holder_profile(tooling)}) {
+    for (std::size_t i = 0; i < upper.position_m.size(); ++i) {
+      deepest_m = std::min({deepest_m, distance_to_profile(profile, upper.position_m[i]).gap_m,
+                            distance_to_profile(profile, lower.position_m[i]).gap_m});
+    }
+  }
+  EXPECT_GT(deepest_m, -0.02 * tooling.sheet_thickness_m);
   // The sheet went into the die and is held on the face: the pole moved down, the flange
   // edge stays between die and holder.
   EXPECT_LT(solver.node_position_m(0).y, -1e-3);
