@@ -441,6 +441,7 @@ void SheetSolver::update_elements(const double dt_s) {
   const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_->poisson_ratio));
   const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
   const double rate_factor = 1.0 / (dt_s * time_scale_);
+  const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
@@ -473,7 +474,8 @@ void SheetSolver::update_elements(const double dt_s) {
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
       // The physical strain rate (spec section 5): simulated rate over the time scale.
       const double strain_rate_per_s =
-          equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+          fixed_rate ? fixed_strain_rate_per_s_
+                     : equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
       const material::FlowCurveSlice& slice =
           rate_slices_[static_cast<std::size_t>(rate_bucket(strain_rate_per_s))];
       material::MaterialPointState before_point;
@@ -539,6 +541,8 @@ void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
 RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& relaxation) {
   RelaxationResult result;
   const double own_damping_per_s = damping_per_s_;
+  const double own_fixed_rate_per_s = fixed_strain_rate_per_s_;
+  if (relaxation.strain_rate_per_s > 0.0) fixed_strain_rate_per_s_ = relaxation.strain_rate_per_s;
   const double dt_s = stable_time_step_s();
   for (result.steps = 0; result.steps < relaxation.max_steps; ++result.steps) {
     if (relaxation.adaptive_damping) {
@@ -574,6 +578,7 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
     }
   }
   damping_per_s_ = own_damping_per_s;
+  fixed_strain_rate_per_s_ = own_fixed_rate_per_s;
   return result;
 }
 

@@ -93,6 +93,11 @@ struct RelaxationSettings {
   /// Damping from Underwood's estimate of the lowest active frequency (a Rayleigh quotient
   /// of the last step's stiffness): c = 2 omega (critical).  Off: the solver's own damping.
   bool adaptive_damping = true;
+  /// The physical strain rate the flow law sees during the relaxation [1/s]: relaxation
+  /// steps run in pseudo-time, so their own rates mean nothing; the staggered coupling
+  /// passes the rate of its load increment (equivalent strain of the increment over its
+  /// physical duration).  0: rates from the steps and the time scale, as in step().
+  double strain_rate_per_s = 0.0;
 };
 
 struct RelaxationResult {
@@ -116,6 +121,10 @@ class SheetSolver {
   void set_damping_per_s(double damping_per_s) noexcept { damping_per_s_ = damping_per_s; }
   void set_time_scale(double physical_per_simulated) noexcept {
     time_scale_ = physical_per_simulated;
+  }
+  /// Makes every point use this physical strain rate [1/s] instead of its own (0: off).
+  void set_fixed_strain_rate(double strain_rate_per_s) noexcept {
+    fixed_strain_rate_per_s_ = strain_rate_per_s;
   }
 
   // --- loads, set before each step ------------------------------------------------------
@@ -192,6 +201,7 @@ class SheetSolver {
   int n_points_ = 0;
   double time_scale_ = 1.0;
   double damping_per_s_ = 0.0;
+  double fixed_strain_rate_per_s_ = 0.0;
   double physical_mass_kg_ = 0.0;
   double penalty_reference_step_s_ = 0.0;  ///< stable step of the initial mesh [s]
   double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law

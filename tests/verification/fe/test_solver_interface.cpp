@@ -113,3 +113,40 @@ TEST(SolverInterface, UndeformedSheetResults) {
 
 }  // namespace
 }  // namespace hgmf::fe
+
+namespace hgmf::fe {
+namespace {
+
+// Relaxation at a given physical strain rate (the staggered coupling's use): a tube of
+// radius R without end caps under internal pressure p is in uniaxial hoop tension,
+// sigma_theta = p R / t (current R and t), and expands plastically until that equals the
+// flow stress at its plastic strain and the given rate.  The pressure must stay below the
+// tube's pressure maximum: with t ~ exp(-eps/2), R ~ exp(eps), d ln p = (n/(eps0 + eps)
+// - 3/2) d eps, the maximum is at eps0 + eps = n / 1.5, about 6.0 MPa here; 5 MPa gives
+// sigma = 254 MPa at eps_p = 0.006.
+TEST(SolverInterface, RelaxationUsesTheGivenStrainRate) {
+  const material::SheetMaterial sheet = testing::plastic_material(1.0);
+  SheetSolverSettings settings;
+  settings.initial_thickness_m = 1.0e-3;
+  SheetSolver solver(straight_meridian_mesh(0.050, 0.0, 0.050, 0.010, 10), sheet, settings);
+  solver.set_fixity(0, NodeFixity{false, true, false});  // hold the axial rigid-body mode
+  solver.set_uniform_pressure(5.0e6);
+  RelaxationSettings relaxation;
+  relaxation.residual_tolerance = 1e-6;
+  relaxation.strain_rate_per_s = 1e-2;
+  const RelaxationResult result = solver.relax_to_equilibrium(relaxation);
+  ASSERT_TRUE(result.converged) << result.residual;
+  const ElementResult middle = solver.element_results()[5];
+  // Equilibrium: p R / t with the current radius and thickness.
+  EXPECT_NEAR(middle.hoop_stress_Pa / (5.0e6 * middle.r_m / middle.thickness_m), 1.0, 1e-3);
+  // The flow stress at the given rate (rate buckets: 0.05 %; relaxation residual: less).
+  const double flow_Pa = sheet.flow_stress_Pa(middle.eq_plastic_strain, 1e-2, 250.0);
+  EXPECT_NEAR(middle.hoop_stress_Pa / flow_Pa, 1.0, 2e-3);
+  EXPECT_GT(middle.eq_plastic_strain, 0.003);
+  // And not the flow stress at another rate: 100 times slower is 9 % weaker (100^m).
+  EXPECT_GT(middle.hoop_stress_Pa / sheet.flow_stress_Pa(middle.eq_plastic_strain, 1e-4, 250.0),
+            1.05);
+}
+
+}  // namespace
+}  // namespace hgmf::fe
