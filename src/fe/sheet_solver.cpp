@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/check.hpp"
@@ -433,6 +434,20 @@ void SheetSolver::build_rate_slices() {
     const double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 0.5);
     rate_slices_.push_back(material_->flow_at(rate_per_s, settings_.temperature_C));
   }
+  // Lower bounds of the buckets as rate_bucket() assigns them (bucket 0 takes everything
+  // up to the floor; the top bucket everything above its start).
+  bucket_lower_rate_.assign(static_cast<std::size_t>(n_buckets) + 1, 0.0);
+  bucket_lower_rate_[0] = -1.0;
+  for (int k = 1; k < n_buckets; ++k) {
+    // The smallest rate that rate_bucket() puts in bucket k, found from its own formula so
+    // that the cache test and rate_bucket() can never disagree at a boundary.
+    double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 1);
+    while (rate_bucket(rate_per_s) >= k) rate_per_s = std::nextafter(rate_per_s, 0.0);
+    while (rate_bucket(rate_per_s) < k) rate_per_s = std::nextafter(rate_per_s, 1e300);
+    bucket_lower_rate_[static_cast<std::size_t>(k)] = rate_per_s;
+  }
+  bucket_lower_rate_[static_cast<std::size_t>(n_buckets)] = std::numeric_limits<double>::infinity();
+  point_rate_bucket_.assign(state_.eq_plastic_strain.size(), 0);
 }
 
 void SheetSolver::update_elements(const double dt_s) {
@@ -476,8 +491,15 @@ void SheetSolver::update_elements(const double dt_s) {
       const double strain_rate_per_s =
           fixed_rate ? fixed_strain_rate_per_s_
                      : equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
-      const material::FlowCurveSlice& slice =
-          rate_slices_[static_cast<std::size_t>(rate_bucket(strain_rate_per_s))];
+      // The point's bucket of the last step is the likely one: check its bounds before
+      // taking the logarithm (a cache only; the bucket found is the same either way).
+      int& bucket = point_rate_bucket_[first + k];
+      const auto cached = static_cast<std::size_t>(bucket);
+      if (!(strain_rate_per_s >= bucket_lower_rate_[cached] &&
+            strain_rate_per_s < bucket_lower_rate_[cached + 1])) {
+        bucket = rate_bucket(strain_rate_per_s);
+      }
+      const material::FlowCurveSlice& slice = rate_slices_[static_cast<std::size_t>(bucket)];
       material::MaterialPointState before_point;
       before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];

@@ -207,6 +207,8 @@ class SheetSolver {
   double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law
   double inverse_log_rate_ratio_ = 0.0;
   std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
+  std::vector<double> bucket_lower_rate_;  ///< [1/s] bucket k holds [lower[k], lower[k+1])
+  std::vector<int> point_rate_bucket_;     ///< per point: its bucket of the last step (a cache)
 
   // Model (fixed after construction).
   std::vector<double> initial_r_m_, initial_z_m_;
