@@ -1,5 +1,5 @@
 #pragma once
-// The energy account of an explicit run (Belytschko, Liu & Moran, section 6.2.3): every
+// The energy account of an explicit run (Belytschko, Liu & Moran, chapter 6, energy balance): every
 // work term is the work done ON the sheet by that force, accumulated as
 // dW = f^n . v^n dt with v^n the mean of the two half-step velocities, which makes the
 // discrete balance of the central-difference scheme exact up to round-off when the kinetic

@@ -345,7 +345,7 @@ void SheetSolver::step(const double dt_s) {
   compute_external_forces();
   if (!tools_.empty()) compute_contact_forces();
 
-  // Central difference with mass-proportional damping (Belytschko et al. Box 6.1):
+  // Central difference with mass-proportional damping (Belytschko et al., chapter 6):
   //   m (v+ - v-) / dt = f - c m (v+ + v-) / 2,
   // so that the damping force is exactly -c m v^n with v^n the mean velocity, and the
   // work of every force over the step is f . v^n dt.

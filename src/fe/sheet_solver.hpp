@@ -43,7 +43,7 @@ struct SheetSolverSettings {
   /// Contact penalty k = factor * m_node / dt0^2 (normal and tangential), dt0 the stable
   /// step of the initial mesh: stiff enough that penetrations stay small against the step's
   /// displacements, soft enough (factor << 1) not to lower the stable step (Belytschko et
-  /// al. section 10.4).
+  /// al., chapter 10).
   double contact_penalty_factor = 0.1;
   /// Threads for the element loop (OpenMP); results are identical for any count.
   int n_threads = 1;

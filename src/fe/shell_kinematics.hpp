@@ -1,6 +1,6 @@
 #pragma once
 // Kinematics and internal forces of the 2-node axisymmetric shell element (in the spirit
-// of ABAQUS SAX1, Theory Manual section 3.6 "Axisymmetric shell elements"), written as
+// of ABAQUS SAX1, Theory Manual, axisymmetric shell elements), written as
 // pure functions of value types.  See docs/fe.md for the derivation.
 //
 // Frame: r (radial) is x, z (axial) is y of Vec2.  An element runs from node a to node b
@@ -13,7 +13,7 @@
 // (meridional and hoop), bending (meridional and hoop curvature) and transverse shear are
 // all evaluated at the element mid-point.  Reduced integration of the 2-node
 // shear-flexible element is what removes shear locking (Hughes, Taylor & Kanoknukulchai
-// 1977; Belytschko, Liu & Moran, Nonlinear Finite Elements, section 9.5); with five strain
+// 1977; Belytschko, Liu & Moran, Nonlinear Finite Elements, chapter 9); with five strain
 // measures for six nodal freedoms and one rigid mode (axial translation) it has no
 // spurious zero-energy mode.
 //
@@ -73,7 +73,7 @@ struct ShellStrainIncrement {
 
 /// Strain increments between the geometry at the start (`before`) and the end (`after`)
 /// of a step, given the nodal director rotations over the step.  Curvature denominators
-/// use the mid-step geometry (second-order accurate, Belytschko et al. section 4.9).
+/// use the mid-step geometry (second-order accurate in the step).
 /// Derivation (flat-plate check): with theta = dw/dr, the fibre at zeta has
 /// e_r = -zeta w'' and e_theta = -zeta w' / r, the classical Kirchhoff plate strains.
 [[nodiscard]] inline ShellStrainIncrement shell_strain_increment(
@@ -160,7 +160,7 @@ struct NodeAreaShares {
 }
 
 /// Upper bound of the highest natural frequency of one element with lumped mass [rad/s]:
-/// the membrane bound 2 c / L of a bar chain (Belytschko et al. section 6.3) with the hoop
+/// the membrane bound 2 c / L of a bar chain (Belytschko et al., chapter 6) with the hoop
 /// stiffness added, c^2 = E / (rho (1 - nu^2)): omega^2 = c^2 (4 / L^2 + 1 / r_o^2) with
 /// r_o the element's outer node radius.  (The hoop term of a node at radius r is c^2 / r^2;
 /// next to the axis the node at r = L carries it, the axis node is held radially.)  With

@@ -3,7 +3,7 @@
 // tool, as a pure function (style R1).  Normal: a linear penalty on the penetration, no
 // tension.  Tangential: an elastic "stick" spring updated from the slip increment and
 // capped at mu times the normal force (return to the Coulomb cone; Wriggers,
-// Computational Contact Mechanics, section 5.2; Belytschko et al. section 10.4).
+// Computational Contact Mechanics; Belytschko, Liu & Moran, chapter 10).
 #include <cmath>
 
 namespace hgmf::fe {

@@ -1,5 +1,6 @@
 // Elastic circular plates under a small uniform pressure against Kirchhoff plate theory
-// (Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, 1959, sections 15-16).
+// (Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, 1959, symmetrical bending
+// of circular plates).
 //
 // Derivation.  For an axisymmetric plate of flexural rigidity D = E t^3 / (12 (1 - nu^2))
 // under a uniform pressure p, equilibrium of a central disc of radius r gives the shear
@@ -45,7 +46,8 @@ PlateRun clamped_or_supported_plate(const int n_elements, const double thickness
   const double nu = sheet.poisson_ratio;
   const double rigidity = youngs_Pa * std::pow(thickness_m, 3) / (12.0 * (1.0 - nu * nu));
   // Pressure giving w0 = 0.01 t: membrane stiffening then changes w0 by about
-  // 0.49 (w0/t)^2 = 5e-5 (Timoshenko section 96), far below the tolerances.
+  // 0.49 (w0/t)^2 = 5e-5 (Timoshenko & Woinowsky-Krieger, large deflections of clamped circular
+  // plates), far below the tolerances.
   const double support_factor = clamped ? 1.0 : (5.0 + nu) / (1.0 + nu);
   const double pressure_Pa =
       0.01 * thickness_m * 64.0 * rigidity / (std::pow(plate_radius_m, 4) * support_factor);

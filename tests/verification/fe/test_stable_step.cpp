@@ -1,6 +1,6 @@
 // The stable-step estimate dt = 2 / omega_max, omega_max^2 = c^2 (4/L^2 + 1/r_o^2)
 // (shell_kinematics.hpp), should be close to the true limit: central differences are
-// stable for omega_max dt <= 2 (Belytschko, Liu & Moran, section 6.3).  The estimate bounds
+// stable for omega_max dt <= 2 (Belytschko, Liu & Moran, chapter 6).  The estimate bounds
 // the membrane modes; the coupling with transverse shear and bending lifts the true
 // highest frequency a few per cent above it on some meshes (at exactly the estimate a
 // 15-element annulus diverges), which is why the solver uses 0.8 of it by default.  So:
