@@ -465,10 +465,7 @@ void SheetSolver::update_elements(const double dt_s) {
   // Elements are independent; each writes its own slots of the element force arrays, which
   // are gathered to the nodes in a fixed order below, so the result does not depend on the
   // number of threads.
-#pragma omp parallel for schedule(static) \
-    num_threads(settings_.n_threads) if (settings_.n_threads > 1)
-  for (long element = 0; element < n_elements; ++element) {
-    const auto e = static_cast<std::size_t>(element);
+  const auto update_element = [&](const std::size_t e) {
     ElementGeometry before;
     before.length_m = state_.length_m[e];
     before.mid_radius_m = state_.mid_radius_m[e];
@@ -541,6 +538,18 @@ void SheetSolver::update_elements(const double dt_s) {
     state_.length_m[e] = after.length_m;
     state_.mid_radius_m[e] = after.mid_radius_m;
     state_.angle_rad[e] = after.angle_rad;
+  };
+  if (settings_.n_threads > 1) {
+#pragma omp parallel for schedule(static) num_threads(settings_.n_threads)
+    for (long element = 0; element < n_elements; ++element) {
+      update_element(static_cast<std::size_t>(element));
+    }
+  } else {
+    // One thread: no OpenMP region at all (an idle pool thread spinning after a region would
+    // compete with this one for the core).
+    for (long element = 0; element < n_elements; ++element) {
+      update_element(static_cast<std::size_t>(element));
+    }
   }
   gather_internal_forces();
 }
