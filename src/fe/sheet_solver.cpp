@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/check.hpp"
@@ -32,7 +33,7 @@ void require(const bool condition, const char* key, const std::string& message) 
 
 SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& material,
                          const SheetSolverSettings& settings)
-    : material_(material),
+    : material_(std::make_unique<const material::SheetMaterial>(material)),
       settings_(settings),
       rule_(simpson_rule(settings.n_thickness_points)),
       time_scale_(settings.time_scale),
@@ -44,11 +45,12 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   require(settings.stable_step_safety > 0.0 && settings.stable_step_safety <= 1.0,
           "solver.stable_step_safety", "must lie in (0, 1]");
   require(settings.damping_per_s >= 0.0, "solver.damping", "must not be negative");
+  require(settings.n_threads >= 1, "solver.threads", "must be at least 1");
   require(settings.contact_penalty_factor > 0.0 && settings.contact_penalty_factor < 1.0,
           "solver.contact_penalty_factor", "must lie in (0, 1)");
   rate_floor_per_s_ = material.flow.kind() == material::FlowCurve::Kind::power_law
                           ? material.flow.power_law_parameters().strain_rate_floor_per_s
-                          : 1e-12;  // tables clamp low rates themselves
+                          : 1e-8;  // tables clamp rates outside their range themselves
   n_nodes_ = mesh.n_nodes();
   n_elements_ = mesh.n_elements();
   n_points_ = settings.n_thickness_points;
@@ -97,9 +99,10 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   for (std::size_t e = 0; e < elements; ++e) {
     const double length_m = initial_length_m_[e];
     if (settings.mass_scaling_target_step_s > 0.0) {
-      const double step_s = settings.stable_step_safety * 2.0 /
-                            element_max_frequency_rad_per_s(length_m, initial_mid_radius_m_[e],
-                                                            plate_modulus_Pa, density);
+      const double step_s =
+          settings.stable_step_safety * 2.0 /
+          element_max_frequency_rad_per_s(length_m, std::max(mesh.r_m[e], mesh.r_m[e + 1]),
+                                          plate_modulus_Pa, density);
       const double ratio = settings.mass_scaling_target_step_s / step_s;
       density_scale_[e] = std::max(1.0, ratio * ratio);
     }
@@ -125,11 +128,16 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   }
 
   element_pressure_Pa_.assign(elements, 0.0);
+  for (auto* array : {&element_force_a_r_, &element_force_a_z_, &element_moment_a_,
+                      &element_force_b_r_, &element_force_b_z_, &element_moment_b_}) {
+    array->assign(elements, 0.0);
+  }
   for (auto* array :
        {&nodal_force_r_N_, &nodal_force_z_N_, &nodal_moment_N_m_, &external_r_, &external_z_,
-        &external_m_, &internal_r_, &internal_z_, &internal_m_, &contact_r_, &contact_z_,
-        &contact_m_, &friction_r_, &friction_z_, &friction_m_, &previous_internal_r_,
-        &previous_internal_z_, &previous_internal_m_, &rotation_increment_rad_}) {
+        &external_m_, &state_.internal_force_r_N, &state_.internal_force_z_N,
+        &state_.internal_moment_N_m, &contact_r_, &contact_z_, &contact_m_, &friction_r_,
+        &friction_z_, &friction_m_, &previous_internal_r_, &previous_internal_z_,
+        &previous_internal_m_, &rotation_increment_rad_}) {
     array->assign(nodes, 0.0);
   }
 
@@ -148,6 +156,8 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   state_.stress_hoop_Pa.assign(points, 0.0);
   state_.stress_shear_Pa.assign(points, 0.0);
   state_.eq_plastic_strain.assign(points, 0.0);
+  build_rate_slices();
+  penalty_reference_step_s_ = stable_time_step_s();
 }
 
 void SheetSolver::set_fixity(const int node, const NodeFixity fixity) {
@@ -163,6 +173,8 @@ int SheetSolver::add_tool(RigidTool tool) {
   tools_.push_back(std::move(tool));
   tool_reaction_N_.assign(tools_.size(), Vec2{});
   state_.friction_force_N.resize(tools_.size() * index(n_nodes_), 0.0);
+  contact_clearance_m_.assign(tools_.size() * index(n_nodes_), -1.0);  // query at once
+  contact_query_thickness_m_.assign(tools_.size() * index(n_nodes_), 0.0);
   return static_cast<int>(tools_.size()) - 1;
 }
 
@@ -190,14 +202,14 @@ void SheetSolver::clear_nodal_forces() noexcept {
 }
 
 double SheetSolver::stable_time_step_s() const noexcept {
-  const double poisson = material_.poisson_ratio;
+  const double poisson = material_->poisson_ratio;
   const double plate_modulus_Pa =
-      material_.youngs_modulus_Pa(settings_.temperature_C) / (1.0 - poisson * poisson);
+      material_->youngs_modulus_Pa(settings_.temperature_C) / (1.0 - poisson * poisson);
   double step_s = 1e30;
   for (std::size_t e = 0; e < index(n_elements_); ++e) {
     const double frequency = element_max_frequency_rad_per_s(
-        state_.length_m[e], state_.mid_radius_m[e], plate_modulus_Pa,
-        material_.density_kg_per_m3 * density_scale_[e]);
+        state_.length_m[e], std::max(state_.r_m[e], state_.r_m[e + 1]), plate_modulus_Pa,
+        material_->density_kg_per_m3 * density_scale_[e]);
     step_s = std::min(step_s, 2.0 / frequency);
   }
   return settings_.stable_step_safety * step_s;
@@ -241,28 +253,46 @@ void SheetSolver::compute_external_forces() {
   }
 }
 
-void SheetSolver::compute_contact_forces(const double dt_s) {
+void SheetSolver::compute_contact_forces() {
   std::fill(contact_r_.begin(), contact_r_.end(), 0.0);
   std::fill(contact_z_.begin(), contact_z_.end(), 0.0);
   std::fill(contact_m_.begin(), contact_m_.end(), 0.0);
   std::fill(friction_r_.begin(), friction_r_.end(), 0.0);
   std::fill(friction_z_.begin(), friction_z_.end(), 0.0);
   std::fill(friction_m_.begin(), friction_m_.end(), 0.0);
-  const double penalty_per_mass = settings_.contact_penalty_factor / (dt_s * dt_s);
-  for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
-    Vec2 reaction_N;
-    const RigidProfile& profile = tools_[tool].profile;
-    for (int node = 0; node < n_nodes_; ++node) {
-      const std::size_t i = index(node);
-      double& friction_state_N = state_.friction_force_N[tool * index(n_nodes_) + i];
-      // Both faces: the mid-surface plus or minus half the current thickness along the
-      // director; the more deeply penetrating one is in contact.
-      const Vec2 position{state_.r_m[i], state_.z_m[i]};
-      const Vec2 half_thickness = director(node) * (0.5 * node_thickness_m(node));
+  // The penalty is fixed by the stable step of the initial mesh, not by the step taken, so
+  // that a caller changing dt does not change the contact stiffness under an existing
+  // penetration.  Steps at or below that reference keep omega dt = sqrt(factor) << 2.
+  const double penalty_per_mass =
+      settings_.contact_penalty_factor / (penalty_reference_step_s_ * penalty_reference_step_s_);
+  std::fill(tool_reaction_N_.begin(), tool_reaction_N_.end(), Vec2{});
+  const std::size_t n_nodes = index(n_nodes_);
+  for (int node = 0; node < n_nodes_; ++node) {
+    const std::size_t i = index(node);
+    const double thickness_m = node_thickness_m(node);
+    // Both faces: the mid-surface plus or minus half the current thickness along the
+    // director; the more deeply penetrating one is in contact.
+    const Vec2 position{state_.r_m[i], state_.z_m[i]};
+    const Vec2 half_thickness = director(node) * (0.5 * thickness_m);
+    for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
+      const std::size_t slot = tool * n_nodes + i;
+      double& friction_state_N = state_.friction_force_N[slot];
+      // Skip the query while the faces are certainly clear of the tool: the clearance at
+      // the last query, less the motion of the face points since (see step) and half the
+      // change of thickness, is still positive.  The skipped query would have found an
+      // open gap, so the result is the same.
+      if (contact_clearance_m_[slot] -
+              0.5 * std::abs(thickness_m - contact_query_thickness_m_[slot]) >
+          0.0) {
+        continue;
+      }
+      const RigidProfile& profile = tools_[tool].profile;
       const SurfaceDistance upper = distance_to_profile(profile, position + half_thickness);
       const SurfaceDistance lower = distance_to_profile(profile, position - half_thickness);
       const bool upper_face = upper.gap_m < lower.gap_m;
       const SurfaceDistance& surface = upper_face ? upper : lower;
+      contact_clearance_m_[slot] = surface.gap_m;
+      contact_query_thickness_m_[slot] = thickness_m;
       if (surface.gap_m >= 0.0) {
         friction_state_N = 0.0;
         continue;
@@ -290,18 +320,32 @@ void SheetSolver::compute_contact_forces(const double dt_s) {
       friction_r_[i] += friction_N.x;
       friction_z_[i] += friction_N.y;
       friction_m_[i] += cross(face_offset, friction_N);
-      reaction_N -= normal_N + friction_N;
+      tool_reaction_N_[tool] -= normal_N + friction_N;
     }
-    tool_reaction_N_[tool] = reaction_N;
+  }
+}
+
+void SheetSolver::shrink_contact_clearances(const double dt_s) noexcept {
+  // A face point x + (t/2) d moves by at most dt (|v| + |omega| t/2) in a step (the
+  // director turns by omega dt); the signed distance to a tool changes by no more.
+  const std::size_t n_nodes = index(n_nodes_);
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    const double speed = std::hypot(state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]) +
+                         std::abs(state_.angular_velocity_rad_per_s[i]) * 0.5 *
+                             node_thickness_m(static_cast<int>(i));
+    const double motion_m = speed * dt_s;
+    for (std::size_t tool = 0; tool < tools_.size(); ++tool) {
+      contact_clearance_m_[tool * n_nodes + i] -= motion_m;
+    }
   }
 }
 
 void SheetSolver::step(const double dt_s) {
   HGMF_ASSERT(dt_s > 0.0);
   compute_external_forces();
-  if (!tools_.empty()) compute_contact_forces(dt_s);
+  if (!tools_.empty()) compute_contact_forces();
 
-  // Central difference with mass-proportional damping (Belytschko et al. Box 6.1):
+  // Central difference with mass-proportional damping (Belytschko et al., chapter 6):
   //   m (v+ - v-) / dt = f - c m (v+ + v-) / 2,
   // so that the damping force is exactly -c m v^n with v^n the mean velocity, and the
   // work of every force over the step is f . v^n dt.
@@ -335,16 +379,16 @@ void SheetSolver::step(const double dt_s) {
     kinetic_J += 0.5 * mass * velocity * velocity;
   };
   for (std::size_t i = 0; i < index(n_nodes_); ++i) {
-    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], internal_r_[i], contact_r_[i],
-           friction_r_[i], fixed_r_[i] != 0);
-    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], internal_z_[i], contact_z_[i],
-           friction_z_[i], fixed_z_[i] != 0);
+    update(state_.velocity_r_m_per_s[i], mass_kg_[i], external_r_[i], state_.internal_force_r_N[i],
+           contact_r_[i], friction_r_[i], fixed_r_[i] != 0);
+    update(state_.velocity_z_m_per_s[i], mass_kg_[i], external_z_[i], state_.internal_force_z_N[i],
+           contact_z_[i], friction_z_[i], fixed_z_[i] != 0);
   }
   // Residual over translations only (moments have other units).
   last_residual_ = std::sqrt(residual_squared / std::max(load_squared, 1e-300));
   for (std::size_t i = 0; i < index(n_nodes_); ++i) {
     update(state_.angular_velocity_rad_per_s[i], rotary_inertia_kg_m2_[i], external_m_[i],
-           internal_m_[i], contact_m_[i], friction_m_[i], fixed_rotation_[i] != 0);
+           state_.internal_moment_N_m[i], contact_m_[i], friction_m_[i], fixed_rotation_[i] != 0);
   }
   energy.kinetic_J = kinetic_J;
   energy.internal_J += work_internal * dt_s;
@@ -359,31 +403,69 @@ void SheetSolver::step(const double dt_s) {
     rotation_increment_rad_[i] = dt_s * state_.angular_velocity_rad_per_s[i];
     state_.rotation_rad[i] += rotation_increment_rad_[i];
   }
+  if (!tools_.empty()) shrink_contact_clearances(dt_s);
   update_elements(dt_s);
   state_.time_s += dt_s;
   state_.previous_step_s = dt_s;
 }
 
+int SheetSolver::rate_bucket(const double strain_rate_per_s) const noexcept {
+  if (!(strain_rate_per_s > rate_floor_per_s_)) return 0;
+  const double steps = std::log(strain_rate_per_s / rate_floor_per_s_) * inverse_log_rate_ratio_;
+  return std::min(static_cast<int>(steps) + 1, static_cast<int>(rate_slices_.size()) - 1);
+}
+
+void SheetSolver::build_rate_slices() {
+  // Bucket 0 is the floor itself; bucket k >= 1 covers [floor q^(k-1), floor q^k) and is
+  // frozen at its geometric centre floor q^(k - 1/2), q = 1.05: a point's rate is then
+  // within a factor q^(1/2) of its own, which changes the flow stress of equation 1 by at
+  // most q^(m/2) - 1 = 0.05 % (m = 0.0208).  The buckets reach 1e6 1/s, far above any
+  // forming rate; faster points use the top bucket.
+  constexpr double ratio = 1.05;
+  constexpr double top_rate_per_s = 1e6;
+  const int n_buckets =
+      2 +
+      static_cast<int>(std::ceil(std::log(top_rate_per_s / rate_floor_per_s_) / std::log(ratio)));
+  inverse_log_rate_ratio_ = 1.0 / std::log(ratio);
+  rate_slices_.clear();
+  rate_slices_.reserve(static_cast<std::size_t>(n_buckets));
+  rate_slices_.push_back(material_->flow_at(rate_floor_per_s_, settings_.temperature_C));
+  for (int k = 1; k < n_buckets; ++k) {
+    const double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 0.5);
+    rate_slices_.push_back(material_->flow_at(rate_per_s, settings_.temperature_C));
+  }
+  // Lower bounds of the buckets as rate_bucket() assigns them (bucket 0 takes everything
+  // up to the floor; the top bucket everything above its start).
+  bucket_lower_rate_.assign(static_cast<std::size_t>(n_buckets) + 1, 0.0);
+  bucket_lower_rate_[0] = -1.0;
+  for (int k = 1; k < n_buckets; ++k) {
+    // The smallest rate that rate_bucket() puts in bucket k, found from its own formula so
+    // that the cache test and rate_bucket() can never disagree at a boundary.
+    double rate_per_s = rate_floor_per_s_ * std::pow(ratio, k - 1);
+    while (rate_bucket(rate_per_s) >= k) rate_per_s = std::nextafter(rate_per_s, 0.0);
+    while (rate_bucket(rate_per_s) < k) rate_per_s = std::nextafter(rate_per_s, 1e300);
+    bucket_lower_rate_[static_cast<std::size_t>(k)] = rate_per_s;
+  }
+  bucket_lower_rate_[static_cast<std::size_t>(n_buckets)] = std::numeric_limits<double>::infinity();
+  point_rate_bucket_.assign(state_.eq_plastic_strain.size(), 0);
+}
+
 void SheetSolver::update_elements(const double dt_s) {
-  std::fill(internal_r_.begin(), internal_r_.end(), 0.0);
-  std::fill(internal_z_.begin(), internal_z_.end(), 0.0);
-  std::fill(internal_m_.begin(), internal_m_.end(), 0.0);
   const double temperature_C = settings_.temperature_C;
-  const double youngs_Pa = material_.youngs_modulus_Pa(temperature_C);
-  const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_.poisson_ratio));
+  const double youngs_Pa = material_->youngs_modulus_Pa(temperature_C);
+  const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_->poisson_ratio));
   const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
   const double rate_factor = 1.0 / (dt_s * time_scale_);
+  const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
-  // The flow curve frozen at a strain rate costs two pow and one exp; points whose rate is
-  // within 5 % of the rate of the last frozen slice reuse it (the flow stress then differs
-  // by at most 1.05^m - 1 = 0.1 % for m = 0.0208 of spec equation 1).  Rates below the
-  // floor are all the same rate to the flow law.
-  const double rate_floor_per_s = rate_floor_per_s_;
-  double slice_rate_per_s = rate_floor_per_s;
-  material::FlowCurveSlice slice = material_.flow_at(slice_rate_per_s, temperature_C);
-  for (std::size_t e = 0; e < index(n_elements_); ++e) {
+  const material::SheetMaterial& sheet = *material_;
+  const long n_elements = n_elements_;
+  // Elements are independent; each writes its own slots of the element force arrays, which
+  // are gathered to the nodes in a fixed order below, so the result does not depend on the
+  // number of threads.
+  const auto update_element = [&](const std::size_t e) {
     ElementGeometry before;
     before.length_m = state_.length_m[e];
     before.mid_radius_m = state_.mid_radius_m[e];
@@ -402,20 +484,26 @@ void SheetSolver::update_elements(const double dt_s) {
       material::StrainIncrement strain;
       strain.e11 = increment.membrane_meridional + zeta_m * increment.curvature_meridional_per_m;
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
-      const double strain_rate_per_s = std::max(
-          rate_floor_per_s, equivalent_strain_increment(strain.e11, strain.e22) * rate_factor);
-      if (strain_rate_per_s > 1.05 * slice_rate_per_s ||
-          strain_rate_per_s < slice_rate_per_s / 1.05) {
-        slice_rate_per_s = strain_rate_per_s;
-        slice = material_.flow_at(slice_rate_per_s, temperature_C);
+      // The physical strain rate (spec section 5): simulated rate over the time scale.
+      const double strain_rate_per_s =
+          fixed_rate ? fixed_strain_rate_per_s_
+                     : equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+      // The point's bucket of the last step is the likely one: check its bounds before
+      // taking the logarithm (a cache only; the bucket found is the same either way).
+      int& bucket = point_rate_bucket_[first + k];
+      const auto cached = static_cast<std::size_t>(bucket);
+      if (!(strain_rate_per_s >= bucket_lower_rate_[cached] &&
+            strain_rate_per_s < bucket_lower_rate_[cached + 1])) {
+        bucket = rate_bucket(strain_rate_per_s);
       }
+      const material::FlowCurveSlice& slice = rate_slices_[static_cast<std::size_t>(bucket)];
       material::MaterialPointState before_point;
       before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
       before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
       before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
       const material::StressUpdate updated =
-          material::hill48_update(material_, slice, before_point, strain, temperature_C);
+          material::hill48_update(sheet, slice, before_point, strain, temperature_C);
       state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
       state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
       state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;
@@ -441,16 +529,29 @@ void SheetSolver::update_elements(const double dt_s) {
     resultants.moment_hoop_N = moment_arm * moment_hoop;
     resultants.transverse_shear_N_per_m = shear_N_per_m;
     const ElementNodalForces forces = element_internal_forces(after, resultants);
-    internal_r_[e] += forces.force_a_N.x;
-    internal_z_[e] += forces.force_a_N.y;
-    internal_m_[e] += forces.moment_a_N_m;
-    internal_r_[e + 1] += forces.force_b_N.x;
-    internal_z_[e + 1] += forces.force_b_N.y;
-    internal_m_[e + 1] += forces.moment_b_N_m;
+    element_force_a_r_[e] = forces.force_a_N.x;
+    element_force_a_z_[e] = forces.force_a_N.y;
+    element_moment_a_[e] = forces.moment_a_N_m;
+    element_force_b_r_[e] = forces.force_b_N.x;
+    element_force_b_z_[e] = forces.force_b_N.y;
+    element_moment_b_[e] = forces.moment_b_N_m;
     state_.length_m[e] = after.length_m;
     state_.mid_radius_m[e] = after.mid_radius_m;
     state_.angle_rad[e] = after.angle_rad;
+  };
+  if (settings_.n_threads > 1) {
+#pragma omp parallel for schedule(static) num_threads(settings_.n_threads)
+    for (long element = 0; element < n_elements; ++element) {
+      update_element(static_cast<std::size_t>(element));
+    }
+  } else {
+    // One thread: no OpenMP region at all (an idle pool thread spinning after a region would
+    // compete with this one for the core).
+    for (long element = 0; element < n_elements; ++element) {
+      update_element(static_cast<std::size_t>(element));
+    }
   }
+  gather_internal_forces();
 }
 
 void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
@@ -458,6 +559,9 @@ void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
     double dt_s = stable_time_step_s();
     if (max_dt_s > 0.0) dt_s = std::min(dt_s, max_dt_s);
     const double remaining_s = time_s - state_.time_s;
+    // Round-off can leave a remainder of a few ulp: no step for that (a tiny step would
+    // also make the contact penalty m / dt^2 enormous).
+    if (remaining_s <= 1e-9 * dt_s) break;
     // Avoid a sliver of a step at the end: take the remainder when it is close.
     if (remaining_s < 1.5 * dt_s) dt_s = remaining_s < dt_s ? remaining_s : 0.5 * remaining_s;
     if (!(dt_s > 0.0)) break;
@@ -468,12 +572,14 @@ void SheetSolver::advance_to(const double time_s, const double max_dt_s) {
 RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& relaxation) {
   RelaxationResult result;
   const double own_damping_per_s = damping_per_s_;
+  const double own_fixed_rate_per_s = fixed_strain_rate_per_s_;
+  if (relaxation.strain_rate_per_s > 0.0) fixed_strain_rate_per_s_ = relaxation.strain_rate_per_s;
   const double dt_s = stable_time_step_s();
   for (result.steps = 0; result.steps < relaxation.max_steps; ++result.steps) {
     if (relaxation.adaptive_damping) {
-      previous_internal_r_ = internal_r_;
-      previous_internal_z_ = internal_z_;
-      previous_internal_m_ = internal_m_;
+      previous_internal_r_ = state_.internal_force_r_N;
+      previous_internal_z_ = state_.internal_force_z_N;
+      previous_internal_m_ = state_.internal_moment_N_m;
     }
     step(dt_s);
     result.residual = last_residual_;
@@ -489,18 +595,21 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
         const double dr = state_.velocity_r_m_per_s[i];
         const double dz = state_.velocity_z_m_per_s[i];
         const double dtheta = state_.angular_velocity_rad_per_s[i];
-        stiffness_work += dr * (internal_r_[i] - previous_internal_r_[i]) +
-                          dz * (internal_z_[i] - previous_internal_z_[i]) +
-                          dtheta * (internal_m_[i] - previous_internal_m_[i]);
+        stiffness_work += dr * (state_.internal_force_r_N[i] - previous_internal_r_[i]) +
+                          dz * (state_.internal_force_z_N[i] - previous_internal_z_[i]) +
+                          dtheta * (state_.internal_moment_N_m[i] - previous_internal_m_[i]);
         inertia_work += mass_kg_[i] * (dr * dr + dz * dz) * dt_s +
                         rotary_inertia_kg_m2_[i] * dtheta * dtheta * dt_s;
       }
+      // A non-positive quotient (yielding, contact opening) carries no frequency: keep the
+      // last damping rather than switching it off.
       const double omega_squared = inertia_work > 0.0 ? stiffness_work / inertia_work : 0.0;
-      const double omega = std::sqrt(std::max(omega_squared, 0.0));
-      damping_per_s_ = std::min(2.0 * omega, 1.8 / dt_s);
+      if (omega_squared > 0.0)
+        damping_per_s_ = std::min(2.0 * std::sqrt(omega_squared), 1.8 / dt_s);
     }
   }
   damping_per_s_ = own_damping_per_s;
+  fixed_strain_rate_per_s_ = own_fixed_rate_per_s;
   return result;
 }
 
@@ -510,6 +619,25 @@ void SheetSolver::restore(const SheetState& state) {
               state.friction_force_N.size() == state_.friction_force_N.size(),
           "checkpoint", "the state does not belong to this model");
   state_ = state;
+  std::fill(contact_clearance_m_.begin(), contact_clearance_m_.end(), -1.0);  // query again
+}
+
+void SheetSolver::gather_internal_forces() noexcept {
+  for (std::size_t i = 0; i < index(n_nodes_); ++i) {
+    state_.internal_force_r_N[i] = 0.0;
+    state_.internal_force_z_N[i] = 0.0;
+    state_.internal_moment_N_m[i] = 0.0;
+    if (i > 0) {
+      state_.internal_force_r_N[i] += element_force_b_r_[i - 1];
+      state_.internal_force_z_N[i] += element_force_b_z_[i - 1];
+      state_.internal_moment_N_m[i] += element_moment_b_[i - 1];
+    }
+    if (i < index(n_elements_)) {
+      state_.internal_force_r_N[i] += element_force_a_r_[i];
+      state_.internal_force_z_N[i] += element_force_a_z_[i];
+      state_.internal_moment_N_m[i] += element_moment_a_[i];
+    }
+  }
 }
 
 Vec2 SheetSolver::tool_reaction_N(const int tool) const noexcept {
