@@ -227,7 +227,8 @@ template <class Kernel>
 void wall_loop(const Kernel kernel, const ParticleStore& particles, const double time_step_s,
                const int n_threads, const std::span<const Wall> walls, WallContactList& list) {
   const std::size_t m = list.n_entries();
-#pragma omp parallel for schedule(static) num_threads(n_threads)
+  // Wall contacts are few (the boundary layer): threads only pay off for many of them.
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 4096)
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t p = list.particle[e];
     const Wall& wall = walls[list.wall[e]];

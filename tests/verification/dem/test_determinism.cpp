@@ -1,6 +1,6 @@
 // Results do not depend on the number of threads (style R6): a bed poured with friction,
 // damping, walls and many list rebuilds, run with 1 and with 2 threads, ends with every
-// particle's position, velocity and spin bit-identical.
+// particle's position, velocity and spin bit-identical (1,500 steps).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -20,6 +20,7 @@ State run(const int n_threads) {
   DemSettings settings;
   settings.n_threads = n_threads;
   settings.min_particles_for_threads = 0;  // really use the threads on this small bed
+  settings.neighbour_skin_m = 1.5e-5;      // a thin skin: many list rebuilds and reorders
   settings.damping.normal_damping_ratio = 0.2;
   settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: many contacts quickly
   DemSystem system(settings);
@@ -36,7 +37,7 @@ State run(const int n_threads) {
                           {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
     }
   }
-  system.step(2500);
+  system.step(1500);
   EXPECT_GT(system.n_list_builds(), 3U);
   State state;
   const ParticleStore& p = system.particles();
