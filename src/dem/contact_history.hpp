@@ -5,8 +5,12 @@
 // project the stored shear force onto the current tangent plane and rescale it to its old
 // length, so a contact that rolls rigidly keeps its force.  In 2D the tangent plane is a
 // line; the same formula holds in 3D.  The storage (per pair of particle ids and per
-// particle-wall-segment key) is owned by NeighbourLists, which calls this function at its one
-// update point (force_stage.cpp) and carries the springs across list rebuilds.
+// particle-wall-segment key) is owned by the neighbour lists (neighbour_lists.hpp), updated
+// at one point (force_stage.cpp) and carried across list rebuilds.  Wall contacts store the
+// spring as a vector and turn it with this function.  Pair contacts, the hot loop, store it
+// as its component along the contact's own tangent t = perp(n): in 2D that is this same
+// rotation done exactly (a vector kept in the tangent line and rescaled to its length is
+// s t), without the projection and the rescale; a 3D version would store the vector.
 #include <cmath>
 
 #include "core/vec2.hpp"

@@ -59,7 +59,7 @@ struct PairArrays {
   const std::uint32_t* reverse_offset;
   const std::uint32_t* reverse_entry;
   const double* sqrt_mass;
-  Vec2* shear;
+  double* shear;
   Vec2* force;
   double* normal_force;
   double* torque_i;
@@ -95,7 +95,7 @@ inline bool evaluate_pair(const Kernel& kernel, const PairArrays& a, const doubl
   const double reach = body.radius + rj;
   const double distance2 = norm2(offset_ij);
   if (distance2 >= reach * reach) {
-    a.shear[e] = Vec2{};  // contact lost: its history ends
+    a.shear[e] = 0.0;  // contact lost: its history ends
     a.force[e] = Vec2{};
     a.normal_force[e] = 0.0;
     return false;
@@ -106,15 +106,16 @@ inline bool evaluate_pair(const Kernel& kernel, const PairArrays& a, const doubl
   // Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
   const double arm_i = body.radius - 0.5 * overlap;
   const double arm_j = rj - 0.5 * overlap;
+  const Vec2 tangent = perp(normal);
   const Vec2 relative =
-      body.velocity - a.velocity[j] + (body.spin * arm_i + a.spin[j] * arm_j) * perp(normal);
+      body.velocity - a.velocity[j] + (body.spin * arm_i + a.spin[j] * arm_j) * tangent;
   const double approach = dot(relative, normal);
   const ContactKinematics state{overlap,        normal,
                                 approach,       relative - approach * normal,
-                                a.sqrt_mass[e], rotate_shear_into_tangent_plane(a.shear[e], normal),
+                                a.sqrt_mass[e], a.shear[e] * tangent,
                                 time_step_s};
   const ContactResult result = kernel.pair(body.material, a.material[j], body.radius, rj, state);
-  a.shear[e] = result.shear_force_N_per_m;
+  a.shear[e] = dot(result.shear_force_N_per_m, tangent);
   a.force[e] = result.force_on_i_N_per_m;
   a.normal_force[e] = result.normal_force_N_per_m;
   const double lever = cross(normal, result.force_on_i_N_per_m);

@@ -9,7 +9,7 @@ namespace {
 
 void resize_pair_payload(PairList& list) {
   const std::size_t n = list.partner.size();
-  list.shear_N_per_m.assign(n, Vec2{});
+  list.shear_N_per_m.assign(n, 0.0);
   list.force_N_per_m.assign(n, Vec2{});
   list.normal_force_N_per_m.assign(n, 0.0);
   list.torque_i_N.assign(n, 0.0);
@@ -138,20 +138,21 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
 
 void transfer_pair_history(const PairList& old_list, const std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, PairList& new_list) {
-  // Old springs keyed by (smaller id, larger id), oriented as the force on the smaller id.
+  // Old springs keyed by (smaller id, larger id); the tangent component needs no
+  // re-orientation (PairList::shear_N_per_m).
   struct Spring {
     std::uint64_t key;
-    Vec2 shear;
+    double shear;
   };
   std::vector<Spring> springs;
   const std::size_t n_old = old_list.offset.empty() ? 0 : old_list.offset.size() - 1;
   for (std::size_t i = 0; i < n_old; ++i) {
     for (std::uint32_t e = old_list.offset[i]; e < old_list.offset[i + 1]; ++e) {
-      const Vec2 shear = old_list.shear_N_per_m[e];
-      if (shear == Vec2{}) continue;
+      const double shear = old_list.shear_N_per_m[e];
+      if (shear == 0.0) continue;
       const ParticleId a = old_ids[i];
       const ParticleId b = old_ids[old_list.partner[e]];
-      springs.push_back(a < b ? Spring{pair_key(a, b), shear} : Spring{pair_key(b, a), -shear});
+      springs.push_back({a < b ? pair_key(a, b) : pair_key(b, a), shear});
     }
   }
   if (springs.empty()) return;
@@ -166,7 +167,7 @@ void transfer_pair_history(const PairList& old_list, const std::span<const Parti
           springs.begin(), springs.end(), key,
           [](const Spring& spring, const std::uint64_t value) { return spring.key < value; });
       if (found == springs.end() || found->key != key) continue;
-      new_list.shear_N_per_m[e] = a < b ? found->shear : -found->shear;
+      new_list.shear_N_per_m[e] = found->shear;
     }
   }
 }

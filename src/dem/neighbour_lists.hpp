@@ -23,8 +23,12 @@ namespace hgmf::dem {
 struct PairList {
   std::vector<std::uint32_t> offset;   ///< n_particles + 1; entries of i: offset[i]..offset[i+1]
   std::vector<std::uint32_t> partner;  ///< j > i
-  std::vector<double> sqrt_effective_mass;    ///< sqrt(m_i m_j / (m_i + m_j)), fixed per pair
-  std::vector<Vec2> shear_N_per_m;            ///< history: shear spring force on i
+  std::vector<double> sqrt_effective_mass;  ///< sqrt(m_i m_j / (m_i + m_j)), fixed per pair
+  /// History: the shear spring force on i as a component along the contact's tangent
+  /// t = perp(n), n from i to j.  Kept in the contact's own frame it turns with the contact
+  /// exactly (in 2D this is Luding's rotation, with no rounding drift), and it is the same
+  /// number seen from either particle (swapping i and j flips both the force and t).
+  std::vector<double> shear_N_per_m;
   std::vector<Vec2> force_N_per_m;            ///< last total contact force on i (j gets minus this)
   std::vector<double> normal_force_N_per_m;   ///< last normal force (0: not touching)
   std::vector<double> torque_i_N;             ///< last torque on i [N m/m]

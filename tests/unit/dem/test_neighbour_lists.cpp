@@ -56,11 +56,12 @@ TEST(NeighbourLists, HistorySurvivesReordering) {
   PairList old_list;
   build_pair_list(store, grid, skin, old_list);
   ASSERT_GT(old_list.n_entries(), 0U);
-  // Give every spring a value that names its pair: (id_i, id_j) as force on i.
+  // Give every spring a value that names its pair: 1000 (id_i + 1) + id_j + 1 (ids = indices
+  // before the reordering).
   for (std::uint32_t i = 0; i + 1 < old_list.offset.size(); ++i) {
     for (std::uint32_t e = old_list.offset[i]; e < old_list.offset[i + 1]; ++e) {
-      old_list.shear_N_per_m[e] = {static_cast<double>(i) + 1.0,
-                                   static_cast<double>(old_list.partner[e]) + 1.0};
+      old_list.shear_N_per_m[e] =
+          1000.0 * (static_cast<double>(i) + 1.0) + static_cast<double>(old_list.partner[e]) + 1.0;
     }
   }
   const std::vector<ParticleId> old_ids = store.id;
@@ -78,11 +79,11 @@ TEST(NeighbourLists, HistorySurvivesReordering) {
     for (std::uint32_t e = new_list.offset[i]; e < new_list.offset[i + 1]; ++e) {
       const ParticleId a = store.id[i];
       const ParticleId b = store.id[new_list.partner[e]];
-      // Old storage had (min id, max id) as (i, j); the force on the particle with the
-      // smaller id is (min + 1, max + 1), on the other one its negative.
-      const Vec2 named{static_cast<double>(std::min(a, b)) + 1.0,
-                       static_cast<double>(std::max(a, b)) + 1.0};
-      EXPECT_EQ(new_list.shear_N_per_m[e], a < b ? named : -named);
+      // Old storage had (min id, max id) as (i, j).  The tangent component is the same seen
+      // from either particle, so it comes back unchanged whichever order the pair has now.
+      const double named = 1000.0 * (static_cast<double>(std::min(a, b)) + 1.0) +
+                           static_cast<double>(std::max(a, b)) + 1.0;
+      EXPECT_EQ(new_list.shear_N_per_m[e], named);
     }
   }
 }
