@@ -179,11 +179,13 @@ double pair_loop_and_integrate(const Kernel kernel, const IntegrationParams& int
     for (std::size_t p = begin; p < end; ++p) {
       Vec2 force = a.mass[p] * integration.gravity_m_per_s2;
       double torque = 0.0;
-      for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
-        const std::uint32_t e = a.reverse_entry[k];
-        if (e >= first_entry_of_block) break;  // entries of this block come later
-        force -= a.force[e];
-        torque += a.torque_j[e];
+      if (n_blocks > 1) {
+        for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
+          const std::uint32_t e = a.reverse_entry[k];
+          if (e >= first_entry_of_block) break;  // entries of this block come later
+          force -= a.force[e];
+          torque += a.torque_j[e];
+        }
       }
       a.net_force[p] = force;
       a.net_torque[p] = torque;
