@@ -1,6 +1,7 @@
 // Results do not depend on the number of threads (style R6): a bed poured with friction,
 // damping, walls and many list rebuilds, run with 1 and with 2 threads, ends with every
-// particle's position, velocity and spin bit-identical (1,500 steps).
+// particle's position, velocity and spin bit-identical (600 steps: few, because each step
+// synchronises the threads and the test must stay quick when ctest runs other tests beside it).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -32,13 +33,17 @@ State run(const int n_threads) {
   Random random(5);
   for (int row = 0; row < 20; ++row) {
     for (int col = 0; col < 18; ++col) {
-      system.add_particle({1.7e-4 + 3.3e-4 * col + random.uniform(0, 2e-5), 2e-4 + 3.4e-4 * row},
+      // Spaced closer than the diameters: many contacts from the first step on.
+      system.add_particle({1.7e-4 + 3.0e-4 * col + random.uniform(0, 2e-5), 2e-4 + 3.0e-4 * row},
                           random.uniform(1.3e-4, 1.6e-4), m,
-                          {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
+                          {random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5)});
     }
   }
-  system.step(1500);
+  system.step(600);
   EXPECT_GT(system.n_list_builds(), 3U);
+  std::size_t touching = 0;
+  for (const double f : system.pair_contacts().normal_force_N_per_m) touching += f > 0.0;
+  EXPECT_GT(touching, 200U);  // a frictional, contact-rich state, not a dilute gas
   State state;
   const ParticleStore& p = system.particles();
   for (std::size_t id = 0; id < p.size(); ++id) {
