@@ -1,7 +1,9 @@
 // Results do not depend on the number of threads (style R6): a bed poured with friction,
-// damping, walls and many list rebuilds, run with 1 and with 2 threads, ends with every
-// particle's position, velocity and spin bit-identical (600 steps: few, because each step
-// synchronises the threads and the test must stay quick when ctest runs other tests beside it).
+// damping and walls is continued from one state with 1 and with 2 threads through many
+// list rebuilds and reorderings; every particle's position, velocity and spin must end
+// bit-identical.  Few steps (600) are compared, because each step synchronises the
+// threads and the test must stay quick when ctest runs other tests beside it; the pour
+// before (one thread, the same for both) makes the state contact-rich.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -17,13 +19,13 @@ struct State {
   std::vector<double> spin;
 };
 
-State run(const int n_threads) {
+DemSystem poured_bed() {
   DemSettings settings;
-  settings.n_threads = n_threads;
+  settings.n_threads = 1;
   settings.min_particles_for_threads = 0;  // really use the threads on this small bed
   settings.neighbour_skin_m = 1.5e-5;      // a thin skin: many list rebuilds and reorders
   settings.damping.normal_damping_ratio = 0.2;
-  settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: many contacts quickly
+  settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: a dense bed quickly
   DemSystem system(settings);
   const MaterialIndex m = system.add_material(Material{});
   const double width = 6e-3;
@@ -33,14 +35,20 @@ State run(const int n_threads) {
   Random random(5);
   for (int row = 0; row < 20; ++row) {
     for (int col = 0; col < 18; ++col) {
-      // Spaced closer than the diameters: many contacts from the first step on.
-      system.add_particle({1.7e-4 + 3.0e-4 * col + random.uniform(0, 2e-5), 2e-4 + 3.0e-4 * row},
+      system.add_particle({1.7e-4 + 3.3e-4 * col + random.uniform(0, 2e-5), 2e-4 + 3.4e-4 * row},
                           random.uniform(1.3e-4, 1.6e-4), m,
-                          {random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5)});
+                          {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
     }
   }
+  system.step(15000);
+  return system;
+}
+
+State run(DemSystem system, const int n_threads) {
+  system.set_n_threads(n_threads);
+  const std::size_t builds_before = system.n_list_builds();
   system.step(600);
-  EXPECT_GT(system.n_list_builds(), 3U);
+  EXPECT_GT(system.n_list_builds(), builds_before + 3);
   std::size_t touching = 0;
   for (const double f : system.pair_contacts().normal_force_N_per_m) touching += f > 0.0;
   EXPECT_GT(touching, 200U);  // a frictional, contact-rich state, not a dilute gas
@@ -56,11 +64,12 @@ State run(const int n_threads) {
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
-  const State one = run(1);
-  const State two = run(2);
+  const DemSystem start = poured_bed();
+  const State one = run(start, 1);
+  const State two = run(start, 2);
   ASSERT_EQ(one.position.size(), two.position.size());
   for (std::size_t k = 0; k < one.position.size(); ++k) {
-    // Exact comparison on purpose: the gather order is fixed, so no rounding may differ.
+    // Exact comparison on purpose: the summation order is fixed, so no rounding may differ.
     EXPECT_EQ(one.position[k], two.position[k]) << "particle " << k;
     EXPECT_EQ(one.velocity[k], two.velocity[k]) << "particle " << k;
     EXPECT_EQ(one.spin[k], two.spin[k]) << "particle " << k;
