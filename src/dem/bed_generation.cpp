@@ -31,16 +31,9 @@ bool overlaps_walls(const DemSystem& system, const Vec2 centre, const double rad
   return false;
 }
 
-/// Runs until the settling ratio falls below `ratio` (checked every 100 steps) or the
-/// step budget is used; returns the steps taken.
+/// The generator's settling: run_until_settled in chunks of 100 steps.
 std::size_t settle(DemSystem& system, const double ratio, const std::size_t max_steps) {
-  std::size_t steps = 0;
-  while (steps < max_steps) {
-    system.step(100);
-    steps += 100;
-    if (system.settling_ratio() < ratio) break;
-  }
-  return steps;
+  return run_until_settled(system, ratio, max_steps, 100);
 }
 
 /// Zeroes all velocities and spins (the end of a quasi-static generation stage).

@@ -243,4 +243,17 @@ double DemSystem::kinetic_energy_J_per_m() const {
   return energy;
 }
 
+std::size_t run_until_settled(DemSystem& system, const double ratio, const std::size_t max_steps,
+                              const std::size_t check_every) {
+  const std::size_t chunk = std::max<std::size_t>(check_every, 1);
+  std::size_t steps = 0;
+  while (steps < max_steps) {
+    const std::size_t n = std::min(chunk, max_steps - steps);
+    system.step(n);
+    steps += n;
+    if (system.settling_ratio() < ratio) break;
+  }
+  return steps;
+}
+
 }  // namespace hgmf::dem

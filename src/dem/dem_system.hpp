@@ -129,4 +129,9 @@ class DemSystem {
   std::size_t n_list_builds_ = 0;
 };
 
+/// "Run until settled": steps until settling_ratio() < ratio (checked every check_every
+/// steps) or max_steps are done.  Returns the steps taken.
+std::size_t run_until_settled(DemSystem& system, double ratio, std::size_t max_steps,
+                              std::size_t check_every = 100);
+
 }  // namespace hgmf::dem
