@@ -20,14 +20,26 @@ constexpr Dimension make(int length, int mass, int time, int temperature = 0, in
           static_cast<std::int8_t>(angle)};
 }
 
-Dimension scaled(const Dimension d, const int power) {
+// The exponents of a dimension stay small (a unit such as "m^40" means a typing error);
+// the bound keeps them inside std::int8_t and every product below inside int.
+constexpr int max_exponent = 32;
+constexpr int max_nesting = 32;  ///< parentheses: bounds the parser's recursion
+
+std::optional<Dimension> scaled(const Dimension d, const int power) {
+  const std::array<int, 5> exponents{d.length, d.mass, d.time, d.temperature, d.angle};
+  for (const int e : exponents)
+    if (std::abs(static_cast<long long>(e) * power) > max_exponent) return std::nullopt;
   return make(d.length * power, d.mass * power, d.time * power, d.temperature * power,
               d.angle * power);
 }
 
-Dimension combined(const Dimension a, const Dimension b) {
-  return make(a.length + b.length, a.mass + b.mass, a.time + b.time, a.temperature + b.temperature,
-              a.angle + b.angle);
+std::optional<Dimension> combined(const Dimension a, const Dimension b) {
+  const Dimension sum = make(a.length + b.length, a.mass + b.mass, a.time + b.time,
+                             a.temperature + b.temperature, a.angle + b.angle);
+  for (const int e : {a.length + b.length, a.mass + b.mass, a.time + b.time,
+                      a.temperature + b.temperature, a.angle + b.angle})
+    if (std::abs(e) > max_exponent) return std::nullopt;
+  return sum;
 }
 
 struct Symbol {
@@ -112,7 +124,11 @@ class UnitParser {
       const Unit right = term();
       const int sign = op == '*' ? 1 : -1;
       unit.factor *= std::pow(right.factor, sign);
-      unit.dimension = combined(unit.dimension, scaled(right.dimension, sign));
+      const auto right_dimension = scaled(right.dimension, sign);
+      const auto dimension =
+          right_dimension ? combined(unit.dimension, *right_dimension) : std::nullopt;
+      if (!dimension) fail(too_large_exponent());
+      unit.dimension = *dimension;
       n_factors_ += 1;
     }
     return unit;
@@ -124,8 +140,10 @@ class UnitParser {
     if (position_ < text_.size() && text_[position_] == '^') {
       ++position_;
       const int power = integer();
+      const auto dimension = scaled(unit.dimension, power);
+      if (!dimension || std::abs(power) > max_exponent) fail(too_large_exponent());
       unit.factor = std::pow(unit.factor, power);
-      unit.dimension = scaled(unit.dimension, power);
+      unit.dimension = *dimension;
       n_factors_ += 1;
     }
     return unit;
@@ -135,8 +153,10 @@ class UnitParser {
     skip_space();
     if (position_ >= text_.size()) fail("a unit symbol is missing");
     if (text_[position_] == '(') {
+      if (++depth_ > max_nesting) fail("too many nested parentheses");
       ++position_;
       Unit unit = expression();
+      --depth_;
       skip_space();
       if (position_ >= text_.size() || text_[position_] != ')') fail("missing ')'");
       ++position_;
@@ -180,6 +200,10 @@ class UnitParser {
     while (position_ < text_.size() && text_[position_] == ' ') ++position_;
   }
 
+  static std::string too_large_exponent() {
+    return fmt::format("a power of a base unit beyond {} is not a unit", max_exponent);
+  }
+
   [[noreturn]] void fail(const std::string& what) const {
     throw std::invalid_argument(fmt::format("bad unit '{}': {}", text_, what));
   }
@@ -191,6 +215,7 @@ class UnitParser {
   std::string_view text_;
   std::size_t position_ = 0;
   int n_factors_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -200,6 +225,8 @@ Unit parse_unit(const std::string_view raw) {
   if (text.empty()) return Unit{};
   UnitParser parser(text);
   Unit unit = parser.parse();
+  if (!std::isfinite(unit.factor) || !(unit.factor > 0.0))
+    throw std::invalid_argument(fmt::format("bad unit '{}': its size is out of range", text));
   // A lone absolute temperature converts with its offset; inside a compound ("1/K") a
   // kelvin is an interval, the same size as a degree Celsius.
   if (parser.n_factors() == 0 && text == "K") unit.offset = -273.15;
@@ -214,6 +241,9 @@ Quantity parse_quantity(const std::string_view raw) {
   // from_chars does not accept a leading '+'.
   if (first != last && *first == '+') ++first;
   const auto [end, error] = std::from_chars(first, last, value);
+  if (error == std::errc::result_out_of_range)
+    throw std::invalid_argument(fmt::format(
+        "'{}': the number is out of range (too large or too small for a double)", text));
   if (error != std::errc{} || end == first)
     throw std::invalid_argument(fmt::format("'{}' does not start with a number", text));
   if (!std::isfinite(value))
@@ -244,7 +274,13 @@ Quantity parse_quantity(const std::string_view raw) {
     const auto result = std::from_chars(shifted.data(), shifted.data() + shifted.size(), reread);
     if (result.ec == std::errc{} && std::isfinite(reread)) scaled = reread;
   }
-  return {scaled + unit.offset, unit.dimension};
+  const double si_value = scaled + unit.offset;
+  // A finite number times a finite factor can still overflow ("1e308 GPa") or underflow to
+  // zero ("1e-300 nm^10"); neither is the quantity the user wrote.
+  if (!std::isfinite(si_value) || (value != 0.0 && scaled == 0.0))
+    throw std::invalid_argument(
+        fmt::format("'{}': the value in SI units is out of range for a double", text));
+  return {si_value, unit.dimension};
 }
 
 double parse_as(const std::string_view text, const std::string_view expected_unit) {
