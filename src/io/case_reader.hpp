@@ -34,6 +34,12 @@ struct LoadedCase {
 [[nodiscard]] LoadedCase load_case(const std::optional<std::filesystem::path>& file,
                                    const std::vector<std::string>& overrides);
 
+/// The same for a case file's text already in memory; `file` names it in messages and
+/// anchors its relative file names.  The text is not checked for NUL bytes or size (that is
+/// load_case's reading of the file).
+[[nodiscard]] LoadedCase load_case_text(std::string_view text, const std::filesystem::path& file,
+                                        const std::vector<std::string>& overrides);
+
 /// Apply one "KEY=VALUE" override (the value as on the command line: "250 degC", "0.98",
 /// "full", "[1, 2, 1]" or "0.1 mm,0.2 mm" for lists).
 void apply_override(LoadedCase& loaded, std::string_view assignment);

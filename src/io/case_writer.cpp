@@ -1,6 +1,7 @@
 #include "io/case_writer.hpp"
 
 #include <charconv>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -9,16 +10,27 @@
 namespace hgmf::io {
 namespace {
 
+/// A TOML basic string: quotes, backslashes and control characters escaped, so that any
+/// path (tabs, line breaks) reads back.
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      out += fmt::format("\\u{:04X}", static_cast<unsigned>(byte));
+    } else {
+      out += c;
+    }
   }
   return out + '"';
 }
 
 /// The shortest text that reads back to the same double, in plain or scientific notation.
+/// A plain form without '.' or exponent is a TOML integer, which must fit in 64 bits; a
+/// long one ("1234567890123456774144") is written in scientific notation instead.
 std::string shortest(const double value) {
   char plain[64];
   char scientific[64];
@@ -26,9 +38,13 @@ std::string shortest(const double value) {
   const auto scientific_end = std::to_chars(scientific, scientific + sizeof scientific, value,
                                             std::chars_format::scientific)
                                   .ptr;
-  if (scientific_end - scientific < plain_end - plain)
+  const std::string_view plain_text(plain, static_cast<std::size_t>(plain_end - plain));
+  const bool integer_form = plain_text.find_first_of(".eE") == std::string_view::npos;
+  constexpr std::size_t max_integer_digits = 18;  // |value| < 1e18 fits in int64
+  if (scientific_end - scientific < plain_end - plain ||
+      (integer_form && plain_text.size() > max_integer_digits))
     return std::string(scientific, scientific_end);
-  return std::string(plain, plain_end);
+  return std::string(plain_text);
 }
 
 std::string si_value_toml(const KeyDeclaration& declaration, const Value& value) {

@@ -54,6 +54,12 @@ void require_finite(const double value, const char* what) {
   }
 }
 
+/// The rate of equation 1: raised to the floor, which also takes NaN and negative rates
+/// (std::max(NaN, floor) would return the NaN).
+double floored_rate(const double strain_rate_per_s, const double floor_per_s) noexcept {
+  return strain_rate_per_s >= floor_per_s ? strain_rate_per_s : floor_per_s;
+}
+
 /// Index i and weight w such that x lies between keys[i] and keys[i + 1] with value
 /// (1 - w) * f[i] + w * f[i + 1]; clamped to the ends (w = 0 at i = 0 or i = last).
 template <typename Key>
@@ -70,7 +76,9 @@ std::pair<std::size_t, double> bracket(const std::size_t size, const Key& key, c
       high = mid;
     }
   }
-  return {low, (x - key(low)) / (key(high) - key(low))};
+  // Distinct rates can share a logarithm (neighbouring doubles): no NaN weight then.
+  const double span = key(high) - key(low);
+  return {low, span > 0.0 ? (x - key(low)) / span : 0.0};
 }
 
 }  // namespace
@@ -157,7 +165,7 @@ FlowCurve FlowCurve::tabulated(std::vector<FlowTablePoint> points) {
 double FlowCurve::initial_yield_strain(const double strain_rate_per_s, const double temperature_C,
                                        const double youngs_modulus_Pa) const noexcept {
   if (kind_ != Kind::power_law) return 0.0;
-  const double rate = std::max(strain_rate_per_s, law_.strain_rate_floor_per_s);
+  const double rate = floored_rate(strain_rate_per_s, law_.strain_rate_floor_per_s);
   const double coefficient = law_.strength_coefficient_Pa * std::pow(rate, law_.rate_sensitivity) *
                              std::exp(-law_.thermal_softening_per_C * temperature_C);
   return std::pow(coefficient / youngs_modulus_Pa, 1.0 / (1.0 - law_.hardening_exponent));
@@ -167,8 +175,7 @@ FlowCurveSlice FlowCurve::at(const double strain_rate_per_s, const double temper
                              const double youngs_modulus_Pa) const noexcept {
   FlowCurveSlice slice;
   if (kind_ == Kind::power_law) {
-    // max() also maps NaN and negative rates onto the floor.
-    const double rate = std::max(strain_rate_per_s, law_.strain_rate_floor_per_s);
+    const double rate = floored_rate(strain_rate_per_s, law_.strain_rate_floor_per_s);
     slice.is_power_law_ = true;
     slice.exponent_ = law_.hardening_exponent;
     slice.coefficient_Pa_ = law_.strength_coefficient_Pa * std::pow(rate, law_.rate_sensitivity) *

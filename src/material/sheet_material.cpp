@@ -58,13 +58,26 @@ void validate(const SheetMaterial& material) {
 void check_at_temperature(const SheetMaterial& material, const double temperature_C) {
   const double r = material.r_value(temperature_C);
   if (!(r > -0.5)) {
-    throw InputError(
-        fmt::format("sheet material: r = {} at {} degC; Hill-48 needs r > -0.5", r, temperature_C));
+    throw InputError(fmt::format(
+        "sheet material: r = r_slope * t + r_intercept = {} at {} degC; Hill-48 needs r > -0.5", r,
+        temperature_C));
   }
   const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
   if (!(youngs_modulus > 0.0)) {
-    throw InputError(fmt::format("sheet material: Young's modulus {} Pa at {} degC must be > 0",
-                                 youngs_modulus, temperature_C));
+    throw InputError(fmt::format(
+        "sheet material: Young's modulus {} Pa at {} degC (linear through the 20 and 300 degC "
+        "values) must be > 0",
+        youngs_modulus, temperature_C));
+  }
+  if (material.flow.kind() == FlowCurve::Kind::power_law) {
+    const double floor = material.flow.power_law_parameters().strain_rate_floor_per_s;
+    const double eps0 = material.flow.initial_yield_strain(floor, temperature_C, youngs_modulus);
+    if (!(eps0 >= min_initial_yield_strain && eps0 <= 1.0)) {
+      throw InputError(fmt::format(
+          "sheet material: the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is {} "
+          "at {} degC; it must be in [{}, 1]: check K, n and E",
+          eps0, temperature_C, min_initial_yield_strain));
+    }
   }
 }
 

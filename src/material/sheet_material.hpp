@@ -34,7 +34,13 @@ struct SheetMaterial {
 /// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values).
 /// Check r > -0.5 at the temperatures of a run with check_at_temperature().
 void validate(const SheetMaterial& material);
-/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex) or E(t) <= 0.
+/// The smallest initial yield strain eps0 of the power law accepted as meaningful: below it
+/// (e.g. a tiny K, or n -> 1) eps0 underflows towards 0 and the hardening slope
+/// n sigma / eps0 at the first yield becomes infinite or NaN.
+inline constexpr double min_initial_yield_strain = 1e-9;
+
+/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0, or, for
+/// the power law, eps0 at the strain-rate floor is outside [min_initial_yield_strain, 1].
 void check_at_temperature(const SheetMaterial& material, double temperature_C);
 
 }  // namespace hgmf::material

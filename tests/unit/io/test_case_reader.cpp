@@ -137,6 +137,67 @@ TEST_F(CaseFile, CombinationsOfKeysAreChecked) {
   EXPECT_EQ(error_for("[sheet]\nflow_model = \"table\"\n").key(), "sheet.flow_table");
 }
 
+TEST_F(CaseFile, ACheckOfSeveralKeysBlamesTheOneTheUserSet) {
+  // The fillet was set, the cone depth was not: the message points at the --set.
+  try {
+    (void)load_case(std::nullopt, {"tools.die_fillet_radius=5 m"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "--set");
+    EXPECT_EQ(error.key(), "tools.die_fillet_radius");
+    EXPECT_NE(error.detail().find("sheet.blank_diameter"), std::string::npos) << error.what();
+  }
+  const InputError in_file = error_for("[bed]\nparticle_diameters = [\"0.1 mm\"]\n");
+  EXPECT_EQ(in_file.key(), "bed.particle_diameters");
+  EXPECT_EQ(in_file.line(), 2);
+}
+
+// Values that parse but make no physical sense at the process temperature: refused when
+// the case is read, naming a key, instead of a NaN in the FLC or the FE run later.
+TEST_F(CaseFile, YoungsModulusExtrapolatedBelowZeroIsAnError) {
+  // E(t) is the line through E(20) = 71 GPa and E(300) = 10 GPa: E(400 degC) = -11.8 GPa.
+  const InputError error = error_for(
+      "[sheet]\nyoungs_modulus_300C = \"10 GPa\"\n[process]\ntemperature = \"400 degC\"\n");
+  EXPECT_EQ(error.key(), "sheet.youngs_modulus_300C");
+  EXPECT_EQ(error.line(), 2);
+  EXPECT_NE(error.detail().find("must be > 0"), std::string::npos) << error.what();
+  EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.youngs_modulus_300C=10 GPa"}));
+}
+
+TEST_F(CaseFile, NonConvexHillIsAnError) {
+  // r(250 degC) = -0.001 * 250 - 0.3 = -0.55 <= -0.5.
+  const InputError error = error_for("[sheet]\nr_slope = \"-0.001 1/degC\"\nr_intercept = -0.3\n");
+  EXPECT_EQ(error.key(), "sheet.r_intercept");
+  EXPECT_NE(error.detail().find("r > -0.5"), std::string::npos) << error.what();
+  EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.r_intercept=-0.2"}));  // r = 0.075
+}
+
+TEST_F(CaseFile, FlowLawWithoutInitialYieldIsAnError) {
+  // K so small that eps0 = (A / E)^(1 / (1 - n)) underflows to 0, and n so close to 1 that
+  // the power 1 / (1 - n) does the same: the slope n sigma / eps0 would be NaN.
+  for (const std::string text : {"[sheet]\nstrength_coefficient = \"1e-300 Pa\"\n",
+                                 "[sheet]\nhardening_exponent = 0.9999999999999999\n"}) {
+    const InputError error = error_for(text);
+    EXPECT_TRUE(error.key() == "sheet.strength_coefficient" ||
+                error.key() == "sheet.hardening_exponent")
+        << error.what();
+    EXPECT_EQ(error.line(), 2);
+    EXPECT_NE(error.detail().find("eps0"), std::string::npos) << error.what();
+  }
+  EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.strength_coefficient=100 MPa"}));
+}
+
+TEST_F(CaseFile, SetValuesMustBeValidUtf8) {
+  try {
+    (void)load_case(std::nullopt, {"flc.table=/tmp/\xff\xfe.csv"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "flc.table");
+    EXPECT_NE(error.detail().find("UTF-8"), std::string::npos);
+  }
+  EXPECT_NO_THROW((void)load_case(std::nullopt, {"flc.table=/tmp/\xc2\xb5m.csv"}));  // "µm"
+}
+
 TEST_F(CaseFile, ResolvedCaseReadsBackToTheSameCase) {
   LoadedCase loaded = load_case(std::nullopt, {"process.temperature=300 degC", "bed.seed=7"});
   const auto path = write(resolved_case_toml(loaded.spec));
