@@ -27,19 +27,26 @@ void validate(const MkOptions& options) {
           "the imperfection f0 must be in (0, 1)", options.imperfection_f0);
   require(options.strain_rate_per_s > 0.0 && std::isfinite(options.strain_rate_per_s),
           "strain_rate", "the homogeneous strain rate must be > 0 1/s", options.strain_rate_per_s);
-  require(options.groove_angle_step_rad > 0.0 && std::isfinite(options.groove_angle_step_rad),
-          "groove_angle_step", "the groove angle step must be > 0", options.groove_angle_step_rad);
+  require(options.groove_angle_step_rad >= min_groove_angle_step_rad &&
+              options.groove_angle_step_rad <= 0.5 * pi,
+          "groove_angle_step", "the groove angle step must be in [0.1, 90] deg",
+          options.groove_angle_step_rad);
   require(options.max_groove_angle_rad >= 0.0 && options.max_groove_angle_rad < 0.5 * pi,
           "max_groove_angle", "the largest groove angle must be in [0, 90) deg",
           options.max_groove_angle_rad);
-  require(options.groove_angle_tolerance_rad >= 0.0, "groove_angle_tolerance",
-          "the groove angle tolerance must be >= 0", options.groove_angle_tolerance_rad);
-  require(options.strain_increment > 0.0 && options.strain_increment <= 0.05, "strain_increment",
-          "the strain increment must be in (0, 0.05]", options.strain_increment);
-  require(options.localization_ratio > 1.0 && std::isfinite(options.localization_ratio),
-          "localization_ratio", "the localisation ratio must be > 1", options.localization_ratio);
-  require(options.max_eq_strain > 0.0 && std::isfinite(options.max_eq_strain), "max_eq_strain",
-          "the largest equivalent strain must be > 0", options.max_eq_strain);
+  // Any tolerance >= 0 ends: the golden-section search stops after 100 steps (0.618^100).
+  require(options.groove_angle_tolerance_rad >= 0.0 &&
+              std::isfinite(options.groove_angle_tolerance_rad),
+          "groove_angle_tolerance", "the groove angle tolerance must be >= 0",
+          options.groove_angle_tolerance_rad);
+  require(options.strain_increment >= min_strain_increment && options.strain_increment <= 0.05,
+          "strain_increment", "the strain increment must be in [1e-5, 0.05]",
+          options.strain_increment);
+  require(options.localization_ratio > 1.0 && options.localization_ratio <= 1000.0,
+          "localization_ratio", "the localisation ratio must be in (1, 1000]",
+          options.localization_ratio);
+  require(options.max_eq_strain > 0.0 && options.max_eq_strain <= 10.0, "max_eq_strain",
+          "the largest equivalent strain must be in (0, 10]", options.max_eq_strain);
   if (options.path_ratios.empty()) {
     throw InputError({}, 0, "path_ratios", "at least one path ratio is needed");
   }
@@ -278,7 +285,10 @@ FlcPoint search_groove_angle(const material::SheetMaterial& material, const doub
   double x2 = low + golden * (high - low);
   FlcPoint p1 = run(x1);
   FlcPoint p2 = run(x2);
-  while (high - low > options.groove_angle_tolerance_rad) {
+  // Each step shrinks the interval by 0.618; the cap stops a tolerance below the
+  // interval's rounding from looping for ever.
+  for (int iteration = 0; iteration < 100 && high - low > options.groove_angle_tolerance_rad;
+       ++iteration) {
     if (p1.major_strain < p2.major_strain) {
       high = x2;
       x2 = x1;

@@ -17,6 +17,11 @@ namespace hgmf::flc {
 /// The default path ratios rho = d eps2 / d eps1: -0.5, -0.4, ..., 1.0 (16 values).
 [[nodiscard]] std::vector<double> default_path_ratios();
 
+/// Bounds of the options that keep a run finite in time (validate() checks them): the
+/// number of groove angles scanned and of strain increments.
+inline constexpr double min_groove_angle_step_rad = 0.1 * pi / 180.0;
+inline constexpr double min_strain_increment = 1e-5;
+
 struct MkOptions {
   /// f0 = initial groove thickness / homogeneous thickness, in (0, 1).
   double imperfection_f0 = 0.99;

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/constants.hpp"
+
 namespace hgmf::io {
 
 bool Range::contains(const double value) const noexcept {
@@ -168,7 +170,7 @@ std::vector<KeyDeclaration> declare_all() {
       // --- forming-limit curve ---
       choice("flc.method", &F::method, flc, {"marciniak_kuczynski", "table"},
              "Marciniak-Kuczynski with Hill-48 and the flow law, or the table of flc.table"),
-      number("flc.imperfection", &F::imperfection, flc, "0.99", Range{0.0, 1.0, false, true},
+      number("flc.imperfection", &F::imperfection, flc, "0.99", above_below(0.0, 1.0),
              "M-K thickness imperfection f0 = groove / nominal thickness"),
       quantity("flc.strain_rate", &F::strain_rate_per_s, flc, "1/s", "0.01 1/s", positive(),
                "equivalent strain rate of the homogeneous zone in M-K (assumed)"),
@@ -178,9 +180,10 @@ std::vector<KeyDeclaration> declare_all() {
              "largest strain path ratio eps2/eps1"),
       integer("flc.path_ratios", &F::n_path_ratios, flc, "16", between(2, 201),
               "number of path ratios from min to max"),
-      number("flc.strain_increment", &F::strain_increment, flc, "0.001", above_below(0.0, 0.1),
+      number("flc.strain_increment", &F::strain_increment, flc, "0.001", between(1e-5, 0.05),
              "M-K increment of the homogeneous zone's equivalent plastic strain"),
-      quantity("flc.groove_angle_step", &F::groove_angle_step_rad, flc, "rad", "5 deg", positive(),
+      quantity("flc.groove_angle_step", &F::groove_angle_step_rad, flc, "rad", "5 deg",
+               between(0.1 * pi / 180.0, 0.5 * pi),
                "coarse step of the initial groove-angle search (left side)"),
       quantity("flc.max_groove_angle", &F::max_groove_angle_rad, flc, "rad", "45 deg",
                Range{0.0, 1.5707963267948966, true, false},
@@ -188,9 +191,10 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("flc.groove_angle_tolerance", &F::groove_angle_tolerance_rad, flc, "rad", "0.25 deg",
                non_negative(),
                "the coarse minimum is refined by golden section to this angle (0: none)"),
-      number("flc.max_strain", &F::max_eq_strain, flc, "3.0", positive(),
+      number("flc.max_strain", &F::max_eq_strain, flc, "3.0", Range{0.0, 10.0, false, true},
              "M-K gives up (no necking) beyond this equivalent strain of the homogeneous zone"),
-      number("flc.localization_ratio", &F::localization_ratio, flc, "10", Range{1.0, {}, false},
+      number("flc.localization_ratio", &F::localization_ratio, flc, "10",
+             Range{1.0, 1000.0, false, true},
              "necking when the groove's strain increment exceeds this multiple of the zone's"),
       path("flc.table", &F::table_file, flc,
            "CSV of a measured FLC (temperature_C,minor_strain,major_strain), for flc.method = "

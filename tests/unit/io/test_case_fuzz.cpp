@@ -427,3 +427,34 @@ TEST(CaseFuzz, PathsWithControlCharactersReadBack) {
 
 }  // namespace
 }  // namespace hgmf::io
+
+namespace hgmf::io {
+namespace {
+
+TEST(CaseFuzz, FlcRangesOfTheCaseAgreeWithTheMkChecks) {
+  // flc.strain_increment = 0.07 and flc.imperfection = 1 used to pass the case and fail
+  // only in the M-K code, under keys without their section; a tiny groove-angle step passed
+  // both and overflowed the count of groove angles.  Now the case refuses them itself.
+  for (const std::string assignment : {"flc.strain_increment=0.07", "flc.strain_increment=1e-300",
+                                       "flc.groove_angle_step=1e-300 rad", "flc.max_strain=1e300",
+                                       "flc.localization_ratio=1e300", "flc.imperfection=1"}) {
+    try {
+      (void)load_case(std::nullopt, {assignment});
+      ADD_FAILURE() << assignment << " accepted";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.key(), assignment.substr(0, assignment.find('='))) << error.what();
+    }
+  }
+  // Each bound the case accepts, the M-K code accepts too.
+  for (const std::string assignment :
+       {"flc.strain_increment=1e-5", "flc.strain_increment=0.05", "flc.groove_angle_step=0.1 deg",
+        "flc.groove_angle_step=90 deg", "flc.max_strain=10", "flc.localization_ratio=1000",
+        "flc.groove_angle_tolerance=0 deg", "flc.max_groove_angle=0 deg",
+        "flc.imperfection=0.9999999"}) {
+    SCOPED_TRACE(assignment);
+    EXPECT_NO_THROW(flc::validate(make_mk_options(load_case(std::nullopt, {assignment}).spec)));
+  }
+}
+
+}  // namespace
+}  // namespace hgmf::io
