@@ -99,18 +99,32 @@ TEST(StrainDriven, BiaxialPathGivesTheHill48StressRatio) {
   }
 }
 
-TEST(StrainDriven, ResultIndependentOfSubsteppingForProportionalPlasticFlow) {
-  // Backward Euler on a radial path with perfect plasticity is exact: one big step equals
-  // many small ones once the point is plastic.
+TEST(StrainDriven, PerfectPlasticityOnARadialPathReachesTheExactHillPoint) {
+  // With perfect plasticity, once the point yields and the stress stops changing, every
+  // further increment is purely plastic, so by normality the stress is the Hill-48 point of
+  // that strain path exactly: s22 = alpha s11, phi(s) = sigma_y, i.e.
+  // s11 = sigma_y / sqrt(1 + alpha^2 - 2 a alpha).  Backward Euler reaches it to round-off.
   SheetMaterial material;
   material.flow = FlowCurve::tabulated({{kT, kRate, 0.0, 200e6}, {kT, kRate, 1.0, 200e6}});
-  MaterialPointState one = hill48_update(material, {}, {0.1, 0.05, 0}, kRate, kT).state;
+  const double r = material.r_value(kT);
+  const double a = r / (1 + r);
+  const double rho = 0.5;
+  const double alpha = (rho + a) / (1 + a * rho);
+  const double s11_exact = 200e6 / std::sqrt(1 + alpha * alpha - 2 * a * alpha);
   MaterialPointState many;
   for (int i = 0; i < 100; ++i) {
-    many = hill48_update(material, many, {1e-3, 0.5e-3, 0}, kRate, kT).state;
+    many = hill48_update(material, many, {1e-3, rho * 1e-3, 0}, kRate, kT).state;
   }
-  EXPECT_NEAR(one.stress.s11_Pa, many.stress.s11_Pa, 1e-3 * 200e6);
-  EXPECT_NEAR(one.stress.s22_Pa, many.stress.s22_Pa, 1e-3 * 200e6);
+  EXPECT_NEAR(many.stress.s11_Pa / s11_exact, 1.0, 1e-9);
+  EXPECT_NEAR(many.stress.s22_Pa / (alpha * s11_exact), 1.0, 1e-9);
+  // One step of the whole path is not the same: its plastic strain is the total minus the
+  // elastic strain of the returned stress, whose direction is not the path's; the stress
+  // direction is off by O(elastic strain / step) ~ (2e8 / 6.2e10) / 0.1 = 3e-2 times the
+  // small difference of the elastic and plastic directions: measured 1.4e-3 in s22 / s11.
+  const MaterialPointState one = hill48_update(material, {}, {0.1, rho * 0.1, 0}, kRate, kT).state;
+  EXPECT_NEAR(hill48_equivalent_stress(one.stress, r), 200e6, 1e-9 * 200e6);
+  EXPECT_NEAR(one.stress.s22_Pa / one.stress.s11_Pa / alpha, 1.0, 3e-3);
+  EXPECT_GT(std::abs(one.stress.s22_Pa / one.stress.s11_Pa / alpha - 1.0), 1e-4);
 }
 
 }  // namespace
