@@ -14,6 +14,16 @@
 // 3. A smaller imperfection (f0 closer to 1) raises the whole curve.
 // 4. Results converge (first order) as the strain increment is halved.
 // 5. The result does not depend on the number of threads.
+// 6. On the right side (groove at 0 degrees) an independent implementation in principal
+//    axes (one unknown, the groove's major strain increment, by bisection; the Hill-48
+//    stress ratio alpha = (rho + a)/(1 + a rho) of the groove's own strain ratio) gives
+//    the same limits as the two-unknown Newton solver in groove axes, eq. 1 with its eps0
+//    and rate sensitivity included.
+// 7. The equibiaxial limit falls as r rises: Hill-48's locus is the ellipse
+//    2/(1+r) sa^2 + 2(1+2r)/(1+r) sb^2 = sigma^2, whose axis ratio sb/sa = 1/sqrt(1+2r)
+//    makes it more pointed at balanced biaxial tension for larger r, so the groove turns
+//    to plane strain with a smaller rise of stress (the known Hill-48 trend, opposite to
+//    what high-r steels show in tests).  Plane strain does not depend on r.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -108,6 +118,100 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
   const double mk = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
   const double exact = hutchinson_neale_plane_strain(r, options.imperfection_f0, 0.0);
   EXPECT_NEAR(mk / exact, 1.0, 2e-3) << mk << " vs " << exact;
+}
+
+/// Right-side M-K in principal axes, psi = 0, written apart from the library: zone a on the
+/// path rho at rate_a; the groove's minor increment equals zone a's (compatibility), its
+/// major increment solves sigma_1 t equal across the groove (bisection; the residual rises
+/// with it through the rate term).  Backward Euler with the same increment rule as the
+/// library (the increment divided by the last groove/zone ratio) and the same linear
+/// interpolation of the crossing of the localisation ratio.
+double principal_axes_mk(const material::SheetMaterial& material, const double t_C,
+                         const double rho, const MkOptions& options) {
+  const double r = material.r_value(t_C);
+  const double a = r / (1 + r);
+  const double e = material.youngs_modulus_Pa(t_C);
+  const auto alpha = [&](const double p) { return (p + a) / (1 + a * p); };
+  const auto g = [&](const double al) { return std::sqrt(1 + al * al - 2 * a * al); };
+  const auto eq_per_major = [&](const double p) { return (1 + alpha(p) * p) / g(alpha(p)); };
+  const auto sigma = [&](const double eps_p, const double rate) {
+    return material.flow.flow_stress_Pa(eps_p, rate, t_C, e);
+  };
+  const double kappa = eq_per_major(rho);
+  double eq_a = 0, eq_b = 0, log_t_a = 0, log_t_b = std::log(options.imperfection_f0);
+  double previous_ratio = 1, previous_eq_a = 0;
+  while (eq_a < options.max_eq_strain) {
+    const double d_eq_a = options.strain_increment / std::max(1.0, previous_ratio);
+    const double d1 = d_eq_a / kappa;
+    const double d2 = rho * d1;
+    const double dt = d_eq_a / options.strain_rate_per_s;
+    const double force_a = sigma(eq_a + d_eq_a, options.strain_rate_per_s) / g(alpha(rho)) *
+                           std::exp(log_t_a - d1 - d2);
+    double d_eq_b = 0;
+    const auto residual = [&](const double d1b) {
+      const double p = d2 / d1b;
+      d_eq_b = d1b * eq_per_major(p);
+      return sigma(eq_b + d_eq_b, d_eq_b / dt) / g(alpha(p)) * std::exp(log_t_b - d1b - d2) -
+             force_a;
+    };
+    double low = rho > 0 ? std::max(d2, 0.5 * d1) : 0.5 * d1;
+    double high = 2 * d1;
+    while (residual(high) < 0) high *= 2;
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (low + high);
+      (residual(mid) < 0 ? low : high) = mid;
+    }
+    const double d1b = 0.5 * (low + high);
+    (void)residual(d1b);  // sets d_eq_b
+    const double ratio = d_eq_b / d_eq_a;
+    eq_a += d_eq_a;
+    eq_b += d_eq_b;
+    log_t_a -= d1 + d2;
+    log_t_b -= d1b + d2;
+    if (ratio >= options.localization_ratio) {
+      const double w =
+          previous_ratio < options.localization_ratio
+              ? (options.localization_ratio - previous_ratio) / (ratio - previous_ratio)
+              : 1.0;
+      return (previous_eq_a + w * (eq_a - previous_eq_a)) / kappa;
+    }
+    previous_ratio = ratio;
+    previous_eq_a = eq_a;
+  }
+  return std::nan("");
+}
+
+TEST(MarciniakKuczynski, RightSideMatchesAnIndependentPrincipalAxesSolution) {
+  // The default material at 250 degC (eq. 1, eps0, m = 0.0208, r = 0.7207) and default
+  // options.  Both solve the same backward-Euler equations, the library to 1e-11 of the
+  // force, the bisection to round-off, and take the same increments, so they agree to
+  // about 1e-10 (measured: within 1e-9), far below the discretisation error (0.25 %).
+  const material::SheetMaterial material;
+  const MkOptions options;
+  for (const double rho : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const double library = marciniak_kuczynski_point(material, kT, rho, 0.0, options).major_strain;
+    const double independent = principal_axes_mk(material, kT, rho, options);
+    EXPECT_NEAR(library / independent, 1.0, 1e-7) << "rho = " << rho;
+  }
+}
+
+TEST(MarciniakKuczynski, EquibiaxialLimitFallsAsRRises) {
+  MkOptions options;
+  double previous_biaxial = 1e9;
+  double plane_strain_first = 0.0;
+  for (const double r : {0.5, 0.7207, 1.0, 2.0}) {
+    material::SheetMaterial material;
+    material.r_slope_per_C = 0.0;
+    material.r_intercept = r;
+    const double biaxial = marciniak_kuczynski_point(material, kT, 1.0, 0.0, options).major_strain;
+    const double plane = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
+    EXPECT_LT(biaxial, 0.9 * previous_biaxial) << "r = " << r;  // at least 10 % per step
+    previous_biaxial = biaxial;
+    if (plane_strain_first == 0.0) plane_strain_first = plane;
+    // Plane strain: the kappa factors cancel in the equilibrium (Hutchinson-Neale); only
+    // eps0 / kappa differs, a 0.5 % effect over this range of r.
+    EXPECT_NEAR(plane / plane_strain_first, 1.0, 5e-3) << "r = " << r;
+  }
 }
 
 TEST(MarciniakKuczynski, RateIndependentLeftSideApproachesHillsLine) {
