@@ -412,19 +412,19 @@ void check_sheet_material(const CaseSpec& spec, const Fail& fail_at) {
   law.rate_sensitivity = sheet.rate_sensitivity;
   law.thermal_softening_per_C = sheet.thermal_softening_per_C;
   law.strain_rate_floor_per_s = sheet.strain_rate_floor_per_s;
-  const material::FlowCurve flow = material::FlowCurve::power_law(law);
+  material.flow = material::FlowCurve::power_law(law);
   // eps0 grows with the rate (m >= 0): the floor gives the smallest, the M-K rate (or the
   // floor, if higher) a typical one.
   for (const double rate : {sheet.strain_rate_floor_per_s,
                             std::max(spec.flc.strain_rate_per_s, sheet.strain_rate_floor_per_s)}) {
-    const double eps0 = flow.initial_yield_strain(rate, t, youngs_modulus);
-    if (!(eps0 >= material::min_initial_yield_strain && eps0 <= 1.0))
+    if (!material::initial_yield_is_usable(material, rate, t))
       fail_at({"sheet.strength_coefficient", "sheet.hardening_exponent", "sheet.thermal_softening",
                "sheet.rate_sensitivity", "sheet.strain_rate_floor", "sheet.youngs_modulus_20C",
                "sheet.youngs_modulus_300C", "process.temperature"},
               fmt::format("the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is "
-                          "{:.4g} at {} degC and {:.3g} 1/s; it must be in [{:g}, 1]",
-                          eps0, t, rate, material::min_initial_yield_strain));
+                          "{:.4g} at {} degC and {:.3g} 1/s: no usable first yield (eps0 must be "
+                          "in (0, 1] with a finite hardening slope n sigma / eps0)",
+                          material.flow.initial_yield_strain(rate, t, youngs_modulus), t, rate));
   }
 }
 

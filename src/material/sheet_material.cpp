@@ -55,6 +55,16 @@ void validate(const SheetMaterial& material) {
           material.r_intercept);
 }
 
+bool initial_yield_is_usable(const SheetMaterial& material, const double strain_rate_per_s,
+                             const double temperature_C) noexcept {
+  if (material.flow.kind() != FlowCurve::Kind::power_law) return true;
+  const double eps0 = material.flow.initial_yield_strain(strain_rate_per_s, temperature_C,
+                                                         material.youngs_modulus_Pa(temperature_C));
+  if (!(eps0 > 0.0 && eps0 <= 1.0)) return false;
+  const FlowValue first = material.flow_at(strain_rate_per_s, temperature_C).evaluate(0.0);
+  return first.stress_Pa > 0.0 && std::isfinite(first.stress_Pa) && std::isfinite(first.slope_Pa);
+}
+
 void check_at_temperature(const SheetMaterial& material, const double temperature_C) {
   const double r = material.r_value(temperature_C);
   if (!(r > -0.5)) {
@@ -71,12 +81,11 @@ void check_at_temperature(const SheetMaterial& material, const double temperatur
   }
   if (material.flow.kind() == FlowCurve::Kind::power_law) {
     const double floor = material.flow.power_law_parameters().strain_rate_floor_per_s;
-    const double eps0 = material.flow.initial_yield_strain(floor, temperature_C, youngs_modulus);
-    if (!(eps0 >= min_initial_yield_strain && eps0 <= 1.0)) {
+    if (!initial_yield_is_usable(material, floor, temperature_C)) {
       throw InputError(fmt::format(
           "sheet material: the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is {} "
-          "at {} degC; it must be in [{}, 1]: check K, n and E",
-          eps0, temperature_C, min_initial_yield_strain));
+          "at {} degC: no usable first yield (eps0 must be in (0, 1]); check K, n and E",
+          material.flow.initial_yield_strain(floor, temperature_C, youngs_modulus), temperature_C));
     }
   }
 }

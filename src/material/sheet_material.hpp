@@ -34,13 +34,15 @@ struct SheetMaterial {
 /// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values).
 /// Check r > -0.5 at the temperatures of a run with check_at_temperature().
 void validate(const SheetMaterial& material);
-/// The smallest initial yield strain eps0 of the power law accepted as meaningful: below it
-/// (e.g. a tiny K, or n -> 1) eps0 underflows towards 0 and the hardening slope
-/// n sigma / eps0 at the first yield becomes infinite or NaN.
-inline constexpr double min_initial_yield_strain = 1e-9;
+/// Whether the flow curve has a usable first yield at this strain rate and temperature:
+/// for the power law, eps0 in (0, 1] and a finite, positive sigma_y(0) with a finite slope
+/// n sigma_y / eps0 (a tiny K or n -> 1 make eps0 underflow to 0, and the slope 0/0 = NaN);
+/// tables always have one.
+[[nodiscard]] bool initial_yield_is_usable(const SheetMaterial& material, double strain_rate_per_s,
+                                           double temperature_C) noexcept;
 
-/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0, or, for
-/// the power law, eps0 at the strain-rate floor is outside [min_initial_yield_strain, 1].
+/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0, or the
+/// first yield is not usable (initial_yield_is_usable) at the strain-rate floor.
 void check_at_temperature(const SheetMaterial& material, double temperature_C);
 
 }  // namespace hgmf::material

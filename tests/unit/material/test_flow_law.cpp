@@ -60,6 +60,11 @@ TEST(FlowLaw, RatesBelowTheFloorAreRaisedToIt) {
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, 1e-8, 250.0, kE), at_floor);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, 0.0, 250.0, kE), at_floor);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, -1.0, 250.0, kE), at_floor);
+  // A NaN rate (0/0 of an element that has not moved) is raised to the floor too; it used
+  // to pass through std::max(NaN, floor) = NaN into the stress.
+  EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, std::nan(""), 250.0, kE), at_floor);
+  EXPECT_DOUBLE_EQ(curve.initial_yield_strain(std::nan(""), 250.0, kE),
+                   curve.initial_yield_strain(1e-5, 250.0, kE));
   EXPECT_GT(curve.flow_stress_Pa(0.1, 2e-5, 250.0, kE), at_floor);
   PowerFlowLaw law;
   law.strain_rate_floor_per_s = 1e-3;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "core/errors.hpp"
 
 namespace hgmf::material {
@@ -57,6 +59,34 @@ TEST(SheetMaterial, BadValuesAreInputErrors) {
   material.r_intercept = -1.0;
   material.r_slope_per_C = 0.0;
   EXPECT_THROW(check_at_temperature(material, 250.0), InputError);
+}
+
+TEST(SheetMaterial, FlowLawWithoutAFirstYieldIsAnInputError) {
+  // K = 1e-300 Pa: eps0 = (A / E)^(1 / (1 - n)) underflows to 0, sigma_y(0) = 0 and the
+  // slope n sigma_y / eps0 = 0/0.  The same for n -> 1, where the power 1/(1 - n) is 1e16.
+  for (const auto& [k, n] : {std::pair{1e-300, 0.1328}, std::pair{791.59e6, 1.0 - 1e-16}}) {
+    SheetMaterial material;
+    PowerFlowLaw law;
+    law.strength_coefficient_Pa = k;
+    law.hardening_exponent = n;
+    material.flow = FlowCurve::power_law(law);
+    EXPECT_FALSE(initial_yield_is_usable(material, 1e-5, 250.0));
+    EXPECT_THROW(check_at_temperature(material, 250.0), InputError);
+  }
+  // A rigid-plastic limit (huge E, eps0 ~ 1e-25) is still usable: finite stress and slope.
+  SheetMaterial rigid;
+  rigid.youngs_modulus_20C_Pa = rigid.youngs_modulus_300C_Pa = 1e30;
+  EXPECT_TRUE(initial_yield_is_usable(rigid, 1e-5, 250.0));
+  EXPECT_NO_THROW(check_at_temperature(rigid, 250.0));
+  EXPECT_NO_THROW(check_at_temperature(SheetMaterial{}, 250.0));
+}
+
+TEST(SheetMaterial, ExtrapolatedYoungsModulusBelowZeroIsAnInputError) {
+  SheetMaterial material;
+  material.youngs_modulus_300C_Pa = 10e9;  // E(400) = 71 - 61 * 380/280 = -11.8 GPa
+  EXPECT_NO_THROW(validate(material));
+  EXPECT_NO_THROW(check_at_temperature(material, 300.0));
+  EXPECT_THROW(check_at_temperature(material, 400.0), InputError);
 }
 
 }  // namespace
