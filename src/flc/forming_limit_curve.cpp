@@ -86,6 +86,8 @@ double FormingLimitCurve::major_limit_at_path_ratio(const double path_ratio) con
 
 double FormingLimitCurve::flc_ratio(const double major_strain,
                                     const double minor_strain) const noexcept {
+  // A NaN strain stays NaN (a broken element must not read as "far from necking").
+  if (std::isnan(major_strain) || std::isnan(minor_strain)) return major_strain + minor_strain;
   if (!(major_strain > 0.0)) return 0.0;
   return major_strain / major_limit_at_path_ratio(minor_strain / major_strain);
 }

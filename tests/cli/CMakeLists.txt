@@ -28,6 +28,12 @@ hgmf_cli_test(set_unknown_key 2 "--set: key 'process.temp': unknown key" check -
 hgmf_cli_test(set_value 0 "temperature = \"300 degC\"" check --set "process.temperature=300 degC")
 hgmf_cli_test(small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" check --set "sheet.blank_diameter=70 mm")
 hgmf_cli_test(thin_gap 2 "key 'tools.holder_gap_ratio'" check --set tools.holder_gap_ratio=0.95)
+# Values that parse but make no sense at the process temperature are named when read.
+hgmf_cli_test(youngs_modulus_extrapolated 2 "--set: key 'sheet.youngs_modulus_300C': E is linear .* must be > 0" check --set "sheet.youngs_modulus_300C=10 GPa" --set "process.temperature=400 degC")
+hgmf_cli_test(non_convex_hill 2 "key 'sheet.r_intercept': r = .*r > -0.5" check --set "sheet.r_intercept=-0.9")
+hgmf_cli_test(flow_law_without_yield 2 "key 'sheet.strength_coefficient': the flow law's initial yield strain eps0" check --set "sheet.strength_coefficient=1e-300 Pa")
+hgmf_cli_test(quantity_out_of_range 2 "key 'sheet.youngs_modulus_20C': .*out of range" check --set "sheet.youngs_modulus_20C=1e308 GPa")
+hgmf_cli_test(number_out_of_range 2 "key 'flc.imperfection': .*out of range" check --set "flc.imperfection=1e400")
 
 hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld --force)
 hgmf_cli_test(fld_existing_out 2 "already holds results" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice --temperature 250)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <sstream>
 #include <string>
 
@@ -51,6 +53,14 @@ TEST(FormingLimitCurve, FlcRatioIsOneOnTheCurve) {
   EXPECT_NEAR(flc.flc_ratio(0.1, 0.0), 0.5, 1e-14);
   EXPECT_EQ(flc.flc_ratio(-0.01, -0.02), 0.0);
   EXPECT_EQ(flc.flc_ratio(0.0, 0.0), 0.0);
+}
+
+TEST(FormingLimitCurve, FlcRatioOfANanStrainIsNan) {
+  // It used to be 0 ("no stretching"), which hid a broken element behind the safest value.
+  const FormingLimitCurve flc = v_shaped(250.0, 1.0);
+  EXPECT_TRUE(std::isnan(flc.flc_ratio(std::nan(""), 0.0)));
+  EXPECT_TRUE(std::isnan(flc.flc_ratio(0.1, std::nan(""))));
+  EXPECT_EQ(flc.flc_ratio(-0.01, -0.02), 0.0);
 }
 
 TEST(FormingLimitCurve, RejectsUnusableCurves) {

@@ -109,7 +109,9 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
     options.strain_increment = 2.5e-4;
     const double mk = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
     const double exact = hutchinson_neale_plane_strain(r, f0, options.localization_ratio);
-    EXPECT_NEAR(mk / exact, 1.0, 1.5e-3) << "f0 = " << f0 << ": " << mk << " vs " << exact;
+    // Backward Euler is first order: 0.25 % low at the default increment 1e-3 (test
+    // below), so about 0.06 % at 2.5e-4 (measured 0.056 % and 0.037 %).
+    EXPECT_NEAR(mk / exact, 1.0, 1e-3) << "f0 = " << f0 << ": " << mk << " vs " << exact;
   }
   // The L -> infinity statement of HN78, approached with a large localisation ratio.
   MkOptions options;
@@ -117,7 +119,8 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
   options.localization_ratio = 1000.0;
   const double mk = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
   const double exact = hutchinson_neale_plane_strain(r, options.imperfection_f0, 0.0);
-  EXPECT_NEAR(mk / exact, 1.0, 2e-3) << mk << " vs " << exact;
+  // Measured 0.08 % low: the increment error plus ratio 1000 not being infinity.
+  EXPECT_NEAR(mk / exact, 1.0, 1.2e-3) << mk << " vs " << exact;
 }
 
 /// Right-side M-K in principal axes, psi = 0, written apart from the library: zone a on the
@@ -264,7 +267,7 @@ TEST(MarciniakKuczynski, ConvergesAsTheStrainIncrementIsHalved) {
     EXPECT_LT(d2, 0.75 * d1 + 1e-4) << options.path_ratios[i];
     EXPECT_LT(d3, 0.75 * d2 + 1e-4) << options.path_ratios[i];
     const double extrapolated = 2 * runs[3][i].major_strain - runs[2][i].major_strain;
-    EXPECT_NEAR(runs[2][i].major_strain / extrapolated, 1.0, 5e-3);
+    EXPECT_NEAR(runs[2][i].major_strain / extrapolated, 1.0, 3e-3);  // measured <= 0.24 %
   }
 }
 
