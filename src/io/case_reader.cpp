@@ -36,6 +36,8 @@ std::size_t edit_distance(const std::string_view a, const std::string_view b) {
 }
 
 std::string unknown_key_message(const std::string_view key) {
+  // Suggestions only for key-sized names: the distance costs key length x schema key length.
+  if (key.size() > 100) return "unknown key (`hgmf show-default` lists every key)";
   const KeyDeclaration* nearest = nullptr;
   std::size_t best = 4;  // suggest only close matches
   for (const auto& declaration : case_schema()) {
@@ -194,14 +196,20 @@ void read_table(LoadedCase& loaded, const toml::table& table, const std::string&
     const int line = static_cast<int>(node.source().begin.line);
     const KeyDeclaration* declaration = find_key(key);
     if (!declaration) {
-      if (const auto* inner = node.as_table()) {
-        const bool is_section =
-            std::any_of(case_schema().begin(), case_schema().end(),
-                        [&](const KeyDeclaration& d) { return d.key.rfind(key + ".", 0) == 0; });
-        if (is_section) {
+      const bool is_section =
+          std::any_of(case_schema().begin(), case_schema().end(),
+                      [&](const KeyDeclaration& d) { return d.key.rfind(key + ".", 0) == 0; });
+      if (is_section) {
+        if (const auto* inner = node.as_table()) {
           read_table(loaded, *inner, key, file, base_directory);
           continue;
         }
+        throw InputError(
+            file, line, key,
+            node.is_array_of_tables()
+                ? fmt::format("an array of tables [[{}]]; expected one table [{}]", key, key)
+                : fmt::format("{} is not a table; expected the section [{}]", shown_value(node),
+                              key));
       }
       throw InputError(file, line, key, unknown_key_message(key));
     }

@@ -137,6 +137,16 @@ TEST_F(CaseFile, CombinationsOfKeysAreChecked) {
   EXPECT_EQ(error_for("[sheet]\nflow_model = \"table\"\n").key(), "sheet.flow_table");
 }
 
+TEST_F(CaseFile, ASectionThatIsNotATableSaysSo) {
+  const InputError array = error_for("[[sheet]]\nthickness = \"1 mm\"\n");
+  EXPECT_EQ(array.key(), "sheet");
+  EXPECT_NE(array.detail().find("expected one table [sheet]"), std::string::npos) << array.what();
+  const InputError value = error_for("sheet = 5\n");
+  EXPECT_NE(value.detail().find("expected the section [sheet]"), std::string::npos) << value.what();
+  const InputError long_key = error_for(std::string(5000, 'x') + " = 1\n");
+  EXPECT_NE(long_key.detail().find("unknown key"), std::string::npos);
+}
+
 TEST_F(CaseFile, ACheckOfSeveralKeysBlamesTheOneTheUserSet) {
   // The fillet was set, the cone depth was not: the message points at the --set.
   try {
