@@ -198,6 +198,19 @@ TEST(MarciniakKuczynski, RightSideMatchesAnIndependentPrincipalAxesSolution) {
   }
 }
 
+TEST(MarciniakKuczynski, GrooveAtZeroIsCriticalOnTheRightSide) {
+  // The library searches the groove angle only for rho < 0; on the right side psi0 = 0 is
+  // Hill-48's critical groove.  A full search finds nothing lower (same to round-off).
+  const material::SheetMaterial material;
+  MkOptions options;
+  options.search_right_side = true;
+  for (const double rho : {0.05, 0.2, 0.5}) {
+    const FlcPoint searched = marciniak_kuczynski_limit(material, kT, rho, options);
+    const FlcPoint at_zero = marciniak_kuczynski_point(material, kT, rho, 0.0, options);
+    EXPECT_NEAR(searched.major_strain / at_zero.major_strain, 1.0, 1e-12) << "rho = " << rho;
+  }
+}
+
 TEST(MarciniakKuczynski, EquibiaxialLimitFallsAsRRises) {
   MkOptions options;
   double previous_biaxial = 1e9;
