@@ -331,13 +331,17 @@ toml::table override_node(const KeyDeclaration& declaration, const std::string_v
 }  // namespace
 
 CaseSpec default_case() {
-  CaseSpec spec;
-  for (const auto& declaration : case_schema()) {
-    const toml::table parsed = toml::parse(fmt::format("value = {}", declaration.default_toml));
-    declaration.assign(spec,
-                       convert(ValueSource{"default", 0, {}}, declaration, *parsed.get("value")));
-  }
-  return spec;
+  // Parsed once (every load starts from it; a sweep or a fuzz test loads thousands).
+  static const CaseSpec defaults = [] {
+    CaseSpec spec;
+    for (const auto& declaration : case_schema()) {
+      const toml::table parsed = toml::parse(fmt::format("value = {}", declaration.default_toml));
+      declaration.assign(spec,
+                         convert(ValueSource{"default", 0, {}}, declaration, *parsed.get("value")));
+    }
+    return spec;
+  }();
+  return defaults;
 }
 
 void apply_override(LoadedCase& loaded, const std::string_view assignment) {
