@@ -408,8 +408,9 @@ TEST(CaseFuzz, NumbersThatPrintAsLongIntegersReadBack) {
     std::ofstream stream(path, std::ios::binary | std::ios::trunc);
     stream << resolved_case_toml(loaded.spec);
   }
-  // The case itself is refused later (r far too large is fine for Hill-48), but it must parse.
-  EXPECT_NO_THROW((void)load_case(path, {}));
+  // (An absurd r, but Hill-48 only needs r > -0.5.)
+  const LoadedCase again = load_case(path, {});
+  EXPECT_EQ(again.spec.sheet.r_intercept, 1.2345678901234567e21);
   std::filesystem::remove(path);
 }
 
