@@ -33,17 +33,20 @@ int run_compress(const CommonOptions& options) {
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "compress");
   const dem::ConfinedCompressionResult result = dem::run_confined_compression(
-      params, [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+      params,
+      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
   io::write_compression_csv(out / "compression.csv", result.curve);
   if (!options.quiet) {
     print_bed(result.bed);
     const auto& last = result.curve.back();
-    fmt::print("compressed to axial strain {:.4f}: axial stress {:.3f} MPa, porosity {:.4f}; wrote {}\n",
-               last.axial_strain, last.axial_stress_Pa * 1e-6, last.porosity,
-               (out / "compression.csv").string());
+    fmt::print(
+        "compressed to axial strain {:.4f}: axial stress {:.3f} MPa, porosity {:.4f}; wrote {}\n",
+        last.axial_strain, last.axial_stress_Pa * 1e-6, last.porosity,
+        (out / "compression.csv").string());
   }
-  run_python_tool("plots/plot_compression.py", {(out / "compression.csv").string(), "--out", out.string()});
+  run_python_tool("plots/plot_compression.py",
+                  {(out / "compression.csv").string(), "--out", out.string()});
   return 0;
 }
 
@@ -94,12 +97,13 @@ int run_calibrate(const CalibrateOptions& options) {
       {"fitted_curve", "compression_fitted.csv"}};
   io::write_file_atomically(out / "calibration.json", report.dump(2) + "\n");
   if (!options.common.quiet)
-    fmt::print("fitted kn = {:.4g} N/m^2, ks = {:.4g} N/m^2 (ks/kn = {:.3f}); rms error {:.4f} MPa "
-               "({:.2f} % of the measured stresses), {} simulations; wrote {}\n",
-               result.normal_stiffness_N_per_m2, result.shear_stiffness_N_per_m2,
-               result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2,
-               result.rms_error_Pa * 1e-6, 100.0 * result.relative_rms_error, result.n_simulations,
-               (out / "calibration.json").string());
+    fmt::print(
+        "fitted kn = {:.4g} N/m^2, ks = {:.4g} N/m^2 (ks/kn = {:.3f}); rms error {:.4f} MPa "
+        "({:.2f} % of the measured stresses), {} simulations; wrote {}\n",
+        result.normal_stiffness_N_per_m2, result.shear_stiffness_N_per_m2,
+        result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2,
+        result.rms_error_Pa * 1e-6, 100.0 * result.relative_rms_error, result.n_simulations,
+        (out / "calibration.json").string());
   run_python_tool("plots/plot_compression.py",
                   {(out / "compression_fitted.csv").string(), "--measured", options.measured_file,
                    "--out", out.string()});
@@ -122,8 +126,9 @@ Command register_calibrate(CLI::App& parent) {
   CLI::App* command = parent.add_subcommand(
       "calibrate", "DEM: fit kn and ks to a measured confined-compression curve");
   add_common_options(*command, options->common, true);
-  command->add_option("--measured", options->measured_file,
-                      "CSV with columns axial_strain,axial_stress_MPa")
+  command
+      ->add_option("--measured", options->measured_file,
+                   "CSV with columns axial_strain,axial_stress_MPa")
       ->required();
   command->footer("Keys: compression.* (search ranges) and bed.* (hgmf show-default).");
   return {command, [options]() { return run_calibrate(*options); }};

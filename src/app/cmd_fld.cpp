@@ -13,6 +13,7 @@
 #include "core/units.hpp"
 #include "flc/fld.hpp"
 #include "io/atomic_file.hpp"
+#include "io/case_schema.hpp"
 #include "io/case_writer.hpp"
 #include "io/csv.hpp"
 #include "io/flc_from_case.hpp"
@@ -26,15 +27,23 @@ struct FldOptions {
   std::vector<std::string> temperatures;
 };
 
-/// A --temperature value: degC when it has no unit ("250"), else any temperature unit.
+/// A --temperature value: degC when it has no unit ("250"), else any temperature unit; in
+/// the range of process.temperature.
 double parse_temperature(const std::string& text) {
+  double temperature_C = 0.0;
   try {
     const units::Quantity quantity = units::parse_quantity(text);
-    if (quantity.dimension.is_dimensionless()) return quantity.value;
-    return units::parse_as(text, "degC");
+    temperature_C =
+        quantity.dimension.is_dimensionless() ? quantity.value : units::parse_as(text, "degC");
   } catch (const std::invalid_argument& error) {
     throw InputError("--temperature", 0, "--temperature", error.what());
   }
+  const io::KeyDeclaration* declaration = io::find_key("process.temperature");
+  if (!declaration->range.contains(temperature_C))
+    throw InputError("--temperature", 0, "--temperature",
+                     fmt::format("{} degC is out of range; expected {}", temperature_C,
+                                 declaration->range.describe("degC")));
+  return temperature_C;
 }
 
 void write_curves_csv(const std::filesystem::path& file, const std::vector<flc::FldCurve>& curves,

@@ -28,7 +28,8 @@ int run_pressure_test(const CommonOptions& options) {
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "pressure-test");
   const dem::PressureTransferResult result = dem::run_pressure_transfer(
-      params, [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+      params,
+      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
 
   io::write_sensors_csv(out / "sensors.csv", result.sensors);
@@ -39,10 +40,9 @@ int run_pressure_test(const CommonOptions& options) {
                        "balance_error", "settling_ratio", "steps"});
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const auto& stage = result.stages[i];
-    const double balance_error =
-        (stage.bottom_force_N_per_m + stage.side_wall_support_N_per_m - stage.bed_weight_N_per_m -
-         stage.indenter_force_N_per_m) /
-        stage.indenter_force_N_per_m;
+    const double balance_error = (stage.bottom_force_N_per_m + stage.side_wall_support_N_per_m -
+                                  stage.bed_weight_N_per_m - stage.indenter_force_N_per_m) /
+                                 stage.indenter_force_N_per_m;
     stages.add_row({stage.load_Pa * 1e-6, stage.indenter_pressure_Pa * 1e-6,
                     stage.indenter_force_N_per_m, stage.bottom_force_N_per_m,
                     stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m, balance_error,
@@ -50,16 +50,18 @@ int run_pressure_test(const CommonOptions& options) {
     if (!stage.contacts.empty())
       io::write_contacts_csv(out / fmt::format("contacts_stage{}.csv", i + 1), stage.contacts);
     if (!options.quiet)
-      fmt::print("load {:6.2f} MPa: indenter {:.3f} MPa; force balance: indenter {:.1f} N/m = "
-                 "bottom {:.1f} + walls {:.1f} - weight {:.2f} (error {:+.2e})\n",
-                 stage.load_Pa * 1e-6, stage.indenter_pressure_Pa * 1e-6,
-                 stage.indenter_force_N_per_m, stage.bottom_force_N_per_m,
-                 stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m, balance_error);
+      fmt::print(
+          "load {:6.2f} MPa: indenter {:.3f} MPa; force balance: indenter {:.1f} N/m = "
+          "bottom {:.1f} + walls {:.1f} - weight {:.2f} (error {:+.2e})\n",
+          stage.load_Pa * 1e-6, stage.indenter_pressure_Pa * 1e-6, stage.indenter_force_N_per_m,
+          stage.bottom_force_N_per_m, stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m,
+          balance_error);
   }
   stages.write(out / "stages.csv");
   if (!options.quiet)
-    fmt::print("bed: {} particles, height {:.2f} mm, porosity {:.4f}; wrote {}\n", result.n_particles,
-               result.bed_height_m * 1e3, result.bed.porosity, (out / "sensors.csv").string());
+    fmt::print("bed: {} particles, height {:.2f} mm, porosity {:.4f}; wrote {}\n",
+               result.n_particles, result.bed_height_m * 1e3, result.bed.porosity,
+               (out / "sensors.csv").string());
   run_python_tool("plots/plot_sensors.py",
                   {(out / "sensors.csv").string(), "--out", out.string(), "--diameter-mm",
                    fmt::format("{}", loaded.spec.pressure_test.cylinder_diameter_m * 1e3)});

@@ -67,3 +67,4 @@ hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
               --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_test --force)
 hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_bad)
+hgmf_cli_test(fld_temperature_out_of_range 2 "--temperature.*out of range" fld --temperature 1000 --out ${CMAKE_CURRENT_BINARY_DIR}/fld_hot)
