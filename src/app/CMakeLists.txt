@@ -1,5 +1,6 @@
 # The hgmf executable: one file per subcommand on top of the libraries.
-add_library(hgmf_app STATIC command.cpp python_tools.cpp cmd_check.cpp cmd_fld.cpp)
+add_library(hgmf_app STATIC command.cpp python_tools.cpp cmd_check.cpp cmd_fld.cpp
+  cmd_run.cpp)
 target_include_directories(hgmf_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hgmf_app PUBLIC hgmf_io CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)
 target_compile_definitions(hgmf_app PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

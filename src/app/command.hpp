@@ -47,5 +47,6 @@ struct Command {
 Command register_check(CLI::App& parent);
 Command register_show_default(CLI::App& parent);
 Command register_fld(CLI::App& parent);
+Command register_run(CLI::App& parent);
 
 }  // namespace hgmf::app

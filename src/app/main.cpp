@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       app::register_check(app),
       app::register_show_default(app),
       app::register_fld(app),
+      app::register_run(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,4 +1,5 @@
 hgmf_add_module(io
   SOURCES case_schema.cpp case_reader.cpp case_writer.cpp sheet_from_case.cpp flc_from_case.cpp
-          atomic_file.cpp csv.cpp
-  DEPENDS hgmf_core hgmf_material hgmf_flc fmt::fmt PkgConfig::TOMLPP)
+          atomic_file.cpp csv.cpp coupled_from_case.cpp run_outputs.cpp
+  DEPENDS hgmf_core hgmf_material hgmf_flc hgmf_coupling fmt::fmt PkgConfig::TOMLPP
+          nlohmann_json::nlohmann_json)

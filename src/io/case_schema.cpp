@@ -289,6 +289,18 @@ std::vector<KeyDeclaration> declare_all() {
              "the bed is settled when mean unbalanced force / mean contact force is below this"),
       number("coupling.fe_equilibrium_tolerance", &C::fe_equilibrium_tolerance, coupling, "1e-3",
              above_below(0.0, 1.0), "staggered scheme: FE residual over load for equilibrium"),
+      quantity("coupling.record_interval", &C::record_interval_m, coupling, "m", "0.25 mm",
+               positive(),
+               "concurrent scheme: a history row (and the stop checks) every this "
+               "much stroke"),
+      quantity("coupling.stage_interval", &C::stage_interval_m, coupling, "m", "5 mm", positive(),
+               "a saved stage (sheet.csv, pressure.csv, contacts) every this much stroke"),
+      quantity("coupling.checkpoint_interval", &C::checkpoint_interval_s, coupling, "s", "60 s",
+               positive(), "wall-clock time between checkpoints (for --resume)"),
+      number("coupling.sheet_damping", &C::sheet_damping_fraction, coupling, "0.1",
+             between(0.0, 2.0),
+             "concurrent scheme: mass-proportional sheet damping over its lowest membrane "
+             "frequency"),
   };
 }
 

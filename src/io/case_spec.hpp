@@ -103,6 +103,10 @@ struct CouplingSpec {
   double stroke_increment_m{};
   double settle_ratio{};
   double fe_equilibrium_tolerance{};
+  double record_interval_m{};       ///< concurrent: a history row every this much stroke
+  double stage_interval_m{};        ///< a saved stage (sheet.csv, pressure.csv ...) every ...
+  double checkpoint_interval_s{};   ///< wall-clock time between checkpoints
+  double sheet_damping_fraction{};  ///< sheet damping over its lowest membrane frequency
 };
 
 struct CaseSpec {

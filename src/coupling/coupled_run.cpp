@@ -1,0 +1,344 @@
+#include "coupling/coupled_run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "core/errors.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/fracture_zone.hpp"
+#include "coupling/inertial_number.hpp"
+#include "coupling/schemes.hpp"
+
+namespace hgmf::coupling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(const Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void say(const std::function<void(std::string_view)>& sink, const std::string& line) {
+  if (sink) sink(line);
+}
+
+double mean_diameter_m(const BedParameters& bed) {
+  double weighted = 0.0;
+  double total = 0.0;
+  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
+    weighted += bed.diameters_m[k] * bed.number_ratio[k];
+    total += bed.number_ratio[k];
+  }
+  return weighted / total;
+}
+
+/// The sheet's elements as sheet.csv rows, with their FLC ratio and zone.
+std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& spec,
+                                 const flc::FormingLimitCurve& flc) {
+  const ZoneGeometry geometry = zone_geometry(spec.tooling);
+  const fe::SheetState& state = model.sheet->state();
+  std::vector<SheetRow> rows;
+  for (const fe::ElementResult& e : model.sheet->element_results()) {
+    SheetRow row;
+    row.initial_radius_m = e.initial_radius_m;
+    row.r_m = e.r_m;
+    row.z_m = e.z_m;
+    row.arc_m = e.arc_length_m;
+    row.thickness_m = e.thickness_m;
+    row.major_strain = e.major_strain;
+    row.minor_strain = e.minor_strain;
+    row.eq_plastic_strain = e.eq_plastic_strain;
+    row.flc_ratio = flc.flc_ratio(e.major_strain, e.minor_strain);
+    const std::size_t k = rows.size();
+    const double slope =
+        std::atan2(state.z_m[k + 1] - state.z_m[k], state.r_m[k + 1] - state.r_m[k]);
+    row.zone = std::string(zone_name(classify_zone(geometry, {e.r_m, e.z_m}, slope)));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+/// Bead pressure on the sheet wall's segments: normal force per metre over segment length.
+std::vector<PressurePoint> pressure_profile(const ProcessModel& model) {
+  const dem::Wall& wall = model.dem.wall(model.sheet_wall);
+  std::vector<PressurePoint> points;
+  for (std::size_t s = 0; s + 1 < wall.vertices_m.size(); ++s) {
+    const Vec2 a = wall.vertices_m[s];
+    const Vec2 b = wall.vertices_m[s + 1];
+    if (0.5 * (a.x + b.x) > model.chamber_radius_m) break;
+    const Vec2 along = b - a;
+    const double length = norm(along);
+    if (length <= 0.0) continue;
+    const Vec2 normal = perp(along) / length;  // up for a sheet walked outwards
+    const double pressure = -dot(wall.segment_force_N_per_m[s], normal) / length;
+    points.push_back({0.5 * (a.x + b.x), pressure});
+  }
+  return points;
+}
+
+StageSnapshot snapshot(const ProcessModel& model) {
+  StageSnapshot shot;
+  const dem::ParticleStore& p = model.dem.particles();
+  const dem::PairList& pairs = model.dem.pair_contacts();
+  for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i) {
+    for (std::uint32_t e = pairs.offset[i]; e < pairs.offset[i + 1]; ++e) {
+      if (pairs.normal_force_N_per_m[e] <= 0.0) continue;
+      shot.contacts.push_back(
+          {p.position_m[i], p.position_m[pairs.partner[e]], pairs.normal_force_N_per_m[e]});
+    }
+  }
+  const dem::WallContactList& walls = model.dem.wall_contacts();
+  for (std::size_t e = 0; e < walls.n_entries(); ++e) {
+    if (walls.normal_force_N_per_m[e] <= 0.0) continue;
+    shot.contacts.push_back(
+        {p.position_m[walls.particle[e]], walls.contact_point_m[e], walls.normal_force_N_per_m[e]});
+  }
+  // Contact force sum per particle: the unbalanced force minus gravity is not what a
+  // force-chain plot wants; the magnitude of the sum of its contact forces' normals is.
+  std::vector<double> load(p.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i) {
+    for (std::uint32_t e = pairs.offset[i]; e < pairs.offset[i + 1]; ++e) {
+      load[i] += pairs.normal_force_N_per_m[e];
+      load[pairs.partner[e]] += pairs.normal_force_N_per_m[e];
+    }
+  }
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    shot.particles.push_back({p.position_m[k], p.radius_m[k], p.velocity_m_per_s[k], load[k]});
+  }
+  return shot;
+}
+
+}  // namespace
+
+double forming_height_m(const fe::SheetSolver& sheet) {
+  fe::FacePolyline lower;
+  sheet.face_polyline(-1, lower);
+  double lowest = 0.0;
+  for (const Vec2 point : lower.position_m) lowest = std::min(lowest, point.y);
+  return -lowest;
+}
+
+RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& flc,
+                       const RunCallbacks& callbacks,
+                       const std::optional<std::string>& checkpoint) {
+  const Clock::time_point run_start = Clock::now();
+  validate(spec);
+  RunOutcome outcome;
+  RunRecord& record = outcome.record;
+  std::unique_ptr<ProcessModel> model;
+  if (checkpoint) {
+    CheckpointData data = parse_checkpoint(*checkpoint);
+    model = restore_model(spec, data);
+    record = std::move(data.record);
+    say(callbacks.log,
+        fmt::format("resumed from the checkpoint at stroke {:.3f} mm", record.stroke_m * 1e3));
+  } else {
+    const Clock::time_point bed_start = Clock::now();
+    model = build_process_model(spec);
+    record.bed_seconds = seconds_since(bed_start);
+    record.porosity = model->porosity;
+    record.porosity_spread = model->porosity_spread;
+    record.next_record_m = spec.coupling.scheme == CouplingScheme::staggered
+                               ? spec.coupling.stroke_increment_m
+                               : spec.coupling.record_interval_m;
+    record.next_stage_m = spec.coupling.stage_interval_m;
+    say(callbacks.log,
+        fmt::format("bed: {} particles in the half slice, porosity {:.4f} (spread over height "
+                    "{:.4f}), settled in {} steps, {:.1f} s",
+                    model->dem.particles().size(), model->porosity, model->porosity_spread,
+                    model->settling_steps, record.bed_seconds));
+  }
+  outcome.n_particles = model->dem.particles().size();
+  outcome.n_elements = model->sheet->n_elements();
+  outcome.dem_time_step_s = model->dem.time_step_s();
+  outcome.fe_stable_step_s = model->sheet->stable_time_step_s();
+  outcome.time_scale =
+      spec.process.simulated_punch_speed_m_per_s / spec.process.press_punch_speed_m_per_s;
+  outcome.mass_scaling = model->sheet->total_mass_kg() / model->sheet->physical_mass_kg();
+  const bool staggered = spec.coupling.scheme == CouplingScheme::staggered;
+  say(callbacks.log,
+      fmt::format("coupling: {}; DEM step {:.4g} s, sheet stable step {:.4g} s with mass "
+                  "scaling x{:.3g}; simulated punch speed {:.4g} m/s, press {:.4g} m/s (time "
+                  "scale {:.4g}); {} elements",
+                  staggered ? "staggered" : "concurrent", outcome.dem_time_step_s,
+                  outcome.fe_stable_step_s, outcome.mass_scaling,
+                  spec.process.simulated_punch_speed_m_per_s,
+                  spec.process.press_punch_speed_m_per_s, outcome.time_scale, outcome.n_elements));
+
+  const double d_mean = mean_diameter_m(spec.bed);
+  const double flange_denominator = spec.tooling.blank_diameter_m;
+  SchemeTimers timers;
+  Clock::time_point last_checkpoint = Clock::now();
+  Clock::time_point last_progress = Clock::now();
+  const Clock::time_point loop_start = Clock::now();
+  const double stroke_at_start = record.stroke_m;
+
+  while (record.stop_reason.empty()) {
+    const double target = record.next_record_m;
+    ForceAccumulator forces;
+    std::string increment_line;
+    if (staggered) {
+      const StaggeredIncrement inc =
+          advance_staggered(*model, spec, target, record, forces, timers);
+      increment_line = fmt::format(
+          "increment {}: S = {:.3f} mm, DEM {} punch + {} settling steps (settling ratio {:.2e}"
+          "{}), FE {} steps (residual {:.2e}{}), sheet moved {:.4f} mm",
+          record.n_increments, target * 1e3, inc.punch_steps, inc.settle_steps, inc.settling_ratio,
+          inc.settled ? "" : ", NOT settled", inc.relaxation.steps, inc.relaxation.residual,
+          inc.relaxation.converged ? "" : ", NOT converged", inc.sheet_change_m * 1e3);
+    } else {
+      advance_concurrent(*model, spec, target, record, forces, timers);
+    }
+    const Clock::time_point other_start = Clock::now();
+    record.stroke_m = punch_stroke_m(*model);
+    record.next_record_m +=
+        staggered ? spec.coupling.stroke_increment_m : spec.coupling.record_interval_m;
+
+    // The history row.
+    HistoryRow row;
+    row.stroke_m = record.stroke_m;
+    row.forming_height_m = forming_height_m(*model->sheet);
+    row.balance = forces.mean();
+    row.balance.bed_weight_N = bed_weight_N(*model, spec.bed.gravity_m_per_s2);
+    row.punch_force_N = row.balance.punch_N;
+    const fe::SheetState& state = model->sheet->state();
+    row.flange_diameter_ratio = 2.0 * state.r_m.back() / flange_denominator;
+    row.physical_time_s = record.stroke_m / spec.process.press_punch_speed_m_per_s;
+    const std::vector<SheetRow> rows = sheet_rows(*model, spec, flc);
+    row.min_thickness_m = rows.front().thickness_m;
+    const SheetRow* worst = &rows.front();
+    for (const SheetRow& e : rows) {
+      row.min_thickness_m = std::min(row.min_thickness_m, e.thickness_m);
+      if (e.flc_ratio > worst->flc_ratio) worst = &e;
+    }
+    row.max_flc_ratio = worst->flc_ratio;
+    // Inertial number: shear rate ~ punch speed over the bed's height, pressure = the
+    // punch's mean stress on the bed (force per metre over the chamber radius).
+    const double bed_height =
+        model->dem.wall(model->punch_wall).vertices_m.front().y - spec.tooling.sheet_thickness_m;
+    const double punch_stress =
+        model->dem.wall(model->punch_wall).force_N_per_m.y / model->chamber_radius_m;
+    row.inertial_number =
+        staggered ? 0.0
+                  : inertial_number(
+                        spec.process.simulated_punch_speed_m_per_s / std::max(bed_height, d_mean),
+                        d_mean, punch_stress, spec.bed.particle.density_kg_per_m3);
+    row.sheet_kinetic_to_internal = model->sheet->energy().kinetic_to_internal();
+    if (!std::isfinite(row.forming_height_m) || !std::isfinite(row.punch_force_N)) {
+      throw RunError(
+          fmt::format("the coupled model diverged (non-finite sheet or punch force) "
+                      "at stroke {:.3f} mm",
+                      record.stroke_m * 1e3));
+    }
+    record.punch_force_max_N = std::max(record.punch_force_max_N, row.punch_force_N);
+    // The quasi-static checks count once the punch carries load (a bed still falling onto
+    // the punch has no pressure and no meaningful inertial number).
+    const bool loaded = row.punch_force_N > 1e-3 * spec.process.limits.max_punch_force_N;
+    if (loaded) {
+      record.max_inertial_number = std::max(record.max_inertial_number, row.inertial_number);
+      record.max_balance_error =
+          std::max(record.max_balance_error, std::abs(row.balance.total_error()));
+      record.max_kinetic_to_internal =
+          std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
+    }
+    record.history.push_back(row);
+
+    if (!increment_line.empty()) say(callbacks.log, increment_line);
+    say(callbacks.log,
+        fmt::format(
+            "S = {:.3f} mm, H = {:.3f} mm, punch {:.3f} kN; balance: punch {:.3f} + "
+            "bed weight {:.4f} = sheet {:.3f} + chamber {:.3f} kN (bed error {:+.2e}); "
+            "sheet {:.3f} = die {:.3f} + holder {:.3f} kN (sheet error {:+.2e}); "
+            "total error {:+.2e}; slice (per metre) punch {:.4g} = sheet {:.4g} + "
+            "chamber {:.4g} N/m (slice error {:+.2e}); I = {:.2e}{}; sheet "
+            "kinetic/internal {:.2e}; max FLC ratio {:.3f}",
+            row.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3,
+            row.balance.punch_N * 1e-3, row.balance.bed_weight_N * 1e-3,
+            row.balance.bed_on_sheet_N * 1e-3, row.balance.chamber_N * 1e-3,
+            row.balance.bed_error(), row.balance.bed_on_sheet_N * 1e-3, row.balance.die_N * 1e-3,
+            row.balance.holder_N * 1e-3, row.balance.sheet_error(), row.balance.total_error(),
+            row.balance.slice_punch_N_per_m, row.balance.slice_sheet_N_per_m,
+            row.balance.slice_chamber_N_per_m, row.balance.slice_error(), row.inertial_number,
+            loaded && row.inertial_number > quasi_static_inertial_number
+                ? " (WARNING: above 1e-3, the bed is not quasi-static)"
+                : "",
+            row.sheet_kinetic_to_internal, row.max_flc_ratio));
+
+    // Fracture: the first element to reach the FLC.
+    if (!record.fracture.predicted && worst->flc_ratio >= 1.0) {
+      record.fracture = {true, row.forming_height_m, row.stroke_m, worst->initial_radius_m,
+                         worst->zone};
+      say(callbacks.log, fmt::format("fracture predicted at H = {:.3f} mm (stroke {:.3f} mm): "
+                                     "element at initial radius {:.3f} mm, {}",
+                                     row.forming_height_m * 1e3, row.stroke_m * 1e3,
+                                     worst->initial_radius_m * 1e3, worst->zone));
+    }
+    const auto stop = check_stop(spec.process.limits, {row.forming_height_m, row.stroke_m,
+                                                       row.punch_force_N, row.max_flc_ratio});
+    if (stop) record.stop_reason = std::string(stop_reason_key(*stop));
+    if (callbacks.on_record) callbacks.on_record(record);
+
+    if (record.stroke_m >= record.next_stage_m - 1e-12 || stop) {
+      Stage stage;
+      stage.index = static_cast<int>(record.stages.size()) + 1;
+      stage.stroke_m = record.stroke_m;
+      stage.forming_height_m = row.forming_height_m;
+      stage.sheet = rows;
+      stage.pressure = pressure_profile(*model);
+      record.stages.push_back(stage);
+      while (record.next_stage_m <= record.stroke_m + 1e-12) {
+        record.next_stage_m += spec.coupling.stage_interval_m;
+      }
+      if (callbacks.on_stage) callbacks.on_stage(record, record.stages.back(), snapshot(*model));
+    }
+    if (stop) {
+      say(callbacks.log, fmt::format("stopped: {}", stop_reason_text(*stop)));
+    }
+
+    // A safe point: the same list rebuild whether or not a checkpoint follows (checkpoint.hpp).
+    model->dem.rebuild_lists();
+    record.dem_seconds += timers.dem_s;
+    record.fe_seconds += timers.fe_s;
+    timers = {};
+    record.other_seconds += seconds_since(other_start);
+    const bool interrupt = callbacks.interrupt_requested && callbacks.interrupt_requested();
+    if (callbacks.on_checkpoint &&
+        (interrupt || seconds_since(last_checkpoint) >= spec.coupling.checkpoint_interval_s)) {
+      callbacks.on_checkpoint(serialize_checkpoint(capture_checkpoint(spec, *model, record)));
+      last_checkpoint = Clock::now();
+    }
+    if (callbacks.progress &&
+        (seconds_since(last_progress) >= 1.0 || !record.stop_reason.empty())) {
+      last_progress = Clock::now();
+      const double elapsed = seconds_since(loop_start);
+      const double done = record.stroke_m - stroke_at_start;
+      const double rate = done > 0.0 ? done / elapsed : 0.0;  // m of stroke per second
+      // Time left: to the nearer of the stroke limit and the height target, assuming H
+      // grows with the stroke at its mean rate so far.
+      double to_go = spec.process.limits.max_stroke_m - record.stroke_m;
+      if (row.forming_height_m > 0.0) {
+        const double height_rate = row.forming_height_m / record.stroke_m;
+        to_go =
+            std::min(to_go, (spec.process.limits.target_forming_height_m - row.forming_height_m) /
+                                height_rate);
+      }
+      callbacks.progress(fmt::format(
+          "stroke {:6.2f} mm  H {:6.2f} mm  force {:8.2f} kN  rate {:.3f} mm/s  left ~{:.0f} s",
+          record.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3, rate * 1e3,
+          rate > 0.0 ? std::max(0.0, to_go) / rate : 0.0));
+    }
+    if (interrupt && record.stop_reason.empty()) {
+      outcome.status = RunStatus::interrupted;
+      break;
+    }
+  }
+  outcome.wall_time_s = seconds_since(run_start);
+  return outcome;
+}
+
+}  // namespace hgmf::coupling

@@ -1,0 +1,154 @@
+#pragma once
+// The run driver of `hgmf run`: builds the process model, advances it with the chosen
+// coupling scheme (concurrent_scheme.hpp, staggered_scheme.hpp), records the history and
+// the saved stages, checks the stop rules and the FLC, writes checkpoints through a
+// callback, and resumes from one.  No files are touched here: io writes what the callbacks
+// hand over (io/run_outputs.hpp).
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "coupling/force_balance.hpp"
+#include "coupling/process_model.hpp"
+#include "coupling/stop_rules.hpp"
+#include "flc/forming_limit_curve.hpp"
+
+namespace hgmf::coupling {
+
+/// One row of history.csv (interface.md columns first, then ours).
+struct HistoryRow {
+  double stroke_m = 0.0;
+  double forming_height_m = 0.0;
+  double punch_force_N = 0.0;  ///< whole axisymmetric part (ring loads), mean over the interval
+  double flange_diameter_ratio = 1.0;
+  double physical_time_s = 0.0;
+  double max_flc_ratio = 0.0;
+  double min_thickness_m = 0.0;
+  double inertial_number = 0.0;
+  double sheet_kinetic_to_internal = 0.0;
+  ForceBalance balance{};
+};
+
+/// One element of a saved stage (a row of sheet.csv).
+struct SheetRow {
+  double initial_radius_m = 0.0;
+  double r_m = 0.0;
+  double z_m = 0.0;
+  double arc_m = 0.0;
+  double thickness_m = 0.0;
+  double major_strain = 0.0;
+  double minor_strain = 0.0;
+  double eq_plastic_strain = 0.0;
+  double flc_ratio = 0.0;
+  std::string zone;
+};
+
+/// Bead pressure on one sheet-wall segment (a row of pressure.csv).
+struct PressurePoint {
+  double r_m = 0.0;
+  double pressure_Pa = 0.0;
+};
+
+struct Stage {
+  int index = 0;
+  double stroke_m = 0.0;
+  double forming_height_m = 0.0;
+  std::vector<SheetRow> sheet;
+  std::vector<PressurePoint> pressure;
+};
+
+/// A contact line for force-chain pictures: particle centre to centre, or particle centre
+/// to the wall contact point [m], and the normal force [N/m].
+struct ContactLine {
+  Vec2 from_m;
+  Vec2 to_m;
+  double force_N_per_m = 0.0;
+};
+
+/// The heavy per-stage data that is written once and not kept.
+struct StageSnapshot {
+  std::vector<ContactLine> contacts;
+  struct Particle {
+    Vec2 position_m;
+    double radius_m;
+    Vec2 velocity_m_per_s;
+    double force_N_per_m;  ///< magnitude of the contact force sum on it
+  };
+  std::vector<Particle> particles;
+};
+
+struct Fracture {
+  bool predicted = false;
+  double forming_height_m = 0.0;
+  double stroke_m = 0.0;
+  double initial_radius_m = 0.0;
+  std::string zone;
+};
+
+/// Everything the run accumulates; checkpointed whole.
+struct RunRecord {
+  double stroke_m = 0.0;
+  double next_record_m = 0.0;
+  double next_stage_m = 0.0;
+  long dem_steps = 0;
+  long fe_steps = 0;
+  int n_increments = 0;
+  double last_relaxation_time_s = 0.0;  ///< staggered: simulated time of the last FE solve
+  double dem_seconds = 0.0;             ///< wall-clock split (accumulated over resumes)
+  double fe_seconds = 0.0;
+  double other_seconds = 0.0;
+  double bed_seconds = 0.0;  ///< generating and settling the bed
+  double punch_force_max_N = 0.0;
+  double max_inertial_number = 0.0;
+  double max_balance_error = 0.0;  ///< largest |total_error| over the rows with a loaded punch
+  double max_kinetic_to_internal = 0.0;
+  double porosity = 0.0;
+  double porosity_spread = 0.0;
+  Fracture fracture;
+  std::string stop_reason;  ///< stop_reason_key, empty while running
+  std::vector<HistoryRow> history;
+  std::vector<Stage> stages;
+};
+
+/// What the caller learns while the run goes.
+struct RunCallbacks {
+  std::function<void(std::string_view line)> log;       ///< a line for run.log
+  std::function<void(std::string_view line)> progress;  ///< progress display
+  /// A new history row / a new stage (with all earlier ones in `record`).
+  std::function<void(const RunRecord& record)> on_record;
+  std::function<void(const RunRecord& record, const Stage& stage, const StageSnapshot& snapshot)>
+      on_stage;
+  /// A checkpoint to be written atomically.
+  std::function<void(const std::string& bytes)> on_checkpoint;
+  /// Polled at every record point: true asks the run to checkpoint and return.
+  std::function<bool()> interrupt_requested;
+};
+
+enum class RunStatus { finished, interrupted };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::finished;
+  RunRecord record;
+  std::size_t n_particles = 0;
+  int n_elements = 0;
+  double wall_time_s = 0.0;  ///< this invocation
+  double dem_time_step_s = 0.0;
+  double fe_stable_step_s = 0.0;
+  double time_scale = 1.0;
+  double mass_scaling = 1.0;  ///< sheet mass with scaling over its physical mass
+};
+
+/// Runs (or, with `checkpoint`, resumes) the coupled simulation.  Throws hgmf::InputError
+/// for a bad spec or a checkpoint of another case, hgmf::RunError when the model diverges.
+[[nodiscard]] RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& flc,
+                                     const RunCallbacks& callbacks,
+                                     const std::optional<std::string>& checkpoint = std::nullopt);
+
+/// The forming height of the current sheet: depth of the lowest point of its lower face
+/// below the die face (z = 0) [m].
+[[nodiscard]] double forming_height_m(const fe::SheetSolver& sheet);
+
+}  // namespace hgmf::coupling

@@ -1,0 +1,340 @@
+#include "coupling/process_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "coupling/ring_loads.hpp"
+#include "dem/random.hpp"
+#include "fe/sheet_mesh.hpp"
+
+namespace hgmf::coupling {
+
+namespace {
+
+void require(const bool ok, const std::string& key, const std::string& message) {
+  if (!ok) throw InputError({}, 0, key, message);
+}
+
+double largest(const std::vector<double>& values) {
+  return *std::max_element(values.begin(), values.end());
+}
+
+/// The granule side of the tools in the planar half slice (x = r, y = z).
+struct SliceGeometry {
+  double chamber_radius_m;
+  double sheet_top_m;  ///< the sheet's upper face at the start (z = t0)
+  double bed_top_m;    ///< sheet_top + bed height
+  double wall_top_m;   ///< how far the chamber and the axis walls reach up
+  double bottom_m;     ///< how far the axis wall reaches down (below the cone)
+};
+
+SliceGeometry slice_geometry(const CoupledSpec& spec) {
+  SliceGeometry slice{};
+  slice.chamber_radius_m = spec.tooling.holder_inner_radius_m;
+  slice.sheet_top_m = spec.tooling.sheet_thickness_m;
+  slice.bed_top_m = slice.sheet_top_m + spec.bed.height_m;
+  slice.wall_top_m = slice.bed_top_m + 0.5 * spec.bed.height_m;
+  slice.bottom_m = -spec.tooling.cone_depth_m - 0.01;
+  return slice;
+}
+
+/// Chamber wall down to the holder's round, the round in 8 chords, the holder face out to
+/// beyond the blank: the particles meet one polyline.
+std::vector<Vec2> chamber_polyline(const CoupledSpec& spec, const SliceGeometry& slice) {
+  const double radius = slice.chamber_radius_m;
+  const double gap = spec.tooling.holder_gap_m;
+  const double round = spec.tooling.holder_round_radius_m;
+  std::vector<Vec2> vertices{{radius, slice.wall_top_m}};
+  const Vec2 centre{radius + round, gap + round};
+  constexpr int n_chords = 8;
+  for (int k = 0; k <= n_chords; ++k) {
+    const double angle = pi + 0.5 * pi * k / n_chords;  // from the inner face to the flat face
+    vertices.push_back(centre + round * Vec2{std::cos(angle), std::sin(angle)});
+  }
+  vertices.push_back({0.5 * spec.tooling.blank_diameter_m + 0.02, gap});
+  return vertices;
+}
+
+dem::WallMaterial wall_material(const BedParameters& bed, const double friction) {
+  dem::WallMaterial material;
+  material.normal_stiffness_N_per_m2 = bed.wall_normal_stiffness_N_per_m2;
+  material.shear_stiffness_N_per_m2 = bed.wall_shear_stiffness_N_per_m2;
+  material.friction = friction;
+  material.youngs_modulus_Pa = bed.particle.youngs_modulus_Pa;
+  material.poisson_ratio = bed.particle.poisson_ratio;
+  return material;
+}
+
+std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
+  validate(spec);
+  dem::DemSettings settings;
+  settings.contact_model = spec.bed.contact_model;
+  settings.damping = spec.bed.damping;
+  settings.gravity_m_per_s2 = {0.0, -spec.bed.gravity_m_per_s2};
+  settings.time_step_safety = spec.bed.time_step_safety;
+  settings.n_threads = spec.n_threads;
+  auto model = std::make_unique<ProcessModel>();
+  model->dem = dem::DemSystem(settings);
+  const SliceGeometry slice = slice_geometry(spec);
+  model->chamber_radius_m = slice.chamber_radius_m;
+  model->bed_material = model->dem.add_material(spec.bed.particle);
+
+  // The axis: a frictionless symmetry wall (the slice is the half section).
+  model->axis_wall = model->dem.add_wall(dem::make_segment_wall(
+      {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
+  const std::vector<Vec2> chamber = chamber_polyline(spec, slice);
+  model->chamber_wall = model->dem.add_wall(
+      dem::make_polyline_wall(chamber, wall_material(spec.bed, spec.bed.chamber_wall_friction)));
+
+  // The sheet's upper face at the start: flat at z = t0 over the mesh's nodes.
+  const fe::SheetMesh mesh =
+      fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
+                          0.5 * spec.tooling.sheet_thickness_m);
+  std::vector<Vec2> face;
+  for (int node = 0; node < mesh.n_nodes(); ++node) {
+    face.push_back({mesh.r_m[static_cast<std::size_t>(node)], spec.tooling.sheet_thickness_m});
+  }
+  dem::Wall sheet_wall =
+      dem::make_polyline_wall(face, wall_material(spec.bed, spec.bed.sheet_friction));
+  sheet_wall.drive = dem::WallDrive::external;
+  model->sheet_wall = model->dem.add_wall(std::move(sheet_wall));
+  return model;
+}
+
+/// The FE sheet, once the DEM step is known: mass scaling brings the sheet's stable step to
+/// the DEM's (one shared step in the concurrent scheme; docs/coupling.md).
+void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
+  const fe::SheetMesh mesh =
+      fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
+                          0.5 * spec.tooling.sheet_thickness_m);
+  fe::SheetSolverSettings fe_settings;
+  fe_settings.initial_thickness_m = spec.tooling.sheet_thickness_m;
+  fe_settings.temperature_C = spec.process.temperature_C;
+  fe_settings.n_thickness_points = spec.sheet.n_thickness_points;
+  fe_settings.time_scale =
+      spec.process.simulated_punch_speed_m_per_s / spec.process.press_punch_speed_m_per_s;
+  // stable_time_step_s = safety x critical; 2 % margin over the DEM step.
+  fe_settings.mass_scaling_target_step_s =
+      1.02 * model.dem.time_step_s() / fe_settings.stable_step_safety;
+  model.sheet = std::make_unique<fe::SheetSolver>(mesh, spec.sheet.material, fe_settings);
+  model.die_tool = model.sheet->add_tool(
+      fe::RigidTool{fe::die_profile(spec.tooling), spec.tooling.friction_coefficient});
+  model.holder_tool = model.sheet->add_tool(
+      fe::RigidTool{fe::holder_profile(spec.tooling), spec.tooling.friction_coefficient});
+  // Mass-proportional damping, a fraction of the lowest membrane frequency of the free
+  // span (radius d0/2) with the scaled density: omega_1 = 2.405 / a sqrt(sigma_y / rho).
+  const double density_scale = model.sheet->total_mass_kg() / model.sheet->physical_mass_kg();
+  const double yield_Pa = spec.sheet.material.flow_stress_Pa(0.0, 1e-3, spec.process.temperature_C);
+  const double omega_1 =
+      2.405 / (0.5 * spec.tooling.die_opening_diameter_m) *
+      std::sqrt(yield_Pa / (spec.sheet.material.density_kg_per_m3 * density_scale));
+  model.sheet->set_damping_per_s(spec.coupling.sheet_damping_fraction * omega_1);
+  model.sheet->face_polyline(+1, model.face);
+}
+
+void add_punch(ProcessModel& model, const CoupledSpec& spec, const double punch_y_m) {
+  model.punch_start_y_m = punch_y_m;
+  const std::vector<Vec2> punch{{0.0, punch_y_m}, {model.chamber_radius_m, punch_y_m}};
+  dem::Wall wall =
+      dem::make_polyline_wall(punch, wall_material(spec.bed, spec.bed.particle.friction));
+  wall.drive = dem::WallDrive::velocity;
+  model.punch_wall = model.dem.add_wall(std::move(wall));
+}
+
+/// Porosity of the bed between the sheet top and the highest particle, in total and in
+/// five height bands (their standard deviation is the spread over height).
+void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
+  const auto& particles = model.dem.particles();
+  double top = slice.sheet_top_m;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    top = std::max(top, particles.position_m[k].y + particles.radius_m[k]);
+  }
+  constexpr int n_bands = 5;
+  std::vector<double> solid(n_bands, 0.0);
+  double total_solid = 0.0;
+  const double band = (top - slice.sheet_top_m) / n_bands;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const double area = pi * particles.radius_m[k] * particles.radius_m[k];
+    total_solid += area;
+    const int b = std::clamp(
+        static_cast<int>((particles.position_m[k].y - slice.sheet_top_m) / band), 0, n_bands - 1);
+    solid[static_cast<std::size_t>(b)] += area;
+  }
+  model.porosity = 1.0 - total_solid / (model.chamber_radius_m * (top - slice.sheet_top_m));
+  double mean = 0.0;
+  std::vector<double> band_porosity(n_bands);
+  for (int b = 0; b < n_bands; ++b) {
+    band_porosity[static_cast<std::size_t>(b)] =
+        1.0 - solid[static_cast<std::size_t>(b)] / (model.chamber_radius_m * band);
+    mean += band_porosity[static_cast<std::size_t>(b)] / n_bands;
+  }
+  double variance = 0.0;
+  for (const double p : band_porosity) variance += (p - mean) * (p - mean) / n_bands;
+  model.porosity_spread = std::sqrt(variance);
+}
+
+}  // namespace
+
+void validate(const CoupledSpec& spec) {
+  fe::validate(spec.tooling);
+  const BedParameters& bed = spec.bed;
+  require(!bed.diameters_m.empty() && bed.diameters_m.size() == bed.number_ratio.size(),
+          "bed.particle_diameters", "needs one or more diameters, one number ratio each");
+  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
+    require(bed.diameters_m[k] > 0.0 && bed.number_ratio[k] > 0.0, "bed.particle_diameters",
+            "diameters and number ratios must be positive");
+  }
+  const double d_max = largest(bed.diameters_m);
+  const double chamber_radius = spec.tooling.holder_inner_radius_m;
+  require(bed.height_m >= 5.0 * d_max, "bed.height",
+          fmt::format("the bed ({:.3g} mm) is lower than 5 particle diameters ({:.3g} mm)",
+                      bed.height_m * 1e3, 5e3 * d_max));
+  require(chamber_radius >= 5.0 * d_max, "bed.size_amplification",
+          fmt::format("particles of {:.3g} mm do not fit 5 across the half chamber of {:.3g} mm",
+                      d_max * 1e3, chamber_radius * 1e3));
+  require(bed.height_m <= spec.tooling.cone_depth_m + 0.2, "bed.height",
+          "the bed is implausibly high for the chamber");
+  const double d_min = *std::min_element(bed.diameters_m.begin(), bed.diameters_m.end());
+  require(
+      spec.tooling.holder_gap_m - spec.tooling.sheet_thickness_m < d_min, "tools.holder_gap_ratio",
+      fmt::format("the gap between sheet and holder ({:.3g} mm) would let particles of "
+                  "{:.3g} mm under the holder",
+                  (spec.tooling.holder_gap_m - spec.tooling.sheet_thickness_m) * 1e3, d_min * 1e3));
+  require(spec.sheet.n_elements >= 4, "sheet.elements", "needs at least 4 elements");
+  require(spec.process.press_punch_speed_m_per_s > 0.0 &&
+              spec.process.simulated_punch_speed_m_per_s >= spec.process.press_punch_speed_m_per_s,
+          "process.simulated_punch_speed", "must be positive and no slower than the press");
+  require(spec.coupling.stroke_increment_m > 0.0, "coupling.stroke_increment", "must be positive");
+  require(spec.coupling.record_interval_m > 0.0 && spec.coupling.stage_interval_m > 0.0,
+          "coupling.stage_interval", "must be positive");
+  require(spec.process.limits.target_forming_height_m <= spec.tooling.cone_depth_m,
+          "process.target_forming_height", "is deeper than the die cone (tools.cone_depth)");
+}
+
+std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
+  auto model = assemble(spec);
+  const SliceGeometry slice = slice_geometry(spec);
+  const BedParameters& bed = spec.bed;
+
+  // Sizes by number ratio, seeded.
+  const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
+  dem::Random random(bed.seed);
+  const auto draw_radius = [&]() {
+    double pick = random.uniform() * ratio_sum;
+    for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
+      if (pick < bed.number_ratio[k]) return 0.5 * bed.diameters_m[k];
+      pick -= bed.number_ratio[k];
+    }
+    return 0.5 * bed.diameters_m.back();
+  };
+  // A triangular lattice of the largest diameter (plus 0.1 %: no initial overlap).
+  const double spacing = largest(bed.diameters_m) * 1.001;
+  const double r_max = 0.5 * largest(bed.diameters_m);
+  const double row_height = spacing * std::sqrt(3.0) / 2.0;
+  for (int row = 0;; ++row) {
+    const double y = slice.sheet_top_m + r_max + row * row_height;
+    if (y + r_max > slice.bed_top_m) break;
+    for (double x = r_max + (row % 2 == 1 ? 0.5 * spacing : 0.0);
+         x + r_max <= slice.chamber_radius_m; x += spacing) {
+      model->dem.add_particle({x, y}, draw_radius(), model->bed_material);
+    }
+  }
+  model->dem.set_time_step(model->dem.recommended_time_step_s(bed.time_step_safety));
+
+  // Settle: raised gravity first (the particles drop into the lattice's pockets), then the
+  // real gravity, each until the settling ratio is reached or the step budget is spent.
+  const auto settle = [&](const double gravity_factor, const long max_steps) {
+    model->dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
+    for (long done = 0; done < max_steps; done += 200) {
+      model->dem.step(200);
+      model->settling_steps += 200;
+      if (done > 1000 && model->dem.settling_ratio() < bed.settle_ratio) break;
+    }
+  };
+  if (bed.gravity_m_per_s2 > 0.0) settle(bed.settling_gravity_factor, bed.max_settling_steps);
+  settle(1.0, bed.max_settling_steps / 4);
+  measure_porosity(*model, slice);
+
+  double top = slice.sheet_top_m;
+  const auto& particles = model->dem.particles();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    top = std::max(top, particles.position_m[k].y + particles.radius_m[k]);
+  }
+  add_punch(*model, spec, top);
+  add_sheet(*model, spec);
+  return model;
+}
+
+std::unique_ptr<ProcessModel> rebuild_process_model(const CoupledSpec& spec,
+                                                    const std::vector<ParticleRecord>& particles,
+                                                    const double punch_start_y_m) {
+  auto model = assemble(spec);
+  for (const ParticleRecord& p : particles) {
+    model->dem.add_particle(p.position_m, p.radius_m, model->bed_material, p.velocity_m_per_s,
+                            p.spin_rad_per_s);
+  }
+  dem::ParticleStore& store = model->dem.edit_particles();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    store.id[k] = particles[k].id;
+    store.index_of_id[particles[k].id] = static_cast<std::uint32_t>(k);
+  }
+  model->dem.set_time_step(model->dem.recommended_time_step_s(spec.bed.time_step_safety));
+  add_punch(*model, spec, punch_start_y_m);
+  add_sheet(*model, spec);
+  return model;
+}
+
+void update_sheet_wall(ProcessModel& model, const bool with_velocities) {
+  model.sheet->face_polyline(+1, model.face);
+  if (!with_velocities) {
+    std::fill(model.face.velocity_m_per_s.begin(), model.face.velocity_m_per_s.end(), Vec2{});
+  }
+  model.dem.set_wall_vertices(model.sheet_wall, model.face.position_m, model.face.velocity_m_per_s);
+}
+
+Vec2 apply_bed_loads(ProcessModel& model) {
+  const dem::Wall& wall = model.dem.wall(model.sheet_wall);
+  Vec2 total{};
+  for (int node = 0; node < model.sheet->n_nodes(); ++node) {
+    const auto k = static_cast<std::size_t>(node);
+    const Vec2 load = ring_force_N(wall.vertex_force_N_per_m[k], wall.vertices_m[k].x);
+    model.sheet->set_nodal_force(node, load);
+    total += load;
+  }
+  return total;
+}
+
+double bed_weight_N(const ProcessModel& model, const double gravity_m_per_s2) {
+  double weight = 0.0;
+  const dem::ParticleStore& particles = model.dem.particles();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    weight += ring_force_N({0.0, particles.mass_kg_per_m[k] * gravity_m_per_s2},
+                           particles.position_m[k].x)
+                  .y;
+  }
+  return weight;
+}
+
+ForceBalance measure_forces(const ProcessModel& model) {
+  const auto ring_y = [&](const dem::WallId id) {
+    const dem::Wall& wall = model.dem.wall(id);
+    return total_ring_force_N(wall.vertex_force_N_per_m, wall.vertices_m).y;
+  };
+  ForceBalance balance;
+  balance.punch_N = ring_y(model.punch_wall);
+  balance.bed_on_sheet_N = -ring_y(model.sheet_wall);
+  balance.chamber_N = -ring_y(model.chamber_wall);
+  balance.slice_punch_N_per_m = model.dem.wall(model.punch_wall).force_N_per_m.y;
+  balance.slice_sheet_N_per_m = -model.dem.wall(model.sheet_wall).force_N_per_m.y;
+  balance.slice_chamber_N_per_m = -model.dem.wall(model.chamber_wall).force_N_per_m.y;
+  balance.die_N = -model.sheet->tool_reaction_N(model.die_tool).y;
+  balance.holder_N = -model.sheet->tool_reaction_N(model.holder_tool).y;
+  return balance;
+}
+
+}  // namespace hgmf::coupling

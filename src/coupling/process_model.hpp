@@ -1,0 +1,175 @@
+#pragma once
+// The coupled process model of the conical part (spec section 4), assembled from a plain
+// spec struct: the DEM half slice (symmetry wall on the axis, chamber wall with the blank
+// holder's inner round and face, the punch, the sheet's granule-side face as a deformable
+// polyline, the bed) and the FE sheet (blank on the die face, die and holder as rigid tools).
+// io maps the case onto CoupledSpec (io/coupled_from_case.hpp); nothing here reads files.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "coupling/force_balance.hpp"
+#include "coupling/stop_rules.hpp"
+#include "dem/dem_system.hpp"
+#include "fe/conical_tooling.hpp"
+#include "fe/sheet_solver.hpp"
+#include "material/sheet_material.hpp"
+
+namespace hgmf::coupling {
+
+enum class CouplingScheme { concurrent, staggered };
+
+struct BedParameters {
+  double height_m = 0.060;  ///< bed height above the sheet before the stroke (assumed)
+  /// Simulated diameters (real diameter x size amplification) and their number ratio.
+  std::vector<double> diameters_m{0.117e-3 * 2.5, 0.125e-3 * 2.5, 0.140e-3 * 2.5};
+  std::vector<double> number_ratio{1.0, 2.0, 1.0};
+  dem::Material particle{};
+  dem::ContactModel contact_model = dem::LinearModel{};
+  dem::DampingParams damping{};
+  double wall_normal_stiffness_N_per_m2 = 2.5e8;
+  double wall_shear_stiffness_N_per_m2 = 1.0e8;
+  double chamber_wall_friction = 0.15;  ///< (assumed)
+  double sheet_friction = 0.15;         ///< bead-sheet (assumed)
+  double gravity_m_per_s2 = 9.81;
+  std::uint64_t seed = 1;
+  double time_step_safety = 0.2;  ///< DEM step over the critical step
+  /// Bed generation: gravity raised by this factor while the lattice settles (the bed's
+  /// own weight is tiny against its stiffness, so this only shortens the settling).
+  double settling_gravity_factor = 50.0;
+  /// Settled: mean unbalanced over mean contact force below this (a bed under its own
+  /// weight only; the stroke's first steps load it far more).
+  double settle_ratio = 1e-2;
+  long max_settling_steps = 20000;
+};
+
+struct SheetParameters {
+  material::SheetMaterial material{};
+  int n_elements = 250;
+  int n_thickness_points = 7;
+};
+
+struct ProcessParameters {
+  double temperature_C = 250.0;
+  double press_punch_speed_m_per_s = 1e-3;     ///< the press (sets physical time)
+  double simulated_punch_speed_m_per_s = 0.5;  ///< the simulation
+  StopLimits limits{};
+};
+
+struct CouplingParameters {
+  CouplingScheme scheme = CouplingScheme::concurrent;
+  double stroke_increment_m = 0.5e-3;      ///< staggered: dS
+  double settle_ratio = 1e-3;              ///< staggered: DEM settled below this
+  long max_settle_steps = 20000;           ///< staggered: per increment
+  double fe_equilibrium_tolerance = 1e-3;  ///< staggered: FE residual
+  long max_fe_steps = 200000;              ///< staggered: per increment
+  double record_interval_m = 0.25e-3;      ///< concurrent: a history row every this much stroke
+  double stage_interval_m = 5e-3;          ///< a saved stage (sheet.csv ...) every this much stroke
+  /// Mass-proportional damping of the sheet as a fraction of its lowest membrane frequency
+  /// (with the mass scaling) [-] (concurrent scheme).
+  double sheet_damping_fraction = 0.1;
+  double checkpoint_interval_s = 60.0;  ///< wall-clock seconds between checkpoints
+};
+
+struct CoupledSpec {
+  fe::ConicalToolingParameters tooling{};
+  SheetParameters sheet{};
+  BedParameters bed{};
+  ProcessParameters process{};
+  CouplingParameters coupling{};
+  int n_threads = 0;  ///< 0: OpenMP default
+};
+
+/// Throws hgmf::InputError for a set-up that cannot be built: the tooling checks of
+/// fe::validate (blank smaller than the die opening, gap thinner than the sheet ...), a bed
+/// that does not fit the chamber (too low, particles too wide for the chamber, fewer than
+/// one size), speeds, counts.
+void validate(const CoupledSpec& spec);
+
+/// A particle as the checkpoint stores it.
+struct ParticleRecord {
+  Vec2 position_m;
+  Vec2 velocity_m_per_s;
+  double spin_rad_per_s = 0.0;
+  double radius_m = 0.0;
+  dem::ParticleId id = 0;
+};
+
+/// The assembled model.  Build with build_process_model (a generated bed) or
+/// rebuild_process_model (particles from a checkpoint).
+struct ProcessModel {
+  dem::DemSystem dem;
+  std::unique_ptr<fe::SheetSolver> sheet;
+  dem::MaterialIndex bed_material = 0;
+  dem::WallId axis_wall = 0;
+  dem::WallId chamber_wall = 0;  ///< chamber wall, holder round and holder face
+  dem::WallId punch_wall = 0;
+  dem::WallId sheet_wall = 0;
+  int die_tool = 0;
+  int holder_tool = 0;
+  double punch_start_y_m = 0.0;  ///< the punch face at stroke 0
+  double chamber_radius_m = 0.0;
+  double porosity = 0.0;         ///< of the generated bed
+  double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
+  long settling_steps = 0;
+  fe::FacePolyline face;  ///< scratch: the sheet's face
+};
+
+/// Builds the tools, the sheet and the walls, fills the chamber with a bed and settles it,
+/// and places the punch on the bed.  Bed: the particles' sizes drawn by number ratio
+/// (seeded), laid on a triangular lattice of the largest diameter up to the bed height,
+/// then settled under raised gravity and then normal gravity (an interim generator until
+/// the DEM's multi-layer under-compaction lands; docs/coupling.md).
+[[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec);
+
+/// The same model with the bed taken from `particles` (in their stored order) and the
+/// punch at punch_y_m: the starting point of a resumed run.
+[[nodiscard]] std::unique_ptr<ProcessModel> rebuild_process_model(
+    const CoupledSpec& spec, const std::vector<ParticleRecord>& particles, double punch_start_y_m);
+
+/// Copies the sheet's granule-side (+n) face into the DEM sheet wall.  velocities: the
+/// face's own (concurrent) or zero (staggered: the frozen rigid wall).
+void update_sheet_wall(ProcessModel& model, bool with_velocities);
+
+/// The DEM contact forces on the sheet wall's vertices as ring loads on the FE nodes
+/// (ring_loads.hpp); returns their sum [N].
+Vec2 apply_bed_loads(ProcessModel& model);
+
+/// The axial forces of the model over the last step, as ring loads of the whole part [N]
+/// (force_balance.hpp), without the bed's weight.
+[[nodiscard]] ForceBalance measure_forces(const ProcessModel& model);
+/// The bed's weight as a ring load, sum m g 2 pi r [N].
+[[nodiscard]] double bed_weight_N(const ProcessModel& model, double gravity_m_per_s2);
+
+/// Sum of forces over an interval, for means that smooth the step-to-step noise of the bed.
+struct ForceAccumulator {
+  ForceBalance sum{};
+  long n = 0;
+  void add(const ForceBalance& sample) noexcept {
+    sum.punch_N += sample.punch_N;
+    sum.bed_on_sheet_N += sample.bed_on_sheet_N;
+    sum.chamber_N += sample.chamber_N;
+    sum.bed_weight_N += sample.bed_weight_N;
+    sum.die_N += sample.die_N;
+    sum.holder_N += sample.holder_N;
+    sum.slice_punch_N_per_m += sample.slice_punch_N_per_m;
+    sum.slice_sheet_N_per_m += sample.slice_sheet_N_per_m;
+    sum.slice_chamber_N_per_m += sample.slice_chamber_N_per_m;
+    ++n;
+  }
+  [[nodiscard]] ForceBalance mean() const noexcept {
+    if (n == 0) return {};
+    const double w = 1.0 / static_cast<double>(n);
+    ForceBalance mean = sum;
+    for (double* value : {&mean.punch_N, &mean.bed_on_sheet_N, &mean.chamber_N, &mean.bed_weight_N,
+                          &mean.die_N, &mean.holder_N, &mean.slice_punch_N_per_m,
+                          &mean.slice_sheet_N_per_m, &mean.slice_chamber_N_per_m}) {
+      *value *= w;
+    }
+    return mean;
+  }
+};
+
+}  // namespace hgmf::coupling

@@ -1,0 +1,117 @@
+#include "coupling/schemes.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace hgmf::coupling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(const Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void set_punch_speed(ProcessModel& model, const double speed_m_per_s) {
+  dem::Wall& punch = model.dem.wall(model.punch_wall);
+  punch.drive = dem::WallDrive::velocity;
+  punch.velocity_m_per_s = {0.0, -speed_m_per_s};
+}
+
+}  // namespace
+
+double punch_stroke_m(const ProcessModel& model) {
+  return model.punch_start_y_m - model.dem.wall(model.punch_wall).vertices_m.front().y;
+}
+
+void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const double target_stroke_m,
+                        RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers) {
+  const double speed = spec.process.simulated_punch_speed_m_per_s;
+  const double dt = model.dem.time_step_s();
+  set_punch_speed(model, speed);
+  // The last step lands on the target (the punch moves speed x dt a step).
+  const auto n_steps = static_cast<long>(
+      std::max(1.0, std::ceil((target_stroke_m - punch_stroke_m(model)) / (speed * dt) - 1e-9)));
+  int n_sub = 1;
+  for (long step = 0; step < n_steps; ++step) {
+    if (step % 100 == 0) {
+      // Sub-cycle the sheet should thinning bring its stable step below the shared one.
+      n_sub = std::max(1, static_cast<int>(std::ceil(dt / model.sheet->stable_time_step_s())));
+    }
+    const Clock::time_point dem_start = Clock::now();
+    update_sheet_wall(model, true);
+    model.dem.step(1);
+    timers.dem_s += seconds_since(dem_start);
+    const Clock::time_point fe_start = Clock::now();
+    apply_bed_loads(model);
+    for (int k = 0; k < n_sub; ++k) model.sheet->step(dt / n_sub);
+    timers.fe_s += seconds_since(fe_start);
+    forces.add(measure_forces(model));
+    ++record.dem_steps;
+    record.fe_steps += n_sub;
+  }
+}
+
+StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spec,
+                                     const double target_stroke_m, RunRecord& record,
+                                     ForceAccumulator& forces, SchemeTimers& timers) {
+  StaggeredIncrement increment;
+  const double speed = spec.process.simulated_punch_speed_m_per_s;
+  const double dt = model.dem.time_step_s();
+  const Clock::time_point dem_start = Clock::now();
+  // 1-2: the punch to S with the sheet a rigid, frozen wall; then the bed settles.
+  update_sheet_wall(model, false);
+  set_punch_speed(model, speed);
+  increment.punch_steps = static_cast<long>(
+      std::max(1.0, std::ceil((target_stroke_m - punch_stroke_m(model)) / (speed * dt) - 1e-9)));
+  model.dem.step(static_cast<std::size_t>(increment.punch_steps));
+  set_punch_speed(model, 0.0);
+  constexpr long chunk = 100;
+  for (; increment.settle_steps < spec.coupling.max_settle_steps; increment.settle_steps += chunk) {
+    model.dem.step(chunk);
+    increment.settling_ratio = model.dem.settling_ratio();
+    if (increment.settling_ratio < spec.coupling.settle_ratio) {
+      increment.settle_steps += chunk;
+      increment.settled = true;
+      break;
+    }
+  }
+  record.dem_steps += increment.punch_steps + increment.settle_steps;
+  timers.dem_s += seconds_since(dem_start);
+
+  // 3: the settled bed's forces as ring loads; the sheet to equilibrium.  The flow law's
+  // rate: the increment takes dS / v_press of physical time; the relaxation's simulated
+  // time is estimated by the last one's.
+  const Clock::time_point fe_start = Clock::now();
+  apply_bed_loads(model);
+  const double physical_s =
+      spec.coupling.stroke_increment_m / spec.process.press_punch_speed_m_per_s;
+  if (record.last_relaxation_time_s > 0.0) {
+    model.sheet->set_time_scale(physical_s / record.last_relaxation_time_s);
+  }
+  const fe::SheetState before = model.sheet->state();
+  fe::RelaxationSettings relaxation;
+  relaxation.residual_tolerance = spec.coupling.fe_equilibrium_tolerance;
+  relaxation.max_steps = spec.coupling.max_fe_steps;
+  const double time_before = model.sheet->time_s();
+  increment.relaxation = model.sheet->relax_to_equilibrium(relaxation);
+  record.last_relaxation_time_s = std::max(model.sheet->time_s() - time_before, 1e-12);
+  record.fe_steps += increment.relaxation.steps;
+  const fe::SheetState& after = model.sheet->state();
+  for (std::size_t k = 0; k < after.r_m.size(); ++k) {
+    increment.sheet_change_m =
+        std::max(increment.sheet_change_m,
+                 std::hypot(after.r_m[k] - before.r_m[k], after.z_m[k] - before.z_m[k]));
+  }
+  timers.fe_s += seconds_since(fe_start);
+  // 4: the new shape is the next increment's wall; the forces of this one are recorded.
+  ForceBalance sample = measure_forces(model);
+  forces.add(sample);
+  update_sheet_wall(model, false);
+  ++record.n_increments;
+  return increment;
+}
+
+}  // namespace hgmf::coupling

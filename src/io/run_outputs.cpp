@@ -1,0 +1,154 @@
+#include "io/run_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/csv.hpp"
+
+namespace hgmf::io {
+
+void write_history_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
+  CsvTable table({"stroke_mm", "forming_height_mm", "punch_force_kN", "flange_diameter_ratio",
+                  "physical_time_s", "max_flc_ratio", "min_thickness_mm", "inertial_number",
+                  "sheet_kinetic_to_internal", "sheet_load_kN", "die_reaction_kN",
+                  "holder_reaction_kN", "chamber_reaction_kN", "balance_error",
+                  "slice_balance_error"});
+  for (const coupling::HistoryRow& row : record.history) {
+    table.add_row({row.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3,
+                   row.flange_diameter_ratio, row.physical_time_s, row.max_flc_ratio,
+                   row.min_thickness_m * 1e3, row.inertial_number, row.sheet_kinetic_to_internal,
+                   row.balance.bed_on_sheet_N * 1e-3, row.balance.die_N * 1e-3,
+                   row.balance.holder_N * 1e-3, row.balance.chamber_N * 1e-3,
+                   row.balance.total_error(), row.balance.slice_error()});
+  }
+  table.write(file);
+}
+
+void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
+  CsvTable table({"stage", "forming_height_mm", "initial_radius_mm", "r_mm", "z_mm", "arc_mm",
+                  "thickness_mm", "major_strain", "minor_strain", "eq_plastic_strain", "flc_ratio",
+                  "stroke_mm", "zone"});
+  for (const coupling::Stage& stage : record.stages) {
+    for (const coupling::SheetRow& row : stage.sheet) {
+      table.add_row({std::int64_t{stage.index}, stage.forming_height_m * 1e3,
+                     row.initial_radius_m * 1e3, row.r_m * 1e3, row.z_m * 1e3, row.arc_m * 1e3,
+                     row.thickness_m * 1e3, row.major_strain, row.minor_strain,
+                     row.eq_plastic_strain, row.flc_ratio, stage.stroke_m * 1e3, row.zone});
+    }
+  }
+  table.write(file);
+}
+
+void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
+  CsvTable table({"stage", "forming_height_mm", "r_mm", "pressure_MPa", "stroke_mm"});
+  for (const coupling::Stage& stage : record.stages) {
+    for (const coupling::PressurePoint& point : stage.pressure) {
+      table.add_row({std::int64_t{stage.index}, stage.forming_height_m * 1e3, point.r_m * 1e3,
+                     point.pressure_Pa * 1e-6, stage.stroke_m * 1e3});
+    }
+  }
+  table.write(file);
+}
+
+void write_stage_snapshot(const std::filesystem::path& folder, const coupling::Stage& stage,
+                          const coupling::StageSnapshot& snapshot) {
+  CsvTable contacts({"x1_mm", "y1_mm", "x2_mm", "y2_mm", "force_N_per_m"});
+  for (const coupling::ContactLine& line : snapshot.contacts) {
+    contacts.add_row({line.from_m.x * 1e3, line.from_m.y * 1e3, line.to_m.x * 1e3,
+                      line.to_m.y * 1e3, line.force_N_per_m});
+  }
+  contacts.write(folder / fmt::format("contacts_stage{}.csv", stage.index));
+  CsvTable particles({"x_mm", "y_mm", "radius_mm", "vx_m_per_s", "vy_m_per_s", "force_N_per_m"});
+  for (const auto& p : snapshot.particles) {
+    particles.add_row({p.position_m.x * 1e3, p.position_m.y * 1e3, p.radius_m * 1e3,
+                       p.velocity_m_per_s.x, p.velocity_m_per_s.y, p.force_N_per_m});
+  }
+  particles.write(folder / fmt::format("particles_stage{}.csv", stage.index));
+}
+
+std::string summary_json(const coupling::RunOutcome& outcome, const coupling::CoupledSpec& spec,
+                         const double total_wall_time_s) {
+  const coupling::RunRecord& record = outcome.record;
+  nlohmann::ordered_json json;
+  const coupling::HistoryRow last =
+      record.history.empty() ? coupling::HistoryRow{} : record.history.back();
+  json["forming_height_mm"] = last.forming_height_m * 1e3;
+  json["stroke_mm"] = last.stroke_m * 1e3;
+  json["punch_force_max_kN"] = record.punch_force_max_N * 1e-3;
+  // Thickness of the formed part at the end (the last stage holds the final sheet).
+  double min_t = 0.0;
+  double max_t = 0.0;
+  double min_t_radius = 0.0;
+  double max_flc = 0.0;
+  if (!record.stages.empty()) {
+    const auto& rows = record.stages.back().sheet;
+    min_t = rows.front().thickness_m;
+    max_t = min_t;
+    min_t_radius = rows.front().initial_radius_m;
+    for (const auto& row : rows) {
+      if (row.thickness_m < min_t) {
+        min_t = row.thickness_m;
+        min_t_radius = row.initial_radius_m;
+      }
+      max_t = std::max(max_t, row.thickness_m);
+      max_flc = std::max(max_flc, row.flc_ratio);
+    }
+  }
+  for (const auto& row : record.history) max_flc = std::max(max_flc, row.max_flc_ratio);
+  json["min_thickness_mm"] = min_t * 1e3;
+  json["min_thickness_initial_radius_mm"] = min_t_radius * 1e3;
+  json["thickness_difference_mm"] = (max_t - min_t) * 1e3;
+  json["flange_diameter_ratio"] = last.flange_diameter_ratio;
+  json["max_flc_ratio"] = max_flc;
+  nlohmann::ordered_json fracture;
+  fracture["predicted"] = record.fracture.predicted;
+  if (record.fracture.predicted) {
+    fracture["forming_height_mm"] = record.fracture.forming_height_m * 1e3;
+    fracture["initial_radius_mm"] = record.fracture.initial_radius_m * 1e3;
+    fracture["zone"] = record.fracture.zone;
+    fracture["stroke_mm"] = record.fracture.stroke_m * 1e3;
+  } else {
+    fracture["forming_height_mm"] = nullptr;
+    fracture["initial_radius_mm"] = nullptr;
+    fracture["zone"] = nullptr;
+  }
+  json["fracture"] = fracture;
+  json["coupling"] =
+      spec.coupling.scheme == coupling::CouplingScheme::staggered ? "staggered" : "concurrent";
+  json["wall_time_s"] = total_wall_time_s;
+  json["particles"] = outcome.n_particles;
+  json["elements"] = outcome.n_elements;
+  // Ours.
+  json["stop_reason"] = record.stop_reason;
+  json["timing_s"] = {{"bed_generation", record.bed_seconds},
+                      {"dem", record.dem_seconds},
+                      {"fe", record.fe_seconds},
+                      {"other", record.other_seconds}};
+  json["dem_steps"] = record.dem_steps;
+  json["fe_steps"] = record.fe_steps;
+  json["staggered_increments"] = record.n_increments;
+  json["dem_time_step_s"] = outcome.dem_time_step_s;
+  json["sheet_mass_scaling"] = outcome.mass_scaling;
+  json["time_scale"] = outcome.time_scale;
+  json["simulated_punch_speed_m_per_s"] = spec.process.simulated_punch_speed_m_per_s;
+  json["max_inertial_number"] = record.max_inertial_number;
+  json["max_force_balance_error"] = record.max_balance_error;
+  json["final_force_balance"] = {{"punch_kN", last.balance.punch_N * 1e-3},
+                                 {"sheet_kN", last.balance.bed_on_sheet_N * 1e-3},
+                                 {"chamber_kN", last.balance.chamber_N * 1e-3},
+                                 {"die_kN", last.balance.die_N * 1e-3},
+                                 {"holder_kN", last.balance.holder_N * 1e-3},
+                                 {"bed_weight_kN", last.balance.bed_weight_N * 1e-3},
+                                 {"total_error", last.balance.total_error()},
+                                 {"sheet_error", last.balance.sheet_error()},
+                                 {"slice_error", last.balance.slice_error()}};
+  json["max_sheet_kinetic_to_internal"] = record.max_kinetic_to_internal;
+  json["bed_porosity"] = record.porosity;
+  json["bed_porosity_spread"] = record.porosity_spread;
+  return json.dump(2) + "\n";
+}
+
+}  // namespace hgmf::io

@@ -1,0 +1,28 @@
+#pragma once
+// The result files of `hgmf run` (interface.md, a contract: the listed columns come first,
+// in this order): summary.json, history.csv, sheet.csv, pressure.csv, and per saved stage
+// contacts_stage<N>.csv and particles_stage<N>.csv for the force-chain plots.  Every file
+// is written whole and atomically (atomic_file.hpp), so a killed run never leaves half a
+// file.
+#include <filesystem>
+#include <string>
+
+#include "coupling/coupled_run.hpp"
+
+namespace hgmf::io {
+
+void write_history_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
+void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
+void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
+/// contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m: centre to centre, or
+/// centre to the wall contact point) and particles_stage<N>.csv
+/// (x_mm,y_mm,radius_mm,vx_m_per_s,vy_m_per_s,force_N_per_m) in `folder`.
+void write_stage_snapshot(const std::filesystem::path& folder, const coupling::Stage& stage,
+                          const coupling::StageSnapshot& snapshot);
+
+/// summary.json of interface.md plus our keys (timing split, inertial number, force
+/// balance, porosity, stop reason).
+[[nodiscard]] std::string summary_json(const coupling::RunOutcome& outcome,
+                                       const coupling::CoupledSpec& spec, double total_wall_time_s);
+
+}  // namespace hgmf::io
