@@ -180,6 +180,15 @@ void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
 
 }  // namespace
 
+std::vector<double> source_diameters_m() {
+  constexpr double amplification = 2.5;
+  std::vector<double> diameters(3);
+  diameters[0] = 0.117e-3 * amplification;
+  diameters[1] = 0.125e-3 * amplification;
+  diameters[2] = 0.140e-3 * amplification;
+  return diameters;
+}
+
 void validate(const CoupledSpec& spec) {
   fe::validate(spec.tooling);
   const BedParameters& bed = spec.bed;
@@ -257,7 +266,7 @@ std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
     }
   };
   if (bed.gravity_m_per_s2 > 0.0) settle(bed.settling_gravity_factor, bed.max_settling_steps);
-  settle(1.0, bed.max_settling_steps / 4);
+  settle(1.0, bed.max_settling_steps / 3);
   measure_porosity(*model, slice);
 
   double top = slice.sheet_top_m;

@@ -4,6 +4,7 @@
 // holder's inner round and face, the punch, the sheet's granule-side face as a deformable
 // polyline, the bed) and the FE sheet (blank on the die face, die and holder as rigid tools).
 // io maps the case onto CoupledSpec (io/coupled_from_case.hpp); nothing here reads files.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -21,11 +22,17 @@ namespace hgmf::coupling {
 
 enum class CouplingScheme { concurrent, staggered };
 
+/// The source's medium (spec section 2): real diameters 0.117, 0.125, 0.140 mm amplified
+/// 2.5 times, number ratio 1 : 2 : 1.
+inline constexpr std::array<double, 3> source_number_ratio{1.0, 2.0, 1.0};
+[[nodiscard]] std::vector<double> source_diameters_m();
+
 struct BedParameters {
   double height_m = 0.060;  ///< bed height above the sheet before the stroke (assumed)
   /// Simulated diameters (real diameter x size amplification) and their number ratio.
-  std::vector<double> diameters_m{0.117e-3 * 2.5, 0.125e-3 * 2.5, 0.140e-3 * 2.5};
-  std::vector<double> number_ratio{1.0, 2.0, 1.0};
+  std::vector<double> diameters_m = source_diameters_m();
+  std::vector<double> number_ratio = std::vector<double>(source_number_ratio.begin(),
+                                                         source_number_ratio.end());
   dem::Material particle{};
   dem::ContactModel contact_model = dem::LinearModel{};
   dem::DampingParams damping{};
@@ -38,11 +45,11 @@ struct BedParameters {
   double time_step_safety = 0.2;  ///< DEM step over the critical step
   /// Bed generation: gravity raised by this factor while the lattice settles (the bed's
   /// own weight is tiny against its stiffness, so this only shortens the settling).
-  double settling_gravity_factor = 50.0;
+  double settling_gravity_factor = 100.0;
   /// Settled: mean unbalanced over mean contact force below this (a bed under its own
   /// weight only; the stroke's first steps load it far more).
   double settle_ratio = 1e-2;
-  long max_settling_steps = 20000;
+  long max_settling_steps = 6000;
 };
 
 struct SheetParameters {
@@ -163,11 +170,15 @@ struct ForceAccumulator {
     if (n == 0) return {};
     const double w = 1.0 / static_cast<double>(n);
     ForceBalance mean = sum;
-    for (double* value : {&mean.punch_N, &mean.bed_on_sheet_N, &mean.chamber_N, &mean.bed_weight_N,
-                          &mean.die_N, &mean.holder_N, &mean.slice_punch_N_per_m,
-                          &mean.slice_sheet_N_per_m, &mean.slice_chamber_N_per_m}) {
-      *value *= w;
-    }
+    mean.punch_N *= w;
+    mean.bed_on_sheet_N *= w;
+    mean.chamber_N *= w;
+    mean.bed_weight_N *= w;
+    mean.die_N *= w;
+    mean.holder_N *= w;
+    mean.slice_punch_N_per_m *= w;
+    mean.slice_sheet_N_per_m *= w;
+    mean.slice_chamber_N_per_m *= w;
     return mean;
   }
 };

@@ -260,8 +260,9 @@ std::vector<KeyDeclaration> declare_all() {
                "gravitational acceleration"),
       choice("bed.slice", &B::slice, bed, {"half", "full"},
              "planar DEM slice: half section (axis to wall) or full section"),
-      number("bed.time_step_safety", &B::time_step_safety, bed, "0.2", Range{0.0, 1.0, false},
-             "DEM time step as a fraction of the critical step"),
+      number("bed.time_step_safety", &B::time_step_safety, bed, "0.35", Range{0.0, 1.0, false},
+             "DEM time step over sqrt(m_min / k_max); the critical step of a pair is 1.41 "
+             "times that (docs/coupling.md)"),
 
       // --- process: spec sections 4 and 5 ---
       quantity("process.temperature", &P::temperature_C, process, "degC", "250 degC",
@@ -269,7 +270,7 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("process.punch_speed", &P::press_punch_speed_m_per_s, process, "m/s", "1 mm/s",
                positive(), "the press's punch speed, sets the physical strain rate (assumed)"),
       quantity("process.simulated_punch_speed", &P::simulated_punch_speed_m_per_s, process, "m/s",
-               "0.5 m/s", positive(),
+               "2.5 m/s", positive(),
                "punch speed in the simulation (faster than the press, bed kept quasi-static)"),
       quantity("process.target_forming_height", &P::target_forming_height_m, process, "m", "45 mm",
                positive(), "stop when the part's lowest point is this deep"),

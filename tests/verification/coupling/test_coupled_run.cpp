@@ -1,0 +1,148 @@
+// The coupled run on the small case (small_case.hpp): stop rules, force balance, resume
+// after an interruption, outputs of a stage.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/coupled_run.hpp"
+#include "small_case.hpp"
+
+using namespace hgmf;
+using namespace hgmf::coupling;
+
+namespace {
+
+const RunOutcome& baseline() {
+  static const RunOutcome outcome = run_coupled(test_cases::small_case(), test_cases::test_flc(), {});
+  return outcome;
+}
+
+}  // namespace
+
+TEST(CoupledRun, StopsAtTheTargetFormingHeight) {
+  const RunOutcome& outcome = baseline();
+  EXPECT_EQ(outcome.status, RunStatus::finished);
+  EXPECT_EQ(outcome.record.stop_reason, "forming_height");
+  const HistoryRow& last = outcome.record.history.back();
+  // The check runs every 0.25 mm of stroke; H grows by less than that per record.
+  EXPECT_GE(last.forming_height_m, 2.0e-3);
+  EXPECT_LT(last.forming_height_m, 2.0e-3 + 0.25e-3);
+  EXPECT_GT(outcome.n_particles, 1000U);
+  EXPECT_EQ(outcome.n_elements, 50);
+  // The stroke grows, the flange draws in (ratio below 1) and the punch carries load.
+  EXPECT_LT(last.flange_diameter_ratio, 1.0);
+  EXPECT_GT(outcome.record.punch_force_max_N, 0.0);
+  EXPECT_FALSE(outcome.record.stages.empty());
+  EXPECT_EQ(outcome.record.stages.back().sheet.size(), 50U);
+}
+
+// The sheet's axial balance in ring loads: the bed's load on the sheet against the die's
+// and the holder's reactions.  What is left is the sheet's inertia and damping (its
+// kinetic energy stays a few % of its internal energy) and the bed's step-to-step noise,
+// averaged over the 0.25 mm record interval; 10 % of the punch force bounds it over the
+// last millimetre, where the sheet carries load.
+TEST(CoupledRun, SheetForceBalance) {
+  const auto& history = baseline().record.history;
+  int checked = 0;
+  for (const HistoryRow& row : history) {
+    if (row.stroke_m < history.back().stroke_m - 1.0e-3) continue;
+    EXPECT_LT(std::abs(row.balance.sheet_error()), 0.10) << "stroke " << row.stroke_m;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+// The bed's balance in the planar slice (per metre of depth): punch = sheet + chamber +
+// what the bed's local damping and inertia carry.  The PFC local damping (0.7) opposes the
+// motion of every particle of a bed that flows steadily down, so it takes a share of the
+// punch force; at 0.25 m/s that share stays below 35 % over the last millimetre (it was 53 %
+// at 1 m/s: it falls with the punch speed, docs/coupling.md).
+TEST(CoupledRun, BedSliceBalance) {
+  const auto& history = baseline().record.history;
+  for (const HistoryRow& row : history) {
+    if (row.stroke_m < history.back().stroke_m - 1.0e-3) continue;
+    EXPECT_GT(row.balance.slice_error(), -0.05) << "stroke " << row.stroke_m;
+    EXPECT_LT(row.balance.slice_error(), 0.35) << "stroke " << row.stroke_m;
+  }
+}
+
+TEST(CoupledRun, StopsAtMaxStroke) {
+  CoupledSpec spec = test_cases::small_case();
+  spec.process.limits.max_stroke_m = 1.0e-3;
+  const RunOutcome outcome = run_coupled(spec, test_cases::test_flc(), {});
+  EXPECT_EQ(outcome.record.stop_reason, "max_stroke");
+  EXPECT_NEAR(outcome.record.history.back().stroke_m, 1.0e-3, 1e-6);
+}
+
+TEST(CoupledRun, StopsAtMaxPunchForceAndAtFracture) {
+  {
+    CoupledSpec spec = test_cases::small_case();
+    spec.process.limits.max_punch_force_N = 500.0;
+    const RunOutcome outcome = run_coupled(spec, test_cases::test_flc(), {});
+    EXPECT_EQ(outcome.record.stop_reason, "max_punch_force");
+    EXPECT_GE(outcome.record.history.back().punch_force_N, 500.0);
+    EXPECT_LT(outcome.record.history.back().forming_height_m, 2.0e-3);
+  }
+  {
+    // An FLC so low (major 0.002 at plane strain) that the first stretched element
+    // crosses it.
+    std::vector<flc::StrainPoint> points(3);
+    points[0] = {-0.002, 0.004};
+    points[1] = {0.0, 0.002};
+    points[2] = {0.002, 0.003};
+    const flc::FormingLimitCurve low(250.0, points);
+    const CoupledSpec spec = test_cases::small_case();
+    const RunOutcome outcome = run_coupled(spec, low, {});
+    EXPECT_EQ(outcome.record.stop_reason, "fracture");
+    EXPECT_TRUE(outcome.record.fracture.predicted);
+    EXPECT_FALSE(outcome.record.fracture.zone.empty());
+    EXPECT_GT(outcome.record.fracture.initial_radius_m, 0.0);
+    EXPECT_LT(outcome.record.fracture.forming_height_m, 2.0e-3);
+  }
+}
+
+// Interrupted at the fourth record point, resumed from the checkpoint it wrote: the same
+// history, bit for bit, as the uninterrupted baseline.
+TEST(CoupledRun, ResumeGivesTheSameResult) {
+  const CoupledSpec spec = test_cases::small_case();
+  std::string checkpoint;
+  int records = 0;
+  RunCallbacks callbacks;
+  callbacks.on_record = [&](const RunRecord&) { ++records; };
+  callbacks.interrupt_requested = [&]() { return records >= 4; };
+  callbacks.on_checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+  const RunOutcome first = run_coupled(spec, test_cases::test_flc(), callbacks);
+  ASSERT_EQ(first.status, RunStatus::interrupted);
+  ASSERT_FALSE(checkpoint.empty());
+  EXPECT_EQ(first.record.history.size(), 4U);
+
+  const RunOutcome resumed = run_coupled(spec, test_cases::test_flc(), {}, checkpoint);
+  const RunOutcome& whole = baseline();
+  ASSERT_EQ(resumed.status, RunStatus::finished);
+  ASSERT_EQ(resumed.record.history.size(), whole.record.history.size());
+  for (std::size_t k = 0; k < whole.record.history.size(); ++k) {
+    EXPECT_EQ(resumed.record.history[k].stroke_m, whole.record.history[k].stroke_m) << k;
+    EXPECT_EQ(resumed.record.history[k].forming_height_m, whole.record.history[k].forming_height_m)
+        << k;
+    EXPECT_EQ(resumed.record.history[k].punch_force_N, whole.record.history[k].punch_force_N) << k;
+  }
+  EXPECT_EQ(resumed.record.stop_reason, whole.record.stop_reason);
+  EXPECT_EQ(resumed.record.stages.size(), whole.record.stages.size());
+}
+
+TEST(CoupledRun, CheckpointOfAnotherCaseIsRefused) {
+  CoupledSpec spec = test_cases::small_case();
+  spec.process.limits.max_stroke_m = 0.25e-3;
+  std::string checkpoint;
+  RunCallbacks callbacks;
+  callbacks.interrupt_requested = []() { return true; };
+  callbacks.on_checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+  (void)run_coupled(spec, test_cases::test_flc(), callbacks);
+  ASSERT_FALSE(checkpoint.empty());
+  CoupledSpec other = spec;
+  other.bed.seed = 7;
+  EXPECT_THROW((void)run_coupled(other, test_cases::test_flc(), {}, checkpoint), InputError);
+  EXPECT_THROW((void)parse_checkpoint(checkpoint.substr(0, checkpoint.size() / 2)), InputError);
+}
