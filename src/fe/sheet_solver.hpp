@@ -40,9 +40,10 @@ struct SheetSolverSettings {
   double mass_scaling_target_step_s = 0.0;
   double damping_per_s = 0.0;           ///< mass-proportional damping coefficient c: f = -c m v
   double shear_correction = 5.0 / 6.0;  ///< transverse shear correction factor k
-  /// Contact penalty k = factor * m_node / dt^2 (normal and tangential): stiff enough that
-  /// penetrations stay small against the step's displacements, soft enough (factor << 1)
-  /// not to lower the stable step (Belytschko et al. section 10.4).
+  /// Contact penalty k = factor * m_node / dt0^2 (normal and tangential), dt0 the stable
+  /// step of the initial mesh: stiff enough that penetrations stay small against the step's
+  /// displacements, soft enough (factor << 1) not to lower the stable step (Belytschko et
+  /// al. section 10.4).
   double contact_penalty_factor = 0.1;
   /// Threads for the element loop (OpenMP); results are identical for any count.
   int n_threads = 1;
@@ -92,6 +93,11 @@ struct RelaxationSettings {
   /// Damping from Underwood's estimate of the lowest active frequency (a Rayleigh quotient
   /// of the last step's stiffness): c = 2 omega (critical).  Off: the solver's own damping.
   bool adaptive_damping = true;
+  /// The physical strain rate the flow law sees during the relaxation [1/s]: relaxation
+  /// steps run in pseudo-time, so their own rates mean nothing; the staggered coupling
+  /// passes the rate of its load increment (equivalent strain of the increment over its
+  /// physical duration).  0: rates from the steps and the time scale, as in step().
+  double strain_rate_per_s = 0.0;
 };
 
 struct RelaxationResult {
@@ -115,6 +121,10 @@ class SheetSolver {
   void set_damping_per_s(double damping_per_s) noexcept { damping_per_s_ = damping_per_s; }
   void set_time_scale(double physical_per_simulated) noexcept {
     time_scale_ = physical_per_simulated;
+  }
+  /// Makes every point use this physical strain rate [1/s] instead of its own (0: off).
+  void set_fixed_strain_rate(double strain_rate_per_s) noexcept {
+    fixed_strain_rate_per_s_ = strain_rate_per_s;
   }
 
   // --- loads, set before each step ------------------------------------------------------
@@ -171,8 +181,10 @@ class SheetSolver {
 
  private:
   void compute_external_forces();
-  void compute_contact_forces(double dt_s);
+  void compute_contact_forces();
   void update_elements(double dt_s);
+  void shrink_contact_clearances(double dt_s) noexcept;
+  void gather_internal_forces() noexcept;
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
   [[nodiscard]] Vec2 director(int node) const noexcept;
 
@@ -189,10 +201,14 @@ class SheetSolver {
   int n_points_ = 0;
   double time_scale_ = 1.0;
   double damping_per_s_ = 0.0;
+  double fixed_strain_rate_per_s_ = 0.0;
   double physical_mass_kg_ = 0.0;
-  double rate_floor_per_s_ = 0.0;  ///< strain rates below it are the same to the flow law
+  double penalty_reference_step_s_ = 0.0;  ///< stable step of the initial mesh [s]
+  double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law
   double inverse_log_rate_ratio_ = 0.0;
   std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
+  std::vector<double> bucket_lower_rate_;  ///< [1/s] bucket k holds [lower[k], lower[k+1])
+  std::vector<int> point_rate_bucket_;     ///< per point: its bucket of the last step (a cache)
 
   // Model (fixed after construction).
   std::vector<double> initial_r_m_, initial_z_m_;
@@ -209,7 +225,6 @@ class SheetSolver {
 
   // Force arrays (per node), recomputed every step.
   std::vector<double> external_r_, external_z_, external_m_;
-  std::vector<double> internal_r_, internal_z_, internal_m_;
   std::vector<double> contact_r_, contact_z_, contact_m_;     ///< normal contact
   std::vector<double> friction_r_, friction_z_, friction_m_;  ///< tangential contact
   std::vector<double> previous_internal_r_, previous_internal_z_, previous_internal_m_;
@@ -218,6 +233,9 @@ class SheetSolver {
   std::vector<double> element_force_a_r_, element_force_a_z_, element_moment_a_;
   std::vector<double> element_force_b_r_, element_force_b_z_, element_moment_b_;
   std::vector<Vec2> tool_reaction_N_;
+  // Per tool and node: a lower bound of the faces' gap, and the thickness it was measured
+  // with (a cache that skips queries far from the tools; not part of the state).
+  std::vector<double> contact_clearance_m_, contact_query_thickness_m_;
   double last_residual_ = 0.0;
 
   SheetState state_;
