@@ -82,7 +82,8 @@ void write_sheet(Writer& out, const fe::SheetState& s) {
   out.pod(s.previous_step_s);
   for (const auto* v :
        {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-        &s.angular_velocity_rad_per_s, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
+        &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
+        &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
         &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
         &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
     out.vec(*v);
@@ -94,11 +95,11 @@ fe::SheetState read_sheet(Reader& in) {
   fe::SheetState s;
   s.time_s = in.pod<double>();
   s.previous_step_s = in.pod<double>();
-  for (auto* v :
-       {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-        &s.angular_velocity_rad_per_s, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
-        &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
-        &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
+  for (auto* v : {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
+                  &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
+                  &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
+                  &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
+                  &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
     *v = in.vec<double>();
   }
   s.energy = in.pod<fe::EnergyAccount>();
@@ -107,9 +108,10 @@ fe::SheetState read_sheet(Reader& in) {
 
 void write_record(Writer& out, const RunRecord& r) {
   for (const double value :
-       {r.stroke_m, r.next_record_m, r.next_stage_m, r.last_relaxation_time_s, r.dem_seconds,
-        r.fe_seconds, r.other_seconds, r.bed_seconds, r.punch_force_max_N, r.max_inertial_number,
-        r.max_balance_error, r.max_kinetic_to_internal, r.porosity, r.porosity_spread}) {
+       {r.stroke_m, r.next_record_m, r.next_stage_m, r.last_increment_strain_rate_per_s,
+        r.dem_seconds, r.fe_seconds, r.other_seconds, r.bed_seconds, r.punch_force_max_N,
+        r.max_inertial_number, r.max_balance_error, r.max_kinetic_to_internal, r.porosity,
+        r.porosity_spread}) {
     out.pod(value);
   }
   out.pod(static_cast<std::int64_t>(r.dem_steps));
@@ -142,10 +144,11 @@ void write_record(Writer& out, const RunRecord& r) {
 
 RunRecord read_record(Reader& in) {
   RunRecord r;
-  for (double* value : {&r.stroke_m, &r.next_record_m, &r.next_stage_m, &r.last_relaxation_time_s,
-                        &r.dem_seconds, &r.fe_seconds, &r.other_seconds, &r.bed_seconds,
-                        &r.punch_force_max_N, &r.max_inertial_number, &r.max_balance_error,
-                        &r.max_kinetic_to_internal, &r.porosity, &r.porosity_spread}) {
+  for (double* value :
+       {&r.stroke_m, &r.next_record_m, &r.next_stage_m, &r.last_increment_strain_rate_per_s,
+        &r.dem_seconds, &r.fe_seconds, &r.other_seconds, &r.bed_seconds, &r.punch_force_max_N,
+        &r.max_inertial_number, &r.max_balance_error, &r.max_kinetic_to_internal, &r.porosity,
+        &r.porosity_spread}) {
     *value = in.pod<double>();
   }
   r.dem_steps = static_cast<long>(in.pod<std::int64_t>());

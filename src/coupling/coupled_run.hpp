@@ -96,8 +96,8 @@ struct RunRecord {
   long dem_steps = 0;
   long fe_steps = 0;
   int n_increments = 0;
-  double last_relaxation_time_s = 0.0;  ///< staggered: simulated time of the last FE solve
-  double dem_seconds = 0.0;             ///< wall-clock split (accumulated over resumes)
+  double last_increment_strain_rate_per_s = 0.0;  ///< staggered: the last increment's physical rate
+  double dem_seconds = 0.0;                       ///< wall-clock split (accumulated over resumes)
   double fe_seconds = 0.0;
   double other_seconds = 0.0;
   double bed_seconds = 0.0;  ///< generating and settling the bed

@@ -26,6 +26,19 @@ struct ForceBalance {
   double slice_punch_N_per_m = 0.0;
   double slice_sheet_N_per_m = 0.0;
   double slice_chamber_N_per_m = 0.0;
+  /// What the bed itself carries: minus the sum of its particles' net force (contacts and
+  /// gravity) minus its weight, i.e. the share taken by its local damping and inertia.
+  double slice_bed_carried_N_per_m = 0.0;
+
+  /// (punch - sheet - chamber - bed carried) / punch: 0 up to rounding when every wall's
+  /// force is accounted for (the axis wall is frictionless and carries no axial force).
+  [[nodiscard]] double slice_closure_error() const noexcept {
+    return std::abs(slice_punch_N_per_m) > 0.0
+               ? (slice_punch_N_per_m - slice_sheet_N_per_m - slice_chamber_N_per_m -
+                  slice_bed_carried_N_per_m) /
+                     std::abs(slice_punch_N_per_m)
+               : 0.0;
+  }
 
   /// (punch - sheet - chamber) / punch in the planar slice (weight neglected: 1e-4 of it).
   [[nodiscard]] double slice_error() const noexcept {

@@ -341,6 +341,14 @@ ForceBalance measure_forces(const ProcessModel& model) {
   balance.slice_punch_N_per_m = model.dem.wall(model.punch_wall).force_N_per_m.y;
   balance.slice_sheet_N_per_m = -model.dem.wall(model.sheet_wall).force_N_per_m.y;
   balance.slice_chamber_N_per_m = -model.dem.wall(model.chamber_wall).force_N_per_m.y;
+  const dem::ParticleStore& particles = model.dem.particles();
+  double net_y = 0.0;
+  double weight = 0.0;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    net_y += particles.force_N_per_m[k].y;
+    weight -= particles.mass_kg_per_m[k] * model.dem.settings().gravity_m_per_s2.y;
+  }
+  balance.slice_bed_carried_N_per_m = -net_y - weight;
   balance.die_N = -model.sheet->tool_reaction_N(model.die_tool).y;
   balance.holder_N = -model.sheet->tool_reaction_N(model.holder_tool).y;
   return balance;

@@ -31,8 +31,8 @@ struct BedParameters {
   double height_m = 0.060;  ///< bed height above the sheet before the stroke (assumed)
   /// Simulated diameters (real diameter x size amplification) and their number ratio.
   std::vector<double> diameters_m = source_diameters_m();
-  std::vector<double> number_ratio = std::vector<double>(source_number_ratio.begin(),
-                                                         source_number_ratio.end());
+  std::vector<double> number_ratio =
+      std::vector<double>(source_number_ratio.begin(), source_number_ratio.end());
   dem::Material particle{};
   dem::ContactModel contact_model = dem::LinearModel{};
   dem::DampingParams damping{};
@@ -164,6 +164,7 @@ struct ForceAccumulator {
     sum.slice_punch_N_per_m += sample.slice_punch_N_per_m;
     sum.slice_sheet_N_per_m += sample.slice_sheet_N_per_m;
     sum.slice_chamber_N_per_m += sample.slice_chamber_N_per_m;
+    sum.slice_bed_carried_N_per_m += sample.slice_bed_carried_N_per_m;
     ++n;
   }
   [[nodiscard]] ForceBalance mean() const noexcept {
@@ -179,6 +180,7 @@ struct ForceAccumulator {
     mean.slice_punch_N_per_m *= w;
     mean.slice_sheet_N_per_m *= w;
     mean.slice_chamber_N_per_m *= w;
+    mean.slice_bed_carried_N_per_m *= w;
     return mean;
   }
 };

@@ -82,22 +82,19 @@ StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spe
   timers.dem_s += seconds_since(dem_start);
 
   // 3: the settled bed's forces as ring loads; the sheet to equilibrium.  The flow law's
-  // rate: the increment takes dS / v_press of physical time; the relaxation's simulated
-  // time is estimated by the last one's.
+  // rate is physical: the increment takes dS / v_press of press time, and its strain rate
+  // is taken as the last increment's largest equivalent plastic strain increment over that
+  // (relaxation steps run in pseudo-time, their own rates mean nothing).
   const Clock::time_point fe_start = Clock::now();
   apply_bed_loads(model);
   const double physical_s =
       spec.coupling.stroke_increment_m / spec.process.press_punch_speed_m_per_s;
-  if (record.last_relaxation_time_s > 0.0) {
-    model.sheet->set_time_scale(physical_s / record.last_relaxation_time_s);
-  }
   const fe::SheetState before = model.sheet->state();
   fe::RelaxationSettings relaxation;
   relaxation.residual_tolerance = spec.coupling.fe_equilibrium_tolerance;
   relaxation.max_steps = spec.coupling.max_fe_steps;
-  const double time_before = model.sheet->time_s();
+  relaxation.strain_rate_per_s = record.last_increment_strain_rate_per_s;
   increment.relaxation = model.sheet->relax_to_equilibrium(relaxation);
-  record.last_relaxation_time_s = std::max(model.sheet->time_s() - time_before, 1e-12);
   record.fe_steps += increment.relaxation.steps;
   const fe::SheetState& after = model.sheet->state();
   for (std::size_t k = 0; k < after.r_m.size(); ++k) {
@@ -105,6 +102,12 @@ StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spe
         std::max(increment.sheet_change_m,
                  std::hypot(after.r_m[k] - before.r_m[k], after.z_m[k] - before.z_m[k]));
   }
+  double strain_increment = 0.0;
+  for (std::size_t k = 0; k < after.eq_plastic_strain.size(); ++k) {
+    strain_increment =
+        std::max(strain_increment, after.eq_plastic_strain[k] - before.eq_plastic_strain[k]);
+  }
+  record.last_increment_strain_rate_per_s = strain_increment / physical_s;
   timers.fe_s += seconds_since(fe_start);
   // 4: the new shape is the next increment's wall; the forces of this one are recorded.
   ForceBalance sample = measure_forces(model);

@@ -44,7 +44,8 @@ TEST(FractureZone, DieFilletBetweenFaceAndCone) {
 TEST(FractureZone, ConeWallWithinContactDistance) {
   // 20 mm down the cone wall, the mid-surface 0.5 mm inside it.
   const double a = 15.0 * degree;
-  const Vec2 on_wall = geometry.fillet_cone_tangent_point_m + 0.020 * Vec2{-std::sin(a), -std::cos(a)};
+  const Vec2 on_wall =
+      geometry.fillet_cone_tangent_point_m + 0.020 * Vec2{-std::sin(a), -std::cos(a)};
   const Vec2 inside = on_wall - 0.0005 * Vec2{std::cos(a), -std::sin(a)};
   EXPECT_EQ(classify_zone(geometry, inside, -75.0 * degree), PartZone::cone);
 }

@@ -27,14 +27,17 @@ TEST(RingLoads, UniformPressureGivesPressureTimesDiscArea) {
   for (const int n_segments : {1, 7, 250}) {
     std::vector<Vec2> points;
     std::vector<Vec2> forces(static_cast<std::size_t>(n_segments) + 1, Vec2{});
-    for (int k = 0; k <= n_segments; ++k) points.push_back({radius_m * k * k / (n_segments * n_segments), 0.0});
+    for (int k = 0; k <= n_segments; ++k)
+      points.push_back({radius_m * k * k / (n_segments * n_segments), 0.0});
     for (int s = 0; s < n_segments; ++s) {
-      const double length = points[static_cast<std::size_t>(s) + 1].x - points[static_cast<std::size_t>(s)].x;
+      const double length =
+          points[static_cast<std::size_t>(s) + 1].x - points[static_cast<std::size_t>(s)].x;
       forces[static_cast<std::size_t>(s)].y -= 0.5 * pressure_Pa * length;
       forces[static_cast<std::size_t>(s) + 1].y -= 0.5 * pressure_Pa * length;
     }
     const Vec2 total = total_ring_force_N(forces, points);
-    EXPECT_NEAR(total.y, -pressure_Pa * pi * radius_m * radius_m, 1e-9 * pressure_Pa * radius_m * radius_m)
+    EXPECT_NEAR(total.y, -pressure_Pa * pi * radius_m * radius_m,
+                1e-9 * pressure_Pa * radius_m * radius_m)
         << n_segments << " segments";
   }
 }
