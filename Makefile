@@ -22,11 +22,9 @@ $(BUILD_DIR)/build.ninja:
 build: deps $(BUILD_DIR)/build.ninja
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Until the coupled run lands, the main job goes as far as the program does: the resolved
-# default case and its forming-limit curves.
+# The main job: the coupled run of the built-in default case (spec section 4).
 run: build
-	$(BUILD_DIR)/hgmf check
-	$(BUILD_DIR)/hgmf fld --out results/default --force
+	$(BUILD_DIR)/hgmf run --out results/default --force
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 600

@@ -37,3 +37,14 @@ set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABEL
 hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
 hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)
 hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
+
+# hgmf run: bad geometry is an input error (exit 2) naming the key, before any simulation.
+hgmf_cli_test(run_small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" run --set "sheet.blank_diameter=70 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_thin_gap 2 "key 'tools.holder_gap_ratio'" run --set tools.holder_gap_ratio=0.95 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_wide_gap 2 "key 'tools.holder_gap_ratio': the gap between sheet and holder" run --set tools.holder_gap_ratio=1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': the particles are too large for the chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_full_slice 2 "key 'bed.slice'" run --set bed.slice=full --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_help 0 "--resume" run --help)
