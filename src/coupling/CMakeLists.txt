@@ -1,3 +1,9 @@
-hgmf_add_module(coupling SOURCES fracture_zone.cpp stop_rules.cpp process_model.cpp schemes
-                    .cpp checkpoint.cpp coupled_run.cpp DEPENDS hgmf_core hgmf_dem hgmf_fe hgmf_flc
-                        fmt::fmt)
+hgmf_add_module(coupling
+  SOURCES
+    fracture_zone.cpp
+    stop_rules.cpp
+    process_model.cpp
+    schemes.cpp
+    checkpoint.cpp
+    coupled_run.cpp
+  DEPENDS hgmf_core hgmf_dem hgmf_fe hgmf_flc fmt::fmt)

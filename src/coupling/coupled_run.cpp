@@ -241,8 +241,12 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     const bool loaded = row.punch_force_N > 1e-3 * spec.process.limits.max_punch_force_N;
     if (loaded) {
       record.max_inertial_number = std::max(record.max_inertial_number, row.inertial_number);
-      record.max_balance_error =
-          std::max(record.max_balance_error, std::abs(row.balance.total_error()));
+      // The balance counts once the sheet forms (1 mm): before that the bed is still
+      // being compacted and its load has not reached the sheet.
+      if (row.forming_height_m >= 1e-3) {
+        record.max_balance_error =
+            std::max(record.max_balance_error, std::abs(row.balance.total_error()));
+      }
       record.max_kinetic_to_internal =
           std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
     }
