@@ -246,9 +246,9 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
       if (row.forming_height_m >= 1e-3) {
         record.max_balance_error =
             std::max(record.max_balance_error, std::abs(row.balance.total_error()));
+        record.max_kinetic_to_internal =
+            std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
       }
-      record.max_kinetic_to_internal =
-          std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
     }
     record.history.push_back(row);
 

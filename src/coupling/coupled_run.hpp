@@ -103,8 +103,8 @@ struct RunRecord {
   double bed_seconds = 0.0;  ///< generating and settling the bed
   double punch_force_max_N = 0.0;
   double max_inertial_number = 0.0;
-  double max_balance_error = 0.0;  ///< largest |total_error| once H >= 1 mm
-  double max_kinetic_to_internal = 0.0;
+  double max_balance_error = 0.0;        ///< largest |total_error| once H >= 1 mm
+  double max_kinetic_to_internal = 0.0;  ///< of the sheet, once H >= 1 mm
   double porosity = 0.0;
   double porosity_spread = 0.0;
   Fracture fracture;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
@@ -136,6 +137,23 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
   json["simulated_punch_speed_m_per_s"] = spec.process.simulated_punch_speed_m_per_s;
   json["max_inertial_number"] = record.max_inertial_number;
   json["max_force_balance_error"] = record.max_balance_error;
+  // Medians over the rows where the sheet forms (H >= 1 mm): the typical figures, where
+  // the maxima catch the start of forming.
+  const auto median_over_forming = [&](const auto& value) {
+    std::vector<double> values;
+    for (const auto& row : record.history) {
+      if (row.forming_height_m >= 1e-3) values.push_back(value(row));
+    }
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+  };
+  json["median_force_balance_error"] = median_over_forming(
+      [](const coupling::HistoryRow& row) { return std::abs(row.balance.total_error()); });
+  json["median_slice_damping_share"] = median_over_forming(
+      [](const coupling::HistoryRow& row) { return row.balance.slice_error(); });
+  json["median_sheet_kinetic_to_internal"] = median_over_forming(
+      [](const coupling::HistoryRow& row) { return row.sheet_kinetic_to_internal; });
   json["final_force_balance"] = {{"punch_kN", last.balance.punch_N * 1e-3},
                                  {"sheet_kN", last.balance.bed_on_sheet_N * 1e-3},
                                  {"chamber_kN", last.balance.chamber_N * 1e-3},
