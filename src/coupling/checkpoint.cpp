@@ -10,7 +10,7 @@ namespace hgmf::coupling {
 
 namespace {
 
-constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', '1'};
+constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', '2'};
 
 class Writer {
  public:
@@ -284,8 +284,8 @@ CheckpointData parse_checkpoint(const std::string& bytes) {
     wall.velocity_m_per_s = in.pod<Vec2>();
     data.walls.push_back(std::move(wall));
   }
-  data.pair_springs_N_per_m = in.vec<Vec2>();
-  data.wall_springs_N_per_m = in.vec<Vec2>();
+  data.pair_springs_N_per_m = in.vec<PairSpring>();
+  data.wall_springs_N_per_m = in.vec<WallSpring>();
   data.sheet = read_sheet(in);
   data.record = read_record(in);
   if (!in.at_end()) throw InputError("the checkpoint has trailing bytes; it is damaged");

@@ -14,6 +14,7 @@
 #include "core/vec2.hpp"
 #include "coupling/coupled_run.hpp"
 #include "coupling/process_model.hpp"
+#include "dem/neighbour_lists.hpp"
 #include "fe/sheet_state.hpp"
 
 namespace hgmf::coupling {
@@ -24,13 +25,18 @@ struct WallRecord {
   Vec2 velocity_m_per_s;
 };
 
+/// The neighbour lists' spring types, whatever the DEM keeps (a vector or a tangential
+/// component).
+using PairSpring = decltype(dem::PairList::shear_N_per_m)::value_type;
+using WallSpring = decltype(dem::WallContactList::shear_N_per_m)::value_type;
+
 struct CheckpointData {
   std::uint64_t fingerprint = 0;  ///< of the spec: a checkpoint of another case is refused
   double punch_start_y_m = 0.0;
   std::vector<ParticleRecord> particles;
   std::vector<WallRecord> walls;
-  std::vector<Vec2> pair_springs_N_per_m;
-  std::vector<Vec2> wall_springs_N_per_m;
+  std::vector<PairSpring> pair_springs_N_per_m;
+  std::vector<WallSpring> wall_springs_N_per_m;
   fe::SheetState sheet;
   RunRecord record;
 };

@@ -27,9 +27,11 @@ TEST(CoupledRun, StopsAtTheTargetFormingHeight) {
   EXPECT_EQ(outcome.status, RunStatus::finished);
   EXPECT_EQ(outcome.record.stop_reason, "forming_height");
   const HistoryRow& last = outcome.record.history.back();
-  // The check runs every 0.25 mm of stroke; H grows by less than that per record.
+  // The check runs at every record point (0.25 mm of stroke): the run stops at the first
+  // one at or past the target, so the row before it is still short of it.
+  ASSERT_GE(outcome.record.history.size(), 2U);
   EXPECT_GE(last.forming_height_m, 2.0e-3);
-  EXPECT_LT(last.forming_height_m, 2.0e-3 + 0.25e-3);
+  EXPECT_LT(outcome.record.history[outcome.record.history.size() - 2].forming_height_m, 2.0e-3);
   EXPECT_GT(outcome.n_particles, 1000U);
   EXPECT_EQ(outcome.n_elements, 50);
   // The stroke grows, the flange draws in (ratio below 1) and the punch carries load.
