@@ -52,5 +52,6 @@ Command register_report(CLI::App& parent);
 Command register_compress(CLI::App& parent);
 Command register_calibrate(CLI::App& parent);
 Command register_pressure_test(CLI::App& parent);
+Command register_run(CLI::App& parent);
 
 }  // namespace hgmf::app

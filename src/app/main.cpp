@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hgmf 0.1.0");
   // One line per subcommand, in the order --help lists them.
   std::vector<app::Command> commands;
+  commands.push_back(app::register_run(app));
   commands.push_back(app::register_check(app));
   commands.push_back(app::register_show_default(app));
   commands.push_back(app::register_fld(app));

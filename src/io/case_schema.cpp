@@ -270,8 +270,9 @@ std::vector<KeyDeclaration> declare_all() {
                "gravitational acceleration"),
       choice("bed.slice", &B::slice, bed, {"half", "full"},
              "planar DEM slice: half section (axis to wall) or full section"),
-      number("bed.time_step_safety", &B::time_step_safety, bed, "0.2", Range{0.0, 1.0, false},
-             "DEM time step as a fraction of the critical step"),
+      number("bed.time_step_safety", &B::time_step_safety, bed, "0.35", Range{0.0, 1.0, false},
+             "DEM time step over sqrt(m_min / k_max); the critical step of a pair is 1.41 "
+             "times that (docs/coupling.md)"),
 
       // --- process: spec sections 4 and 5 ---
       quantity("process.temperature", &P::temperature_C, process, "degC", "250 degC",
@@ -279,7 +280,7 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("process.punch_speed", &P::press_punch_speed_m_per_s, process, "m/s", "1 mm/s",
                positive(), "the press's punch speed, sets the physical strain rate (assumed)"),
       quantity("process.simulated_punch_speed", &P::simulated_punch_speed_m_per_s, process, "m/s",
-               "0.5 m/s", positive(),
+               "2.5 m/s", positive(),
                "punch speed in the simulation (faster than the press, bed kept quasi-static)"),
       quantity("process.target_forming_height", &P::target_forming_height_m, process, "m", "45 mm",
                positive(), "stop when the part's lowest point is this deep"),
@@ -369,6 +370,18 @@ std::vector<KeyDeclaration> declare_all() {
              "the bed is settled when mean unbalanced force / mean contact force is below this"),
       number("coupling.fe_equilibrium_tolerance", &C::fe_equilibrium_tolerance, coupling, "1e-3",
              above_below(0.0, 1.0), "staggered scheme: FE residual over load for equilibrium"),
+      quantity("coupling.record_interval", &C::record_interval_m, coupling, "m", "0.25 mm",
+               positive(),
+               "concurrent scheme: a history row (and the stop checks) every this "
+               "much stroke"),
+      quantity("coupling.stage_interval", &C::stage_interval_m, coupling, "m", "5 mm", positive(),
+               "a saved stage (sheet.csv, pressure.csv, contacts) every this much stroke"),
+      quantity("coupling.checkpoint_interval", &C::checkpoint_interval_s, coupling, "s", "60 s",
+               positive(), "wall-clock time between checkpoints (for --resume)"),
+      number("coupling.sheet_damping", &C::sheet_damping_fraction, coupling, "0.1",
+             between(0.0, 2.0),
+             "concurrent scheme: mass-proportional sheet damping over its lowest membrane "
+             "frequency"),
   };
 }
 
