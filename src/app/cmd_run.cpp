@@ -12,14 +12,19 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include "app/command.hpp"
+#include "app/python_tools.hpp"
 #include "core/errors.hpp"
 #include "coupling/coupled_run.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_writer.hpp"
 #include "io/coupled_from_case.hpp"
+#include "io/csv.hpp"
 #include "io/flc_from_case.hpp"
 #include "io/run_outputs.hpp"
+#include "io/run_vtk.hpp"
 #include "io/sheet_from_case.hpp"
 
 namespace hgmf::app {
@@ -71,9 +76,21 @@ int run_run(const CommonOptions& options) {
     log_text.append(line);
     log_text.push_back('\n');
   };
+  // Progress: one line rewritten in place on a terminal, a plain line every 10 s otherwise.
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  auto last_plain_line = std::chrono::steady_clock::now() - std::chrono::hours(1);
   callbacks.progress = [&](const std::string_view line) {
-    if (!options.quiet) fmt::print(stderr, "\r{}", line);
+    if (options.quiet) return;
+    if (terminal) {
+      fmt::print(stderr, "\r\x1b[2K{}", line);
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_plain_line < std::chrono::seconds(10)) return;
+    last_plain_line = now;
+    fmt::print(stderr, "{}\n", line);
   };
+  io::RunVtkSeries vtk_series(out, spec);
   callbacks.on_record = [&](const coupling::RunRecord& record) {
     io::write_history_csv(out / "history.csv", record);
     io::write_file_atomically(out / "run.log", log_text);
@@ -83,6 +100,7 @@ int run_run(const CommonOptions& options) {
     io::write_sheet_csv(out / "sheet.csv", record);
     io::write_pressure_csv(out / "pressure.csv", record);
     io::write_stage_snapshot(out, stage, snapshot);
+    vtk_series.write_stage(stage, snapshot);
   };
   callbacks.on_checkpoint = [&](const std::string& bytes) {
     io::write_file_atomically(checkpoint_file, bytes);
@@ -92,7 +110,7 @@ int run_run(const CommonOptions& options) {
   const coupling::RunOutcome outcome = coupling::run_coupled(spec, flc, callbacks, checkpoint);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!options.quiet) fmt::print(stderr, "\n");
+  if (!options.quiet && terminal) fmt::print(stderr, "\n");
   io::write_history_csv(out / "history.csv", outcome.record);
   io::write_file_atomically(out / "run.log", log_text);
   if (outcome.status == coupling::RunStatus::interrupted) {
@@ -132,6 +150,15 @@ int run_run(const CommonOptions& options) {
         r.fe_seconds, r.other_seconds, r.max_inertial_number, r.max_balance_error);
     fmt::print("wrote {}\n", (out / "summary.json").string());
   }
+  // The FLC at the process temperature beside the results, for the FLD plot.
+  io::CsvTable flc_table({"temperature_C", "path_ratio", "minor_strain", "major_strain"});
+  for (const auto& point : flc.points())
+    flc_table.add_row({flc.temperature_C(), point.minor_strain / point.major_strain,
+                       point.minor_strain, point.major_strain});
+  flc_table.write(out / "fld.csv");
+  run_python_tool("plots/plot_run.py", {out.string()});
+  run_python_tool("report/make_report.py", {out.string()});
+  if (!options.quiet) fmt::print("plots and {}\n", (out / "report.html").string());
   return 0;
 }
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   commands.push_back(app::register_compress(app));
   commands.push_back(app::register_calibrate(app));
   commands.push_back(app::register_pressure_test(app));
+  commands.push_back(app::register_sweep(app));
   commands.push_back(app::register_report(app));
   try {
     app.parse(argc, argv);

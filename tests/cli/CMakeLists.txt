@@ -79,3 +79,13 @@ hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools
 hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
 hgmf_cli_test(run_full_slice 2 "key 'bed.slice'" run --set bed.slice=full --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
 hgmf_cli_test(run_help 0 "--resume" run --help)
+
+# A sweep of the small coupled case: two valid cases run, an invalid combination is
+# recorded and the others go on (exit 1: not every case ran to the end).
+set(small_run --set "bed.height=20 mm" --set bed.size_amplification=5 --set sheet.elements=50
+    --set sheet.thickness_points=5 --set "process.target_forming_height=2 mm")
+hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_run}
+              --vary tools.holder_gap_ratio=1.10,1.20 --vary "sheet.blank_diameter=125 mm,85 mm"
+              --out ${CMAKE_CURRENT_BINARY_DIR}/sweep --force)
+hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)

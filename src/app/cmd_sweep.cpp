@@ -1,0 +1,280 @@
+// `hgmf sweep [CASE] --vary KEY=V1,V2,... [--vary ...]`: the cross product of the varied
+// keys, each case an `hgmf run` in its own sub-folder, as many side by side as the cores
+// allow; a failing case is recorded and the others go on.  sweep.csv has one row per case:
+// the varied values, the status, then the summary.json scalars.
+#include <fcntl.h>
+#include <omp.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/command.hpp"
+#include "app/python_tools.hpp"
+#include "app/sweep_plan.hpp"
+#include "core/errors.hpp"
+#include "io/csv.hpp"
+
+extern char** environ;
+
+namespace hgmf::app {
+namespace {
+
+struct SweepOptions {
+  CommonOptions common;
+  std::vector<std::string> vary;
+  int jobs = 0;  ///< cases side by side; 0: cores / threads per case
+};
+
+struct CaseOutcome {
+  std::string status = "pending";  ///< ok, failed, invalid, pending
+  int exit_status = -1;
+  std::map<std::string, io::CsvCell> summary;
+};
+
+/// The scalars of summary.json, nested objects flattened with '_' ("fracture_zone").
+void flatten(const nlohmann::json& node, const std::string& prefix,
+             std::map<std::string, io::CsvCell>& out) {
+  for (auto item = node.begin(); item != node.end(); ++item) {
+    const std::string name = prefix.empty() ? item.key() : prefix + "_" + item.key();
+    const auto& value = item.value();
+    if (value.is_object())
+      flatten(value, name, out);
+    else if (value.is_boolean())
+      out[name] = std::string(value.get<bool>() ? "true" : "false");
+    else if (value.is_number_integer())
+      out[name] = value.get<std::int64_t>();
+    else if (value.is_number())
+      out[name] = value.get<double>();
+    else if (value.is_string())
+      out[name] = value.get<std::string>();
+  }
+}
+
+std::map<std::string, io::CsvCell> read_summary(const std::filesystem::path& file) {
+  std::ifstream stream(file);
+  std::map<std::string, io::CsvCell> out;
+  if (!stream) return out;
+  try {
+    flatten(nlohmann::json::parse(stream), "", out);
+  } catch (const nlohmann::json::exception&) {
+    out.clear();
+  }
+  return out;
+}
+
+/// Column order of sweep.csv after the varied keys: interface.md's summary scalars first.
+std::vector<std::string> summary_columns(const std::vector<CaseOutcome>& outcomes) {
+  std::vector<std::string> columns{"forming_height_mm",
+                                   "stroke_mm",
+                                   "punch_force_max_kN",
+                                   "min_thickness_mm",
+                                   "min_thickness_initial_radius_mm",
+                                   "thickness_difference_mm",
+                                   "flange_diameter_ratio",
+                                   "max_flc_ratio",
+                                   "fracture_predicted",
+                                   "fracture_forming_height_mm",
+                                   "fracture_initial_radius_mm",
+                                   "fracture_zone",
+                                   "coupling",
+                                   "wall_time_s",
+                                   "particles",
+                                   "elements"};
+  std::set<std::string> extra;
+  for (const auto& outcome : outcomes)
+    for (const auto& [name, value] : outcome.summary)
+      if (std::find(columns.begin(), columns.end(), name) == columns.end()) extra.insert(name);
+  columns.insert(columns.end(), extra.begin(), extra.end());
+  return columns;
+}
+
+void write_sweep_csv(const std::filesystem::path& file, const std::vector<VariedKey>& varied,
+                     const std::vector<SweepCase>& cases,
+                     const std::vector<CaseOutcome>& outcomes) {
+  std::vector<std::string> header{"case"};
+  for (const auto& key : varied) header.push_back(key.key);
+  header.push_back("status");
+  const auto scalars = summary_columns(outcomes);
+  header.insert(header.end(), scalars.begin(), scalars.end());
+  io::CsvTable table(header);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    std::vector<io::CsvCell> row{cases[i].folder_name};
+    for (const auto& value : cases[i].values) row.emplace_back(value);
+    row.emplace_back(outcomes[i].status);
+    for (const auto& name : scalars) {
+      const auto found = outcomes[i].summary.find(name);
+      row.push_back(found == outcomes[i].summary.end() ? io::CsvCell{std::string{}}
+                                                       : found->second);
+    }
+    table.add_row(std::move(row));
+  }
+  table.write(file);
+}
+
+/// Starts `hgmf run` for one case with its output going to console.log; returns the pid.
+pid_t start_case(const SweepOptions& options, const SweepCase& sweep_case,
+                 const std::filesystem::path& folder, const int threads_per_case) {
+  std::vector<std::string> arguments{"hgmf", "run"};
+  if (!options.common.case_file.empty()) arguments.push_back(options.common.case_file);
+  for (const auto& assignment : options.common.overrides) {
+    arguments.push_back("--set");
+    arguments.push_back(assignment);
+  }
+  for (const auto& assignment : sweep_case.assignments) {
+    arguments.push_back("--set");
+    arguments.push_back(assignment);
+  }
+  arguments.insert(arguments.end(), {"--out", folder.string(), "--quiet", "--threads",
+                                     std::to_string(threads_per_case)});
+  arguments.push_back(options.common.resume ? "--resume" : "--force");
+  std::vector<char*> argv;
+  for (auto& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = (folder / "console.log").string();
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0)
+    throw RunError(
+        fmt::format("cannot start the case {}: {}", sweep_case.folder_name, std::strerror(error)));
+  return pid;
+}
+
+int run_sweep(const SweepOptions& options) {
+  std::vector<VariedKey> varied;
+  for (const auto& argument : options.vary) varied.push_back(parse_vary(argument));
+  if (varied.empty()) throw InputError("--vary", 0, {}, "give at least one --vary KEY=V1,V2,...");
+  const std::vector<SweepCase> cases = plan_sweep(varied);
+
+  // Check every value and every combination before running anything: a value that the
+  // schema rejects is bad input for the whole sweep; a combination that fails the
+  // cross-key checks only marks its case invalid.
+  for (const auto& key : varied)
+    for (const auto& value : key.values) {
+      io::LoadedCase probe = load_case(options.common);
+      io::apply_override(probe, fmt::format("{}={}", key.key, value));
+    }
+  std::vector<CaseOutcome> outcomes(cases.size());
+  std::vector<std::string> invalid_messages(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    CommonOptions combined = options.common;
+    combined.overrides.insert(combined.overrides.end(), cases[i].assignments.begin(),
+                              cases[i].assignments.end());
+    try {
+      (void)load_case(combined);
+    } catch (const InputError& error) {
+      outcomes[i].status = "invalid";
+      invalid_messages[i] = error.what();
+    }
+  }
+
+  const std::filesystem::path out = prepare_output_folder(options.common);
+  const int threads_per_case = std::max(1, options.common.threads > 0 ? options.common.threads : 1);
+  const int jobs =
+      options.jobs > 0 ? options.jobs : std::max(1, omp_get_num_procs() / threads_per_case);
+  const auto sweep_csv = out / "sweep.csv";
+
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  std::size_t finished = 0;
+  const std::size_t n_cases = cases.size();
+  const auto report = [&](const std::size_t i) {
+    if (!options.common.quiet)
+      fmt::print("[{}/{}] {}: {}\n", finished, n_cases, cases[i].folder_name, outcomes[i].status);
+    std::fflush(stdout);
+  };
+  for (std::size_t i = 0; i < n_cases; ++i)
+    if (outcomes[i].status == "invalid") {
+      ++finished;
+      if (!options.common.quiet)
+        fmt::print(stderr, "{}: invalid: {}\n", cases[i].folder_name, invalid_messages[i]);
+    }
+  for (;;) {
+    while (next < n_cases && static_cast<int>(running.size()) < jobs) {
+      const std::size_t i = next++;
+      if (outcomes[i].status == "invalid") continue;
+      const auto folder = out / cases[i].folder_name;
+      if (options.common.resume) {
+        auto summary = read_summary(folder / "summary.json");
+        if (!summary.empty()) {
+          outcomes[i] = CaseOutcome{"ok", 0, std::move(summary)};
+          ++finished;
+          report(i);
+          continue;
+        }
+      }
+      std::filesystem::create_directories(folder);
+      running[start_case(options, cases[i], folder, threads_per_case)] = i;
+      outcomes[i].status = "running";
+    }
+    if (running.empty()) break;
+    int wait_status = 0;
+    const pid_t pid = waitpid(-1, &wait_status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    const auto found = running.find(pid);
+    if (found == running.end()) continue;
+    const std::size_t i = found->second;
+    running.erase(found);
+    CaseOutcome& outcome = outcomes[i];
+    outcome.exit_status =
+        WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
+    outcome.summary = read_summary(out / cases[i].folder_name / "summary.json");
+    outcome.status = outcome.exit_status == 0 && !outcome.summary.empty() ? "ok" : "failed";
+    ++finished;
+    report(i);
+    write_sweep_csv(sweep_csv, varied, cases, outcomes);
+  }
+  write_sweep_csv(sweep_csv, varied, cases, outcomes);
+  const auto n_ok = static_cast<std::size_t>(std::count_if(
+      outcomes.begin(), outcomes.end(), [](const auto& o) { return o.status == "ok"; }));
+  if (!options.common.quiet)
+    fmt::print("sweep: {} of {} cases ran to the end; {}\n", n_ok, n_cases, sweep_csv.string());
+  run_python_tool("plots/plot_sweep.py", {sweep_csv.string(), "--out", out.string()});
+  run_python_tool("report/make_report.py", {out.string()});
+  return n_ok == n_cases ? 0 : 1;
+}
+
+}  // namespace
+
+Command register_sweep(CLI::App& parent) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* command = parent.add_subcommand(
+      "sweep", "run the cross product of varied case keys (a process-window study)");
+  add_common_options(*command, options->common, true);
+  command
+      ->add_option("--vary", options->vary,
+                   "KEY=V1,V2,... a key and its values, e.g. "
+                   "--vary process.temperature=\"200 degC,250 degC,300 degC\" (repeatable)")
+      ->required();
+  command
+      ->add_option("--jobs", options->jobs,
+                   "cases run side by side (default: cores / threads per case)")
+      ->check(CLI::Range(1, 256));
+  command->footer(
+      "--threads gives the threads of each case (default 1); each case is `hgmf run` in its own "
+      "sub-folder of --out, its console output in console.log there.");
+  return {command, [options]() { return run_sweep(*options); }};
+}
+
+}  // namespace hgmf::app

@@ -1,0 +1,27 @@
+#pragma once
+// ParaView time series of `hgmf run` (docs/outputs.md): particles, contacts (the force-chain
+// network), the sheet's generatrix and the sheet revolved into 3D, and the tools (die, blank
+// holder, chamber wall, punch), one dataset per saved stage, each series a .pvd rewritten
+// atomically as stages are added (so a resumed run continues the same series).
+#include <filesystem>
+
+#include "coupling/coupled_run.hpp"
+#include "io/vtk_writer.hpp"
+
+namespace hgmf::io {
+
+class RunVtkSeries {
+ public:
+  /// `folder`: the run's output folder; the .pvd files go there, the stages into
+  /// sub-folders per series.
+  RunVtkSeries(const std::filesystem::path& folder, const coupling::CoupledSpec& spec);
+
+  void write_stage(const coupling::Stage& stage, const coupling::StageSnapshot& snapshot);
+
+ private:
+  std::filesystem::path folder_;
+  coupling::CoupledSpec spec_;
+  vtk::PvdSeries particles_, contacts_, sheet_, sheet_3d_, tools_, tools_3d_;
+};
+
+}  // namespace hgmf::io
