@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "coupling/ring_loads.hpp"
+#include "dem/bed_generation.hpp"
 #include "dem/random.hpp"
 #include "fe/sheet_mesh.hpp"
 
@@ -225,11 +226,40 @@ void validate(const CoupledSpec& spec) {
           "process.target_forming_height", "is deeper than the die cone (tools.cone_depth)");
 }
 
-std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
-  auto model = assemble(spec);
-  const SliceGeometry slice = slice_geometry(spec);
-  const BedParameters& bed = spec.bed;
+namespace {
 
+/// The multi-layer under-compaction method (Jiang, Konrad and Leroueil 2003) in the
+/// chamber: as many particles as fill the bed height at the target porosity, placed and
+/// compacted layer by layer on the sheet (dem/bed_generation.hpp).
+void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
+                               const SliceGeometry& slice) {
+  const BedParameters& bed = spec.bed;
+  dem::BedGenerationParams params;
+  params.real_diameters_m = bed.diameters_m;  // already the simulated sizes
+  params.number_ratio = bed.number_ratio;
+  params.size_amplification = 1.0;
+  params.n_layers = bed.n_layers;
+  params.bottom_under_compaction = bed.bottom_under_compaction;
+  params.target_porosity = bed.target_porosity;
+  params.seed = bed.seed;
+  params.x_min_m = 0.0;
+  params.x_max_m = slice.chamber_radius_m;
+  params.floor_y_m = slice.sheet_top_m;
+  const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
+  double mean_area_m2 = 0.0;
+  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k)
+    mean_area_m2 +=
+        bed.number_ratio[k] / ratio_sum * 0.25 * pi * bed.diameters_m[k] * bed.diameters_m[k];
+  const double solid_m2 = (1.0 - bed.target_porosity) * slice.chamber_radius_m * bed.height_m;
+  params.n_particles = static_cast<std::size_t>(solid_m2 / mean_area_m2);
+  const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
+  model.settling_steps += static_cast<long>(report.n_steps);
+  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
+}
+
+/// A triangular lattice of the largest diameter settled under raised, then normal gravity.
+void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice) {
+  const BedParameters& bed = spec.bed;
   // Sizes by number ratio, seeded.
   const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
   dem::Random random(bed.seed);
@@ -250,23 +280,37 @@ std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
     if (y + r_max > slice.bed_top_m) break;
     for (double x = r_max + (row % 2 == 1 ? 0.5 * spacing : 0.0);
          x + r_max <= slice.chamber_radius_m; x += spacing) {
-      model->dem.add_particle({x, y}, draw_radius(), model->bed_material);
+      model.dem.add_particle({x, y}, draw_radius(), model.bed_material);
     }
   }
-  model->dem.set_time_step(model->dem.recommended_time_step_s(bed.time_step_safety));
+  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
 
   // Settle: raised gravity first (the particles drop into the lattice's pockets), then the
   // real gravity, each until the settling ratio is reached or the step budget is spent.
   const auto settle = [&](const double gravity_factor, const long max_steps) {
-    model->dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
+    model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
-      model->dem.step(200);
-      model->settling_steps += 200;
-      if (done > 1000 && model->dem.settling_ratio() < bed.settle_ratio) break;
+      model.dem.step(200);
+      model.settling_steps += 200;
+      if (done > 1000 && model.dem.settling_ratio() < bed.settle_ratio) break;
     }
   };
   if (bed.gravity_m_per_s2 > 0.0) settle(bed.settling_gravity_factor, bed.max_settling_steps);
   settle(1.0, bed.max_settling_steps / 3);
+}
+
+}  // namespace
+
+std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
+  auto model = assemble(spec);
+  const SliceGeometry slice = slice_geometry(spec);
+  const BedParameters& bed = spec.bed;
+
+  if (bed.generation == BedParameters::Generation::under_compaction) {
+    generate_under_compaction(*model, spec, slice);
+  } else {
+    generate_lattice(*model, spec, slice);
+  }
   measure_porosity(*model, slice);
 
   double top = slice.sheet_top_m;

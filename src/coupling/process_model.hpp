@@ -50,6 +50,14 @@ struct BedParameters {
   /// weight only; the stroke's first steps load it far more).
   double settle_ratio = 1e-2;
   long max_settling_steps = 6000;
+  /// How the chamber is filled: a lattice settled under gravity (fast), or the multi-layer
+  /// under-compaction method of Jiang, Konrad and Leroueil (2003) (spec section 2; today
+  /// minutes for a few thousand particles, so not yet the default: docs/coupling.md).
+  enum class Generation { lattice, under_compaction };
+  Generation generation = Generation::lattice;
+  std::size_t n_layers = 6;               ///< under-compaction layers
+  double bottom_under_compaction = 0.10;  ///< U_1 of Jiang et al. (2003)
+  double target_porosity = 0.18;          ///< 2D (area) porosity aimed at by the layers
 };
 
 struct SheetParameters {

@@ -30,7 +30,9 @@ dem::WallMaterial make_chamber_wall_material(const CaseSpec& spec) {
 dem::DampingParams make_damping(const CaseSpec& spec) {
   dem::DampingParams damping;
   damping.local_damping = spec.bed.local_damping;
+  // The viscous contact damping ratio acts on the normal and the shear motion alike.
   damping.normal_damping_ratio = spec.bed.viscous_damping_ratio;
+  damping.shear_damping_ratio = spec.bed.viscous_damping_ratio;
   return damping;
 }
 

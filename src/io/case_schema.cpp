@@ -260,6 +260,11 @@ std::vector<KeyDeclaration> declare_all() {
              "bead-chamber wall friction (assumed)"),
       number("bed.sheet_friction", &B::sheet_friction, bed, "0.15", between(0.0, 2.0),
              "bead-sheet friction (assumed)"),
+      choice("bed.generation", &B::generation, bed, {"lattice", "under_compaction"},
+             "how hgmf run fills the chamber: a lattice settled under gravity (fast) or the "
+             "source's multi-layer under-compaction (Jiang et al. 2003; slow at full size)"),
+      number("bed.target_porosity", &B::target_porosity, bed, "0.18", above_below(0.05, 0.6),
+             "2D porosity the under-compaction layers aim at (assumed)"),
       integer("bed.layers", &B::n_layers, bed, "6", between(1, 100),
               "layers of the under-compaction bed generation (Jiang et al. 2003)"),
       number("bed.under_compaction", &B::under_compaction, bed, "0.1", Range{0.0, 0.5, true, false},

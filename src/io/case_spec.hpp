@@ -78,8 +78,10 @@ struct BedSpec {
   double wall_shear_stiffness_N_per_m2{};
   double chamber_wall_friction{};
   double sheet_friction{};
+  std::string generation{};  ///< "under_compaction" (Jiang et al. 2003) or "lattice"
   std::int64_t n_layers{};
   double under_compaction{};
+  double target_porosity{};
   std::int64_t seed{};
   double gravity_m_per_s2{};
   std::string slice{};  ///< "half" (axis to chamber wall) or "full"

@@ -4,24 +4,17 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "io/bed_from_case.hpp"
 #include "io/sheet_from_case.hpp"
+#include "io/tooling_from_case.hpp"
 
 namespace hgmf::io {
 
 coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_threads) {
   coupling::CoupledSpec coupled;
-  fe::ConicalToolingParameters& tools = coupled.tooling;
-  tools.die_opening_diameter_m = spec.tools.die_opening_diameter_m;
-  tools.die_fillet_radius_m = spec.tools.die_fillet_radius_m;
-  tools.cone_half_angle_deg = spec.tools.cone_half_angle_rad * 180.0 / pi;
-  tools.cone_depth_m = spec.tools.cone_depth_m;
-  tools.holder_gap_m = spec.tools.holder_gap_ratio * spec.sheet.thickness_m;
-  tools.holder_inner_radius_m = 0.5 * spec.tools.chamber_diameter_m;
-  tools.holder_round_radius_m = spec.tools.holder_edge_radius_m;
-  tools.blank_diameter_m = spec.sheet.blank_diameter_m;
-  tools.sheet_thickness_m = spec.sheet.thickness_m;
-  tools.friction_coefficient = spec.tools.sheet_tool_friction;
-  tools.outer_extent_m = std::max(tools.outer_extent_m, spec.sheet.blank_diameter_m);
+  coupled.tooling = make_tooling(spec);
+  coupled.tooling.outer_extent_m =
+      std::max(coupled.tooling.outer_extent_m, spec.sheet.blank_diameter_m);
 
   coupled.sheet.material = make_sheet_material(spec);
   coupled.sheet.n_elements = static_cast<int>(spec.sheet.n_elements);
@@ -38,20 +31,9 @@ coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_thread
   bed.diameters_m.clear();
   for (const double d : b.real_diameters_m) bed.diameters_m.push_back(d * b.size_amplification);
   bed.number_ratio = b.number_ratio;
-  bed.particle.normal_stiffness_N_per_m2 = b.normal_stiffness_N_per_m2;
-  bed.particle.shear_stiffness_N_per_m2 = b.shear_stiffness_N_per_m2;
-  bed.particle.friction = b.friction;
-  bed.particle.density_kg_per_m3 = b.density_kg_per_m3;
-  bed.particle.youngs_modulus_Pa = b.youngs_modulus_Pa;
-  bed.particle.poisson_ratio = b.poisson_ratio;
-  if (b.contact_model == "hertz_mindlin") {
-    bed.contact_model = dem::HertzMindlinModel{};
-  } else {
-    bed.contact_model = dem::LinearModel{};
-  }
-  bed.damping.local_damping = b.local_damping;
-  bed.damping.normal_damping_ratio = b.viscous_damping_ratio;
-  bed.damping.shear_damping_ratio = b.viscous_damping_ratio;
+  bed.particle = make_bed_material(spec);
+  bed.contact_model = make_contact_model(spec);
+  bed.damping = make_damping(spec);
   bed.wall_normal_stiffness_N_per_m2 = b.wall_normal_stiffness_N_per_m2;
   bed.wall_shear_stiffness_N_per_m2 = b.wall_shear_stiffness_N_per_m2;
   bed.chamber_wall_friction = b.chamber_wall_friction;
@@ -59,6 +41,12 @@ coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_thread
   bed.gravity_m_per_s2 = b.gravity_m_per_s2;
   bed.seed = static_cast<std::uint64_t>(b.seed);
   bed.time_step_safety = b.time_step_safety;
+  bed.generation = b.generation == "lattice"
+                       ? coupling::BedParameters::Generation::lattice
+                       : coupling::BedParameters::Generation::under_compaction;
+  bed.n_layers = static_cast<std::size_t>(b.n_layers);
+  bed.bottom_under_compaction = b.under_compaction;
+  bed.target_porosity = b.target_porosity;
 
   coupling::ProcessParameters& process = coupled.process;
   process.temperature_C = spec.process.temperature_C;

@@ -89,3 +89,4 @@ hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_r
               --out ${CMAKE_CURRENT_BINARY_DIR}/sweep --force)
 hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)
+hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
