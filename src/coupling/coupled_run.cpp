@@ -98,8 +98,10 @@ StageSnapshot snapshot(const ProcessModel& model) {
     shot.contacts.push_back(
         {p.position_m[walls.particle[e]], walls.contact_point_m[e], walls.normal_force_N_per_m[e]});
   }
-  // Contact force sum per particle: the unbalanced force minus gravity is not what a
-  // force-chain plot wants; the magnitude of the sum of its contact forces' normals is.
+  // Per particle: the sum of its contacts' normal forces, and from it the particle's mean
+  // stress.  The average stress in a disk of area A = pi r^2 is (1/A) sum_c x_c (x) f_c with
+  // the branch vectors x_c (length r); half its trace, compression positive, is
+  // p = sum_c r f_n,c / (2 A) = sum_c f_n,c / (2 pi r)  (e.g. Bagi 1996, Mech. Mater. 22).
   std::vector<double> load(p.size(), 0.0);
   for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i) {
     for (std::uint32_t e = pairs.offset[i]; e < pairs.offset[i + 1]; ++e) {
@@ -107,8 +109,12 @@ StageSnapshot snapshot(const ProcessModel& model) {
       load[pairs.partner[e]] += pairs.normal_force_N_per_m[e];
     }
   }
+  for (std::size_t e = 0; e < walls.n_entries(); ++e)
+    load[walls.particle[e]] += std::max(walls.normal_force_N_per_m[e], 0.0);
   for (std::size_t k = 0; k < p.size(); ++k) {
-    shot.particles.push_back({p.position_m[k], p.radius_m[k], p.velocity_m_per_s[k], load[k]});
+    const double mean_stress_Pa = load[k] / (2.0 * pi * p.radius_m[k]);
+    shot.particles.push_back(
+        {p.position_m[k], p.radius_m[k], p.velocity_m_per_s[k], load[k], mean_stress_Pa});
   }
   return shot;
 }

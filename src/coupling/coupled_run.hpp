@@ -75,7 +75,8 @@ struct StageSnapshot {
     Vec2 position_m;
     double radius_m;
     Vec2 velocity_m_per_s;
-    double force_N_per_m;  ///< magnitude of the contact force sum on it
+    double force_N_per_m;   ///< sum of its contacts' normal forces
+    double mean_stress_Pa;  ///< its mean stress, half the trace of the average stress
   };
   std::vector<Particle> particles;
 };

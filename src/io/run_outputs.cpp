@@ -62,10 +62,12 @@ void write_stage_snapshot(const std::filesystem::path& folder, const coupling::S
                       line.to_m.y * 1e3, line.force_N_per_m});
   }
   contacts.write(folder / fmt::format("contacts_stage{}.csv", stage.index));
-  CsvTable particles({"x_mm", "y_mm", "radius_mm", "vx_m_per_s", "vy_m_per_s", "force_N_per_m"});
+  CsvTable particles({"x_mm", "y_mm", "radius_mm", "vx_m_per_s", "vy_m_per_s", "force_N_per_m",
+                      "mean_stress_MPa"});
   for (const auto& p : snapshot.particles) {
     particles.add_row({p.position_m.x * 1e3, p.position_m.y * 1e3, p.radius_m * 1e3,
-                       p.velocity_m_per_s.x, p.velocity_m_per_s.y, p.force_N_per_m});
+                       p.velocity_m_per_s.x, p.velocity_m_per_s.y, p.force_N_per_m,
+                       p.mean_stress_Pa * 1e-6});
   }
   particles.write(folder / fmt::format("particles_stage{}.csv", stage.index));
 }

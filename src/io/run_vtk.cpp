@@ -60,7 +60,7 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
   // Particles.
   const std::size_t n_particles = snapshot.particles.size();
   std::vector<double> x(n_particles), y(n_particles), radius(n_particles), vx(n_particles),
-      vy(n_particles), force(n_particles), zeros(n_particles, 0.0);
+      vy(n_particles), force(n_particles), mean_stress(n_particles), zeros(n_particles, 0.0);
   for (std::size_t i = 0; i < n_particles; ++i) {
     const auto& particle = snapshot.particles[i];
     x[i] = particle.position_m.x;
@@ -69,11 +69,15 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
     vx[i] = particle.velocity_m_per_s.x;
     vy[i] = particle.velocity_m_per_s.y;
     force[i] = particle.force_N_per_m;
+    mean_stress[i] = particle.mean_stress_Pa;
   }
-  // The run keeps the magnitude of each particle's resultant contact force, not its
-  // direction: the vector field is left zero and the magnitude is its own field.
-  vtk::ParticleArrays particles{x,  y,     radius, vx,
-                                vy, zeros, zeros,  {{"force_magnitude_N_per_m", force, 1}}};
+  // The run keeps each particle's sum of contact normal forces and its mean stress, not a
+  // force vector: the vector field is left zero.
+  vtk::ParticleArrays particles{
+      x,      y,
+      radius, vx,
+      vy,     zeros,
+      zeros,  {{"contact_force_sum_N_per_m", force, 1}, {"mean_stress_Pa", mean_stress, 1}}};
   const std::string particle_file = stage_file("particles", stage.index, "vtp");
   vtk::write_vtp(folder_ / particle_file,
                  vtk::particle_polydata(particles, vtk::ScalarType::float32));
