@@ -1,4 +1,5 @@
 #include "fe/conical_tooling.hpp"
+#include "fe/input_checks.hpp"
 
 #include <cmath>
 #include <string>
@@ -9,10 +10,6 @@
 namespace hgmf::fe {
 
 namespace {
-void require_positive(const double value, const char* key) {
-  if (!(value > 0.0))
-    throw InputError({}, 0, key, "must be positive, got " + std::to_string(value));
-}
 double degrees_to_radians(const double degrees) { return degrees * pi / 180.0; }
 }  // namespace
 

@@ -9,6 +9,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/golden_section.hpp"
 #include "material/hill48.hpp"
 
 namespace hgmf::flc {
@@ -277,35 +278,14 @@ FlcPoint search_groove_angle(const material::SheetMaterial& material, const doub
   }
   if (options.groove_angle_tolerance_rad <= 0.0 || n_steps == 0) return best;
   // Golden-section search within the neighbouring coarse steps.
-  double low = std::max(0.0, (best_index - 1) * options.groove_angle_step_rad);
-  double high =
+  const double low = std::max(0.0, (best_index - 1) * options.groove_angle_step_rad);
+  const double high =
       std::min(options.max_groove_angle_rad, (best_index + 1) * options.groove_angle_step_rad);
-  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = high - golden * (high - low);
-  double x2 = low + golden * (high - low);
-  FlcPoint p1 = run(x1);
-  FlcPoint p2 = run(x2);
-  // Each step shrinks the interval by 0.618; the cap stops a tolerance below the
-  // interval's rounding from looping for ever.
-  for (int iteration = 0; iteration < 100 && high - low > options.groove_angle_tolerance_rad;
-       ++iteration) {
-    if (p1.major_strain < p2.major_strain) {
-      high = x2;
-      x2 = x1;
-      p2 = p1;
-      x1 = high - golden * (high - low);
-      p1 = run(x1);
-    } else {
-      low = x1;
-      x1 = x2;
-      p1 = p2;
-      x2 = low + golden * (high - low);
-      p2 = run(x2);
-    }
-  }
-  for (const FlcPoint& candidate : {p1, p2}) {
-    if (candidate.major_strain < best.major_strain) best = candidate;
-  }
+  // The cap of 100 steps (0.618^100) ends a tolerance below the bracket's rounding.
+  const auto refined = golden_section_minimum(
+      run, [](const FlcPoint& a, const FlcPoint& b) { return a.major_strain < b.major_strain; },
+      low, high, options.groove_angle_tolerance_rad, 100);
+  if (refined.value.major_strain < best.major_strain) best = refined.value;
   return best;
 }
 

@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "core/golden_section.hpp"
 #include "dem/progress.hpp"
 #include "dem/scenarios/confined_compression.hpp"
 
@@ -47,33 +48,14 @@ struct CalibrationResult {
 /// Linear interpolation of a curve's stress at a strain (clamped to the curve's ends).
 [[nodiscard]] double stress_at_strain(std::span<const CurvePoint> curve, double axial_strain);
 
-/// Golden-section minimisation of f on [low, high]; returns the best abscissa found.
+/// Golden-section minimisation of f on [low, high] in n_steps steps; returns the best
+/// abscissa found (core/golden_section.hpp).
 template <class Function>
-[[nodiscard]] double golden_section_minimum(Function&& f, double low, double high,
+[[nodiscard]] double golden_section_minimum(Function&& f, const double low, const double high,
                                             const std::size_t n_steps) {
-  constexpr double inverse_golden = 0.6180339887498949;
-  double a = low;
-  double b = high;
-  double c = b - inverse_golden * (b - a);
-  double d = a + inverse_golden * (b - a);
-  double fc = f(c);
-  double fd = f(d);
-  for (std::size_t k = 0; k < n_steps; ++k) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - inverse_golden * (b - a);
-      fc = f(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + inverse_golden * (b - a);
-      fd = f(d);
-    }
-  }
-  return fc < fd ? c : d;
+  return hgmf::golden_section_minimum(
+             f, [](const double a, const double b) { return a < b; }, low, high, 0.0, n_steps)
+      .x;
 }
 
 }  // namespace hgmf::dem

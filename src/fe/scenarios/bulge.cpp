@@ -1,4 +1,5 @@
 #include "fe/scenarios/bulge.hpp"
+#include "fe/input_checks.hpp"
 
 #include <fmt/format.h>
 
@@ -12,10 +13,6 @@
 namespace hgmf::fe {
 
 namespace {
-
-void require_positive(const double value, const char* key) {
-  if (!(value > 0.0)) throw InputError({}, 0, key, "must be positive");
-}
 
 /// Lowest mode of a clamped membrane of radius a under the tension N = t sigma_y0:
 /// omega_1 = 2.405 / a sqrt(N / (rho t)) (first zero of J0; Timoshenko, Vibration
