@@ -14,6 +14,9 @@ hgmf_add_module(dem
     scenarios/calibration.cpp
     scenarios/pressure_transfer.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
-# No fused multiply-add contraction: the one-thread scatter and the many-thread gather
-# must round identically (determinism across thread counts, style R6).
-target_compile_options(hgmf_dem PRIVATE -ffp-contract=off -fno-math-errno)
+# No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated
+# alone must round identically, whichever entries a thread's range puts in which form
+# (determinism across thread counts, style R6; simd.hpp).  PUBLIC, so that the inline laws
+# round the same in every target that includes them (the tests check the bits).
+# -fno-math-errno lets sqrt stay an instruction.
+target_compile_options(hgmf_dem PUBLIC -ffp-contract=off -fno-math-errno)

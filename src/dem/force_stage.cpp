@@ -6,42 +6,63 @@
 #include <cmath>
 
 #include "dem/contact_history.hpp"
+#include "dem/planar_contact_law.hpp"
 
 namespace hgmf::dem {
 
 namespace {
 
-// Per-law glue between the material tables and the pure contact functions.
-struct LinearKernel {
-  const ContactParameterTable& table;
-  ContactResult pair(const std::size_t mi, const std::size_t mj, double /*radius_i*/,
-                     double /*radius_j*/, const ContactKinematics& state) const noexcept {
-    return linear_pfc_contact(table.linear_pair(mi, mj), state);
-  }
-  ContactResult wall(const std::size_t mi, double /*radius*/, const WallMaterial& wall_material,
-                     const ContactKinematics& state) const noexcept {
-    return linear_pfc_contact(prepare_linear_contact(linear_wall_params(
-                                  table.materials[mi], wall_material, table.damping)),
-                              state);
-  }
-};
-
-struct HertzKernel {
-  const ContactParameterTable& table;
-  ContactResult pair(const std::size_t mi, const std::size_t mj, const double radius_i,
-                     const double radius_j, const ContactKinematics& state) const noexcept {
-    HertzMindlinParams params = table.hertz_pair(mi, mj);
-    params.effective_radius_m = radius_i * radius_j / (radius_i + radius_j);
-    return hertz_mindlin_contact(params, state);
-  }
-  ContactResult wall(const std::size_t mi, const double radius, const WallMaterial& wall_material,
-                     const ContactKinematics& state) const noexcept {
-    return hertz_mindlin_contact(
-        hertz_wall_params(table.materials[mi], wall_material, radius, table.damping), state);
+// The pair laws, one per model, as the pair loop calls them: with one material the
+// parameters are a loop constant, otherwise they are looked up per pair.  `simd_capable`
+// says whether the law can evaluate a pack of contacts at once (uniform parameters).
+struct UniformLinearPairs {
+  static constexpr bool simd_capable = true;
+  PreparedLinearContact params;
+  template <class Real>
+  PlanarContactResult<Real> operator()(std::uint32_t /*i*/, std::uint32_t /*j*/, const Real& /*ri*/,
+                                       const Real& /*rj*/,
+                                       const PlanarContactKinematics<Real>& state) const noexcept {
+    return linear_pfc_contact_planar(params, state);
   }
 };
 
-// Raw views of the arrays the pair loop streams through (hoisted out of the loops).
+struct UniformHertzPairs {
+  static constexpr bool simd_capable = true;
+  HertzMindlinParams params;
+  template <class Real>
+  PlanarContactResult<Real> operator()(std::uint32_t /*i*/, std::uint32_t /*j*/, const Real& ri,
+                                       const Real& rj,
+                                       const PlanarContactKinematics<Real>& state) const noexcept {
+    return hertz_mindlin_contact_planar(params, Real(ri * rj / (ri + rj)), state);
+  }
+};
+
+struct TabulatedLinearPairs {
+  static constexpr bool simd_capable = false;
+  const PreparedLinearContact* table;
+  std::size_t n_materials;
+  const MaterialIndex* material;
+  PlanarContactResult<double> operator()(
+      const std::uint32_t i, const std::uint32_t j, double /*ri*/, double /*rj*/,
+      const PlanarContactKinematics<double>& state) const noexcept {
+    return linear_pfc_contact_planar(table[material[i] * n_materials + material[j]], state);
+  }
+};
+
+struct TabulatedHertzPairs {
+  static constexpr bool simd_capable = false;
+  const HertzMindlinParams* table;
+  std::size_t n_materials;
+  const MaterialIndex* material;
+  PlanarContactResult<double> operator()(
+      const std::uint32_t i, const std::uint32_t j, const double ri, const double rj,
+      const PlanarContactKinematics<double>& state) const noexcept {
+    return hertz_mindlin_contact_planar(table[material[i] * n_materials + material[j]],
+                                        ri * rj / (ri + rj), state);
+  }
+};
+
+// Raw views of the arrays the pair loops stream through (hoisted out of the loops).
 struct PairArrays {
   Vec2* position;
   Vec2* velocity;
@@ -52,9 +73,9 @@ struct PairArrays {
   const double* mass;
   const double* inv_mass;
   const double* inv_inertia;
-  const MaterialIndex* material;
   const Vec2* at_build;
   const std::uint32_t* offset;
+  const std::uint32_t* owner;
   const std::uint32_t* partner;
   const std::uint32_t* reverse_offset;
   const std::uint32_t* reverse_entry;
@@ -69,62 +90,163 @@ struct PairArrays {
   const double* wall_torque;
 };
 
-// The moving particle i of a pair evaluation, loaded once per particle.
-struct FirstBody {
-  Vec2 position;
-  Vec2 velocity;
-  double spin;
-  double radius;
-  MaterialIndex material;
+// What one pair entry needs, gathered from the particles and the entry.
+template <class Real>
+struct PairInputs {
+  Real radius_i, radius_j;
+  Real dx, dy;    // x_j - x_i
+  Real dvx, dvy;  // v_i - v_j
+  Real spin_i, spin_j;
+  Real sqrt_mass, shear;
 };
 
-struct PairContribution {
-  Vec2 force_on_i;
-  double torque_i;
-  double torque_j;
+// What it writes back to the entry (zeros where the disks do not touch: a lost contact's
+// history ends).
+template <class Real>
+struct PairOutputs {
+  Real shear, force_x, force_y, normal, torque_i, torque_j;
 };
 
-// Evaluates one pair entry: geometry, kinematics, the law, the history update.  Returns
-// false when the disks do not touch (the entry is then cleared).
-template <class Kernel>
-inline bool evaluate_pair(const Kernel& kernel, const PairArrays& a, const double time_step_s,
-                          const FirstBody& body, const std::uint32_t e, PairContribution& out) {
-  const std::uint32_t j = a.partner[e];
-  const double rj = a.radius[j];
-  const Vec2 offset_ij = a.position[j] - body.position;
-  const double reach = body.radius + rj;
-  const double distance2 = norm2(offset_ij);
-  if (distance2 >= reach * reach) {
-    a.shear[e] = 0.0;  // contact lost: its history ends
-    a.force[e] = Vec2{};
-    a.normal_force[e] = 0.0;
-    return false;
-  }
-  const double distance = std::sqrt(distance2);
-  const Vec2 normal = offset_ij * (1.0 / distance);
-  const double overlap = reach - distance;
-  // Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
-  const double arm_i = body.radius - 0.5 * overlap;
-  const double arm_j = rj - 0.5 * overlap;
-  const Vec2 tangent = perp(normal);
-  const Vec2 relative =
-      body.velocity - a.velocity[j] + (body.spin * arm_i + a.spin[j] * arm_j) * tangent;
-  const double approach = dot(relative, normal);
-  const ContactKinematics state{overlap,        normal,
-                                approach,       relative - approach * normal,
-                                a.sqrt_mass[e], a.shear[e] * tangent,
-                                time_step_s};
-  const ContactResult result = kernel.pair(body.material, a.material[j], body.radius, rj, state);
-  a.shear[e] = dot(result.shear_force_N_per_m, tangent);
-  a.force[e] = result.force_on_i_N_per_m;
-  a.normal_force[e] = result.normal_force_N_per_m;
-  const double lever = cross(normal, result.force_on_i_N_per_m);
-  out = {result.force_on_i_N_per_m, arm_i * lever, arm_j * lever};
-  return true;
+// One entry, or a pack of them: geometry, kinematics, the law, the new history, the force
+// and both torques.  Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
+template <class Real, class PairLaw>
+inline PairOutputs<Real> pair_contact(const PairLaw& law, const std::uint32_t i,
+                                      const std::uint32_t j, const PairInputs<Real>& in,
+                                      const double time_step_s) {
+  const Real reach = in.radius_i + in.radius_j;
+  const Real distance2 = in.dx * in.dx + in.dy * in.dy;
+  const auto touching = distance2 < reach * reach;
+  const Real distance = sqrt_of(distance2);
+  const Real inv_distance = 1.0 / distance;
+  const Real nx = in.dx * inv_distance;  // normal from i to j; tangent t = (-ny, nx)
+  const Real ny = in.dy * inv_distance;
+  const Real overlap = reach - distance;
+  const Real arm_i = in.radius_i - 0.5 * overlap;
+  const Real arm_j = in.radius_j - 0.5 * overlap;
+  const Real rolling = in.spin_i * arm_i + in.spin_j * arm_j;
+  const Real vx = in.dvx - rolling * ny;
+  const Real vy = in.dvy + rolling * nx;
+  const PlanarContactResult<Real> result =
+      law(i, j, in.radius_i, in.radius_j,
+          PlanarContactKinematics<Real>{overlap, vx * nx + vy * ny, vy * nx - vx * ny, in.sqrt_mass,
+                                        in.shear, time_step_s});
+  const Real fs = result.shear_total_N_per_m;
+  const Real fn = result.normal_N_per_m;
+  const Real zero(0.0);
+  // Moments about the centres: cross(n, F) = Fs for F = Fs t - Fn n.
+  return {select(touching, result.shear_spring_N_per_m, zero),
+          select(touching, Real(-fs * ny - fn * nx), zero),
+          select(touching, Real(fs * nx - fn * ny), zero),
+          select(touching, max_of(fn, zero), zero),
+          select(touching, Real(arm_i * fs), zero),
+          select(touching, Real(arm_j * fs), zero)};
 }
 
-template <class Kernel>
-double pair_loop_and_integrate(const Kernel kernel, const IntegrationParams& integration,
+template <class PairLaw>
+inline void evaluate_one_entry(const PairLaw& law, const PairArrays& a, const double time_step_s,
+                               const std::uint32_t e) {
+  const std::uint32_t i = a.owner[e];
+  const std::uint32_t j = a.partner[e];
+  const PairInputs<double> in{a.radius[i],
+                              a.radius[j],
+                              a.position[j].x - a.position[i].x,
+                              a.position[j].y - a.position[i].y,
+                              a.velocity[i].x - a.velocity[j].x,
+                              a.velocity[i].y - a.velocity[j].y,
+                              a.spin[i],
+                              a.spin[j],
+                              a.sqrt_mass[e],
+                              a.shear[e]};
+  const PairOutputs<double> out = pair_contact(law, i, j, in, time_step_s);
+  a.shear[e] = out.shear;
+  a.force[e] = {out.force_x, out.force_y};
+  a.normal_force[e] = out.normal;
+  a.torque_i[e] = out.torque_i;
+  a.torque_j[e] = out.torque_j;
+}
+
+// Pass 1: every pair entry in [first, last), from the positions and velocities at the start
+// of the step.  The entries are independent: packs of SimdDouble::size() entries at a time
+// where the law allows, the rest one by one, with the same bits either way (simd.hpp).
+template <class PairLaw>
+void evaluate_pair_entries(const PairLaw& law, const PairArrays& a, const double time_step_s,
+                           const std::uint32_t first, const std::uint32_t last) {
+  std::uint32_t e = first;
+  if constexpr (PairLaw::simd_capable) {
+    constexpr std::uint32_t width = SimdDouble::size();
+    for (; e + width <= last; e += width) {
+      const std::uint32_t* const owner = a.owner + e;
+      const std::uint32_t* const partner = a.partner + e;
+      const auto of_i = [&](const auto& field) {
+        return SimdDouble([&](const auto k) { return field(owner[k]); });
+      };
+      const auto of_j = [&](const auto& field) {
+        return SimdDouble([&](const auto k) { return field(partner[k]); });
+      };
+      const auto radius = [&](const std::uint32_t p) { return a.radius[p]; };
+      const auto x = [&](const std::uint32_t p) { return a.position[p].x; };
+      const auto y = [&](const std::uint32_t p) { return a.position[p].y; };
+      const auto vx = [&](const std::uint32_t p) { return a.velocity[p].x; };
+      const auto vy = [&](const std::uint32_t p) { return a.velocity[p].y; };
+      const auto spin = [&](const std::uint32_t p) { return a.spin[p]; };
+      const PairInputs<SimdDouble> in{of_i(radius),
+                                      of_j(radius),
+                                      of_j(x) - of_i(x),
+                                      of_j(y) - of_i(y),
+                                      of_i(vx) - of_j(vx),
+                                      of_i(vy) - of_j(vy),
+                                      of_i(spin),
+                                      of_j(spin),
+                                      SimdDouble(a.sqrt_mass + e, stdx::element_aligned),
+                                      SimdDouble(a.shear + e, stdx::element_aligned)};
+      const PairOutputs<SimdDouble> out = pair_contact(law, 0U, 0U, in, time_step_s);
+      out.shear.copy_to(a.shear + e, stdx::element_aligned);
+      out.normal.copy_to(a.normal_force + e, stdx::element_aligned);
+      out.torque_i.copy_to(a.torque_i + e, stdx::element_aligned);
+      out.torque_j.copy_to(a.torque_j + e, stdx::element_aligned);
+      for (std::uint32_t k = 0; k < width; ++k) a.force[e + k] = {out.force_x[k], out.force_y[k]};
+    }
+  }
+  for (; e < last; ++e) evaluate_one_entry(law, a, time_step_s, e);
+}
+
+// Pass 2: each particle of [begin, end) sums its force in the fixed order of
+// force_stage.hpp (gravity, the entries where it is the partner, its own entries, its wall
+// entries) and is integrated.  Returns the largest squared displacement since the build.
+double gather_and_integrate(const IntegrationParams& integration, const PairArrays& a,
+                            const std::size_t begin, const std::size_t end) {
+  double max_displacement2 = 0.0;
+  for (std::size_t p = begin; p < end; ++p) {
+    Vec2 force = a.mass[p] * integration.gravity_m_per_s2;
+    double torque = 0.0;
+    for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
+      const std::uint32_t e = a.reverse_entry[k];
+      force -= a.force[e];
+      torque += a.torque_j[e];
+    }
+    for (std::uint32_t e = a.offset[p]; e < a.offset[p + 1]; ++e) {
+      force += a.force[e];
+      torque += a.torque_i[e];
+    }
+    for (std::uint32_t e = a.wall_offset[p]; e < a.wall_offset[p + 1]; ++e) {
+      force += a.wall_force[e];
+      torque += a.wall_torque[e];
+    }
+    a.net_force[p] = force;
+    a.net_torque[p] = torque;
+    const ParticleMotion moved =
+        advance_particle(integration, {a.position[p], a.velocity[p], a.spin[p]}, force, torque,
+                         a.inv_mass[p], a.inv_inertia[p]);
+    a.position[p] = moved.position_m;
+    a.velocity[p] = moved.velocity_m_per_s;
+    a.spin[p] = moved.spin_rad_per_s;
+    max_displacement2 = std::max(max_displacement2, norm2(moved.position_m - a.at_build[p]));
+  }
+  return max_displacement2;
+}
+
+template <class PairLaw>
+double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& integration,
                                const int n_threads, ParticleStore& particles, PairList& list,
                                const WallContactList& wall_contacts) {
   const std::size_t n = particles.size();
@@ -137,9 +259,9 @@ double pair_loop_and_integrate(const Kernel kernel, const IntegrationParams& int
                      particles.mass_kg_per_m.data(),
                      particles.inv_mass_m_per_kg.data(),
                      particles.inv_inertia.data(),
-                     particles.material.data(),
                      particles.position_at_build_m.data(),
                      list.offset.data(),
+                     list.owner.data(),
                      list.partner.data(),
                      list.reverse_offset.data(),
                      list.reverse_entry.data(),
@@ -158,73 +280,41 @@ double pair_loop_and_integrate(const Kernel kernel, const IntegrationParams& int
   {
     const auto n_blocks = static_cast<std::size_t>(omp_get_num_threads());
     const auto block = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = block * n / n_blocks;
-    const std::size_t end = (block + 1) * n / n_blocks;
-    PairContribution contribution{};
+    // Pass 1 shares out the entries evenly, pass 2 the particles: the work of each pass is
+    // proportional to what it cuts.
+    const std::size_t m = list.n_entries();
+    evaluate_pair_entries(law, a, dt, static_cast<std::uint32_t>(block * m / n_blocks),
+                          static_cast<std::uint32_t>((block + 1) * m / n_blocks));
     if (n_blocks > 1) {
-      // Phase A: contacts reaching into a later block.
-      for (std::size_t i = begin; i < end; ++i) {
-        const FirstBody body{a.position[i], a.velocity[i], a.spin[i], a.radius[i], a.material[i]};
-        for (std::uint32_t e = a.offset[i]; e < a.offset[i + 1]; ++e) {
-          if (a.partner[e] < end) continue;
-          if (!evaluate_pair(kernel, a, dt, body, e, contribution)) contribution = {};
-          a.torque_i[e] = contribution.torque_i;
-          a.torque_j[e] = contribution.torque_j;
-        }
-      }
 #pragma omp barrier
     }
-    // Phase B.  Start: gravity, then what earlier blocks sent (the first reverse entries).
-    const std::uint32_t first_entry_of_block = a.offset[begin];
-    for (std::size_t p = begin; p < end; ++p) {
-      Vec2 force = a.mass[p] * integration.gravity_m_per_s2;
-      double torque = 0.0;
-      if (n_blocks > 1) {
-        for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
-          const std::uint32_t e = a.reverse_entry[k];
-          if (e >= first_entry_of_block) break;  // entries of this block come later
-          force -= a.force[e];
-          torque += a.torque_j[e];
-        }
-      }
-      a.net_force[p] = force;
-      a.net_torque[p] = torque;
-    }
-    for (std::size_t i = begin; i < end; ++i) {
-      const FirstBody body{a.position[i], a.velocity[i], a.spin[i], a.radius[i], a.material[i]};
-      Vec2 force_i = a.net_force[i];
-      double torque_i = a.net_torque[i];
-      for (std::uint32_t e = a.offset[i]; e < a.offset[i + 1]; ++e) {
-        const std::uint32_t j = a.partner[e];
-        if (j >= end) {  // evaluated in phase A
-          force_i += a.force[e];
-          torque_i += a.torque_i[e];
-          continue;
-        }
-        if (!evaluate_pair(kernel, a, dt, body, e, contribution)) continue;
-        force_i += contribution.force_on_i;
-        torque_i += contribution.torque_i;
-        a.net_force[j] -= contribution.force_on_i;
-        a.net_torque[j] += contribution.torque_j;
-      }
-      for (std::uint32_t e = a.wall_offset[i]; e < a.wall_offset[i + 1]; ++e) {
-        force_i += a.wall_force[e];
-        torque_i += a.wall_torque[e];
-      }
-      a.net_force[i] = force_i;
-      a.net_torque[i] = torque_i;
-      // Particle i is complete and nothing later in this block reads it: integrate it.
-      const ParticleMotion moved =
-          advance_particle(integration, {body.position, body.velocity, body.spin}, force_i,
-                           torque_i, a.inv_mass[i], a.inv_inertia[i]);
-      a.position[i] = moved.position_m;
-      a.velocity[i] = moved.velocity_m_per_s;
-      a.spin[i] = moved.spin_rad_per_s;
-      max_displacement2 = std::max(max_displacement2, norm2(moved.position_m - a.at_build[i]));
-    }
+    max_displacement2 =
+        gather_and_integrate(integration, a, block * n / n_blocks, (block + 1) * n / n_blocks);
   }
   return max_displacement2;
 }
+
+// The wall kernels: the full (vector) laws, one wall contact at a time.
+struct LinearWallKernel {
+  const ContactParameterTable& table;
+  ContactResult operator()(const std::size_t mi, double /*radius*/,
+                           const WallMaterial& wall_material,
+                           const ContactKinematics& state) const noexcept {
+    return linear_pfc_contact(prepare_linear_contact(linear_wall_params(
+                                  table.materials[mi], wall_material, table.damping)),
+                              state);
+  }
+};
+
+struct HertzWallKernel {
+  const ContactParameterTable& table;
+  ContactResult operator()(const std::size_t mi, const double radius,
+                           const WallMaterial& wall_material,
+                           const ContactKinematics& state) const noexcept {
+    return hertz_mindlin_contact(
+        hertz_wall_params(table.materials[mi], wall_material, radius, table.damping), state);
+  }
+};
 
 template <class Kernel>
 void wall_loop(const Kernel kernel, const ParticleStore& particles, const double time_step_s,
@@ -262,7 +352,7 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles, const double
                                   std::sqrt(particles.mass_kg_per_m[p]),
                                   rotate_shear_into_tangent_plane(list.shear_N_per_m[e], normal),
                                   time_step_s};
-    const ContactResult result = kernel.wall(particles.material[p], radius, wall.material, state);
+    const ContactResult result = kernel(particles.material[p], radius, wall.material, state);
     list.shear_N_per_m[e] = result.shear_force_N_per_m;
     list.force_N_per_m[e] = result.force_on_i_N_per_m;
     list.normal_force_N_per_m[e] = result.normal_force_N_per_m;
@@ -299,33 +389,27 @@ double compute_pair_forces_and_integrate(const ContactModel& model,
                                          const IntegrationParams& integration, const int n_threads,
                                          ParticleStore& particles, PairList& pairs,
                                          const WallContactList& wall_contacts) {
-  return std::visit(
-      [&](const auto& chosen) {
-        using Chosen = std::decay_t<decltype(chosen)>;
-        if constexpr (std::is_same_v<Chosen, LinearModel>) {
-          return pair_loop_and_integrate(LinearKernel{table}, integration, n_threads, particles,
-                                         pairs, wall_contacts);
-        } else {
-          return pair_loop_and_integrate(HertzKernel{table}, integration, n_threads, particles,
-                                         pairs, wall_contacts);
-        }
-      },
-      model);
+  const auto run = [&](const auto& law) {
+    return pair_loop_and_integrate(law, integration, n_threads, particles, pairs, wall_contacts);
+  };
+  const bool uniform = table.n_materials == 1;
+  const MaterialIndex* const material = particles.material.data();
+  if (std::holds_alternative<HertzMindlinModel>(model)) {
+    return uniform ? run(UniformHertzPairs{table.hertz.front()})
+                   : run(TabulatedHertzPairs{table.hertz.data(), table.n_materials, material});
+  }
+  return uniform ? run(UniformLinearPairs{table.linear.front()})
+                 : run(TabulatedLinearPairs{table.linear.data(), table.n_materials, material});
 }
 
 void compute_wall_forces(const ContactModel& model, const ContactParameterTable& table,
                          const ParticleStore& particles, const double time_step_s,
                          const int n_threads, const std::span<Wall> walls, WallContactList& list) {
-  std::visit(
-      [&](const auto& chosen) {
-        using Chosen = std::decay_t<decltype(chosen)>;
-        if constexpr (std::is_same_v<Chosen, LinearModel>) {
-          wall_loop(LinearKernel{table}, particles, time_step_s, n_threads, walls, list);
-        } else {
-          wall_loop(HertzKernel{table}, particles, time_step_s, n_threads, walls, list);
-        }
-      },
-      model);
+  if (std::holds_alternative<HertzMindlinModel>(model)) {
+    wall_loop(HertzWallKernel{table}, particles, time_step_s, n_threads, walls, list);
+  } else {
+    wall_loop(LinearWallKernel{table}, particles, time_step_s, n_threads, walls, list);
+  }
   accumulate_wall_results(list, walls);
 }
 

@@ -3,17 +3,17 @@
 // and integration.  The contact model is resolved once per call (std::visit), so each law
 // runs its own loop (style R4).
 //
+// Two passes over the pair list per step.  Pass 1 evaluates every entry (contact pair)
+// from the state at the start of the step and stores in the entry its new shear spring,
+// its force and the torques on both particles; the entries are independent, so they are
+// evaluated SIMD-wide (simd.hpp, planar_contact_law.hpp) and the threads share them out
+// evenly.  Pass 2 gives each particle its force and integrates it; the threads share out
+// the particles.
+//
 // Determinism for any number of threads (style R6): particle p's force is always summed in
-// one order, gravity, then its pair contacts as partner (from smaller indices, in entry
-// order), then its own entries, then its wall entries.  With T threads the particles are
-// cut into T contiguous index blocks (the particles are sorted along the cell grid, so a
-// block is a slab of space).  Phase A: the few contacts whose partner lies in a later block
-// are evaluated and stored.  Phase B, each thread in its own block: every particle starts
-// from gravity plus the stored contributions of earlier blocks, then the block's contacts
-// are evaluated once and added to both particles at once; a particle whose own entries are
-// done has received everything, so it is integrated at once (no later contact in the block
-// reads it).  With one thread phase A is empty.  Either way the additions happen in the
-// order above, so 1 and N threads agree bit for bit.
+// one order, gravity, then the entries where p is the partner (in entry order), then its
+// own entries, then its wall entries; and an entry's numbers do not depend on whether it
+// was evaluated in a SIMD lane or alone.  So 1 and N threads agree bit for bit.
 #include <span>
 
 #include "dem/contact_law.hpp"

@@ -64,6 +64,11 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
     list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
   }
   resize_pair_payload(list);
+  list.owner.resize(list.partner.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::fill(list.owner.begin() + list.offset[i], list.owner.begin() + list.offset[i + 1],
+              static_cast<std::uint32_t>(i));
+  }
   list.sqrt_effective_mass.resize(list.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double mi = particles.mass_kg_per_m[i];

@@ -22,6 +22,7 @@ namespace hgmf::dem {
 /// Half Verlet list of particle pairs in compressed rows (CSR).
 struct PairList {
   std::vector<std::uint32_t> offset;   ///< n_particles + 1; entries of i: offset[i]..offset[i+1]
+  std::vector<std::uint32_t> owner;    ///< i of each entry (the row it sits in)
   std::vector<std::uint32_t> partner;  ///< j > i
   std::vector<double> sqrt_effective_mass;  ///< sqrt(m_i m_j / (m_i + m_j)), fixed per pair
   /// History: the shear spring force on i as a component along the contact's tangent

@@ -40,7 +40,7 @@ DemSystem poured_bed() {
                           {random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1)});
     }
   }
-  system.step(15000);
+  system.step(20000);  // still settling: about 300 contacts closed, lists still rebuilt
   return system;
 }
 
