@@ -144,10 +144,11 @@ int run_run(const CommonOptions& options) {
       fmt::print("no fracture predicted (max FLC ratio {:.3f})\n", last.max_flc_ratio);
     }
     fmt::print(
-        "{} particles, {} elements; wall time {:.1f} s (bed {:.1f}, DEM {:.1f}, FE {:.1f}, "
-        "other {:.1f}); max inertial number {:.2e}; max force-balance error {:.3f}\n",
-        outcome.n_particles, outcome.n_elements, total_s, r.bed_seconds, r.dem_seconds,
-        r.fe_seconds, r.other_seconds, r.max_inertial_number, r.max_balance_error);
+        "{} particles in the {} section, {} elements; wall time {:.1f} s (bed {:.1f}, DEM {:.1f}, "
+        "FE {:.1f}, other {:.1f}); max inertial number {:.2e}; max force-balance error {:.3f}\n",
+        outcome.n_particles, spec.bed.section == coupling::SliceSection::full ? "full" : "half",
+        outcome.n_elements, total_s, r.bed_seconds, r.dem_seconds, r.fe_seconds, r.other_seconds,
+        r.max_inertial_number, r.max_balance_error);
     fmt::print("wrote {}\n", (out / "summary.json").string());
   }
   // The FLC at the process temperature beside the results, for the FLD plot.

@@ -10,7 +10,8 @@ namespace hgmf::coupling {
 
 namespace {
 
-constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', '2'};
+// Format 3: pressure points carry both mirror sides (the full section).
+constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', '3'};
 
 class Writer {
  public:
@@ -218,7 +219,8 @@ std::uint64_t spec_fingerprint(const CoupledSpec& spec) {
                              spec.process.press_punch_speed_m_per_s,
                              spec.coupling.stroke_increment_m,
                              spec.coupling.record_interval_m,
-                             spec.coupling.scheme == CouplingScheme::staggered ? 1.0 : 0.0}) {
+                             spec.coupling.scheme == CouplingScheme::staggered ? 1.0 : 0.0,
+                             spec.bed.section == SliceSection::full ? 1.0 : 0.0}) {
     mix(hash, value);
   }
   for (const double d : spec.bed.diameters_m) mix(hash, d);

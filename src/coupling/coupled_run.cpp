@@ -63,20 +63,31 @@ std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& s
   return rows;
 }
 
-/// Bead pressure on the sheet wall's segments: normal force per metre over segment length.
+/// Bead pressure on the sheet wall's segments inside the chamber, element by element:
+/// normal force per metre over segment length, at x = +r and (full section) at x = -r.
 std::vector<PressurePoint> pressure_profile(const ProcessModel& model) {
   const dem::Wall& wall = model.dem.wall(model.sheet_wall);
-  std::vector<PressurePoint> points;
-  for (std::size_t s = 0; s + 1 < wall.vertices_m.size(); ++s) {
-    const Vec2 a = wall.vertices_m[s];
-    const Vec2 b = wall.vertices_m[s + 1];
-    if (0.5 * (a.x + b.x) > model.chamber_radius_m) break;
-    const Vec2 along = b - a;
+  const auto segment_pressure = [&](const std::size_t s) {
+    const Vec2 along = wall.vertices_m[s + 1] - wall.vertices_m[s];
     const double length = norm(along);
-    if (length <= 0.0) continue;
-    const Vec2 normal = perp(along) / length;  // up for a sheet walked outwards
-    const double pressure = -dot(wall.segment_force_N_per_m[s], normal) / length;
-    points.push_back({0.5 * (a.x + b.x), pressure});
+    if (length <= 0.0) return 0.0;
+    // The wall's vertices run in +x over the whole section: perp(along) points up.
+    const Vec2 normal = perp(along) / length;
+    return 0.0 - dot(wall.segment_force_N_per_m[s], normal) / length;  // no -0 in the CSV
+  };
+  std::vector<PressurePoint> points;
+  for (int element = 0; element < model.sheet->n_elements(); ++element) {
+    const std::size_t plus = sheet_wall_segment(model, element, +1);
+    const double r = 0.5 * (wall.vertices_m[plus].x + wall.vertices_m[plus + 1].x);
+    if (r > model.chamber_radius_m) break;
+    PressurePoint point;
+    point.r_m = r;
+    point.pressure_plus_r_Pa = segment_pressure(plus);
+    point.pressure_minus_r_Pa = model.section == SliceSection::full
+                                    ? segment_pressure(sheet_wall_segment(model, element, -1))
+                                    : point.pressure_plus_r_Pa;
+    point.pressure_Pa = 0.5 * (point.pressure_plus_r_Pa + point.pressure_minus_r_Pa);
+    points.push_back(point);
   }
   return points;
 }
@@ -154,10 +165,11 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                                : spec.coupling.record_interval_m;
     record.next_stage_m = spec.coupling.stage_interval_m;
     say(callbacks.log,
-        fmt::format("bed: {} particles in the half slice, porosity {:.4f} (spread over height "
+        fmt::format("bed: {} particles in the {} section, porosity {:.4f} (spread over height "
                     "{:.4f}), settled in {} steps, {:.1f} s",
-                    model->dem.particles().size(), model->porosity, model->porosity_spread,
-                    model->settling_steps, record.bed_seconds));
+                    model->dem.particles().size(),
+                    model->section == SliceSection::full ? "full" : "half", model->porosity,
+                    model->porosity_spread, model->settling_steps, record.bed_seconds));
   }
   outcome.n_particles = model->dem.particles().size();
   outcome.n_elements = model->sheet->n_elements();
@@ -224,11 +236,11 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     }
     row.max_flc_ratio = worst->flc_ratio;
     // Inertial number: shear rate ~ punch speed over the bed's height, pressure = the
-    // punch's mean stress on the bed (force per metre over the chamber radius).
+    // punch's mean stress on the bed (force per metre over the slice's width).
     const double bed_height =
         model->dem.wall(model->punch_wall).vertices_m.front().y - spec.tooling.sheet_thickness_m;
     const double punch_stress =
-        model->dem.wall(model->punch_wall).force_N_per_m.y / model->chamber_radius_m;
+        model->dem.wall(model->punch_wall).force_N_per_m.y / model->slice_width_m();
     row.inertial_number =
         staggered ? 0.0
                   : inertial_number(

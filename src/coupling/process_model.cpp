@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/check.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "coupling/ring_loads.hpp"
@@ -25,9 +26,11 @@ double largest(const std::vector<double>& values) {
   return *std::max_element(values.begin(), values.end());
 }
 
-/// The granule side of the tools in the planar half slice (x = r, y = z).
+/// The granule side of the tools in the planar slice (x = r in the half section, x from -R
+/// to R in the full one; y = z).
 struct SliceGeometry {
   double chamber_radius_m;
+  double x_min_m;      ///< the slice's left edge: the axis (half) or the mirrored wall (full)
   double sheet_top_m;  ///< the sheet's upper face at the start (z = t0)
   double bed_top_m;    ///< sheet_top + bed height
   double wall_top_m;   ///< how far the chamber and the axis walls reach up
@@ -37,6 +40,7 @@ struct SliceGeometry {
 SliceGeometry slice_geometry(const CoupledSpec& spec) {
   SliceGeometry slice{};
   slice.chamber_radius_m = spec.tooling.holder_inner_radius_m;
+  slice.x_min_m = spec.bed.section == SliceSection::full ? -slice.chamber_radius_m : 0.0;
   slice.sheet_top_m = spec.tooling.sheet_thickness_m;
   slice.bed_top_m = slice.sheet_top_m + spec.bed.height_m;
   slice.wall_top_m = slice.bed_top_m + 0.5 * spec.bed.height_m;
@@ -83,14 +87,25 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
   model->dem = dem::DemSystem(settings);
   const SliceGeometry slice = slice_geometry(spec);
   model->chamber_radius_m = slice.chamber_radius_m;
+  model->section = spec.bed.section;
   model->bed_material = model->dem.add_material(spec.bed.particle);
 
-  // The axis: a frictionless symmetry wall (the slice is the half section).
-  model->axis_wall = model->dem.add_wall(dem::make_segment_wall(
-      {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
-  const std::vector<Vec2> chamber = chamber_polyline(spec, slice);
-  model->chamber_wall = model->dem.add_wall(
-      dem::make_polyline_wall(chamber, wall_material(spec.bed, spec.bed.chamber_wall_friction)));
+  // The axis: a frictionless symmetry wall in the half section; the full section has the
+  // chamber wall's mirror image instead.
+  if (model->section == SliceSection::half) {
+    model->axis_wall = model->dem.add_wall(dem::make_segment_wall(
+        {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
+  }
+  std::vector<Vec2> chamber = chamber_polyline(spec, slice);
+  const dem::WallMaterial chamber_material =
+      wall_material(spec.bed, spec.bed.chamber_wall_friction);
+  model->chamber_walls.push_back(
+      model->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+  if (model->section == SliceSection::full) {
+    std::transform(chamber.begin(), chamber.end(), chamber.begin(), mirror_through_axis);
+    model->chamber_walls.push_back(
+        model->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+  }
 
   // The sheet's upper face at the start: flat at z = t0 over the mesh's nodes.
   const fe::SheetMesh mesh =
@@ -100,8 +115,12 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
   for (int node = 0; node < mesh.n_nodes(); ++node) {
     face.push_back({mesh.r_m[static_cast<std::size_t>(node)], spec.tooling.sheet_thickness_m});
   }
+  model->sheet_axis_vertex =
+      model->section == SliceSection::full ? static_cast<std::size_t>(mesh.n_nodes() - 1) : 0;
+  std::vector<Vec2> face_across;
+  across_section(model->section, face, face_across);
   dem::Wall sheet_wall =
-      dem::make_polyline_wall(face, wall_material(spec.bed, spec.bed.sheet_friction));
+      dem::make_polyline_wall(face_across, wall_material(spec.bed, spec.bed.sheet_friction));
   sheet_wall.drive = dem::WallDrive::external;
   model->sheet_wall = model->dem.add_wall(std::move(sheet_wall));
   return model;
@@ -140,7 +159,11 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
 
 void add_punch(ProcessModel& model, const CoupledSpec& spec, const double punch_y_m) {
   model.punch_start_y_m = punch_y_m;
-  const std::vector<Vec2> punch{{0.0, punch_y_m}, {model.chamber_radius_m, punch_y_m}};
+  // A vertex on the axis in the full section too: the linear split of a contact force
+  // between the vertices keeps its ring radius |x| only within a segment on one side.
+  const std::vector<Vec2> half{{0.0, punch_y_m}, {model.chamber_radius_m, punch_y_m}};
+  std::vector<Vec2> punch;
+  across_section(model.section, half, punch);
   dem::Wall wall =
       dem::make_polyline_wall(punch, wall_material(spec.bed, spec.bed.particle.friction));
   wall.drive = dem::WallDrive::velocity;
@@ -166,12 +189,12 @@ void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
         static_cast<int>((particles.position_m[k].y - slice.sheet_top_m) / band), 0, n_bands - 1);
     solid[static_cast<std::size_t>(b)] += area;
   }
-  model.porosity = 1.0 - total_solid / (model.chamber_radius_m * (top - slice.sheet_top_m));
+  model.porosity = 1.0 - total_solid / (model.slice_width_m() * (top - slice.sheet_top_m));
   double mean = 0.0;
   std::vector<double> band_porosity(n_bands);
   for (int b = 0; b < n_bands; ++b) {
     band_porosity[static_cast<std::size_t>(b)] =
-        1.0 - solid[static_cast<std::size_t>(b)] / (model.chamber_radius_m * band);
+        1.0 - solid[static_cast<std::size_t>(b)] / (model.slice_width_m() * band);
     mean += band_porosity[static_cast<std::size_t>(b)] / n_bands;
   }
   double variance = 0.0;
@@ -242,7 +265,7 @@ void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
   params.bottom_under_compaction = bed.bottom_under_compaction;
   params.target_porosity = bed.target_porosity;
   params.seed = bed.seed;
-  params.x_min_m = 0.0;
+  params.x_min_m = slice.x_min_m;
   params.x_max_m = slice.chamber_radius_m;
   params.floor_y_m = slice.sheet_top_m;
   const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
@@ -250,7 +273,8 @@ void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
   for (std::size_t k = 0; k < bed.diameters_m.size(); ++k)
     mean_area_m2 +=
         bed.number_ratio[k] / ratio_sum * 0.25 * pi * bed.diameters_m[k] * bed.diameters_m[k];
-  const double solid_m2 = (1.0 - bed.target_porosity) * slice.chamber_radius_m * bed.height_m;
+  const double solid_m2 =
+      (1.0 - bed.target_porosity) * (slice.chamber_radius_m - slice.x_min_m) * bed.height_m;
   params.n_particles = static_cast<std::size_t>(solid_m2 / mean_area_m2);
   const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
   model.settling_steps += static_cast<long>(report.n_steps);
@@ -278,7 +302,7 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
   for (int row = 0;; ++row) {
     const double y = slice.sheet_top_m + r_max + row * row_height;
     if (y + r_max > slice.bed_top_m) break;
-    for (double x = r_max + (row % 2 == 1 ? 0.5 * spacing : 0.0);
+    for (double x = slice.x_min_m + r_max + (row % 2 == 1 ? 0.5 * spacing : 0.0);
          x + r_max <= slice.chamber_radius_m; x += spacing) {
       model.dem.add_particle({x, y}, draw_radius(), model.bed_material);
     }
@@ -342,20 +366,47 @@ std::unique_ptr<ProcessModel> rebuild_process_model(const CoupledSpec& spec,
   return model;
 }
 
+void across_section(const SliceSection section, const std::span<const Vec2> half,
+                    std::vector<Vec2>& whole) {
+  whole.clear();
+  if (section == SliceSection::full) {
+    for (std::size_t k = half.size(); k-- > 1;) whole.push_back(mirror_through_axis(half[k]));
+  }
+  whole.insert(whole.end(), half.begin(), half.end());
+}
+
+std::size_t sheet_wall_segment(const ProcessModel& model, const int element, const int side) {
+  HGMF_ASSERT(side == +1 || (side == -1 && model.section == SliceSection::full));
+  const auto e = static_cast<std::size_t>(element);
+  return side > 0 ? model.sheet_axis_vertex + e : model.sheet_axis_vertex - 1 - e;
+}
+
 void update_sheet_wall(ProcessModel& model, const bool with_velocities) {
   model.sheet->face_polyline(+1, model.face);
   if (!with_velocities) {
     std::fill(model.face.velocity_m_per_s.begin(), model.face.velocity_m_per_s.end(), Vec2{});
   }
-  model.dem.set_wall_vertices(model.sheet_wall, model.face.position_m, model.face.velocity_m_per_s);
+  across_section(model.section, model.face.position_m, model.face_across_axis.position_m);
+  across_section(model.section, model.face.velocity_m_per_s,
+                 model.face_across_axis.velocity_m_per_s);
+  model.dem.set_wall_vertices(model.sheet_wall, model.face_across_axis.position_m,
+                              model.face_across_axis.velocity_m_per_s);
 }
 
 Vec2 apply_bed_loads(ProcessModel& model) {
   const dem::Wall& wall = model.dem.wall(model.sheet_wall);
+  const bool full = model.section == SliceSection::full;
   Vec2 total{};
   for (int node = 0; node < model.sheet->n_nodes(); ++node) {
-    const auto k = static_cast<std::size_t>(node);
-    const Vec2 load = ring_force_N(wall.vertex_force_N_per_m[k], wall.vertices_m[k].x);
+    const std::size_t plus = model.sheet_axis_vertex + static_cast<std::size_t>(node);
+    // The full section: the mean of the two mirror points (ring_loads.hpp).  At the pole
+    // (node 0) both are the axis vertex, which carries both sides' shares; its ring load
+    // is zero (r = 0) either way.
+    const Vec2 force = full ? mirror_mean(wall.vertex_force_N_per_m[plus],
+                                          wall.vertex_force_N_per_m[model.sheet_axis_vertex -
+                                                                    static_cast<std::size_t>(node)])
+                            : wall.vertex_force_N_per_m[plus];
+    const Vec2 load = ring_force_N(force, wall.vertices_m[plus].x);
     model.sheet->set_nodal_force(node, load);
     total += load;
   }
@@ -366,8 +417,8 @@ double bed_weight_N(const ProcessModel& model, const double gravity_m_per_s2) {
   double weight = 0.0;
   const dem::ParticleStore& particles = model.dem.particles();
   for (std::size_t k = 0; k < particles.size(); ++k) {
-    weight += ring_force_N({0.0, particles.mass_kg_per_m[k] * gravity_m_per_s2},
-                           particles.position_m[k].x)
+    weight += slice_ring_force_N({0.0, particles.mass_kg_per_m[k] * gravity_m_per_s2},
+                                 particles.position_m[k].x, model.section)
                   .y;
   }
   return weight;
@@ -376,15 +427,17 @@ double bed_weight_N(const ProcessModel& model, const double gravity_m_per_s2) {
 ForceBalance measure_forces(const ProcessModel& model) {
   const auto ring_y = [&](const dem::WallId id) {
     const dem::Wall& wall = model.dem.wall(id);
-    return total_ring_force_N(wall.vertex_force_N_per_m, wall.vertices_m).y;
+    return total_ring_force_N(wall.vertex_force_N_per_m, wall.vertices_m, model.section).y;
   };
   ForceBalance balance;
   balance.punch_N = ring_y(model.punch_wall);
   balance.bed_on_sheet_N = -ring_y(model.sheet_wall);
-  balance.chamber_N = -ring_y(model.chamber_wall);
   balance.slice_punch_N_per_m = model.dem.wall(model.punch_wall).force_N_per_m.y;
   balance.slice_sheet_N_per_m = -model.dem.wall(model.sheet_wall).force_N_per_m.y;
-  balance.slice_chamber_N_per_m = -model.dem.wall(model.chamber_wall).force_N_per_m.y;
+  for (const dem::WallId chamber : model.chamber_walls) {
+    balance.chamber_N -= ring_y(chamber);
+    balance.slice_chamber_N_per_m -= model.dem.wall(chamber).force_N_per_m.y;
+  }
   const dem::ParticleStore& particles = model.dem.particles();
   double net_y = 0.0;
   double weight = 0.0;

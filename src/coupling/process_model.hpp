@@ -1,17 +1,21 @@
 #pragma once
 // The coupled process model of the conical part (spec section 4), assembled from a plain
-// spec struct: the DEM half slice (symmetry wall on the axis, chamber wall with the blank
-// holder's inner round and face, the punch, the sheet's granule-side face as a deformable
-// polyline, the bed) and the FE sheet (blank on the die face, die and holder as rigid tools).
+// spec struct: the DEM slice (the half section with a symmetry wall on the axis, or the
+// full section wall to wall; the chamber wall with the blank holder's inner round and face,
+// the punch, the sheet's granule-side face as a deformable polyline, the bed) and the FE
+// sheet (blank on the die face, die and holder as rigid tools).
 // io maps the case onto CoupledSpec (io/coupled_from_case.hpp); nothing here reads files.
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/vec2.hpp"
 #include "coupling/force_balance.hpp"
+#include "coupling/ring_loads.hpp"
 #include "coupling/stop_rules.hpp"
 #include "dem/dem_system.hpp"
 #include "fe/conical_tooling.hpp"
@@ -55,6 +59,9 @@ struct BedParameters {
   /// minutes for a few thousand particles, so not yet the default: docs/coupling.md).
   enum class Generation { lattice, under_compaction };
   Generation generation = Generation::lattice;
+  /// The planar section: half (axis to chamber wall, a frictionless symmetry wall on the
+  /// axis) or full (chamber wall to chamber wall, twice the particles for the same depth).
+  SliceSection section = SliceSection::half;
   std::size_t n_layers = 6;               ///< under-compaction layers
   double bottom_under_compaction = 0.10;  ///< U_1 of Jiang et al. (2003)
   double target_porosity = 0.18;          ///< 2D (area) porosity aimed at by the layers
@@ -118,19 +125,40 @@ struct ProcessModel {
   dem::DemSystem dem;
   std::unique_ptr<fe::SheetSolver> sheet;
   dem::MaterialIndex bed_material = 0;
-  dem::WallId axis_wall = 0;
-  dem::WallId chamber_wall = 0;  ///< chamber wall, holder round and holder face
+  SliceSection section = SliceSection::half;
+  std::optional<dem::WallId> axis_wall;  ///< the symmetry wall (half section only)
+  /// Chamber wall, holder round and holder face: at x = +R, and in the full section its
+  /// mirror image at x = -R.
+  std::vector<dem::WallId> chamber_walls;
   dem::WallId punch_wall = 0;
+  /// The sheet's face: FE node k is vertex sheet_axis_vertex + k (x = +r) and, in the full
+  /// section, also vertex sheet_axis_vertex - k (x = -r).
   dem::WallId sheet_wall = 0;
+  std::size_t sheet_axis_vertex = 0;
   int die_tool = 0;
   int holder_tool = 0;
   double punch_start_y_m = 0.0;  ///< the punch face at stroke 0
   double chamber_radius_m = 0.0;
+  /// The slice's width: the chamber radius (half section) or diameter (full) [m].
+  [[nodiscard]] double slice_width_m() const noexcept {
+    return section == SliceSection::full ? 2.0 * chamber_radius_m : chamber_radius_m;
+  }
   double porosity = 0.0;         ///< of the generated bed
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
   long settling_steps = 0;
-  fe::FacePolyline face;  ///< scratch: the sheet's face
+  fe::FacePolyline face;              ///< scratch: the sheet's face
+  fe::FacePolyline face_across_axis;  ///< scratch: the face over the slice's width
 };
+
+/// A polyline of the half section (x >= 0, its first vertex on the axis) over the whole
+/// section: itself (half), or its mirror image through the axis walked towards the axis,
+/// then itself, the axis vertex shared (full).  Positions and velocities alike (both mirror
+/// as (x, y) -> (-x, y)).  The one place where the full section's geometry is made.
+void across_section(SliceSection section, std::span<const Vec2> half, std::vector<Vec2>& whole);
+
+/// The sheet wall's segment of element `element` on side +1 (x = +r) or -1 (x = -r, full
+/// section only; the half section has side +1 only).
+[[nodiscard]] std::size_t sheet_wall_segment(const ProcessModel& model, int element, int side);
 
 /// Builds the tools, the sheet and the walls, fills the chamber with a bed and settles it,
 /// and places the punch on the bed.  Bed: the particles' sizes drawn by number ratio

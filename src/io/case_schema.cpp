@@ -274,7 +274,9 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("bed.gravity", &B::gravity_m_per_s2, bed, "m/s^2", "9.81 m/s^2", non_negative(),
                "gravitational acceleration"),
       choice("bed.slice", &B::slice, bed, {"half", "full"},
-             "planar DEM slice: half section (axis to wall) or full section"),
+             "planar DEM slice of hgmf run: the half section (axis to chamber wall, a "
+             "frictionless symmetry wall on the axis) or the full section (wall to wall, twice "
+             "the particles; the sheet takes the mean of the two mirror sides)"),
       number("bed.time_step_safety", &B::time_step_safety, bed, "0.35", Range{0.0, 1.0, false},
              "DEM time step over sqrt(m_min / k_max); the critical step of a pair is 1.41 "
              "times that (docs/coupling.md)"),

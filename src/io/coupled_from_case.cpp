@@ -22,11 +22,7 @@ coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_thread
 
   coupling::BedParameters& bed = coupled.bed;
   const BedSpec& b = spec.bed;
-  if (b.slice != "half") {
-    throw InputError({}, 0, "bed.slice",
-                     "the coupled run builds the half slice (axis to chamber wall) only; set "
-                     "bed.slice = \"half\"");
-  }
+  bed.section = b.slice == "full" ? coupling::SliceSection::full : coupling::SliceSection::half;
   bed.height_m = b.height_m;
   bed.diameters_m.clear();
   for (const double d : b.real_diameters_m) bed.diameters_m.push_back(d * b.size_amplification);

@@ -6,8 +6,7 @@
 namespace hgmf::io {
 
 /// Maps every key the coupled run uses; the material via make_sheet_material.  Throws
-/// hgmf::InputError for settings the coupled run does not take (bed.slice = "full" is not
-/// built yet: the half slice with its symmetry wall is).
+/// hgmf::InputError for settings the coupled run does not take (coupling::validate).
 [[nodiscard]] coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, int n_threads);
 
 }  // namespace hgmf::io

@@ -44,11 +44,13 @@ void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecor
 }
 
 void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
-  CsvTable table({"stage", "forming_height_mm", "r_mm", "pressure_MPa", "stroke_mm"});
+  CsvTable table({"stage", "forming_height_mm", "r_mm", "pressure_MPa", "stroke_mm",
+                  "pressure_plus_r_MPa", "pressure_minus_r_MPa"});
   for (const coupling::Stage& stage : record.stages) {
     for (const coupling::PressurePoint& point : stage.pressure) {
       table.add_row({std::int64_t{stage.index}, stage.forming_height_m * 1e3, point.r_m * 1e3,
-                     point.pressure_Pa * 1e-6, stage.stroke_m * 1e3});
+                     point.pressure_Pa * 1e-6, stage.stroke_m * 1e3,
+                     point.pressure_plus_r_Pa * 1e-6, point.pressure_minus_r_Pa * 1e-6});
     }
   }
   table.write(file);
@@ -126,6 +128,7 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
   json["elements"] = outcome.n_elements;
   // Ours.
   json["stop_reason"] = record.stop_reason;
+  json["bed_slice"] = spec.bed.section == coupling::SliceSection::full ? "full" : "half";
   json["timing_s"] = {{"bed_generation", record.bed_seconds},
                       {"dem", record.dem_seconds},
                       {"fe", record.fe_seconds},

@@ -77,7 +77,6 @@ hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out
 hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': the particles are too large for the chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
 hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
 hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_full_slice 2 "key 'bed.slice'" run --set bed.slice=full --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
 hgmf_cli_test(run_help 0 "--resume" run --help)
 
 # A sweep of the small coupled case: two valid cases run, an invalid combination is
@@ -89,4 +88,13 @@ hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_r
               --out ${CMAKE_CURRENT_BINARY_DIR}/sweep --force)
 hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)
+# The full section (wall to wall, no symmetry wall) runs the same case and writes the
+# same files; pressure.csv then carries both mirror sides.
+hgmf_cli_test(run_small_full 0 "in the full section" run ${small_run} --set bed.slice=full
+              --out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full --force)
+set_tests_properties(cli.run_small_full PROPERTIES FIXTURES_SETUP run_small_full)
+set(full_out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full)
+add_test(NAME cli.run_small_full_outputs COMMAND ${expect} 0 "outputs ok" -- bash -c
+              "grep -q '\"bed_slice\": \"full\"' ${full_out}/summary.json && test -s ${full_out}/history.csv && test -s ${full_out}/sheet.csv && test -s ${full_out}/particles.pvd && head -1 ${full_out}/pressure.csv | grep -q pressure_minus_r_MPa && test $(wc -l < ${full_out}/pressure.csv) -gt 10 && echo outputs ok")
+set_tests_properties(cli.run_small_full_outputs PROPERTIES FIXTURES_REQUIRED run_small_full LABELS cli)
 hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
