@@ -5,7 +5,9 @@
 # difference can be judged against the seed-to-seed scatter of the half section.  Prints,
 # per run, the summary figures, the punch force and the forming height at common strokes,
 # and the bead pressure on the sheet (its ring-weighted mean over the chamber and a
-# 5-band radial profile) at the last common stage; then the means and scatters.
+# 5-band radial profile) at the last stage all runs saved; then the means over seeds and
+# the standard deviations between them (a run that stopped before a stroke is left out of
+# that stroke's figures: n says how many count).
 # Usage: bench/coupling/half_vs_full.sh [BUILD_DIR] [N_SEEDS] [--set KEY=VALUE ...]
 set -euo pipefail
 build_dir=$(realpath "${1:-build}")
@@ -35,8 +37,11 @@ def rows(path):
         return list(csv.DictReader(f))
 
 def at_stroke(history, stroke, column):
-    best = min(history, key=lambda r: abs(float(r["stroke_mm"]) - stroke))
-    return float(best[column])
+    """The row at that stroke; NaN for a run that stopped before it (left out of the means)."""
+    for r in history:
+        if abs(float(r["stroke_mm"]) - stroke) < 0.01:
+            return float(r[column])
+    return float("nan")
 
 runs = {}
 for slice_ in ("half", "full"):
@@ -46,12 +51,30 @@ for slice_ in ("half", "full"):
         h = rows(d / "history.csv")
         p = rows(d / "pressure.csv")
         runs[(slice_, seed)] = (s, h, p)
-# The last stage every run reached (stages every 0.5 mm of stroke).
-stage = min(max(int(r["stage"]) for r in p) for (_, _, p) in runs.values())
-stage = min(stage, 5)  # 2.5 mm of stroke
+# The largest stroke at which every run saved a stage (every 0.5 mm, and at the stop).
+def stage_strokes(p):
+    return {round(float(r["stroke_mm"]), 2) for r in p}
+common = set.intersection(*(stage_strokes(p) for (_, _, p) in runs.values()))
+stage_stroke = max(common)
 
-def pressure_figures(p):
-    pts = [(float(r["r_mm"]), float(r["pressure_MPa"])) for r in p if int(r["stage"]) == stage]
+def mean_force(history):
+    """Mean punch force over the record rows at 1 - 2.5 mm of stroke (NaN: stopped before)."""
+    if float(history[-1]["stroke_mm"]) < 2.49:
+        return float("nan")
+    rows_ = [float(r["punch_force_kN"]) for r in history if 0.99 <= float(r["stroke_mm"]) <= 2.51]
+    return statistics.mean(rows_)
+
+def mean_pressure(p, strokes_=(1.5, 2.0, 2.5)):
+    """The disc-mean pressure averaged over the stages at these strokes (NaN: one missing)."""
+    have = stage_strokes(p)
+    if not all(st in have for st in strokes_):
+        return float("nan")
+    return statistics.mean(pressure_figures(p, st)[0] for st in strokes_)
+
+def pressure_figures(p, at_mm=None):
+    at_mm = stage_stroke if at_mm is None else at_mm
+    pts = [(float(r["r_mm"]), float(r["pressure_MPa"])) for r in p
+           if round(float(r["stroke_mm"]), 2) == at_mm]
     dr = pts[1][0] - pts[0][0]
     # The axial force over the chamber's disc, as a pressure: sum p 2 pi r dr / (pi R^2).
     mean = sum(pr * 2 * math.pi * r * dr for r, pr in pts) / (math.pi * chamber_mm ** 2)
@@ -62,7 +85,7 @@ def pressure_figures(p):
     return mean, profile
 
 table = {}
-print(f"stage {stage}: pressures at stroke {0.5 * stage:.1f} mm")
+print(f"pressures at the stage at stroke {stage_stroke:.2f} mm (the last one all runs saved)")
 print("run          particles  H_mm(stop) stroke_mm F_max_kN  "
       + "  ".join(f"F@{s}mm_kN H@{s}mm" for s in strokes)
       + "  p_mean_MPa  p_bands_MPa(0-9,9-18,18-27,27-36,36-45 mm)")
@@ -71,7 +94,8 @@ for (slice_, seed), (s, h, p) in runs.items():
     forces = [at_stroke(h, st, "punch_force_kN") for st in strokes]
     heights = [at_stroke(h, st, "forming_height_mm") for st in strokes]
     table[(slice_, seed)] = dict(H=s["forming_height_mm"], F=s["punch_force_max_kN"],
-                                 forces=forces, heights=heights, p=mean, bands=profile)
+                                 forces=forces, heights=heights, p=mean, bands=profile,
+                                 F_mean=mean_force(h), p_stages=mean_pressure(p))
     print(f"{slice_:4s} seed {seed}  {s['particles']:9d}  {s['forming_height_mm']:9.3f} "
           f"{s['stroke_mm']:9.3f} {s['punch_force_max_kN']:8.2f}  "
           + "  ".join(f"{f:10.2f} {hh:6.3f}" for f, hh in zip(forces, heights))
@@ -80,17 +104,20 @@ for (slice_, seed), (s, h, p) in runs.items():
 def summary(slice_, key, index=None):
     vals = [table[(slice_, k)][key] if index is None else table[(slice_, k)][key][index]
             for k in range(1, n_seeds + 1)]
-    return statistics.mean(vals), (statistics.stdev(vals) if len(vals) > 1 else 0.0)
+    vals = [v for v in vals if not math.isnan(v)]
+    return statistics.mean(vals), (statistics.stdev(vals) if len(vals) > 1 else 0.0), len(vals)
 
 print("\nmeans over seeds (standard deviation between seeds), full - half")
 items = [("H at stop [mm]", "H", None), ("F max [kN]", "F", None)]
+items += [("F mean 1-2.5 mm [kN]", "F_mean", None)]
 items += [(f"F at {st} mm [kN]", "forces", i) for i, st in enumerate(strokes)]
 items += [(f"H at {st} mm [mm]", "heights", i) for i, st in enumerate(strokes)]
-items += [("p mean [MPa]", "p", None)]
+items += [("p mean 1.5,2,2.5 mm [MPa]", "p_stages", None)]
+items += [(f"p mean at {stage_stroke:.2f} mm [MPa]", "p", None)]
 items += [(f"p {lo:.0f}-{hi:.0f} mm [MPa]", "bands", i) for i, (lo, hi) in enumerate(bands)]
 for label, key, index in items:
-    mh, sh = summary("half", key, index)
-    mf, sf = summary("full", key, index)
-    print(f"{label:22s} half {mh:8.3f} ({sh:6.3f})  full {mf:8.3f} ({sf:6.3f})  "
+    mh, sh, nh = summary("half", key, index)
+    mf, sf, nf = summary("full", key, index)
+    print(f"{label:22s} half {mh:8.3f} ({sh:6.3f}, n {nh})  full {mf:8.3f} ({sf:6.3f}, n {nf})  "
           f"diff {mf - mh:+8.3f} = {(mf - mh) / sh if sh > 0 else float('nan'):+5.2f} sd(half)")
 PY
