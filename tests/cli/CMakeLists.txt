@@ -90,7 +90,7 @@ hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temp
 hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)
 # The full section (wall to wall, no symmetry wall) runs the same case and writes the
 # same files; pressure.csv then carries both mirror sides.
-hgmf_cli_test(run_small_full 0 "in the full section" run ${small_run} --set bed.slice=full
+hgmf_cli_test(run_small_full 0 "in the full section" run ${small_run} --set bed.slice=full --threads 1
               --out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full --force)
 set_tests_properties(cli.run_small_full PROPERTIES FIXTURES_SETUP run_small_full)
 set(full_out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full)
