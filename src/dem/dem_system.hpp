@@ -38,10 +38,11 @@ struct DemSettings {
   bool reorder_for_locality = true;
   /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
   int n_threads = 0;
-  /// Below this many particles a step runs on one thread: the cost of starting and joining
-  /// threads (three parallel loops a step) outweighs the work, the more so on a loaded
-  /// machine.  Results are the same either way.
-  std::size_t min_particles_for_threads = 2000;
+  /// Below this many particles a step runs on one thread.  A step synchronises the threads
+  /// twice; with the SIMD pair loop 8,000 particles take about 0.2 ms a step on one core, so
+  /// a smaller bed gains little from threads, and on a loaded machine (a thread descheduled
+  /// at each barrier) it loses up to a hundredfold.  Results are the same either way.
+  std::size_t min_particles_for_threads = 8000;
 };
 
 class DemSystem {
