@@ -19,6 +19,20 @@
 namespace hgmf::app {
 namespace {
 
+/// The bed generation's stages: steps, list builds, wall-clock time, settling ratio at the end.
+void print_bed_stages(const dem::BedReport& bed) {
+  double seconds = 0.0;
+  for (const dem::BedStageRecord& stage : bed.stages) {
+    fmt::print(
+        "  bed layer {:2d} {:<14} {:6d} particles {:8d} steps {:5d} list builds {:7.1f} s, ratio "
+        "{:.2e}\n",
+        stage.layer, dem::stage_name(stage.kind), stage.n_particles, stage.n_steps,
+        stage.n_list_builds, stage.seconds, stage.settling_ratio);
+    seconds += stage.seconds;
+  }
+  fmt::print("bed generation: {} steps, {:.1f} s\n", bed.n_steps, seconds);
+}
+
 int run_pressure_test(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
@@ -59,9 +73,12 @@ int run_pressure_test(const CommonOptions& options) {
   }
   stages.write(out / "stages.csv");
   if (!options.quiet)
-    fmt::print("bed: {} particles, height {:.2f} mm, porosity {:.4f}; wrote {}\n",
-               result.n_particles, result.bed_height_m * 1e3, result.bed.porosity,
-               (out / "sensors.csv").string());
+    fmt::print(
+        "bed: {} particles, height {:.2f} mm, porosity {:.4f} (spread over height {:.4f}); wrote "
+        "{}\n",
+        result.n_particles, result.bed_height_m * 1e3, result.bed.porosity,
+        result.bed.porosity_spread, (out / "sensors.csv").string());
+  if (!options.quiet) print_bed_stages(result.bed);
   run_python_tool("plots/plot_sensors.py",
                   {(out / "sensors.csv").string(), "--out", out.string(), "--diameter-mm",
                    fmt::format("{}", loaded.spec.pressure_test.cylinder_diameter_m * 1e3)});

@@ -1,6 +1,7 @@
 #include "dem/bed_generation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -43,6 +44,20 @@ void stop_particles(DemSystem& system) {
   std::fill(p.spin_rad_per_s.begin(), p.spin_rad_per_s.end(), 0.0);
 }
 
+/// Steps in one period 4 H / c of the lowest elastic mode of a bed of height H, with the
+/// contact wave speed c = d_min sqrt(k_max / m_min) = d_min / recommended_time_step_s(1).
+std::size_t bed_period_steps(const DemSystem& system, const double height_m) {
+  const ParticleStore& p = system.particles();
+  const double min_radius = *std::min_element(p.radius_m.begin(), p.radius_m.end());
+  const double wave_speed = 2.0 * min_radius / system.recommended_time_step_s(1.0);
+  return static_cast<std::size_t>(
+      std::ceil(4.0 * std::max(height_m, 2.0 * min_radius) / wave_speed / system.time_step_s()));
+}
+
+std::size_t periods_to_steps(const double periods, const std::size_t period_steps) {
+  return static_cast<std::size_t>(std::ceil(periods * static_cast<double>(period_steps)));
+}
+
 double bed_top(const DemSystem& system, const double floor_y) {
   double top = floor_y;
   const ParticleStore& p = system.particles();
@@ -50,7 +65,51 @@ double bed_top(const DemSystem& system, const double floor_y) {
   return top;
 }
 
+/// Measures one stage: steps, list builds and wall-clock time between construction and end().
+class StageClock {
+ public:
+  StageClock(const DemSystem& system, const std::size_t layer, const BedStageKind kind)
+      : system_(system),
+        layer_(layer),
+        kind_(kind),
+        builds_(system.n_list_builds()),
+        start_(std::chrono::steady_clock::now()) {}
+  BedStageRecord end(const std::size_t n_steps) const {
+    BedStageRecord record;
+    record.layer = layer_;
+    record.kind = kind_;
+    record.n_particles = system_.particles().size();
+    record.n_steps = n_steps;
+    record.n_list_builds = system_.n_list_builds() - builds_;
+    record.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    record.settling_ratio = system_.settling_ratio();
+    return record;
+  }
+
+ private:
+  const DemSystem& system_;
+  std::size_t layer_;
+  BedStageKind kind_;
+  std::size_t builds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
+
+const char* stage_name(const BedStageKind kind) noexcept {
+  switch (kind) {
+    case BedStageKind::compaction:
+      return "compaction";
+    case BedStageKind::hold:
+      return "hold";
+    case BedStageKind::release:
+      return "release";
+    case BedStageKind::final_settling:
+      return "final settling";
+  }
+  return "?";
+}
 
 double disk_area_between(const double y0_m, const double y1_m, const double centre_y_m,
                          const double radius_m) noexcept {
@@ -134,7 +193,17 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
   platen_material.normal_stiffness_N_per_m2 = body.normal_stiffness_N_per_m2;
   platen_material.shear_stiffness_N_per_m2 = body.shear_stiffness_N_per_m2;
   platen_material.friction = 0.0;  // the temporary platen only pushes down
+  // The generation's damping (local only) and time step; the caller's come back at the end.
+  const DampingParams caller_damping = system.settings().damping;
+  const double caller_time_step_s = system.time_step_s();
+  DampingParams generation_damping;
+  generation_damping.local_damping = params.local_damping;
+  generation_damping.normal_damping_ratio = 0.0;
+  generation_damping.shear_damping_ratio = 0.0;
+  generation_damping.dashpot_tension_cutoff = caller_damping.dashpot_tension_cutoff;
+  system.set_damping(generation_damping);
   std::size_t steps = 0;
+  std::vector<BedStageRecord> stages;
   double target_top = params.floor_y_m;
   std::size_t placed = 0;
   const std::size_t n_layers = params.n_layers;
@@ -181,43 +250,69 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     }
     placed = end;
     // The platen comes down from above the layer to the layer's target top, then holds.
-    const double start_y = zone_bottom + zone_height + 0.5 * max_diameter;
+    // The platen starts just above the highest particle of the new layer.
+    const double start_y = bed_top(system, params.floor_y_m) + 0.05 * max_diameter;
     Wall platen = make_segment_wall({params.x_min_m - max_diameter, start_y},
                                     {params.x_max_m + max_diameter, start_y}, platen_material);
     platen.drive = WallDrive::velocity;
     platen.velocity_m_per_s = {0.0, -params.platen_speed_m_per_s};
     const WallId platen_id = system.add_wall(platen);
-    const double travel_steps = (start_y - target_top) /
-                                (params.platen_speed_m_per_s * system.recommended_time_step_s(0.2));
+    system.set_time_step(system.recommended_time_step_s(params.time_step_safety));
+    const double dt = system.time_step_s();
+    // Full speed down to slow_down_diameters above the target, then a speed falling in
+    // proportion to the distance left, down to platen_final_speed: the layer jams at a
+    // low strain rate and the platen stops without a shock.
+    const double slow_zone = params.slow_down_diameters * max_diameter;
+    const auto platen_speed = [&](const double remaining) {
+      return std::clamp(params.platen_speed_m_per_s * remaining / slow_zone,
+                        params.platen_final_speed_m_per_s, params.platen_speed_m_per_s);
+    };
+    const double travel = std::max(start_y - target_top, 0.0);
     std::size_t layer_steps = 0;
+    StageClock compaction_clock(system, layer, BedStageKind::compaction);
     while (system.wall(platen_id).vertices_m[0].y > target_top &&
            layer_steps < params.max_steps_per_stage) {
       const double remaining = system.wall(platen_id).vertices_m[0].y - target_top;
-      const double step_travel =
-          params.platen_speed_m_per_s *
-          (system.time_step_s() > 0.0 ? system.time_step_s() : system.recommended_time_step_s(0.2));
+      const double speed = platen_speed(remaining);
+      system.wall(platen_id).velocity_m_per_s = {0.0, -speed};
+      // Chunks of up to 100 steps, never past the target.
       const auto chunk =
-          static_cast<std::size_t>(std::clamp(std::floor(remaining / step_travel), 1.0, 100.0));
+          static_cast<std::size_t>(std::clamp(std::floor(remaining / (speed * dt)), 1.0, 100.0));
       system.step(chunk);
       layer_steps += chunk;
+      const double done =
+          travel > 0.0 ? 1.0 - (system.wall(platen_id).vertices_m[0].y - target_top) / travel : 1.0;
       report_progress(progress,
-                      (static_cast<double>(layer) +
-                       0.8 * std::min(1.0, static_cast<double>(layer_steps) / travel_steps)) /
+                      (static_cast<double>(layer) + 0.8 * std::clamp(done, 0.0, 1.0)) /
                           static_cast<double>(n_layers),
                       "bed generation: compacting layer");
     }
+    stages.push_back(compaction_clock.end(layer_steps));
     system.wall(platen_id).drive = WallDrive::fixed;
-    layer_steps += settle(system, params.settled_ratio, params.max_steps_per_stage);
+    system.wall(platen_id).velocity_m_per_s = {};
+    // The hold: until the layer is quasi-static under the platen (hold_settled_ratio), at
+    // most max_hold_periods.  See BedGenerationParams for why the hold is bounded.
+    const StageClock hold_clock(system, layer, BedStageKind::hold);
+    const std::size_t hold_steps =
+        settle(system, params.hold_settled_ratio,
+               periods_to_steps(params.max_hold_periods,
+                                bed_period_steps(system, target_top - params.floor_y_m)));
+    stages.push_back(hold_clock.end(hold_steps));
+    layer_steps += hold_steps;
     // Unload slowly: a platen pulled away at once would let the compacted layer spring up
     // and throw its top particles (gravity takes milliseconds, i.e. 1e4-1e5 steps, to
     // bring them back).  Raise it until nothing touches it, then stop the bed.
     system.wall(platen_id).drive = WallDrive::velocity;
     system.wall(platen_id).velocity_m_per_s = {0.0, params.platen_release_speed_m_per_s};
+    const StageClock release_clock(system, layer, BedStageKind::release);
+    std::size_t release_steps = 0;
     for (std::size_t k = 0; k < params.max_steps_per_stage; k += 10) {
       system.step(10);
-      layer_steps += 10;
+      release_steps += 10;
       if (system.wall(platen_id).n_contacts == 0) break;
     }
+    stages.push_back(release_clock.end(release_steps));
+    layer_steps += release_steps;
     system.remove_wall(platen_id);
     stop_particles(system);
     steps += layer_steps;
@@ -226,14 +321,22 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
   }
   // Under gravity alone the contact forces are small and the ratio falls slowly; the bed
   // is already at rest (stopped after the last layer), so a bounded settle suffices.
+  const StageClock final_clock(system, n_layers, BedStageKind::final_settling);
   const std::size_t final_steps =
-      settle(system, params.settled_ratio, params.max_final_settle_steps);
+      settle(system, params.settled_ratio,
+             periods_to_steps(
+                 params.max_final_settle_periods,
+                 bed_period_steps(system, bed_top(system, params.floor_y_m) - params.floor_y_m)));
+  stages.push_back(final_clock.end(final_steps));
   steps += final_steps;
   report_progress(progress, 1.0, "bed generation: settled");
   BedReport report = measure_bed(system, params.x_min_m, params.x_max_m, params.floor_y_m,
                                  params.n_porosity_bands);
   report.n_steps = steps;
   report.final_settling_ratio = system.settling_ratio();
+  report.stages = std::move(stages);
+  system.set_damping(caller_damping);
+  system.set_time_step(caller_time_step_s);
   return report;
 }
 

@@ -28,14 +28,52 @@ struct BedGenerationParams {
   double x_min_m = 0.0;                   ///< container's inner horizontal extent
   double x_max_m = 10e-3;
   double floor_y_m = 0.0;  ///< container's bottom
-  double platen_speed_m_per_s = 1.0;
+  /// Platen speeds.  The wave speed of the bed's contacts, c = d sqrt(kn_c / m) =
+  /// sqrt(4 kn_c / (pi rho)), is about 250 m/s for 5# NMG at any size amplification; the
+  /// platen moves at 1 % of it, a common quasi-static limit, and within slow_down_diameters
+  /// (largest diameter) of the target at a speed falling in proportion to the distance left,
+  /// down to 0.1 % of c.
+  double platen_speed_m_per_s = 2.5;
+  double platen_final_speed_m_per_s = 0.25;
+  double slow_down_diameters = 2.0;
   double platen_release_speed_m_per_s = 0.1;  ///< unloading speed after each layer
-  double settled_ratio = 2e-3;                ///< settling_ratio() at which a stage is done
-  std::size_t max_steps_per_stage = 400000;
-  std::size_t max_final_settle_steps = 20000;  ///< settling under gravity at the end
+  /// The hold after a layer's compaction ends when settling_ratio() falls below
+  /// hold_settled_ratio, or after max_hold_periods periods T = 4 H / c of the bed's lowest
+  /// elastic mode (H the bed height, c = d_min sqrt(k_max / m_min) the contact wave speed).
+  /// The elastic transient of the platen's push dies out within a few T with local damping
+  /// 0.7; what can go on for 1e5 steps (measured: 2e5-4e5 steps to reach 2e-3 in the small
+  /// coupled case) is the slow creep of the under-compacted, loose by design, layers, which
+  /// the compaction of the next layer overrides.  The final settling under gravity ends at
+  /// settled_ratio, or after max_final_settle_periods T; BedReport says which.
+  double hold_settled_ratio = 1e-2;
+  double max_hold_periods = 5.0;
+  double settled_ratio = 2e-3;
+  double max_final_settle_periods = 10.0;
+  std::size_t max_steps_per_stage = 400000;  ///< bound on a compaction or a release
+  /// The generation's own time step (safety x critical step, DemSystem) and local damping
+  /// (PFC's standard 0.7 for generation); the system's own are restored at the end.
+  double time_step_safety = 0.35;
+  double local_damping = 0.7;
   std::uint64_t seed = 1;
   std::size_t n_porosity_bands = 6;  ///< horizontal bands for the homogeneity report
 };
+
+/// One stage of the generation: a layer's compaction (platen moving down), its hold
+/// (platen fixed until the layer settles), its release (platen raised until free), or the
+/// final settling under gravity.
+enum class BedStageKind { compaction, hold, release, final_settling };
+
+struct BedStageRecord {
+  std::size_t layer = 0;  ///< 0-based; the final settling has n_layers
+  BedStageKind kind = BedStageKind::compaction;
+  std::size_t n_particles = 0;  ///< in the system during the stage
+  std::size_t n_steps = 0;
+  std::size_t n_list_builds = 0;
+  double seconds = 0.0;         ///< wall-clock time of the stage [s]
+  double settling_ratio = 0.0;  ///< DemSystem::settling_ratio() at its end
+};
+
+[[nodiscard]] const char* stage_name(BedStageKind kind) noexcept;
 
 struct BedReport {
   std::size_t n_particles = 0;
@@ -44,7 +82,8 @@ struct BedReport {
   std::vector<double> band_porosity;  ///< from the bottom up
   double porosity_spread = 0.0;       ///< standard deviation of band_porosity
   std::size_t n_steps = 0;
-  double final_settling_ratio = 0.0;  ///< DemSystem::settling_ratio() at the end
+  double final_settling_ratio = 0.0;   ///< DemSystem::settling_ratio() at the end
+  std::vector<BedStageRecord> stages;  ///< in the order run
 };
 
 /// The simulated diameters in number ratio, for n particles, in a seeded random order.

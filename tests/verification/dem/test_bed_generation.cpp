@@ -28,7 +28,6 @@ GeneratedBed generate(const std::uint64_t seed) {
   params.x_max_m = width;
   params.seed = seed;
   params.n_porosity_bands = 4;
-  params.platen_speed_m_per_s = 2.0;
   GeneratedBed bed{generate_bed(system, m, params), {}};
   const ParticleStore& p = system.particles();
   for (std::size_t id = 0; id < p.size(); ++id)
@@ -55,6 +54,50 @@ TEST(BedGeneration, IsHomogeneousOverHeightAndReproducible) {
   // Another seed gives another bed (its size order already differs).
   BedGenerationParams params;
   EXPECT_NE(particle_diameters(params, 400, 42), particle_diameters(params, 400, 43));
+}
+
+// Every layer goes through its compaction, hold and release, in that order, then the bed
+// settles once; the report's step count is the stages' sum.  The platen reaches each
+// layer's target height (a compaction is not cut short by max_steps_per_stage), and the
+// generation leaves the system's damping and time step as it found them.
+TEST(BedGeneration, RunsEveryStageOfEveryLayer) {
+  DemSettings settings;
+  settings.damping.local_damping = 0.2;
+  settings.time_step_s = 1e-7;
+  DemSystem system(settings);
+  const MaterialIndex m = system.add_material(Material{});
+  const double width = 4e-3;
+  system.add_wall(make_segment_wall({0, 0}, {width, 0}, WallMaterial{}));
+  system.add_wall(make_segment_wall({0, 0}, {0, 0.02}, WallMaterial{}));
+  system.add_wall(make_segment_wall({width, 0}, {width, 0.02}, WallMaterial{}));
+  BedGenerationParams params;
+  params.n_particles = 150;
+  params.n_layers = 3;
+  params.x_max_m = width;
+  const BedReport report = generate_bed(system, m, params);
+  ASSERT_EQ(report.stages.size(), 3 * params.n_layers + 1);
+  const BedStageKind order[] = {BedStageKind::compaction, BedStageKind::hold,
+                                BedStageKind::release};
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < report.stages.size(); ++i) {
+    const BedStageRecord& stage = report.stages[i];
+    total += stage.n_steps;
+    EXPECT_GT(stage.n_steps, 0U);
+    if (i + 1 == report.stages.size()) {
+      EXPECT_EQ(stage.kind, BedStageKind::final_settling);
+      EXPECT_EQ(stage.layer, params.n_layers);
+    } else {
+      EXPECT_EQ(stage.kind, order[i % 3]);
+      EXPECT_EQ(stage.layer, i / 3);
+      EXPECT_EQ(stage.n_particles, params.n_particles * (i / 3 + 1) / params.n_layers);
+    }
+    if (stage.kind == BedStageKind::compaction) {
+      EXPECT_LT(stage.n_steps, params.max_steps_per_stage);
+    }
+  }
+  EXPECT_EQ(total, report.n_steps);
+  EXPECT_EQ(system.settings().damping.local_damping, 0.2);
+  EXPECT_EQ(system.time_step_s(), 1e-7);
 }
 
 TEST(BedGeneration, DiameterMixFollowsRatio) {
