@@ -166,10 +166,11 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     record.next_stage_m = spec.coupling.stage_interval_m;
     say(callbacks.log,
         fmt::format("bed: {} particles in the {} section, porosity {:.4f} (spread over height "
-                    "{:.4f}), settled in {} steps, {:.1f} s",
+                    "{:.4f}), {} in {} steps, {:.1f} s",
                     model->dem.particles().size(),
                     model->section == SliceSection::full ? "full" : "half", model->porosity,
-                    model->porosity_spread, model->settling_steps, record.bed_seconds));
+                    model->porosity_spread, model->bed_settled ? "settled" : "NOT settled",
+                    model->settling_steps, record.bed_seconds));
   }
   outcome.n_particles = model->dem.particles().size();
   outcome.n_elements = model->sheet->n_elements();

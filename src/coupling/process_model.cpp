@@ -310,17 +310,45 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
   model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
 
   // Settle: raised gravity first (the particles drop into the lattice's pockets), then the
-  // real gravity, each until the settling ratio is reached or the step budget is spent.
+  // real gravity, each until the bed is at rest on the tools: the settling ratio reached
+  // and the walls carrying the bed's weight (within 2 %).  The lattice's collapse takes far
+  // more steps than the ratio alone suggests (it dips below the target while the bed is
+  // still falling onto the sheet), hence both criteria.
+  double mass_kg_per_m = 0.0;
+  for (const double m : model.dem.particles().mass_kg_per_m) mass_kg_per_m += m;
+  const auto carried_fraction = [&](const double gravity_factor) {
+    double carried = 0.0;
+    for (const dem::Wall& wall : model.dem.walls()) {
+      if (wall.active) carried -= wall.force_N_per_m.y;
+    }
+    return carried / (mass_kg_per_m * bed.gravity_m_per_s2 * gravity_factor);
+  };
   const auto settle = [&](const double gravity_factor, const long max_steps) {
     model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
       model.dem.step(200);
       model.settling_steps += 200;
-      if (done > 1000 && model.dem.settling_ratio() < bed.settle_ratio) break;
+      if (done > 1000 && model.dem.settling_ratio() < bed.settle_ratio &&
+          (bed.gravity_m_per_s2 <= 0.0 || std::abs(carried_fraction(gravity_factor) - 1.0) < 0.02))
+        return true;
     }
+    return false;
   };
-  if (bed.gravity_m_per_s2 > 0.0) settle(bed.settling_gravity_factor, bed.max_settling_steps);
-  settle(1.0, bed.max_settling_steps / 3);
+  if (bed.gravity_m_per_s2 > 0.0 && bed.settling_gravity_factor > 1.0) {
+    settle(bed.settling_gravity_factor, bed.max_settling_steps);
+    // Back to the real gravity gradually: the contacts hold the raised weight, and
+    // dropping it at once releases that elastic energy and throws the bed off the sheet
+    // (it then carries a few per cent of the weight, the rest of the bed in the air).
+    constexpr int n_ramp = 20;
+    constexpr long ramp_steps = 100;
+    for (int k = 1; k < n_ramp; ++k) {
+      const double factor = std::pow(bed.settling_gravity_factor, 1.0 - double(k) / n_ramp);
+      model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * factor});
+      model.dem.step(ramp_steps);
+      model.settling_steps += ramp_steps;
+    }
+  }
+  model.bed_settled = settle(1.0, bed.max_settling_steps);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ struct BedParameters {
   /// Settled: mean unbalanced over mean contact force below this (a bed under its own
   /// weight only; the stroke's first steps load it far more).
   double settle_ratio = 1e-2;
-  long max_settling_steps = 6000;
+  long max_settling_steps = 40000;  ///< per settling phase (raised, then real gravity)
   /// How the chamber is filled: a lattice settled under gravity (fast), or the multi-layer
   /// under-compaction method of Jiang, Konrad and Leroueil (2003) (spec section 2; today
   /// minutes for a few thousand particles, so not yet the default: docs/coupling.md).
@@ -146,6 +146,7 @@ struct ProcessModel {
   double porosity = 0.0;         ///< of the generated bed
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
   long settling_steps = 0;
+  bool bed_settled = true;            ///< the bed generation reached its settling criteria
   fe::FacePolyline face;              ///< scratch: the sheet's face
   fe::FacePolyline face_across_axis;  ///< scratch: the face over the slice's width
 };
