@@ -54,11 +54,11 @@ struct BedParameters {
   /// weight only; the stroke's first steps load it far more).
   double settle_ratio = 1e-2;
   long max_settling_steps = 40000;  ///< per settling phase (raised, then real gravity)
-  /// How the chamber is filled: a lattice settled under gravity (fast), or the multi-layer
-  /// under-compaction method of Jiang, Konrad and Leroueil (2003) (spec section 2; today
-  /// minutes for a few thousand particles, so not yet the default: docs/coupling.md).
+  /// How the chamber is filled: the multi-layer under-compaction method of Jiang, Konrad
+  /// and Leroueil (2003) (spec section 2; about two minutes for the default case on one
+  /// core), or a lattice settled under gravity (quicker, looser; docs/coupling.md).
   enum class Generation { lattice, under_compaction };
-  Generation generation = Generation::lattice;
+  Generation generation = Generation::under_compaction;
   /// The planar section: half (axis to chamber wall, a frictionless symmetry wall on the
   /// axis) or full (chamber wall to chamber wall, twice the particles for the same depth).
   SliceSection section = SliceSection::half;

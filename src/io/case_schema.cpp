@@ -260,9 +260,9 @@ std::vector<KeyDeclaration> declare_all() {
              "bead-chamber wall friction (assumed)"),
       number("bed.sheet_friction", &B::sheet_friction, bed, "0.15", between(0.0, 2.0),
              "bead-sheet friction (assumed)"),
-      choice("bed.generation", &B::generation, bed, {"lattice", "under_compaction"},
-             "how hgmf run fills the chamber: a lattice settled under gravity (fast) or the "
-             "source's multi-layer under-compaction (Jiang et al. 2003; slow at full size)"),
+      choice("bed.generation", &B::generation, bed, {"under_compaction", "lattice"},
+             "how hgmf run fills the chamber: the source's multi-layer under-compaction "
+             "(Jiang et al. 2003) or a lattice settled under gravity (quicker, looser)"),
       number("bed.target_porosity", &B::target_porosity, bed, "0.18", above_below(0.05, 0.6),
              "2D porosity the under-compaction layers aim at (assumed)"),
       integer("bed.layers", &B::n_layers, bed, "6", between(1, 100),
@@ -287,7 +287,7 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("process.punch_speed", &P::press_punch_speed_m_per_s, process, "m/s", "1 mm/s",
                positive(), "the press's punch speed, sets the physical strain rate (assumed)"),
       quantity("process.simulated_punch_speed", &P::simulated_punch_speed_m_per_s, process, "m/s",
-               "2.5 m/s", positive(),
+               "1 m/s", positive(),
                "punch speed in the simulation (faster than the press, bed kept quasi-static)"),
       quantity("process.target_forming_height", &P::target_forming_height_m, process, "m", "45 mm",
                positive(), "stop when the part's lowest point is this deep"),

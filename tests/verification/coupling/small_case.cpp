@@ -5,6 +5,9 @@ namespace hgmf::coupling::test_cases {
 CoupledSpec small_case() {
   CoupledSpec spec;
   spec.bed.height_m = 0.020;
+  // The tests of this case were set up on the lattice bed (seconds less per run); the
+  // under-compaction default is covered by the CLI runs.
+  spec.bed.generation = BedParameters::Generation::lattice;
   for (double& d : spec.bed.diameters_m) d *= 5.0 / 2.5;
   spec.bed.time_step_safety = 0.35;
   spec.sheet.n_elements = 50;

@@ -14,7 +14,9 @@
 // two-seed means then has a standard deviation of sqrt((0.23^2 + 0.38^2) / 2) = 0.31 kN
 // and sqrt((0.13^2 + 0.08^2) / 2) = 0.11 MPa; the tolerances are 3 of those: 0.95 kN
 // (7 % of the force) and 0.32 MPa (32 % of the pressure: the coarse 20 mm bed's pressure
-// on the sheet is noisy).
+// on the sheet is noisy).  Those scatters were measured on the lattice bed before its
+// settling was mended (docs/coupling.md); with the settled bed the two-seed means are
+// 13.21 / 13.03 kN and 1.006 / 0.912 MPa (half / full), inside the same tolerances.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,8 +37,12 @@ namespace {
 
 CoupledSpec cli_small_case(const SliceSection section, const std::uint64_t seed) {
   CoupledSpec spec = test_cases::small_case();
-  spec.process.simulated_punch_speed_m_per_s = 2.5;  // the CLI's small_run: the default speed
+  spec.process.simulated_punch_speed_m_per_s = 2.5;  // the speed the tolerances were measured at
   spec.coupling.stage_interval_m = 0.5e-3;
+  // To 2.75 mm of stroke whatever the height: the figures below need 1 - 2.5 mm of stroke
+  // in every run (with the settled lattice bed the 2 mm height comes sooner).
+  spec.process.limits.target_forming_height_m = 0.05;
+  spec.process.limits.max_stroke_m = 2.75e-3;
   spec.bed.section = section;
   spec.bed.seed = seed;
   return spec;
@@ -95,7 +101,7 @@ TEST(HalfVsFull, FullSectionHasTwiceTheParticlesAndRuns) {
   const RunOutcome& half = run(SliceSection::half, 1);
   const RunOutcome& full = run(SliceSection::full, 1);
   EXPECT_EQ(full.status, RunStatus::finished);
-  EXPECT_EQ(full.record.stop_reason, "forming_height");
+  EXPECT_EQ(full.record.stop_reason, "max_stroke");
   // The same lattice over twice the width: twice the particles, to within a row's worth.
   EXPECT_NEAR(static_cast<double>(full.n_particles), 2.0 * static_cast<double>(half.n_particles),
               0.02 * static_cast<double>(half.n_particles));
