@@ -89,6 +89,10 @@ double FormingLimitCurve::flc_ratio(const double major_strain,
   // A NaN strain stays NaN (a broken element must not read as "far from necking").
   if (std::isnan(major_strain) || std::isnan(minor_strain)) return major_strain + minor_strain;
   if (!(major_strain > 0.0)) return 0.0;
+  // A thickening element (eps1 + eps2 < 0: path ratio below -1, the flange's drawing) does
+  // not neck: localized necking needs thinning (Hill 1952; M-K's groove thins), and the
+  // FLD's region below the line eps2 = -eps1 is the wrinkling side.  The FLC does not apply.
+  if (major_strain + minor_strain < 0.0) return 0.0;
   return major_strain / major_limit_at_path_ratio(minor_strain / major_strain);
 }
 

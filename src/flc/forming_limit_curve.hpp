@@ -38,7 +38,8 @@ class FormingLimitCurve {
   /// from the origin meets the curve.
   [[nodiscard]] double major_limit_at_path_ratio(double path_ratio) const noexcept;
   /// major / (FLC major at the same path ratio minor/major): 1 on the curve, 0 for
-  /// major <= 0 (no stretching), NaN if a strain is NaN.
+  /// major <= 0 (no stretching) and for a thickening path (major + minor < 0: no necking),
+  /// NaN if a strain is NaN.
   [[nodiscard]] double flc_ratio(double major_strain, double minor_strain) const noexcept;
 
  private:

@@ -53,6 +53,10 @@ TEST(FormingLimitCurve, FlcRatioIsOneOnTheCurve) {
   EXPECT_NEAR(flc.flc_ratio(0.1, 0.0), 0.5, 1e-14);
   EXPECT_EQ(flc.flc_ratio(-0.01, -0.02), 0.0);
   EXPECT_EQ(flc.flc_ratio(0.0, 0.0), 0.0);
+  // A thickening path (major + minor < 0, path ratio below -1) cannot neck: ratio 0, however
+  // large the strain; just on the thinning side the curve's left end holds.
+  EXPECT_EQ(flc.flc_ratio(0.5, -0.6), 0.0);
+  EXPECT_GT(flc.flc_ratio(0.5, -0.45), 1.0);
 }
 
 TEST(FormingLimitCurve, FlcRatioOfANanStrainIsNan) {
