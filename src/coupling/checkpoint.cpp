@@ -313,18 +313,12 @@ std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const Check
   model->sheet->restore(data.sheet);
   model->sheet->face_polyline(+1, model->face);
   // Same positions, same walls: the rebuild gives the lists the run had when it
-  // checkpointed; their springs come back from the checkpoint.  DemSystem has no setter for
-  // the springs (they are the lists' own history), so they are written through the lists
-  // it exposes; the topology is checked first.
-  model->dem.rebuild_lists();
-  auto& pairs = const_cast<dem::PairList&>(model->dem.pair_contacts());
-  auto& wall_contacts = const_cast<dem::WallContactList&>(model->dem.wall_contacts());
-  if (pairs.shear_N_per_m.size() != data.pair_springs_N_per_m.size() ||
-      wall_contacts.shear_N_per_m.size() != data.wall_springs_N_per_m.size()) {
+  // checkpointed (it rebuilds them at every record point); their springs come back.
+  try {
+    model->dem.rebuild_lists_with_springs(data.pair_springs_N_per_m, data.wall_springs_N_per_m);
+  } catch (const InputError&) {
     throw InputError("the checkpoint's contact lists do not match the rebuilt bed");
   }
-  pairs.shear_N_per_m = data.pair_springs_N_per_m;
-  wall_contacts.shear_N_per_m = data.wall_springs_N_per_m;
   return model;
 }
 

@@ -155,6 +155,20 @@ void DemSystem::rebuild_lists() {
   ++n_list_builds_;
 }
 
+void DemSystem::rebuild_lists_with_springs(const std::span<const double> pair_springs_N_per_m,
+                                           const std::span<const Vec2> wall_springs_N_per_m) {
+  rebuild_lists();
+  if (pairs_.shear_N_per_m.size() != pair_springs_N_per_m.size() ||
+      wall_contacts_.shear_N_per_m.size() != wall_springs_N_per_m.size()) {
+    throw InputError(
+        "the saved contact springs do not match the neighbour lists rebuilt from the saved "
+        "positions (another state)");
+  }
+  std::copy(pair_springs_N_per_m.begin(), pair_springs_N_per_m.end(), pairs_.shear_N_per_m.begin());
+  std::copy(wall_springs_N_per_m.begin(), wall_springs_N_per_m.end(),
+            wall_contacts_.shear_N_per_m.begin());
+}
+
 double DemSystem::wall_displacement_since_build_m() const {
   double largest2 = 0.0;
   for (std::size_t w = 0; w < walls_.size(); ++w) {

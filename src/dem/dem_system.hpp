@@ -109,6 +109,14 @@ class DemSystem {
   /// Rebuilds the neighbour lists now (also reorders the particles if so set).
   void rebuild_lists();
 
+  /// Rebuilds the lists from the current positions and gives their entries the shear springs
+  /// (contact history) of a saved state, in list order: what a checkpoint of this system
+  /// saved right after its own rebuild at the same positions and walls
+  /// (pair_contacts().shear_N_per_m, wall_contacts().shear_N_per_m).  Throws InputError if
+  /// the rebuilt lists do not have the saved sizes (another state).
+  void rebuild_lists_with_springs(std::span<const double> pair_springs_N_per_m,
+                                  std::span<const Vec2> wall_springs_N_per_m);
+
  private:
   void prepare_first_step();
   [[nodiscard]] double wall_displacement_since_build_m() const;

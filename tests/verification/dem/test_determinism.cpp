@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "core/errors.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/random.hpp"
 
@@ -74,6 +75,49 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
     EXPECT_EQ(one.velocity[k], two.velocity[k]) << "particle " << k;
     EXPECT_EQ(one.spin[k], two.spin[k]) << "particle " << k;
   }
+}
+
+}  // namespace
+}  // namespace hgmf::dem
+
+namespace hgmf::dem {
+namespace {
+
+// A saved contact history restores: a copy of the poured bed whose springs were wiped
+// (as a system rebuilt from saved positions has them) continues bit for bit like the
+// original once the saved springs are given back; other springs are refused.
+TEST(Determinism, RestoredSpringsContinueBitForBit) {
+  DemSystem original = poured_bed();
+  original.rebuild_lists();  // the checkpoint moment: lists rebuilt at the saved positions
+  const std::vector<double> pair_springs = original.pair_contacts().shear_N_per_m;
+  const std::vector<Vec2> wall_springs = original.wall_contacts().shear_N_per_m;
+  std::size_t loaded = 0;
+  for (const double s : pair_springs) loaded += s != 0.0;
+  ASSERT_GT(loaded, 50U);  // a history worth restoring
+
+  DemSystem restored = original;
+  restored.rebuild_lists_with_springs(std::vector<double>(pair_springs.size(), 0.0),
+                                      std::vector<Vec2>(wall_springs.size()));
+  DemSystem wiped = restored;  // the same state without its history: must differ later
+  restored.rebuild_lists_with_springs(pair_springs, wall_springs);
+
+  original.step(300);
+  restored.step(300);
+  wiped.step(300);
+  bool wiped_differs = false;
+  for (std::size_t id = 0; id < original.particles().size(); ++id) {
+    const std::size_t a = original.particles().index_of_id[id];
+    const std::size_t b = restored.particles().index_of_id[id];
+    const std::size_t c = wiped.particles().index_of_id[id];
+    EXPECT_EQ(original.particles().position_m[a], restored.particles().position_m[b]) << id;
+    EXPECT_EQ(original.particles().velocity_m_per_s[a], restored.particles().velocity_m_per_s[b])
+        << id;
+    wiped_differs |=
+        !(original.particles().velocity_m_per_s[a] == wiped.particles().velocity_m_per_s[c]);
+  }
+  EXPECT_TRUE(wiped_differs);
+  EXPECT_THROW(restored.rebuild_lists_with_springs(std::vector<double>(3, 0.0), wall_springs),
+               InputError);
 }
 
 }  // namespace
