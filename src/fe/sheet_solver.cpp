@@ -21,10 +21,6 @@ std::size_t index(const int i) noexcept { return static_cast<std::size_t>(i); }
 /// Von Mises equivalent of an in-plane strain increment with plastic incompressibility
 /// (d_e33 = -d_e11 - d_e22): sqrt(2/3 d_e:d_e) = (2/sqrt 3) sqrt(d_e11^2 + d_e22^2 +
 /// d_e11 d_e22).  Used only for the strain rate that the flow law sees.
-double equivalent_strain_increment(const double e11, const double e22) noexcept {
-  return 1.1547005383792515 * std::sqrt(e11 * e11 + e22 * e22 + e11 * e22);
-}
-
 void require(const bool condition, const char* key, const std::string& message) {
   if (!condition) throw InputError({}, 0, key, message);
 }
@@ -456,6 +452,10 @@ void SheetSolver::update_elements(const double dt_s) {
   const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_->poisson_ratio));
   const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
   const double rate_factor = 1.0 / (dt_s * time_scale_);
+  // The rate of eq. 1 is the equivalent strain rate in Hill-48's own measure (the norm
+  // work-conjugate to its equivalent stress, hill48.hpp), of the point's total in-plane
+  // increment: at r = 1 the von Mises one, at the sheet's r = 0.72 up to 8 % apart.
+  const double r_value = material_->r_value(temperature_C);
   const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
@@ -487,7 +487,7 @@ void SheetSolver::update_elements(const double dt_s) {
       // The physical strain rate (spec section 5): simulated rate over the time scale.
       const double strain_rate_per_s =
           fixed_rate ? fixed_strain_rate_per_s_
-                     : equivalent_strain_increment(strain.e11, strain.e22) * rate_factor;
+                     : material::hill48_equivalent_strain(strain, r_value) * rate_factor;
       // The point's bucket of the last step is the likely one: check its bounds before
       // taking the logarithm (a cache only; the bucket found is the same either way).
       int& bucket = point_rate_bucket_[first + k];
