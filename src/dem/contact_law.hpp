@@ -2,7 +2,7 @@
 // Contact laws as pure functions of value structs (style R1).  One law serves every
 // contact kind: particle-particle and particle-wall differ only in how the kinematics are
 // measured (style R3).  The law is chosen once, outside the contact loop (ContactModel
-// below, resolved with std::visit around the whole loop; style R4).
+// below, resolved around the whole loop; style R4).
 //
 // Sign convention: the normal n points from body i towards body j (or the wall).  The
 // relative velocity is that of i's contact point with respect to j's.  All forces are 2D,

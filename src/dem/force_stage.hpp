@@ -1,7 +1,7 @@
 #pragma once
 // Stages 3 to 5: narrow phase and contact law over the Verlet lists, force accumulation
-// and integration.  The contact model is resolved once per call (std::visit), so each law
-// runs its own loop (style R4).
+// and integration.  The contact model (and whether the parameters are one material's) is
+// resolved once per call, so each law runs its own loop (style R4).
 //
 // Two passes over the pair list per step.  Pass 1 evaluates every entry (contact pair)
 // from the state at the start of the step and stores in the entry its new shear spring,

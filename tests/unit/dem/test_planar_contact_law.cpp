@@ -46,6 +46,10 @@ Vec2 planar_force(const PlanarContactResult<double>& r, const Vec2 normal) {
   return r.shear_total_N_per_m * perp(normal) - r.normal_N_per_m * normal;
 }
 
+// The two forms are the same formulas in another order of operations (the tangential part
+// as a component instead of a vector, the cap as a clamp instead of a rescaling), so they
+// differ by a few roundings of the force: 1e-12 of its magnitude (plus 1 N/m) is about 1e4
+// machine epsilons, far below any physical difference and far above the rounding.
 void expect_close(const Vec2 a, const Vec2 b, const double scale) {
   EXPECT_NEAR(a.x, b.x, 1e-12 * scale);
   EXPECT_NEAR(a.y, b.y, 1e-12 * scale);
