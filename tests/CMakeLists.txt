@@ -5,6 +5,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every tier links hgmf_test_support (tests/support/CMakeLists.txt): the modules' structs
+# at the default case.
+
 function(hgmf_add_test_tier tier module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/${module}/*.cpp)
   if(NOT sources OR NOT TARGET hgmf_${module})
@@ -12,7 +15,8 @@ function(hgmf_add_test_tier tier module)
   endif()
   set(exe ${tier}_${module})
   add_executable(${exe} ${sources})
-  target_link_libraries(${exe} PRIVATE hgmf_${module} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE hgmf_${module} hgmf_test_support GTest::gtest
+                                       GTest::gtest_main)
   target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hgmf_set_warnings(${exe})
   # Tests are named "<module>.<Suite>.<Test>" (select a module with ctest -R '^dem\.') and

@@ -36,6 +36,7 @@ constexpr double damping_ratio = 0.2;
 constexpr double time_step = 1.6e-7;
 constexpr double skin = 5e-5;  // [m], 0.16 of the mean diameter; LAMMPS gets the same
 constexpr double top_speed = 0.01;
+constexpr double gravity = 9.81;  // [m/s^2], as in bench/lammps/in.bench
 
 double peak_rss_kB() {
   rusage usage{};
@@ -72,8 +73,10 @@ struct BenchSystem {
 
 BenchSystem make_system(const bench::ReferenceBed& bed, const bench::ReferenceBedParams& params,
                         const double particle_friction, const DampingParams& damping) {
+  // The bench's own parameters, the same as LAMMPS's input (not the case's).
   DemSettings settings;
   settings.damping = damping;
+  settings.gravity_m_per_s2 = {0.0, -gravity};
   settings.time_step_s = time_step;
   settings.neighbour_skin_m = skin;
   BenchSystem bench_system{DemSystem(settings), 0};

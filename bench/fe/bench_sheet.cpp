@@ -15,6 +15,8 @@
 
 #include "fe/conical_tooling.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
+#include "support/material_defaults.hpp"
 
 namespace {
 
@@ -35,15 +37,15 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--steps") == 0) n_steps = std::atol(argv[i + 1]);
     if (std::strcmp(argv[i], "--threads") == 0) n_threads = std::atoi(argv[i + 1]);
   }
-  const hgmf::fe::ConicalToolingParameters tooling;
+  const hgmf::fe::ConicalToolingParameters tooling = hgmf::testing::tooling();
   const int n_elements = 250;
-  hgmf::fe::SheetSolverSettings settings;
+  hgmf::fe::SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.time_scale = 1e4;  // the flow law sees press-like strain rates
   settings.damping_per_s = 2e4;
   settings.n_threads = n_threads;
   SheetSolver solver(hgmf::fe::flat_sheet_mesh(0.5 * tooling.blank_diameter_m, n_elements,
                                                0.5 * tooling.sheet_thickness_m),
-                     hgmf::material::SheetMaterial{}, settings);
+                     hgmf::testing::sheet_material(), settings);
   solver.add_tool({hgmf::fe::die_profile(tooling), tooling.friction_coefficient});
   solver.add_tool({hgmf::fe::holder_profile(tooling), tooling.friction_coefficient});
   std::vector<double> pressures(static_cast<std::size_t>(n_elements), 0.0);

@@ -5,12 +5,14 @@
 
 #include "flc/fld.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "support/flc_defaults.hpp"
+#include "support/material_defaults.hpp"
 
 namespace {
 
 void BM_FldThreeTemperatures(benchmark::State& bench) {
-  const hgmf::material::SheetMaterial material;
-  const hgmf::flc::MkOptions options;
+  const hgmf::material::SheetMaterial material = hgmf::testing::sheet_material();
+  const hgmf::flc::MkOptions options = hgmf::testing::mk_options();
   for (auto _ : bench) {
     auto curves = hgmf::flc::compute_fld(material, {200.0, 250.0, 300.0}, options);
     benchmark::DoNotOptimize(curves);
@@ -18,8 +20,8 @@ void BM_FldThreeTemperatures(benchmark::State& bench) {
 }
 
 void BM_MkPlaneStrainRun(benchmark::State& bench) {
-  const hgmf::material::SheetMaterial material;
-  const hgmf::flc::MkOptions options;
+  const hgmf::material::SheetMaterial material = hgmf::testing::sheet_material();
+  const hgmf::flc::MkOptions options = hgmf::testing::mk_options();
   for (auto _ : bench) {
     auto point = hgmf::flc::marciniak_kuczynski_point(material, 250.0, 0.0, 0.0, options);
     benchmark::DoNotOptimize(point);

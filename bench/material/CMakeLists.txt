@@ -1,3 +1,3 @@
 add_executable(bench_hill48 bench_hill48.cpp)
-target_link_libraries(bench_hill48 PRIVATE hgmf_material benchmark::benchmark)
+target_link_libraries(bench_hill48 PRIVATE hgmf_material hgmf_test_support benchmark::benchmark)
 hgmf_set_warnings(bench_hill48)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "material/hill48.hpp"
+#include "support/material_defaults.hpp"
 
 namespace {
 
@@ -34,13 +35,15 @@ void run(benchmark::State& bench, const SheetMaterial& material, const StrainInc
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Hill48Elastic(benchmark::State& bench) { run(bench, SheetMaterial{}, {-1e-5, -1e-5, 0}); }
+void BM_Hill48Elastic(benchmark::State& bench) {
+  run(bench, hgmf::testing::sheet_material(), {-1e-5, -1e-5, 0});
+}
 void BM_Hill48PlasticPowerLaw(benchmark::State& bench) {
-  run(bench, SheetMaterial{}, {2e-4, -1e-4, 5e-5});
+  run(bench, hgmf::testing::sheet_material(), {2e-4, -1e-4, 5e-5});
 }
 void BM_Hill48PlasticTable(benchmark::State& bench) {
-  SheetMaterial material;
-  const FlowCurve law = FlowCurve::power_law({});
+  SheetMaterial material = hgmf::testing::sheet_material();
+  const FlowCurve law = FlowCurve::power_law(hgmf::testing::power_flow_law());
   std::vector<FlowTablePoint> points;
   for (const double t : {200.0, 250.0, 300.0}) {
     for (const double rate : {1e-3, 1e-1}) {
@@ -55,7 +58,7 @@ void BM_Hill48PlasticTable(benchmark::State& bench) {
 }
 
 void BM_Hill48PlasticPowerLawSharedSlice(benchmark::State& bench) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const auto slice = material.flow_at(kRate, kT);
   const MaterialPointState state = on_yield_surface(material);
   for (auto _ : bench) {

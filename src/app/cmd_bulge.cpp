@@ -12,36 +12,14 @@
 #include "io/atomic_file.hpp"
 #include "io/case_writer.hpp"
 #include "io/csv.hpp"
-#include "io/sheet_from_case.hpp"
-#include "io/tooling_from_case.hpp"
 
 namespace hgmf::app {
 namespace {
 
-fe::BulgeParameters bulge_parameters(const io::CaseSpec& spec) {
-  fe::BulgeParameters parameters;
-  parameters.setup = spec.bulge.setup == "tooling" ? fe::BulgeSetup::conical_tooling
-                                                   : fe::BulgeSetup::clamped_circle;
-  parameters.clamp_radius_m = 0.5 * spec.bulge.clamp_diameter_m;
-  parameters.tooling = io::make_tooling(spec);
-  parameters.sheet_thickness_m = spec.sheet.thickness_m;
-  parameters.temperature_C = spec.process.temperature_C;
-  parameters.material = io::make_sheet_material(spec);
-  parameters.element_size_m = spec.bulge.element_size_m;
-  parameters.n_thickness_points = static_cast<int>(spec.sheet.n_thickness_points);
-  parameters.max_pressure_Pa = spec.bulge.max_pressure_Pa;
-  parameters.pressure_rate_Pa_per_s = spec.bulge.pressure_rate_Pa_per_s;
-  parameters.ramp_periods = spec.bulge.ramp_periods;
-  parameters.max_pole_height_m = spec.bulge.max_pole_height_m;
-  parameters.min_pole_thickness_ratio = spec.bulge.min_pole_thickness_ratio;
-  parameters.n_output_points = static_cast<int>(spec.bulge.n_output_points);
-  return parameters;
-}
-
 int run_bulge_command(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  const fe::BulgeParameters parameters = bulge_parameters(loaded.spec);
+  const fe::BulgeParameters& parameters = loaded.resolved.bulge;
   const auto out = prepare_output_folder(options);
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
 

@@ -1,13 +1,36 @@
 // `hgmf check [CASE]`: validate a case and print it resolved, every key in SI.
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "app/command.hpp"
+#include "dem/dem_system.hpp"
 #include "io/case_writer.hpp"
 
 namespace hgmf::app {
+namespace {
+
+/// The beds the commands would make, as TOML comments: their particle counts and memory.
+std::string bed_estimates(const io::LoadedCase& loaded) {
+  const io::ResolvedCase& resolved = loaded.resolved;
+  const auto memory = [](const double n_particles) {
+    return n_particles * dem::estimated_bytes_per_particle() * 1e-6;
+  };
+  const double run_particles = static_cast<double>(resolved.bed_estimate.n_particles);
+  const double compression = static_cast<double>(resolved.compression.box.bed.n_particles);
+  const double pressure = static_cast<double>(resolved.pressure_test.box.bed.n_particles);
+  return fmt::format(
+      "# bed of hgmf run: about {:.0f} particles in the {} section, about {:.0f} MB of memory "
+      "(bed.max_particles = {})\n"
+      "# beds of hgmf compress / calibrate: {:.0f} particles, about {:.0f} MB; pressure-test: "
+      "{:.0f} particles, about {:.0f} MB\n",
+      run_particles, loaded.spec.bed.slice, resolved.bed_estimate.memory_bytes * 1e-6,
+      loaded.spec.bed.max_particles, compression, memory(compression), pressure, memory(pressure));
+}
+
+}  // namespace
 
 Command register_check(CLI::App& parent) {
   auto options = std::make_shared<CommonOptions>();
@@ -15,8 +38,10 @@ Command register_check(CLI::App& parent) {
       "check", "validate a case file and print it fully resolved, defaults filled in, SI units");
   add_common_options(*command, *options, false);
   return {command, [options]() {
+            // load_case resolves the case: every check of every command has passed here.
             const io::LoadedCase loaded = load_case(*options);
-            fmt::print("# case: {}\n{}", loaded.label, io::resolved_case_toml(loaded.spec));
+            fmt::print("# case: {}\n{}{}", loaded.label, bed_estimates(loaded),
+                       io::resolved_case_toml(loaded.spec));
             return 0;
           }};
 }

@@ -27,8 +27,8 @@ void print_bed(const dem::BedReport& bed) {
 int run_compress(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  dem::ConfinedCompressionParams params = io::make_compression_params(loaded.spec);
-  params.box.n_threads = options.threads;
+  dem::ConfinedCompressionParams params = loaded.resolved.compression;
+  params.box.dem.n_threads = options.threads;
   const auto out = prepare_output_folder(options);
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "compress");
@@ -58,8 +58,8 @@ struct CalibrateOptions {
 int run_calibrate(const CalibrateOptions& options) {
   apply_threads(options.common);
   const io::LoadedCase loaded = load_case(options.common);
-  dem::CalibrationParams params = io::make_calibration_params(loaded.spec);
-  params.compression.box.n_threads = options.common.threads;
+  dem::CalibrationParams params = loaded.resolved.calibration;
+  params.compression.box.dem.n_threads = options.common.threads;
   const io::CsvColumns measured_table =
       io::read_csv_table(options.measured_file, {"axial_strain", "axial_stress_MPa"});
   std::vector<dem::MeasuredPoint> measured(measured_table.n_rows);

@@ -68,15 +68,13 @@ int run_fld(const FldOptions& options) {
   std::vector<double> temperatures_C;
   for (const auto& text : options.temperatures) temperatures_C.push_back(parse_temperature(text));
   if (temperatures_C.empty()) temperatures_C.push_back(loaded.spec.process.temperature_C);
-  const material::SheetMaterial material = io::make_sheet_material(loaded.spec);
-  for (const double temperature : temperatures_C)
-    material::check_at_temperature(material, temperature);
+  const material::SheetMaterial material = io::make_sheet_material(loaded, temperatures_C);
 
   std::vector<flc::FldCurve> curves;
   if (loaded.spec.flc.method == "table") {
-    curves = flc::fld_curves_from_table(flc::read_flc_table_csv(loaded.spec.flc.table_file));
+    curves = flc::fld_curves_from_table(*loaded.resolved.flc_table);
   } else {
-    curves = flc::compute_fld(material, temperatures_C, io::make_mk_options(loaded.spec), true);
+    curves = flc::compute_fld(material, temperatures_C, loaded.resolved.mk_options, true);
   }
   const auto out = prepare_output_folder(options.common);
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));

@@ -36,8 +36,8 @@ void print_bed_stages(const dem::BedReport& bed) {
 int run_pressure_test(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  dem::PressureTransferParams params = io::make_pressure_test_params(loaded.spec);
-  params.box.n_threads = options.threads;
+  dem::PressureTransferParams params = loaded.resolved.pressure_test;
+  params.box.dem.n_threads = options.threads;
   const auto out = prepare_output_folder(options);
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "pressure-test");

@@ -45,9 +45,9 @@ int run_run(const CommonOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  const coupling::CoupledSpec spec = io::make_coupled_spec(loaded.spec, options.threads);
-  const material::SheetMaterial material = io::make_sheet_material(loaded.spec);
-  material::check_at_temperature(material, spec.process.temperature_C);
+  coupling::CoupledSpec spec = loaded.resolved.coupled;
+  spec.n_threads = options.threads;
+  const material::SheetMaterial& material = spec.sheet.material;
   const auto out = prepare_output_folder(options);
   const auto checkpoint_file = out / "checkpoint.bin";
   std::optional<std::string> checkpoint;
@@ -64,7 +64,7 @@ int run_run(const CommonOptions& options) {
   io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
 
   const flc::FormingLimitCurve flc =
-      io::make_forming_limit_curves(loaded.spec, material, {spec.process.temperature_C})
+      io::make_forming_limit_curves(loaded, material, {spec.process.temperature_C})
           .at_temperature(spec.process.temperature_C);
 
   stop_requested = 0;

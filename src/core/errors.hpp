@@ -3,6 +3,8 @@
 // RunError is a run that failed (diverged, non-finite values: exit status 1).
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace hgmf {
 
@@ -23,6 +25,25 @@ class InputError : public std::runtime_error {
   int line_;
   std::string key_;
   std::string detail_;
+};
+
+/// A module's parameter struct holds a value the module cannot use.  `Field` is the module's
+/// enum of its struct's fields: the modules know no case keys, so they say which field is
+/// wrong (the one at fault first, then those it was checked against) and io maps the fields
+/// to the user's keys, file and line (io/parameter_keys.hpp).  The message describes the
+/// values, never a key.  An InputError, so that one io did not map still exits with 2.
+template <class Field>
+class ParameterError : public InputError {
+ public:
+  ParameterError(std::vector<Field> fields, std::string message)
+      : InputError(std::move(message)), fields_(std::move(fields)) {}
+  ParameterError(const Field field, std::string message)
+      : ParameterError(std::vector<Field>{field}, std::move(message)) {}
+
+  [[nodiscard]] const std::vector<Field>& fields() const noexcept { return fields_; }
+
+ private:
+  std::vector<Field> fields_;
 };
 
 /// A run that failed on the way: the message says when and where.

@@ -201,7 +201,7 @@ std::uint64_t spec_fingerprint(const CoupledSpec& spec) {
   const auto& t = spec.tooling;
   for (const double value : {t.die_opening_diameter_m,
                              t.die_fillet_radius_m,
-                             t.cone_half_angle_deg,
+                             t.cone_half_angle_rad,
                              t.cone_depth_m,
                              t.holder_gap_m,
                              t.holder_inner_radius_m,
@@ -212,7 +212,7 @@ std::uint64_t spec_fingerprint(const CoupledSpec& spec) {
                              spec.bed.height_m,
                              spec.bed.particle.normal_stiffness_N_per_m2,
                              spec.bed.particle.friction,
-                             static_cast<double>(spec.bed.seed),
+                             static_cast<double>(spec.bed.bed_generation.seed),
                              static_cast<double>(spec.sheet.n_elements),
                              spec.process.temperature_C,
                              spec.process.simulated_punch_speed_m_per_s,
@@ -223,7 +223,7 @@ std::uint64_t spec_fingerprint(const CoupledSpec& spec) {
                              spec.bed.section == SliceSection::full ? 1.0 : 0.0}) {
     mix(hash, value);
   }
-  for (const double d : spec.bed.diameters_m) mix(hash, d);
+  for (const double d : spec.bed.diameters_m()) mix(hash, d);
   return hash;
 }
 

@@ -28,11 +28,13 @@ void say(const std::function<void(std::string_view)>& sink, const std::string& l
 }
 
 double mean_diameter_m(const BedParameters& bed) {
+  const std::vector<double> diameters = bed.diameters_m();
+  const std::vector<double>& ratio = bed.bed_generation.number_ratio;
   double weighted = 0.0;
   double total = 0.0;
-  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
-    weighted += bed.diameters_m[k] * bed.number_ratio[k];
-    total += bed.number_ratio[k];
+  for (std::size_t k = 0; k < diameters.size(); ++k) {
+    weighted += diameters[k] * ratio[k];
+    total += ratio[k];
   }
   return weighted / total;
 }
@@ -144,7 +146,6 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                        const RunCallbacks& callbacks,
                        const std::optional<std::string>& checkpoint) {
   const Clock::time_point run_start = Clock::now();
-  validate(spec);
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   std::unique_ptr<ProcessModel> model;
@@ -223,7 +224,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     row.stroke_m = record.stroke_m;
     row.forming_height_m = forming_height_m(*model->sheet);
     row.balance = forces.mean();
-    row.balance.bed_weight_N = bed_weight_N(*model, spec.bed.gravity_m_per_s2);
+    row.balance.bed_weight_N = bed_weight_N(*model, spec.bed.gravity_m_per_s2());
     row.punch_force_N = row.balance.punch_N;
     const fe::SheetState& state = model->sheet->state();
     row.flange_diameter_ratio = 2.0 * state.r_m.back() / flange_denominator;

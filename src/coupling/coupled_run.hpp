@@ -147,8 +147,9 @@ struct RunOutcome {
   double mass_scaling = 1.0;  ///< sheet mass with scaling over its physical mass
 };
 
-/// Runs (or, with `checkpoint`, resumes) the coupled simulation.  Throws hgmf::InputError
-/// for a bad spec or a checkpoint of another case, hgmf::RunError when the model diverges.
+/// Runs (or, with `checkpoint`, resumes) the coupled simulation of a validated spec
+/// (validate(), which io's make_coupled_spec calls).  Throws hgmf::InputError for a
+/// checkpoint of another case, hgmf::RunError when the model diverges.
 [[nodiscard]] RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& flc,
                                      const RunCallbacks& callbacks,
                                      const std::optional<std::string>& checkpoint = std::nullopt);

@@ -25,7 +25,7 @@ ZoneGeometry zone_geometry(const fe::ConicalToolingParameters& tooling) {
   ZoneGeometry geometry;
   geometry.face_start_radius_m = die.flat_face_start_radius_m;
   geometry.fillet_cone_tangent_point_m = die.fillet_cone_tangent_point_m;
-  geometry.cone_half_angle_rad = tooling.cone_half_angle_deg * std::acos(-1.0) / 180.0;
+  geometry.cone_half_angle_rad = tooling.cone_half_angle_rad;
   geometry.contact_distance_m = tooling.sheet_thickness_m;
   geometry.flat_slope_rad = 10.0 * std::acos(-1.0) / 180.0;
   return geometry;

@@ -18,10 +18,6 @@ namespace hgmf::coupling {
 
 namespace {
 
-void require(const bool ok, const std::string& key, const std::string& message) {
-  if (!ok) throw InputError({}, 0, key, message);
-}
-
 double largest(const std::vector<double>& values) {
   return *std::max_element(values.begin(), values.end());
 }
@@ -65,23 +61,15 @@ std::vector<Vec2> chamber_polyline(const CoupledSpec& spec, const SliceGeometry&
   return vertices;
 }
 
+/// The walls' stiffness with another friction (the sheet, the punch, the symmetry wall).
 dem::WallMaterial wall_material(const BedParameters& bed, const double friction) {
-  dem::WallMaterial material;
-  material.normal_stiffness_N_per_m2 = bed.wall_normal_stiffness_N_per_m2;
-  material.shear_stiffness_N_per_m2 = bed.wall_shear_stiffness_N_per_m2;
+  dem::WallMaterial material = bed.chamber_wall;
   material.friction = friction;
-  material.youngs_modulus_Pa = bed.particle.youngs_modulus_Pa;
-  material.poisson_ratio = bed.particle.poisson_ratio;
   return material;
 }
 
 std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
-  validate(spec);
-  dem::DemSettings settings;
-  settings.contact_model = spec.bed.contact_model;
-  settings.damping = spec.bed.damping;
-  settings.gravity_m_per_s2 = {0.0, -spec.bed.gravity_m_per_s2};
-  settings.time_step_safety = spec.bed.time_step_safety;
+  dem::DemSettings settings = spec.bed.dem;
   settings.n_threads = spec.n_threads;
   auto model = std::make_unique<ProcessModel>();
   model->dem = dem::DemSystem(settings);
@@ -97,8 +85,7 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
         {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
   }
   std::vector<Vec2> chamber = chamber_polyline(spec, slice);
-  const dem::WallMaterial chamber_material =
-      wall_material(spec.bed, spec.bed.chamber_wall_friction);
+  const dem::WallMaterial& chamber_material = spec.bed.chamber_wall;
   model->chamber_walls.push_back(
       model->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
   if (model->section == SliceSection::full) {
@@ -132,12 +119,7 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
   const fe::SheetMesh mesh =
       fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
                           0.5 * spec.tooling.sheet_thickness_m);
-  fe::SheetSolverSettings fe_settings;
-  fe_settings.initial_thickness_m = spec.tooling.sheet_thickness_m;
-  fe_settings.temperature_C = spec.process.temperature_C;
-  fe_settings.n_thickness_points = spec.sheet.n_thickness_points;
-  fe_settings.time_scale =
-      spec.process.simulated_punch_speed_m_per_s / spec.process.press_punch_speed_m_per_s;
+  fe::SheetSolverSettings fe_settings = spec.sheet.solver;
   // stable_time_step_s = safety x critical; 2 % margin over the DEM step.
   fe_settings.mass_scaling_target_step_s =
       1.02 * model.dem.time_step_s() / fe_settings.stable_step_safety;
@@ -204,49 +186,130 @@ void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
 
 }  // namespace
 
-std::vector<double> source_diameters_m() {
-  constexpr double amplification = 2.5;
-  std::vector<double> diameters(3);
-  diameters[0] = 0.117e-3 * amplification;
-  diameters[1] = 0.125e-3 * amplification;
-  diameters[2] = 0.140e-3 * amplification;
+std::vector<double> BedParameters::diameters_m() const {
+  std::vector<double> diameters;
+  for (const double d : bed_generation.real_diameters_m)
+    diameters.push_back(d * bed_generation.size_amplification);
   return diameters;
 }
 
-void validate(const CoupledSpec& spec) {
-  fe::validate(spec.tooling);
+namespace {
+
+/// The slice's width: the chamber's radius (half section) or diameter (full) [m].
+double slice_width_m(const CoupledSpec& spec) {
+  return (spec.bed.section == SliceSection::full ? 2.0 : 1.0) * spec.tooling.holder_inner_radius_m;
+}
+
+/// Number-weighted mean particle area [m^2].
+double mean_particle_area_m2(const BedParameters& bed) {
+  const std::vector<double> diameters = bed.diameters_m();
+  const std::vector<double>& ratio = bed.bed_generation.number_ratio;
+  const double ratio_sum = std::accumulate(ratio.begin(), ratio.end(), 0.0);
+  double mean_area_m2 = 0.0;
+  for (std::size_t k = 0; k < diameters.size(); ++k)
+    mean_area_m2 += ratio[k] / ratio_sum * 0.25 * pi * diameters[k] * diameters[k];
+  return mean_area_m2;
+}
+
+/// The lattice of generate_lattice: rows of the largest diameter (plus 0.1 %) spaced
+/// sqrt(3)/2 of it apart, alternate rows shifted by half a spacing.
+struct LatticeShape {
+  double spacing_m;
+  double row_height_m;
+  double radius_m;
+};
+
+LatticeShape lattice_shape(const BedParameters& bed) {
+  const double d_max = largest(bed.diameters_m());
+  const double spacing = d_max * 1.001;
+  return {spacing, spacing * std::sqrt(3.0) / 2.0, 0.5 * d_max};
+}
+
+}  // namespace
+
+BedEstimate estimate_bed(const CoupledSpec& spec) {
+  BedEstimate estimate;
   const BedParameters& bed = spec.bed;
-  require(!bed.diameters_m.empty() && bed.diameters_m.size() == bed.number_ratio.size(),
-          "bed.particle_diameters", "needs one or more diameters, one number ratio each");
-  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
-    require(bed.diameters_m[k] > 0.0 && bed.number_ratio[k] > 0.0, "bed.particle_diameters",
-            "diameters and number ratios must be positive");
+  double count = 0.0;
+  const double width = slice_width_m(spec);
+  if (bed.generation == BedParameters::Generation::under_compaction) {
+    // As many particles as fill the bed height at the target porosity.
+    count = (1.0 - bed.bed_generation.target_porosity) * width * bed.height_m /
+            mean_particle_area_m2(bed);
+  } else {
+    const LatticeShape lattice = lattice_shape(bed);
+    const double rows =
+        std::floor((bed.height_m - 2.0 * lattice.radius_m) / lattice.row_height_m) + 1.0;
+    count = std::max(rows, 0.0) * std::max(std::floor(width / lattice.spacing_m), 0.0);
   }
-  const double d_max = largest(bed.diameters_m);
+  // Beyond any count that fits an index: report it as it is (a double), capped for the
+  // size_t only.
+  estimate.n_particles = count < 1e18 ? static_cast<std::size_t>(count) : std::size_t{1} << 60;
+  estimate.memory_bytes = count * dem::estimated_bytes_per_particle();
+  return estimate;
+}
+
+void validate(const CoupledSpec& spec) {
+  using Field = CoupledField;
+  const auto require = [](const bool ok, std::vector<Field> fields, const std::string& what) {
+    if (!ok) throw ParameterError<Field>(std::move(fields), what);
+  };
+  const BedParameters& bed = spec.bed;
+  const std::vector<double> diameters = bed.diameters_m();
+  const double d_max = largest(diameters);
+  const double d_min = *std::min_element(diameters.begin(), diameters.end());
   const double chamber_radius = spec.tooling.holder_inner_radius_m;
-  require(bed.height_m >= 5.0 * d_max, "bed.height",
+  require(bed.height_m >= 5.0 * d_max, {Field::bed_height, Field::particle_sizes},
           fmt::format("the bed ({:.3g} mm) is lower than 5 particle diameters ({:.3g} mm)",
                       bed.height_m * 1e3, 5e3 * d_max));
-  require(chamber_radius >= 5.0 * d_max, "bed.size_amplification",
+  require(chamber_radius >= 5.0 * d_max, {Field::particle_sizes, Field::chamber},
           fmt::format("particles of {:.3g} mm do not fit 5 across the half chamber of {:.3g} mm",
                       d_max * 1e3, chamber_radius * 1e3));
-  require(bed.height_m <= spec.tooling.cone_depth_m + 0.2, "bed.height",
-          "the bed is implausibly high for the chamber");
-  const double d_min = *std::min_element(bed.diameters_m.begin(), bed.diameters_m.end());
-  require(
-      spec.tooling.holder_gap_m - spec.tooling.sheet_thickness_m < d_min, "tools.holder_gap_ratio",
-      fmt::format("the gap between sheet and holder ({:.3g} mm) would let particles of "
-                  "{:.3g} mm under the holder",
-                  (spec.tooling.holder_gap_m - spec.tooling.sheet_thickness_m) * 1e3, d_min * 1e3));
-  require(spec.sheet.n_elements >= 4, "sheet.elements", "needs at least 4 elements");
-  require(spec.process.press_punch_speed_m_per_s > 0.0 &&
-              spec.process.simulated_punch_speed_m_per_s >= spec.process.press_punch_speed_m_per_s,
-          "process.simulated_punch_speed", "must be positive and no slower than the press");
-  require(spec.coupling.stroke_increment_m > 0.0, "coupling.stroke_increment", "must be positive");
-  require(spec.coupling.record_interval_m > 0.0 && spec.coupling.stage_interval_m > 0.0,
-          "coupling.stage_interval", "must be positive");
+  require(bed.height_m <= spec.tooling.cone_depth_m + 0.2, {Field::bed_height, Field::cone_depth},
+          fmt::format("the bed ({:.4g} mm) is implausibly high for the chamber (more than the "
+                      "cone's depth {:.4g} mm + 200 mm)",
+                      bed.height_m * 1e3, spec.tooling.cone_depth_m * 1e3));
+  const double clearance = spec.tooling.holder_gap_m - spec.tooling.sheet_thickness_m;
+  require(clearance < d_min, {Field::holder_gap, Field::sheet_thickness, Field::particle_sizes},
+          fmt::format("the gap between sheet and holder ({:.3g} mm) would let particles of "
+                      "{:.3g} mm under the holder",
+                      clearance * 1e3, d_min * 1e3));
+  const BedEstimate estimate = estimate_bed(spec);
+  require(static_cast<double>(estimate.n_particles) <= static_cast<double>(bed.max_particles),
+          {Field::max_particles, Field::particle_sizes, Field::bed_height, Field::chamber,
+           Field::slice},
+          fmt::format("the bed would hold about {:.4g} particles (about {:.3g} GB of memory), "
+                      "more than the limit of {}",
+                      static_cast<double>(estimate.n_particles), estimate.memory_bytes * 1e-9,
+                      bed.max_particles));
+  require(spec.sheet.n_elements >= 4, {Field::n_elements},
+          fmt::format("{} elements: at least 4 are needed", spec.sheet.n_elements));
+  require(spec.process.press_punch_speed_m_per_s > 0.0, {Field::press_punch_speed},
+          "the press's punch speed must be positive");
+  require(spec.process.simulated_punch_speed_m_per_s >= spec.process.press_punch_speed_m_per_s,
+          {Field::simulated_punch_speed, Field::press_punch_speed},
+          fmt::format("the simulated punch ({:.4g} m/s) is slower than the press ({:.4g} m/s): "
+                      "nothing to gain",
+                      spec.process.simulated_punch_speed_m_per_s,
+                      spec.process.press_punch_speed_m_per_s));
+  require(spec.coupling.stroke_increment_m > 0.0, {Field::stroke_increment},
+          "the stroke increment must be positive");
+  require(spec.coupling.record_interval_m > 0.0, {Field::record_interval},
+          "the record interval must be positive");
+  require(spec.coupling.stage_interval_m > 0.0, {Field::stage_interval},
+          "the stage interval must be positive");
+  require(spec.coupling.max_settle_steps > 0, {Field::max_settle_steps},
+          "the settling bound must be at least one step");
+  require(spec.coupling.max_fe_steps > 0, {Field::max_fe_steps},
+          "the sheet's equilibrium bound must be at least one step");
+  require(spec.process.limits.max_stroke_m > 0.0, {Field::max_stroke},
+          "the largest stroke must be positive");
   require(spec.process.limits.target_forming_height_m <= spec.tooling.cone_depth_m,
-          "process.target_forming_height", "is deeper than the die cone (tools.cone_depth)");
+          {Field::target_forming_height, Field::cone_depth},
+          fmt::format("the target forming height ({:.4g} mm) is deeper than the die cone "
+                      "({:.4g} mm)",
+                      spec.process.limits.target_forming_height_m * 1e3,
+                      spec.tooling.cone_depth_m * 1e3));
 }
 
 namespace {
@@ -256,49 +319,38 @@ namespace {
 /// compacted layer by layer on the sheet (dem/bed_generation.hpp).
 void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
                                const SliceGeometry& slice) {
-  const BedParameters& bed = spec.bed;
-  dem::BedGenerationParams params;
-  params.real_diameters_m = bed.diameters_m;  // already the simulated sizes
-  params.number_ratio = bed.number_ratio;
-  params.size_amplification = 1.0;
-  params.n_layers = bed.n_layers;
-  params.bottom_under_compaction = bed.bottom_under_compaction;
-  params.target_porosity = bed.target_porosity;
-  params.seed = bed.seed;
+  dem::BedGenerationParams params = spec.bed.bed_generation;
   params.x_min_m = slice.x_min_m;
   params.x_max_m = slice.chamber_radius_m;
   params.floor_y_m = slice.sheet_top_m;
-  const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
-  double mean_area_m2 = 0.0;
-  for (std::size_t k = 0; k < bed.diameters_m.size(); ++k)
-    mean_area_m2 +=
-        bed.number_ratio[k] / ratio_sum * 0.25 * pi * bed.diameters_m[k] * bed.diameters_m[k];
-  const double solid_m2 =
-      (1.0 - bed.target_porosity) * (slice.chamber_radius_m - slice.x_min_m) * bed.height_m;
-  params.n_particles = static_cast<std::size_t>(solid_m2 / mean_area_m2);
+  params.n_particles = estimate_bed(spec).n_particles;
   const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
   model.settling_steps += static_cast<long>(report.n_steps);
-  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
+  model.dem.set_time_step(model.dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
 }
 
 /// A triangular lattice of the largest diameter settled under raised, then normal gravity.
 void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice) {
   const BedParameters& bed = spec.bed;
+  const std::vector<double> diameters = bed.diameters_m();
+  const std::vector<double>& number_ratio = bed.bed_generation.number_ratio;
+  const double gravity = bed.gravity_m_per_s2();
   // Sizes by number ratio, seeded.
-  const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
-  dem::Random random(bed.seed);
+  const double ratio_sum = std::accumulate(number_ratio.begin(), number_ratio.end(), 0.0);
+  dem::Random random(bed.bed_generation.seed);
   const auto draw_radius = [&]() {
     double pick = random.uniform() * ratio_sum;
-    for (std::size_t k = 0; k < bed.diameters_m.size(); ++k) {
-      if (pick < bed.number_ratio[k]) return 0.5 * bed.diameters_m[k];
-      pick -= bed.number_ratio[k];
+    for (std::size_t k = 0; k < diameters.size(); ++k) {
+      if (pick < number_ratio[k]) return 0.5 * diameters[k];
+      pick -= number_ratio[k];
     }
-    return 0.5 * bed.diameters_m.back();
+    return 0.5 * diameters.back();
   };
   // A triangular lattice of the largest diameter (plus 0.1 %: no initial overlap).
-  const double spacing = largest(bed.diameters_m) * 1.001;
-  const double r_max = 0.5 * largest(bed.diameters_m);
-  const double row_height = spacing * std::sqrt(3.0) / 2.0;
+  const LatticeShape lattice = lattice_shape(bed);
+  const double spacing = lattice.spacing_m;
+  const double r_max = lattice.radius_m;
+  const double row_height = lattice.row_height_m;
   for (int row = 0;; ++row) {
     const double y = slice.sheet_top_m + r_max + row * row_height;
     if (y + r_max > slice.bed_top_m) break;
@@ -307,7 +359,7 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
       model.dem.add_particle({x, y}, draw_radius(), model.bed_material);
     }
   }
-  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
+  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.dem.time_step_safety));
 
   // Settle: raised gravity first (the particles drop into the lattice's pockets), then the
   // real gravity, each until the bed is at rest on the tools: the settling ratio reached
@@ -321,34 +373,34 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     for (const dem::Wall& wall : model.dem.walls()) {
       if (wall.active) carried -= wall.force_N_per_m.y;
     }
-    return carried / (mass_kg_per_m * bed.gravity_m_per_s2 * gravity_factor);
+    return carried / (mass_kg_per_m * gravity * gravity_factor);
   };
   const auto settle = [&](const double gravity_factor, const long max_steps) {
-    model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
+    model.dem.set_gravity({0.0, -gravity * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
       model.dem.step(200);
       model.settling_steps += 200;
-      if (done > 1000 && model.dem.settling_ratio() < bed.settle_ratio &&
-          (bed.gravity_m_per_s2 <= 0.0 || std::abs(carried_fraction(gravity_factor) - 1.0) < 0.02))
+      if (done > 1000 && model.dem.settling_ratio() < bed.lattice.settle_ratio &&
+          (gravity <= 0.0 || std::abs(carried_fraction(gravity_factor) - 1.0) < 0.02))
         return true;
     }
     return false;
   };
-  if (bed.gravity_m_per_s2 > 0.0 && bed.settling_gravity_factor > 1.0) {
-    settle(bed.settling_gravity_factor, bed.max_settling_steps);
+  if (gravity > 0.0 && bed.lattice.gravity_factor > 1.0) {
+    settle(bed.lattice.gravity_factor, bed.lattice.max_steps);
     // Back to the real gravity gradually: the contacts hold the raised weight, and
     // dropping it at once releases that elastic energy and throws the bed off the sheet
     // (it then carries a few per cent of the weight, the rest of the bed in the air).
     constexpr int n_ramp = 20;
     constexpr long ramp_steps = 100;
     for (int k = 1; k < n_ramp; ++k) {
-      const double factor = std::pow(bed.settling_gravity_factor, 1.0 - double(k) / n_ramp);
-      model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * factor});
+      const double factor = std::pow(bed.lattice.gravity_factor, 1.0 - double(k) / n_ramp);
+      model.dem.set_gravity({0.0, -gravity * factor});
       model.dem.step(ramp_steps);
       model.settling_steps += ramp_steps;
     }
   }
-  model.bed_settled = settle(1.0, bed.max_settling_steps);
+  model.bed_settled = settle(1.0, bed.lattice.max_steps);
 }
 
 }  // namespace
@@ -388,7 +440,7 @@ std::unique_ptr<ProcessModel> rebuild_process_model(const CoupledSpec& spec,
     store.id[k] = particles[k].id;
     store.index_of_id[particles[k].id] = static_cast<std::uint32_t>(k);
   }
-  model->dem.set_time_step(model->dem.recommended_time_step_s(spec.bed.time_step_safety));
+  model->dem.set_time_step(model->dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
   add_punch(*model, spec, punch_start_y_m);
   add_sheet(*model, spec);
   return model;

@@ -5,7 +5,6 @@
 // the punch, the sheet's granule-side face as a deformable polyline, the bed) and the FE
 // sheet (blank on the die face, die and holder as rigid tools).
 // io maps the case onto CoupledSpec (io/coupled_from_case.hpp); nothing here reads files.
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,6 +16,7 @@
 #include "coupling/force_balance.hpp"
 #include "coupling/ring_loads.hpp"
 #include "coupling/stop_rules.hpp"
+#include "dem/bed_generation.hpp"
 #include "dem/dem_system.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/sheet_solver.hpp"
@@ -26,73 +26,84 @@ namespace hgmf::coupling {
 
 enum class CouplingScheme { concurrent, staggered };
 
-/// The source's medium (spec section 2): real diameters 0.117, 0.125, 0.140 mm amplified
-/// 2.5 times, number ratio 1 : 2 : 1.
-inline constexpr std::array<double, 3> source_number_ratio{1.0, 2.0, 1.0};
-[[nodiscard]] std::vector<double> source_diameters_m();
-
-struct BedParameters {
-  double height_m = 0.060;  ///< bed height above the sheet before the stroke (assumed)
-  /// Simulated diameters (real diameter x size amplification) and their number ratio.
-  std::vector<double> diameters_m = source_diameters_m();
-  std::vector<double> number_ratio =
-      std::vector<double>(source_number_ratio.begin(), source_number_ratio.end());
-  dem::Material particle{};
-  dem::ContactModel contact_model = dem::LinearModel{};
-  dem::DampingParams damping{};
-  double wall_normal_stiffness_N_per_m2 = 2.5e8;
-  double wall_shear_stiffness_N_per_m2 = 1.0e8;
-  double chamber_wall_friction = 0.15;  ///< (assumed)
-  double sheet_friction = 0.15;         ///< bead-sheet (assumed)
-  double gravity_m_per_s2 = 9.81;
-  std::uint64_t seed = 1;
-  double time_step_safety = 0.2;  ///< DEM step over the critical step
-  /// Bed generation: gravity raised by this factor while the lattice settles (the bed's
-  /// own weight is tiny against its stiffness, so this only shortens the settling).
-  double settling_gravity_factor = 100.0;
+/// The lattice bed's settling (the quick generator of the tests): numerical settings of the
+/// method, not case keys.
+struct LatticeSettling {
+  /// Gravity raised by this factor while the lattice settles (the bed's own weight is tiny
+  /// against its stiffness, so this only shortens the settling).
+  double gravity_factor = 100.0;
   /// Settled: mean unbalanced over mean contact force below this (a bed under its own
-  /// weight only; the stroke's first steps load it far more).
+  /// weight only; the stroke's first steps load it far more) and the walls carrying the
+  /// weight within 2 %.
   double settle_ratio = 1e-2;
-  long max_settling_steps = 40000;  ///< per settling phase (raised, then real gravity)
+  long max_steps = 40000;  ///< per settling phase (raised, then real gravity)
+};
+
+/// The bed in the chamber.  No defaults for what the case sets: io builds it from bed.*
+/// (io/coupled_from_case.hpp); the coupling adds the geometry (the container, the count).
+struct BedParameters {
+  double height_m{};  ///< bed height above the sheet before the stroke
+  dem::Material particle{};
+  /// The walls' stiffness (bed.wall_*) with the chamber wall's friction.  The sheet and the
+  /// punch take the same stiffness with sheet_friction and the particle's friction; the
+  /// symmetry wall on the axis is frictionless.
+  dem::WallMaterial chamber_wall{};
+  double sheet_friction{};  ///< bead-sheet
+  /// Contact model, damping, gravity, time-step safety (the coupling sets the threads).
+  dem::DemSettings dem{};
+  /// Sizes (real diameters, number ratio, size amplification), seed, and the
+  /// under-compaction's settings (layers, porosity, U_1, its damping and time step); the
+  /// coupling sets the count and the container.  The lattice takes the sizes and the seed.
+  dem::BedGenerationParams bed_generation{};
   /// How the chamber is filled: the multi-layer under-compaction method of Jiang, Konrad
   /// and Leroueil (2003) (spec section 2; about two minutes for the default case on one
   /// core), or a lattice settled under gravity (quicker, looser; docs/coupling.md).
   enum class Generation { lattice, under_compaction };
-  Generation generation = Generation::under_compaction;
+  Generation generation{};
+  LatticeSettling lattice{};
   /// The planar section: half (axis to chamber wall, a frictionless symmetry wall on the
   /// axis) or full (chamber wall to chamber wall, twice the particles for the same depth).
-  SliceSection section = SliceSection::half;
-  std::size_t n_layers = 6;               ///< under-compaction layers
-  double bottom_under_compaction = 0.10;  ///< U_1 of Jiang et al. (2003)
-  double target_porosity = 0.18;          ///< 2D (area) porosity aimed at by the layers
+  SliceSection section{};
+  /// A bed estimated at more particles than this is refused (estimate_bed, validate).
+  std::size_t max_particles{};
+
+  /// The simulated diameters: real ones times the size amplification [m].
+  [[nodiscard]] std::vector<double> diameters_m() const;
+  /// |g| [m/s^2].
+  [[nodiscard]] double gravity_m_per_s2() const noexcept { return -dem.gravity_m_per_s2.y; }
 };
 
+/// No defaults: io builds it (sheet.*, process.temperature, the punch speeds).
 struct SheetParameters {
   material::SheetMaterial material{};
-  int n_elements = 250;
-  int n_thickness_points = 7;
+  int n_elements{};
+  /// Thickness, temperature, thickness points and time scale from the case; the coupling
+  /// adds the mass scaling and the damping.
+  fe::SheetSolverSettings solver{};
 };
 
+/// No defaults (process.*).
 struct ProcessParameters {
-  double temperature_C = 250.0;
-  double press_punch_speed_m_per_s = 1e-3;     ///< the press (sets physical time)
-  double simulated_punch_speed_m_per_s = 0.5;  ///< the simulation
+  double temperature_C{};
+  double press_punch_speed_m_per_s{};      ///< the press (sets physical time)
+  double simulated_punch_speed_m_per_s{};  ///< the simulation
   StopLimits limits{};
 };
 
+/// No defaults (coupling.*).
 struct CouplingParameters {
-  CouplingScheme scheme = CouplingScheme::concurrent;
-  double stroke_increment_m = 0.5e-3;      ///< staggered: dS
-  double settle_ratio = 1e-3;              ///< staggered: DEM settled below this
-  long max_settle_steps = 20000;           ///< staggered: per increment
-  double fe_equilibrium_tolerance = 1e-3;  ///< staggered: FE residual
-  long max_fe_steps = 200000;              ///< staggered: per increment
-  double record_interval_m = 0.25e-3;      ///< concurrent: a history row every this much stroke
-  double stage_interval_m = 5e-3;          ///< a saved stage (sheet.csv ...) every this much stroke
+  CouplingScheme scheme{};
+  double stroke_increment_m{};        ///< staggered: dS
+  double settle_ratio{};              ///< staggered: DEM settled below this
+  long max_settle_steps{};            ///< staggered: per increment
+  double fe_equilibrium_tolerance{};  ///< staggered: FE residual
+  long max_fe_steps{};                ///< staggered: per increment
+  double record_interval_m{};         ///< concurrent: a history row every this much stroke
+  double stage_interval_m{};          ///< a saved stage (sheet.csv ...) every this much stroke
   /// Mass-proportional damping of the sheet as a fraction of its lowest membrane frequency
   /// (with the mass scaling) [-] (concurrent scheme).
-  double sheet_damping_fraction = 0.1;
-  double checkpoint_interval_s = 60.0;  ///< wall-clock seconds between checkpoints
+  double sheet_damping_fraction{};
+  double checkpoint_interval_s{};  ///< wall-clock seconds between checkpoints
 };
 
 struct CoupledSpec {
@@ -104,10 +115,50 @@ struct CoupledSpec {
   int n_threads = 0;  ///< 0: OpenMP default
 };
 
-/// Throws hgmf::InputError for a set-up that cannot be built: the tooling checks of
-/// fe::validate (blank smaller than the die opening, gap thinner than the sheet ...), a bed
-/// that does not fit the chamber (too low, particles too wide for the chamber, fewer than
-/// one size), speeds, counts.
+/// The fields of CoupledSpec that the coupling's own checks name (ParameterError); the
+/// modules' structs inside it have their own validate() and fields.
+enum class CoupledField {
+  bed_height,
+  particle_sizes,  ///< the diameters with their amplification
+  chamber,         ///< the chamber's radius (the holder's inner radius)
+  holder_gap,
+  sheet_thickness,
+  cone_depth,
+  slice,
+  max_particles,
+  n_elements,
+  press_punch_speed,
+  simulated_punch_speed,
+  target_forming_height,
+  max_stroke,
+  stroke_increment,
+  record_interval,
+  stage_interval,
+  max_settle_steps,
+  max_fe_steps,
+  count
+};
+
+/// The bed the case asks for, before it is made: how many particles fill the slice and
+/// about how much memory the run takes with them.
+struct BedEstimate {
+  std::size_t n_particles = 0;
+  double memory_bytes = 0.0;
+};
+
+/// The count of the bed generation (under-compaction: the bed's solid area at the target
+/// porosity over the mean particle area; lattice: the lattice sites in the slice) and the
+/// memory (dem::estimated_bytes_per_particle).  Cheap: no particle is made.
+[[nodiscard]] BedEstimate estimate_bed(const CoupledSpec& spec);
+
+/// Throws ParameterError<CoupledField> for a set-up the coupling cannot build from valid
+/// module structs: a bed lower than 5 particle diameters or higher than the chamber
+/// allows, particles too wide for the chamber or small enough to slip under the holder, a
+/// bed estimated above max_particles, a simulated punch slower than the press, non-positive
+/// increments, a target deeper than the cone.  The module structs inside (tooling,
+/// material, solver settings, DEM settings, materials, generation) are checked by their
+/// own validate(), which io calls; build_process_model and run_coupled expect all of them
+/// validated.
 void validate(const CoupledSpec& spec);
 
 /// A particle as the checkpoint stores it.

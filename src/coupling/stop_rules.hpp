@@ -7,11 +7,12 @@
 
 namespace hgmf::coupling {
 
+/// No defaults (process.*, io/coupled_from_case.hpp).
 struct StopLimits {
-  double target_forming_height_m = 0.045;
-  double max_stroke_m = 0.055;
-  double max_punch_force_N = 2.0e6;
-  bool stop_at_fracture = true;
+  double target_forming_height_m{};
+  double max_stroke_m{};
+  double max_punch_force_N{};
+  bool stop_at_fracture{};
 };
 
 enum class StopReason { forming_height, fracture, max_stroke, max_punch_force };

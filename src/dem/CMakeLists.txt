@@ -4,6 +4,7 @@ hgmf_add_module(dem
     cell_list.cpp
     neighbour_lists.cpp
     wall.cpp
+    material.cpp
     contact_parameters.cpp
     force_stage.cpp
     dem_system.cpp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <fmt/format.h>
+
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dem/random.hpp"
@@ -177,6 +179,38 @@ BedReport measure_bed(const DemSystem& system, const double x_min_m, const doubl
   report.porosity_spread =
       std::sqrt(variance / static_cast<double>(std::max<std::size_t>(n_bands, 1)));
   return report;
+}
+
+void validate(const BedGenerationParams& params) {
+  using Field = BedGenerationField;
+  const auto require = [](const bool ok, const Field field, const std::string& what) {
+    if (!ok) throw ParameterError<Field>(field, what);
+  };
+  require(!params.real_diameters_m.empty(), Field::diameters, "no particle diameter given");
+  for (const double d : params.real_diameters_m)
+    require(d > 0.0 && std::isfinite(d), Field::diameters,
+            fmt::format("a particle diameter must be > 0 m, got {}", d));
+  require(params.number_ratio.size() == params.real_diameters_m.size(), Field::number_ratio,
+          fmt::format("{} number ratios for {} diameters: one each", params.number_ratio.size(),
+                      params.real_diameters_m.size()));
+  for (const double ratio : params.number_ratio)
+    require(ratio > 0.0 && std::isfinite(ratio), Field::number_ratio,
+            fmt::format("a number ratio must be > 0, got {}", ratio));
+  require(params.size_amplification > 0.0 && std::isfinite(params.size_amplification),
+          Field::size_amplification,
+          fmt::format("the size amplification must be > 0, got {}", params.size_amplification));
+  require(params.n_layers > 0, Field::n_layers, "at least one layer is needed");
+  require(params.target_porosity > 0.0 && params.target_porosity < 1.0, Field::target_porosity,
+          fmt::format("the target porosity must be in (0, 1), got {}", params.target_porosity));
+  require(params.bottom_under_compaction >= 0.0 &&
+              params.target_porosity * (1.0 + params.bottom_under_compaction) < 1.0,
+          Field::bottom_under_compaction,
+          fmt::format("the lowest layer's porosity {} x (1 + {}) must stay below 1",
+                      params.target_porosity, params.bottom_under_compaction));
+  require(params.time_step_safety > 0.0 && params.time_step_safety <= 1.0, Field::time_step_safety,
+          fmt::format("the time-step safety must be in (0, 1], got {}", params.time_step_safety));
+  require(params.local_damping >= 0.0 && params.local_damping < 1.0, Field::local_damping,
+          fmt::format("the local damping must be in [0, 1), got {}", params.local_damping));
 }
 
 BedReport generate_bed(DemSystem& system, const MaterialIndex material,

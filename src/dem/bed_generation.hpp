@@ -16,18 +16,23 @@
 
 namespace hgmf::dem {
 
+/// What the case sets has no default (io builds it: bed.particle_diameters, bed.number_ratio,
+/// bed.size_amplification, bed.layers, bed.target_porosity, bed.under_compaction, bed.seed,
+/// bed.time_step_safety, bed.generation_local_damping; the count and the container come
+/// from the scenario).  The numerical knobs of the method keep their defaults, measured in
+/// docs/dem.md.
 struct BedGenerationParams {
-  /// Real particle diameters [m] and their number ratio (spec section 2: 5# NMG).
-  std::vector<double> real_diameters_m{0.117e-3, 0.125e-3, 0.140e-3};
-  std::vector<double> number_ratio{1.0, 2.0, 1.0};
-  double size_amplification = 2.5;  ///< simulated diameters = amplification x real ones
-  std::size_t n_particles = 2000;
-  std::size_t n_layers = 5;
-  double target_porosity = 0.18;          ///< final 2D (area) porosity aimed at
-  double bottom_under_compaction = 0.10;  ///< U_1 of Jiang et al. (2003)
-  double x_min_m = 0.0;                   ///< container's inner horizontal extent
-  double x_max_m = 10e-3;
-  double floor_y_m = 0.0;  ///< container's bottom
+  /// Real particle diameters [m] and their number ratio.
+  std::vector<double> real_diameters_m;
+  std::vector<double> number_ratio;
+  double size_amplification{};  ///< simulated diameters = amplification x real ones
+  std::size_t n_particles{};
+  std::size_t n_layers{};
+  double target_porosity{};          ///< final 2D (area) porosity aimed at
+  double bottom_under_compaction{};  ///< U_1 of Jiang et al. (2003)
+  double x_min_m{};                  ///< container's inner horizontal extent
+  double x_max_m{};
+  double floor_y_m{};  ///< container's bottom
   /// Platen speeds.  The wave speed of the bed's contacts, c = d sqrt(kn_c / m) =
   /// sqrt(4 kn_c / (pi rho)), is about 250 m/s for 5# NMG at any size amplification; the
   /// platen moves at 1 % of it, a common quasi-static limit, and within slow_down_diameters
@@ -50,13 +55,35 @@ struct BedGenerationParams {
   double settled_ratio = 2e-3;
   double max_final_settle_periods = 10.0;
   std::size_t max_steps_per_stage = 400000;  ///< bound on a compaction or a release
-  /// The generation's own time step (safety x critical step, DemSystem) and local damping
-  /// (PFC's standard 0.7 for generation); the system's own are restored at the end.
-  double time_step_safety = 0.35;
-  double local_damping = 0.7;
-  std::uint64_t seed = 1;
+  /// The generation's time step (safety x critical step, DemSystem: the case's
+  /// bed.time_step_safety) and local damping (bed.generation_local_damping, PFC's standard
+  /// 0.7 for generation, apart from the run's bed.local_damping); no dashpots.  The
+  /// system's own are restored at the end.
+  double time_step_safety{};
+  double local_damping{};
+  std::uint64_t seed{};
   std::size_t n_porosity_bands = 6;  ///< horizontal bands for the homogeneity report
 };
+
+/// The fields of BedGenerationParams as validate() names them (ParameterError).
+enum class BedGenerationField {
+  diameters,
+  number_ratio,
+  size_amplification,
+  n_layers,
+  target_porosity,
+  bottom_under_compaction,
+  time_step_safety,
+  local_damping,
+  count
+};
+
+/// Throws ParameterError<BedGenerationField> for settings the generation cannot use: no
+/// diameter or a non-positive one, not one number ratio per diameter, no layer, a porosity
+/// outside (0, 1) or one that the under-compaction pushes to 1, a time-step safety outside
+/// (0, 1], a local damping outside [0, 1).  The count and the container are the scenario's
+/// (generate_bed checks them).
+void validate(const BedGenerationParams& params);
 
 /// One stage of the generation: a layer's compaction (platen moving down), its hold
 /// (platen fixed until the layer settles), its release (platen raised until free), or the

@@ -11,10 +11,11 @@
 
 namespace hgmf::dem {
 
+/// No defaults for what the case sets (bed.local_damping, bed.viscous_damping_ratio).
 struct DampingParams {
-  double local_damping = 0.7;         ///< PFC local damping coefficient alpha [-], 0 = off
-  double normal_damping_ratio = 0.0;  ///< viscous normal dashpot, fraction of critical [-]
-  double shear_damping_ratio = 0.0;   ///< viscous shear dashpot, fraction of critical [-]
+  double local_damping{};         ///< PFC local damping coefficient alpha [-], 0 = off
+  double normal_damping_ratio{};  ///< viscous normal dashpot, fraction of critical [-]
+  double shear_damping_ratio{};   ///< viscous shear dashpot, fraction of critical [-]
   /// true: the total normal force (spring + dashpot) is cut off at zero, so a contact never
   /// pulls (PFC dashpot mode 1, "no tension").  false: the dashpot may pull while the contact
   /// opens (PFC dashpot mode 0); the textbook restitution e = exp(-pi zeta / sqrt(1-zeta^2))

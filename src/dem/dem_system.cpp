@@ -1,5 +1,6 @@
 #include "dem/dem_system.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -9,6 +10,34 @@
 #include "dem/force_stage.hpp"
 
 namespace hgmf::dem {
+
+double estimated_bytes_per_particle() noexcept {
+  // Peak resident memory of `hgmf run` over the particle count, measured (docs/dem.md).
+  return 2000.0;
+}
+
+void validate(const DemSettings& settings) {
+  using Field = DemSettingsField;
+  const auto require = [](const bool ok, const Field field, const std::string& what) {
+    if (!ok) throw ParameterError<Field>(field, what);
+  };
+  const DampingParams& damping = settings.damping;
+  require(damping.local_damping >= 0.0 && damping.local_damping < 1.0, Field::local_damping,
+          fmt::format("the local damping must be in [0, 1), got {}", damping.local_damping));
+  require(damping.normal_damping_ratio >= 0.0 && damping.normal_damping_ratio < 1.0,
+          Field::normal_damping_ratio,
+          fmt::format("the normal damping ratio must be in [0, 1), got {}",
+                      damping.normal_damping_ratio));
+  require(damping.shear_damping_ratio >= 0.0 && damping.shear_damping_ratio < 1.0,
+          Field::shear_damping_ratio,
+          fmt::format("the shear damping ratio must be in [0, 1), got {}",
+                      damping.shear_damping_ratio));
+  require(std::isfinite(settings.gravity_m_per_s2.x) && std::isfinite(settings.gravity_m_per_s2.y),
+          Field::gravity, "the gravity is not finite");
+  require(settings.time_step_safety > 0.0 && settings.time_step_safety <= 1.0,
+          Field::time_step_safety,
+          fmt::format("the time-step safety must be in (0, 1], got {}", settings.time_step_safety));
+}
 
 DemSystem::DemSystem(const DemSettings& settings) : settings_(settings) {}
 
@@ -110,6 +139,10 @@ void DemSystem::prepare_first_step() {
     table_stale_ = false;
   }
   if (settings_.time_step_s <= 0.0) {
+    // No default safety (DemSettings comes from the case): a zero one would stall.
+    if (!(settings_.time_step_safety > 0.0 && settings_.time_step_safety <= 1.0))
+      throw InputError(fmt::format("DEM settings: the time-step safety must be in (0, 1], got {}",
+                                   settings_.time_step_safety));
     settings_.time_step_s = recommended_time_step_s(settings_.time_step_safety);
   }
   if (settings_.neighbour_skin_m <= 0.0 && particles_.size() > 0) {

@@ -23,13 +23,16 @@ namespace hgmf::dem {
 
 using WallId = std::size_t;
 
+/// The system's settings.  What the case sets has no default (io builds it:
+/// bed.contact_model, bed.local_damping, bed.viscous_damping_ratio, bed.gravity,
+/// bed.time_step_safety); the numerical knobs below keep theirs.
 struct DemSettings {
   ContactModel contact_model = LinearModel{};
   DampingParams damping{};
-  Vec2 gravity_m_per_s2{0.0, -9.81};
+  Vec2 gravity_m_per_s2{};
   /// [s]; 0 chooses recommended_time_step_s(time_step_safety) at the first step.
   double time_step_s = 0.0;
-  double time_step_safety = 0.2;
+  double time_step_safety{};  ///< time step over sqrt(m_min / k_max), in (0, 1]
   /// Verlet skin [m]: pairs with a gap below it are listed.  0 picks 0.4 x the smallest
   /// radius at the first list build.
   double neighbour_skin_m = 0.0;
@@ -45,8 +48,30 @@ struct DemSettings {
   std::size_t min_particles_for_threads = 8000;
 };
 
+/// Memory a bed takes per particle in a coupled run [bytes]: the particle store, the
+/// neighbour and wall-contact lists with their histories, the cell grid, the checkpoint and
+/// the stage files' buffers, measured (docs/dem.md, "Memory").  For estimates before a bed
+/// is made (coupling::estimate_bed).
+[[nodiscard]] double estimated_bytes_per_particle() noexcept;
+
+/// The fields of DemSettings that come from the case, as validate() names them.
+enum class DemSettingsField {
+  local_damping,
+  normal_damping_ratio,
+  shear_damping_ratio,
+  gravity,
+  time_step_safety,
+  count
+};
+
+/// Throws ParameterError<DemSettingsField> for a damping outside [0, 1), non-finite gravity
+/// or a time-step safety outside (0, 1].
+void validate(const DemSettings& settings);
+
 class DemSystem {
  public:
+  /// The first step throws hgmf::InputError (no key: io validated the case's settings) for
+  /// a time-step safety outside (0, 1] when no time step is given.
   explicit DemSystem(const DemSettings& settings = {});
 
   MaterialIndex add_material(const Material& material);

@@ -6,26 +6,43 @@
 namespace hgmf::dem {
 
 /// One particle material.  All stiffnesses are 2D values: force per metre of depth per
-/// metre of overlap, i.e. [N/m^2] (spec section 2).
+/// metre of overlap, i.e. [N/m^2] (spec section 2).  No defaults: io builds it from the case
+/// (bed.*, io/bed_from_case.hpp).
 struct Material {
-  double normal_stiffness_N_per_m2 = 2.5e8;  ///< body stiffness kn; a contact takes two in series
-  double shear_stiffness_N_per_m2 = 1.0e8;   ///< body stiffness ks
-  double friction = 0.15;                    ///< Coulomb coefficient mu [-]
-  double density_kg_per_m3 = 2600.0;         ///< disk mass per metre of depth = rho pi r^2
-  double youngs_modulus_Pa = 50e9;           ///< E, used by the Hertz-Mindlin option only
-  double poisson_ratio = 0.25;               ///< nu, used by the Hertz-Mindlin option only
+  double normal_stiffness_N_per_m2{};  ///< body stiffness kn; a contact takes two in series
+  double shear_stiffness_N_per_m2{};   ///< body stiffness ks
+  double friction{};                   ///< Coulomb coefficient mu [-]
+  double density_kg_per_m3{};          ///< disk mass per metre of depth = rho pi r^2
+  double youngs_modulus_Pa{};          ///< E, used by the Hertz-Mindlin option only
+  double poisson_ratio{};              ///< nu, used by the Hertz-Mindlin option only
 };
 
 /// A wall's own stiffness and friction (spec section 2: "walls have their own stiffness and
 /// friction").  The particle-wall contact takes the particle's and the wall's stiffness in
-/// series and the wall's friction.
+/// series and the wall's friction.  No defaults (bed.wall_*, bed.*_friction).
 struct WallMaterial {
-  double normal_stiffness_N_per_m2 = 2.5e8;
-  double shear_stiffness_N_per_m2 = 1.0e8;
-  double friction = 0.15;
-  double youngs_modulus_Pa = 50e9;  ///< Hertz-Mindlin option
-  double poisson_ratio = 0.25;      ///< Hertz-Mindlin option
+  double normal_stiffness_N_per_m2{};
+  double shear_stiffness_N_per_m2{};
+  double friction{};
+  double youngs_modulus_Pa{};  ///< Hertz-Mindlin option
+  double poisson_ratio{};      ///< Hertz-Mindlin option
 };
+
+/// The fields of Material and WallMaterial as validate() names them (ParameterError).
+enum class MaterialField {
+  normal_stiffness,
+  shear_stiffness,
+  friction,
+  density,
+  youngs_modulus,
+  poisson_ratio,
+  count
+};
+
+/// Throw ParameterError<MaterialField> for a stiffness, density or modulus <= 0, a negative
+/// friction or a Poisson ratio outside [0, 0.5).
+void validate(const Material& material);
+void validate(const WallMaterial& material);
 
 /// Two springs in series: 1/k = 1/k_a + 1/k_b (PFC linear model, contact stiffness of two
 /// bodies).  Two equal bodies give k/2.  Inputs > 0.

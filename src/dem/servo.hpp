@@ -15,7 +15,7 @@ namespace hgmf::dem {
 struct ServoControl {
   double target_force_N_per_m = 0.0;      ///< compressive force the bed should exert on the wall
   double gain_m_per_s_per_N_per_m = 0.0;  ///< G [m/s per N/m]
-  double max_speed_m_per_s = 0.1;         ///< v_max
+  double max_speed_m_per_s = 0.0;         ///< v_max
   Vec2 direction{0.0, -1.0};              ///< unit direction of motion into the bed
 };
 

@@ -1,60 +1,82 @@
 #include "fe/conical_tooling.hpp"
-#include "fe/input_checks.hpp"
+
+#include <fmt/format.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 
 namespace hgmf::fe {
 
-namespace {
-double degrees_to_radians(const double degrees) { return degrees * pi / 180.0; }
-}  // namespace
-
 void validate(const ConicalToolingParameters& parameters) {
-  require_positive(parameters.die_opening_diameter_m, "tooling.die_opening_diameter");
-  require_positive(parameters.die_fillet_radius_m, "tooling.die_fillet_radius");
-  require_positive(parameters.cone_depth_m, "tooling.cone_depth");
-  require_positive(parameters.holder_gap_m, "tooling.holder_gap");
-  require_positive(parameters.holder_round_radius_m, "tooling.holder_round_radius");
-  require_positive(parameters.blank_diameter_m, "tooling.blank_diameter");
-  require_positive(parameters.sheet_thickness_m, "tooling.sheet_thickness");
-  if (parameters.friction_coefficient < 0.0) {
-    throw InputError({}, 0, "tooling.friction", "must not be negative");
-  }
-  if (!(parameters.cone_half_angle_deg > 0.0 && parameters.cone_half_angle_deg < 90.0)) {
-    throw InputError({}, 0, "tooling.cone_half_angle", "must lie between 0 and 90 degrees");
-  }
+  using Field = ToolingField;
+  const auto require = [](const bool ok, std::vector<Field> fields, const std::string& what) {
+    if (!ok) throw ParameterError<Field>(std::move(fields), what);
+  };
+  const auto require_positive = [&](const double value, const Field field, const char* what) {
+    require(std::isfinite(value) && value > 0.0, {field},
+            fmt::format("the {} must be positive, got {} m", what, value));
+  };
+  require_positive(parameters.die_opening_diameter_m, Field::die_opening_diameter,
+                   "die opening diameter");
+  require_positive(parameters.die_fillet_radius_m, Field::die_fillet_radius, "die fillet radius");
+  require_positive(parameters.cone_depth_m, Field::cone_depth, "cone depth");
+  require_positive(parameters.holder_gap_m, Field::holder_gap, "blank-holder gap");
+  require_positive(parameters.holder_round_radius_m, Field::holder_round_radius,
+                   "round of the holder's inner edge");
+  require_positive(parameters.holder_inner_radius_m, Field::holder_inner_radius,
+                   "holder's inner radius");
+  require_positive(parameters.blank_diameter_m, Field::blank_diameter, "blank diameter");
+  require_positive(parameters.sheet_thickness_m, Field::sheet_thickness, "sheet thickness");
+  require(parameters.friction_coefficient >= 0.0, {Field::friction},
+          fmt::format("the friction coefficient must not be negative, got {}",
+                      parameters.friction_coefficient));
+  require(parameters.cone_half_angle_rad >= 0.0 && parameters.cone_half_angle_rad < 0.5 * pi,
+          {Field::cone_half_angle},
+          fmt::format("the cone's half angle must lie in [0, 90) degrees, got {} degrees",
+                      parameters.cone_half_angle_rad * 180.0 / pi));
   const DieGeometry die = die_geometry(parameters);
-  if (0.5 * parameters.blank_diameter_m <= die.flat_face_start_radius_m) {
-    throw InputError({}, 0, "tooling.blank_diameter",
-                     "the blank (" + std::to_string(parameters.blank_diameter_m * 1e3) +
-                         " mm) must be larger than the die opening with its fillet (" +
-                         std::to_string(2e3 * die.flat_face_start_radius_m) +
-                         " mm), or it falls into the die");
-  }
-  if (parameters.holder_gap_m < parameters.sheet_thickness_m) {
-    throw InputError({}, 0, "tooling.holder_gap",
-                     "the blank-holder gap (" + std::to_string(parameters.holder_gap_m * 1e3) +
-                         " mm) is thinner than the sheet (" +
-                         std::to_string(parameters.sheet_thickness_m * 1e3) + " mm)");
-  }
-  if (parameters.cone_depth_m <= -die.fillet_cone_tangent_point_m.y) {
-    throw InputError({}, 0, "tooling.cone_depth", "must be deeper than the entrance fillet");
-  }
-  if (die.cone_bottom_m.x <= 0.0) {
-    throw InputError({}, 0, "tooling.cone_depth", "the cone would close before its depth");
-  }
-  if (parameters.holder_inner_radius_m + parameters.holder_round_radius_m >=
-      parameters.outer_extent_m) {
-    throw InputError({}, 0, "tooling.holder_inner_radius", "must lie inside the tool extent");
-  }
+  require(0.5 * parameters.blank_diameter_m > die.flat_face_start_radius_m,
+          {Field::blank_diameter, Field::die_opening_diameter, Field::die_fillet_radius,
+           Field::cone_half_angle},
+          fmt::format("a blank of {} mm does not reach the die face, which begins at a diameter "
+                      "of {:.2f} mm",
+                      parameters.blank_diameter_m * 1e3, 2e3 * die.flat_face_start_radius_m));
+  require(parameters.holder_gap_m >= parameters.sheet_thickness_m,
+          {Field::holder_gap, Field::sheet_thickness},
+          fmt::format("the blank-holder gap ({:.4g} mm) is thinner than the sheet ({:.4g} mm)",
+                      parameters.holder_gap_m * 1e3, parameters.sheet_thickness_m * 1e3));
+  require(parameters.cone_depth_m > -die.fillet_cone_tangent_point_m.y,
+          {Field::cone_depth, Field::die_fillet_radius, Field::cone_half_angle},
+          fmt::format("the cone ({} mm deep) must be deeper than the entrance fillet ({:.3g} mm)",
+                      parameters.cone_depth_m * 1e3, -die.fillet_cone_tangent_point_m.y * 1e3));
+  require(die.cone_bottom_m.x > 0.0,
+          {Field::cone_depth, Field::die_opening_diameter, Field::cone_half_angle},
+          "the cone closes before its depth; make it shallower or the die wider");
+  require(
+      parameters.holder_inner_radius_m >= 0.5 * parameters.die_opening_diameter_m,
+      {Field::holder_inner_radius, Field::die_opening_diameter},
+      fmt::format("the chamber ({} mm across) is narrower than the die opening ({} mm)",
+                  2e3 * parameters.holder_inner_radius_m, parameters.die_opening_diameter_m * 1e3));
+  require(parameters.holder_inner_radius_m < 0.5 * parameters.blank_diameter_m,
+          {Field::holder_inner_radius, Field::blank_diameter},
+          fmt::format("the chamber ({} mm across) is wider than the blank ({} mm): the blank "
+                      "holder would not clamp it",
+                      2e3 * parameters.holder_inner_radius_m, parameters.blank_diameter_m * 1e3));
+  require(parameters.holder_inner_radius_m + parameters.holder_round_radius_m <
+              parameters.outer_extent_m,
+          {Field::holder_round_radius, Field::holder_inner_radius, Field::outer_extent},
+          fmt::format("the holder's inner edge with its round ({:.4g} mm) must lie inside the "
+                      "tools' extent ({:.4g} mm)",
+                      (parameters.holder_inner_radius_m + parameters.holder_round_radius_m) * 1e3,
+                      parameters.outer_extent_m * 1e3));
 }
 
 DieGeometry die_geometry(const ConicalToolingParameters& parameters) noexcept {
-  const double alpha_rad = degrees_to_radians(parameters.cone_half_angle_deg);
+  const double alpha_rad = parameters.cone_half_angle_rad;
   const double opening_radius_m = 0.5 * parameters.die_opening_diameter_m;
   const double fillet_m = parameters.die_fillet_radius_m;
   DieGeometry die;
@@ -71,7 +93,7 @@ DieGeometry die_geometry(const ConicalToolingParameters& parameters) noexcept {
 }
 
 RigidProfile die_profile(const ConicalToolingParameters& parameters) {
-  const double alpha_rad = degrees_to_radians(parameters.cone_half_angle_deg);
+  const double alpha_rad = parameters.cone_half_angle_rad;
   const DieGeometry die = die_geometry(parameters);
   RigidProfile profile;
   profile.name = "die";

@@ -8,19 +8,36 @@
 
 namespace hgmf::fe {
 
-/// Parameters of the tooling, SI, defaults of spec section 4 (source values unless noted).
+/// Parameters of the tooling, SI.  No defaults: io builds them from the case (tools.*,
+/// io/tooling_from_case.hpp).
 struct ConicalToolingParameters {
-  double die_opening_diameter_m = 0.080;  ///< d0, where the fillet meets the cone (source)
-  double die_fillet_radius_m = 0.005;     ///< R_D (source)
-  double cone_half_angle_deg = 15.0;      ///< generatrix to axis (source)
-  double cone_depth_m = 0.070;            ///< below the die face (assumed)
-  double holder_gap_m = 1.15e-3;          ///< die face to holder face, 1.15 t0 (source)
-  double holder_inner_radius_m = 0.045;   ///< chamber radius, d0/2 + R_D (assumed)
-  double holder_round_radius_m = 1.5e-3;  ///< round on the holder's inner edge (assumed)
-  double blank_diameter_m = 0.125;        ///< D0 (source)
-  double sheet_thickness_m = 1.0e-3;      ///< t0 (source)
-  double friction_coefficient = 0.08;     ///< sheet-tool Coulomb friction (source)
-  double outer_extent_m = 0.10;           ///< how far the die and holder faces reach out
+  double die_opening_diameter_m{};  ///< d0, where the fillet meets the cone
+  double die_fillet_radius_m{};     ///< R_D
+  double cone_half_angle_rad{};     ///< generatrix to axis
+  double cone_depth_m{};            ///< below the die face
+  double holder_gap_m{};            ///< die face to holder face
+  double holder_inner_radius_m{};   ///< the chamber's radius
+  double holder_round_radius_m{};   ///< round on the holder's inner edge
+  double blank_diameter_m{};        ///< D0
+  double sheet_thickness_m{};       ///< t0
+  double friction_coefficient{};    ///< sheet-tool Coulomb friction
+  double outer_extent_m{};          ///< how far the die and holder faces reach out
+};
+
+/// The fields of ConicalToolingParameters as validate() names them (ParameterError).
+enum class ToolingField {
+  die_opening_diameter,
+  die_fillet_radius,
+  cone_half_angle,
+  cone_depth,
+  holder_gap,
+  holder_inner_radius,
+  holder_round_radius,
+  blank_diameter,
+  sheet_thickness,
+  friction,
+  outer_extent,
+  count
 };
 
 /// Derived points of the die (spec section 4: 44.83 mm, -3.71 mm for the defaults).
@@ -31,9 +48,11 @@ struct DieGeometry {
   Vec2 cone_bottom_m;                     ///< where the cone wall reaches the cone depth
 };
 
-/// Throws hgmf::InputError when the tooling is not a valid set-up: non-positive sizes, a
-/// cone angle outside (0, 90) degrees, a blank that does not reach the die's flat face, a
-/// holder gap thinner than the sheet, a cone shallower than the fillet.
+/// Throws ParameterError<ToolingField> when the tooling is not a valid set-up: non-positive
+/// sizes, a cone angle outside [0, 90) degrees, a blank that does not reach the die's flat
+/// face, a holder gap thinner than the sheet, a cone shallower than the fillet or closing
+/// before its depth, a holder outside the tools' extent.  The one check of the tooling; the
+/// profile functions and the solvers expect a validated one.
 void validate(const ConicalToolingParameters& parameters);
 
 [[nodiscard]] DieGeometry die_geometry(const ConicalToolingParameters& parameters) noexcept;

@@ -9,11 +9,10 @@ namespace hgmf::fe {
 SheetMesh straight_meridian_mesh(const double start_r_m, const double start_z_m,
                                  const double end_r_m, const double end_z_m, const int n_elements) {
   if (n_elements < 1) {
-    throw InputError({}, 0, "sheet.elements",
-                     "need at least one element, got " + std::to_string(n_elements));
+    throw InputError("sheet mesh: need at least one element, got " + std::to_string(n_elements));
   }
   if (start_r_m < 0.0 || end_r_m < 0.0 || (start_r_m == end_r_m && start_z_m == end_z_m)) {
-    throw InputError({}, 0, "sheet", "the meridian needs two distinct ends at r >= 0");
+    throw InputError("sheet mesh: the meridian needs two distinct ends at r >= 0");
   }
   SheetMesh mesh;
   const auto n_nodes = static_cast<std::size_t>(n_elements) + 1;
@@ -30,7 +29,7 @@ SheetMesh straight_meridian_mesh(const double start_r_m, const double start_z_m,
 SheetMesh flat_sheet_mesh(const double outer_radius_m, const int n_elements, const double z_m,
                           const double inner_radius_m) {
   if (!(outer_radius_m > inner_radius_m) || inner_radius_m < 0.0) {
-    throw InputError({}, 0, "sheet.radius", "the outer radius must exceed the inner one");
+    throw InputError("sheet mesh: the outer radius must exceed the inner one");
   }
   return straight_meridian_mesh(inner_radius_m, z_m, outer_radius_m, z_m, n_elements);
 }

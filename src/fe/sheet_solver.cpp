@@ -1,5 +1,7 @@
 #include "fe/sheet_solver.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,11 +23,32 @@ std::size_t index(const int i) noexcept { return static_cast<std::size_t>(i); }
 /// Von Mises equivalent of an in-plane strain increment with plastic incompressibility
 /// (d_e33 = -d_e11 - d_e22): sqrt(2/3 d_e:d_e) = (2/sqrt 3) sqrt(d_e11^2 + d_e22^2 +
 /// d_e11 d_e22).  Used only for the strain rate that the flow law sees.
-void require(const bool condition, const char* key, const std::string& message) {
-  if (!condition) throw InputError({}, 0, key, message);
+/// The solver's own checks of its arguments (the case's values were checked by validate()).
+void require(const bool condition, const std::string& message) {
+  if (!condition) throw InputError("sheet solver: " + message);
 }
 
 }  // namespace
+
+void validate(const SheetSolverSettings& settings) {
+  using Field = SheetSolverField;
+  if (!(settings.initial_thickness_m > 0.0 && std::isfinite(settings.initial_thickness_m)))
+    throw ParameterError<Field>(Field::initial_thickness,
+                                fmt::format("the sheet thickness must be positive, got {} m",
+                                            settings.initial_thickness_m));
+  if (!std::isfinite(settings.temperature_C))
+    throw ParameterError<Field>(Field::temperature, "the temperature is not finite");
+  if (settings.n_thickness_points < 3 || settings.n_thickness_points % 2 == 0)
+    throw ParameterError<Field>(
+        Field::n_thickness_points,
+        fmt::format("{} points through the thickness; Simpson's rule needs an odd number >= 3",
+                    settings.n_thickness_points));
+  if (!(settings.time_scale > 0.0 && std::isfinite(settings.time_scale)))
+    throw ParameterError<Field>(
+        Field::time_scale,
+        fmt::format("the time scale (physical over simulated time) must be positive, got {}",
+                    settings.time_scale));
+}
 
 SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& material,
                          const SheetSolverSettings& settings)
@@ -34,16 +57,16 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
       rule_(simpson_rule(settings.n_thickness_points)),
       time_scale_(settings.time_scale),
       damping_per_s_(settings.damping_per_s) {
-  require(mesh.r_m.size() == mesh.z_m.size(), "sheet.mesh", "r and z differ in length");
-  require(mesh.n_nodes() >= 2, "sheet.mesh", "need at least two nodes");
-  require(settings.initial_thickness_m > 0.0, "sheet.thickness", "must be positive");
-  require(settings.time_scale > 0.0, "solver.time_scale", "must be positive");
+  require(mesh.r_m.size() == mesh.z_m.size(), "the mesh's r and z differ in length");
+  require(mesh.n_nodes() >= 2, "the mesh needs at least two nodes");
+  require(settings.initial_thickness_m > 0.0, "the initial thickness must be positive");
+  require(settings.time_scale > 0.0, "the time scale must be positive");
   require(settings.stable_step_safety > 0.0 && settings.stable_step_safety <= 1.0,
-          "solver.stable_step_safety", "must lie in (0, 1]");
-  require(settings.damping_per_s >= 0.0, "solver.damping", "must not be negative");
-  require(settings.n_threads >= 1, "solver.threads", "must be at least 1");
+          "the stable step safety must lie in (0, 1]");
+  require(settings.damping_per_s >= 0.0, "the damping must not be negative");
+  require(settings.n_threads >= 1, "the thread count must be at least 1");
   require(settings.contact_penalty_factor > 0.0 && settings.contact_penalty_factor < 1.0,
-          "solver.contact_penalty_factor", "must lie in (0, 1)");
+          "the contact penalty factor must lie in (0, 1)");
   rate_floor_per_s_ = material.flow.kind() == material::FlowCurve::Kind::power_law
                           ? material.flow.power_law_parameters().strain_rate_floor_per_s
                           : 1e-8;  // tables clamp rates outside their range themselves
@@ -59,14 +82,14 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   initial_length_m_.resize(elements);
   initial_mid_radius_m_.resize(elements);
   for (std::size_t i = 0; i < nodes; ++i) {
-    require(mesh.r_m[i] >= 0.0, "sheet.mesh", "node radii must not be negative");
+    require(mesh.r_m[i] >= 0.0, "node radii must not be negative");
   }
   std::vector<double> angle(elements);
   for (std::size_t e = 0; e < elements; ++e) {
     const ElementGeometry geometry =
         element_geometry({mesh.r_m[e], mesh.z_m[e]}, {mesh.r_m[e + 1], mesh.z_m[e + 1]});
-    require(geometry.length_m > 0.0, "sheet.mesh", "two nodes coincide");
-    require(geometry.mid_radius_m > 0.0, "sheet.mesh", "an element lies on the axis");
+    require(geometry.length_m > 0.0, "two nodes coincide");
+    require(geometry.mid_radius_m > 0.0, "an element lies on the axis");
     initial_length_m_[e] = geometry.length_m;
     initial_mid_radius_m_[e] = geometry.mid_radius_m;
     angle[e] = geometry.angle_rad;
@@ -157,15 +180,15 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
 }
 
 void SheetSolver::set_fixity(const int node, const NodeFixity fixity) {
-  require(node >= 0 && node < n_nodes_, "sheet.fixity", "node index out of range");
+  require(node >= 0 && node < n_nodes_, "fixity: node index out of range");
   fixed_r_[index(node)] = fixity.radial ? 1 : 0;
   fixed_z_[index(node)] = fixity.axial ? 1 : 0;
   fixed_rotation_[index(node)] = fixity.rotation ? 1 : 0;
 }
 
 int SheetSolver::add_tool(RigidTool tool) {
-  require(!tool.profile.pieces.empty(), "tool", "a tool needs at least one profile piece");
-  require(tool.friction_coefficient >= 0.0, "tool.friction", "must not be negative");
+  require(!tool.profile.pieces.empty(), "a tool needs at least one profile piece");
+  require(tool.friction_coefficient >= 0.0, "a tool's friction must not be negative");
   tools_.push_back(std::move(tool));
   tool_reaction_N_.assign(tools_.size(), Vec2{});
   state_.friction_force_N.resize(tools_.size() * index(n_nodes_), 0.0);
@@ -179,8 +202,7 @@ void SheetSolver::set_uniform_pressure(const double pressure_Pa) {
 }
 
 void SheetSolver::set_element_pressures(const std::span<const double> pressure_Pa) {
-  require(pressure_Pa.size() == element_pressure_Pa_.size(), "sheet.pressure",
-          "one pressure per element expected");
+  require(pressure_Pa.size() == element_pressure_Pa_.size(), "one pressure per element expected");
   std::copy(pressure_Pa.begin(), pressure_Pa.end(), element_pressure_Pa_.begin());
 }
 
@@ -617,7 +639,7 @@ void SheetSolver::restore(const SheetState& state) {
   require(state.r_m.size() == index(n_nodes_) && state.thickness_m.size() == index(n_elements_) &&
               state.stress_meridional_Pa.size() == state_.stress_meridional_Pa.size() &&
               state.friction_force_N.size() == state_.friction_force_N.size(),
-          "checkpoint", "the state does not belong to this model");
+          "the restored state does not belong to this model");
   state_ = state;
   std::fill(contact_clearance_m_.begin(), contact_clearance_m_.end(), -1.0);  // query again
 }

@@ -27,10 +27,12 @@
 
 namespace hgmf::fe {
 
+/// The solver's settings.  What the case sets has no default (io builds it: sheet.thickness,
+/// process.temperature, sheet.thickness_points); the numerical knobs below keep theirs.
 struct SheetSolverSettings {
-  double initial_thickness_m = 1.0e-3;  ///< t0 (source: 1 mm)
-  double temperature_C = 250.0;         ///< isothermal forming temperature (source: 250 degC)
-  int n_thickness_points = 7;           ///< Simpson points through the thickness (odd)
+  double initial_thickness_m{};  ///< t0
+  double temperature_C{};        ///< isothermal forming temperature [degC]
+  int n_thickness_points{};      ///< Simpson points through the thickness (odd, >= 3)
   /// Physical time per simulated time (spec section 5): the flow law sees the strain rate
   /// (equivalent strain increment / dt) / time_scale.
   double time_scale = 1.0;
@@ -49,6 +51,21 @@ struct SheetSolverSettings {
   int n_threads = 1;
 };
 
+/// The fields of SheetSolverSettings that come from the case, as validate() names them
+/// (ParameterError, core/errors.hpp).
+enum class SheetSolverField {
+  initial_thickness,
+  temperature,
+  n_thickness_points,
+  time_scale,
+  count
+};
+
+/// Throws ParameterError<SheetSolverField> when a setting from the case cannot be used: a
+/// thickness <= 0, a non-finite temperature, an even or too small number of thickness
+/// points, a time scale <= 0.  The SheetSolver's constructor checks the numerical knobs.
+void validate(const SheetSolverSettings& settings);
+
 /// Which of a node's freedoms are held (velocity kept zero).
 struct NodeFixity {
   bool radial = false;
@@ -59,7 +76,7 @@ struct NodeFixity {
 /// A rigid, fixed tool and its friction with the sheet.
 struct RigidTool {
   RigidProfile profile;
-  double friction_coefficient = 0.08;  ///< sheet-tool Coulomb friction (source)
+  double friction_coefficient{};  ///< sheet-tool Coulomb friction
 };
 
 /// Per-element results (the quantities of sheet.csv, interface.md).

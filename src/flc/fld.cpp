@@ -13,13 +13,7 @@ namespace hgmf::flc {
 std::vector<FldCurve> compute_fld(const material::SheetMaterial& material,
                                   const std::vector<double>& temperatures_C,
                                   const MkOptions& options, const bool with_hill_line) {
-  validate(options);
-  material::validate(material);
-  if (temperatures_C.empty()) throw InputError({}, 0, "temperature", "no temperature given");
-  for (const double t : temperatures_C) {
-    if (!std::isfinite(t)) throw InputError({}, 0, "temperature", "a temperature is not finite");
-    material::check_at_temperature(material, t);
-  }
+  if (temperatures_C.empty()) throw InputError("forming-limit diagram: no temperature given");
   const std::size_t n_ratios = options.path_ratios.size();
   const std::size_t n_temperatures = temperatures_C.size();
   std::vector<FlcPoint> mk(n_ratios * n_temperatures);
@@ -39,7 +33,7 @@ std::vector<FldCurve> compute_fld(const material::SheetMaterial& material,
     if (with_hill_line) {
       curves.push_back({temperatures_C[t], "hill",
                         hill_localized_necking(material, temperatures_C[t], options.path_ratios,
-                                               options.strain_rate_per_s)});
+                                               options.strain_rate_per_s, options.max_eq_strain)});
     }
   }
   return curves;

@@ -20,8 +20,9 @@ struct FldCurve {
 /// For each temperature the M-K curve (method "mk") and, if `with_hill_line`, Hill's
 /// localized-necking line at the non-positive path ratios (method "hill"), in the order
 /// mk(T1), hill(T1), mk(T2), ...  All (temperature, path ratio) pairs run in parallel
-/// (OpenMP, dynamic schedule); results do not depend on the thread count.  Throws
-/// hgmf::InputError for bad options or temperatures at which the material is unusable.
+/// (OpenMP, dynamic schedule); results do not depend on the thread count.  Expects
+/// validated options (flc::validate) and a material validated at these temperatures
+/// (material::validate).
 [[nodiscard]] std::vector<FldCurve> compute_fld(const material::SheetMaterial& material,
                                                 const std::vector<double>& temperatures_C,
                                                 const MkOptions& options,

@@ -15,7 +15,6 @@ FlcPoint hill_localized_necking_point(const material::SheetMaterial& material,
   const double rho = path_ratio;
   if (!(rho > -1.0 && rho <= 0.0)) {
     throw InputError(
-        {}, 0, "path_ratios",
         fmt::format("Hill's localized necking needs a path ratio in (-1, 0], got {}", rho));
   }
   const double r = material.r_value(temperature_C);
@@ -49,12 +48,13 @@ FlcPoint hill_localized_necking_point(const material::SheetMaterial& material,
 std::vector<FlcPoint> hill_localized_necking(const material::SheetMaterial& material,
                                              const double temperature_C,
                                              const std::vector<double>& path_ratios,
-                                             const double strain_rate_per_s) {
+                                             const double strain_rate_per_s,
+                                             const double max_eq_strain) {
   std::vector<FlcPoint> points;
   for (const double rho : path_ratios) {
     if (rho > -1.0 && rho <= 0.0) {
-      points.push_back(
-          hill_localized_necking_point(material, temperature_C, rho, strain_rate_per_s));
+      points.push_back(hill_localized_necking_point(material, temperature_C, rho, strain_rate_per_s,
+                                                    max_eq_strain));
     }
   }
   return points;

@@ -22,13 +22,13 @@ namespace hgmf::flc {
 /// rho outside (-1, 0].
 [[nodiscard]] FlcPoint hill_localized_necking_point(const material::SheetMaterial& material,
                                                     double temperature_C, double path_ratio,
-                                                    double strain_rate_per_s,
-                                                    double max_eq_strain = 3.0);
+                                                    double strain_rate_per_s, double max_eq_strain);
 
 /// Hill's line at the non-positive ratios among `path_ratios` (others are skipped).
 [[nodiscard]] std::vector<FlcPoint> hill_localized_necking(const material::SheetMaterial& material,
                                                            double temperature_C,
                                                            const std::vector<double>& path_ratios,
-                                                           double strain_rate_per_s);
+                                                           double strain_rate_per_s,
+                                                           double max_eq_strain);
 
 }  // namespace hgmf::flc

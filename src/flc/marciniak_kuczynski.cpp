@@ -14,45 +14,41 @@
 
 namespace hgmf::flc {
 
-std::vector<double> default_path_ratios() {
-  std::vector<double> ratios;
-  for (int i = -5; i <= 10; ++i) ratios.push_back(0.1 * i);
-  return ratios;
-}
-
 void validate(const MkOptions& options) {
-  const auto require = [](const bool ok, const char* key, const char* what, const double value) {
-    if (!ok) throw InputError({}, 0, key, fmt::format("{}, got {}", what, value));
+  const auto require = [](const bool ok, const MkField field, const char* what,
+                          const double value) {
+    if (!ok) throw ParameterError<MkField>(field, fmt::format("{}, got {}", what, value));
   };
-  require(options.imperfection_f0 > 0.0 && options.imperfection_f0 < 1.0, "imperfection_f0",
+  require(options.imperfection_f0 > 0.0 && options.imperfection_f0 < 1.0, MkField::imperfection,
           "the imperfection f0 must be in (0, 1)", options.imperfection_f0);
   require(options.strain_rate_per_s > 0.0 && std::isfinite(options.strain_rate_per_s),
-          "strain_rate", "the homogeneous strain rate must be > 0 1/s", options.strain_rate_per_s);
+          MkField::strain_rate, "the homogeneous strain rate must be > 0 1/s",
+          options.strain_rate_per_s);
   require(options.groove_angle_step_rad >= min_groove_angle_step_rad &&
               options.groove_angle_step_rad <= 0.5 * pi,
-          "groove_angle_step", "the groove angle step must be in [0.1, 90] deg",
+          MkField::groove_angle_step, "the groove angle step must be in [0.1, 90] deg",
           options.groove_angle_step_rad);
   require(options.max_groove_angle_rad >= 0.0 && options.max_groove_angle_rad < 0.5 * pi,
-          "max_groove_angle", "the largest groove angle must be in [0, 90) deg",
+          MkField::max_groove_angle, "the largest groove angle must be in [0, 90) deg",
           options.max_groove_angle_rad);
   // Any tolerance >= 0 ends: the golden-section search stops after 100 steps (0.618^100).
   require(options.groove_angle_tolerance_rad >= 0.0 &&
               std::isfinite(options.groove_angle_tolerance_rad),
-          "groove_angle_tolerance", "the groove angle tolerance must be >= 0",
+          MkField::groove_angle_tolerance, "the groove angle tolerance must be >= 0",
           options.groove_angle_tolerance_rad);
   require(options.strain_increment >= min_strain_increment && options.strain_increment <= 0.05,
-          "strain_increment", "the strain increment must be in [1e-5, 0.05]",
+          MkField::strain_increment, "the strain increment must be in [1e-5, 0.05]",
           options.strain_increment);
   require(options.localization_ratio > 1.0 && options.localization_ratio <= 1000.0,
-          "localization_ratio", "the localisation ratio must be in (1, 1000]",
+          MkField::localization_ratio, "the localisation ratio must be in (1, 1000]",
           options.localization_ratio);
-  require(options.max_eq_strain > 0.0 && options.max_eq_strain <= 10.0, "max_eq_strain",
+  require(options.max_eq_strain > 0.0 && options.max_eq_strain <= 10.0, MkField::max_eq_strain,
           "the largest equivalent strain must be in (0, 10]", options.max_eq_strain);
   if (options.path_ratios.empty()) {
-    throw InputError({}, 0, "path_ratios", "at least one path ratio is needed");
+    throw ParameterError<MkField>(MkField::path_ratios, "at least one path ratio is needed");
   }
   for (const double rho : options.path_ratios) {
-    require(rho > -1.0 && rho <= 1.0, "path_ratios", "path ratios must be in (-1, 1]", rho);
+    require(rho > -1.0 && rho <= 1.0, MkField::path_ratios, "path ratios must be in (-1, 1]", rho);
   }
 }
 
@@ -302,9 +298,6 @@ FlcPoint marciniak_kuczynski_limit(const material::SheetMaterial& material,
 std::vector<FlcPoint> marciniak_kuczynski_flc(const material::SheetMaterial& material,
                                               const double temperature_C,
                                               const MkOptions& options) {
-  validate(options);
-  material::validate(material);
-  material::check_at_temperature(material, temperature_C);
   const auto n_ratios = static_cast<std::ptrdiff_t>(options.path_ratios.size());
   std::vector<FlcPoint> points(options.path_ratios.size());
 #pragma omp parallel for schedule(dynamic, 1)

@@ -14,42 +14,55 @@
 
 namespace hgmf::flc {
 
-/// The default path ratios rho = d eps2 / d eps1: -0.5, -0.4, ..., 1.0 (16 values).
-[[nodiscard]] std::vector<double> default_path_ratios();
-
 /// Bounds of the options that keep a run finite in time (validate() checks them): the
 /// number of groove angles scanned and of strain increments.
 inline constexpr double min_groove_angle_step_rad = 0.1 * pi / 180.0;
 inline constexpr double min_strain_increment = 1e-5;
 
+/// The M-K settings.  No defaults for what the case sets (flc.*, io/flc_from_case.hpp).
 struct MkOptions {
   /// f0 = initial groove thickness / homogeneous thickness, in (0, 1).
-  double imperfection_f0 = 0.99;
-  /// (assumed) equivalent plastic strain rate of the homogeneous zone [1/s].
-  double strain_rate_per_s = 0.01;
+  double imperfection_f0{};
+  /// Equivalent plastic strain rate of the homogeneous zone [1/s].
+  double strain_rate_per_s{};
   /// rho = d eps2 / d eps1 of the homogeneous zone, each in [-1, 1] (exclusive of -1).
-  std::vector<double> path_ratios = default_path_ratios();
+  std::vector<double> path_ratios;
   /// Coarse scan step of the initial groove angle psi0 (groove normal to major axis) [rad].
-  double groove_angle_step_rad = 5.0 * pi / 180.0;
+  double groove_angle_step_rad{};
   /// Largest initial groove angle scanned [rad], in [0, pi/2).
-  double max_groove_angle_rad = 45.0 * pi / 180.0;
+  double max_groove_angle_rad{};
   /// Refine the coarse minimum by golden-section search to this angle tolerance [rad]
   /// (0: no refinement).
-  double groove_angle_tolerance_rad = 0.25 * pi / 180.0;
+  double groove_angle_tolerance_rad{};
   /// Search the groove angle for rho >= 0 as well (Hill-48's right side is usually
-  /// critical at psi0 = 0, so off by default).
+  /// critical at psi0 = 0, so off unless asked; a method choice, not a case key).
   bool search_right_side = false;
   /// Increment of the homogeneous zone's equivalent plastic strain.  Near localisation the
   /// increment is divided by the current groove/homogeneous increment ratio so that the
   /// groove's increment stays about this size too.
-  double strain_increment = 1e-3;
+  double strain_increment{};
   /// Ratio of equivalent strain increments groove / homogeneous that marks necking.
-  double localization_ratio = 10.0;
+  double localization_ratio{};
   /// Give up (FlcPoint::localized = false) beyond this homogeneous equivalent strain.
-  double max_eq_strain = 3.0;
+  double max_eq_strain{};
 };
 
-/// Throws hgmf::InputError naming the option when an option is out of range.
+/// The fields of MkOptions as validate() names them (ParameterError, core/errors.hpp).
+enum class MkField {
+  imperfection,
+  strain_rate,
+  path_ratios,
+  groove_angle_step,
+  max_groove_angle,
+  groove_angle_tolerance,
+  strain_increment,
+  localization_ratio,
+  max_eq_strain,
+  count
+};
+
+/// Throws ParameterError<MkField> when an option is out of range.  The one check of the
+/// options; the functions below expect validated options.
 void validate(const MkOptions& options);
 
 struct FlcPoint {
@@ -74,8 +87,8 @@ struct FlcPoint {
 
 /// The M-K forming limit curve at one temperature, one point per path ratio (in the order
 /// of options.path_ratios), with the groove angle searched where asked.  Path ratios run in
-/// parallel (OpenMP); the result does not depend on the thread count.  Throws
-/// hgmf::InputError for bad options or a material unusable at this temperature.
+/// parallel (OpenMP); the result does not depend on the thread count.  Expects validated
+/// options and a material validated at this temperature (material::validate).
 [[nodiscard]] std::vector<FlcPoint> marciniak_kuczynski_flc(const material::SheetMaterial& material,
                                                             double temperature_C,
                                                             const MkOptions& options);

@@ -1,5 +1,6 @@
 hgmf_add_module(io
-  SOURCES case_schema.cpp case_reader.cpp case_writer.cpp sheet_from_case.cpp flc_from_case.cpp
+  SOURCES case_schema.cpp case_reader.cpp case_writer.cpp parameter_keys.cpp resolved_case.cpp
+          sheet_from_case.cpp flc_from_case.cpp bulge_from_case.cpp
           tooling_from_case.cpp bed_from_case.cpp dem_outputs.cpp coupled_from_case.cpp
           run_outputs.cpp run_vtk.cpp atomic_file.cpp csv.cpp vtk_writer.cpp
   DEPENDS hgmf_core hgmf_material hgmf_flc hgmf_fe hgmf_dem hgmf_coupling fmt::fmt

@@ -12,7 +12,6 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/case_schema.hpp"
-#include "material/sheet_material.hpp"
 
 namespace hgmf::io {
 namespace {
@@ -379,6 +378,7 @@ LoadedCase load_case_text(const std::string_view text, const std::filesystem::pa
   loaded.label = name;
   for (const auto& assignment : overrides) apply_override(loaded, assignment);
   check_consistency(loaded);
+  loaded.resolved = resolve_case(loaded);
   return loaded;
 }
 
@@ -388,149 +388,42 @@ LoadedCase load_case(const std::optional<std::filesystem::path>& file,
   LoadedCase loaded{default_case(), {}, "built-in default case"};
   for (const auto& assignment : overrides) apply_override(loaded, assignment);
   check_consistency(loaded);
+  loaded.resolved = resolve_case(loaded);
   return loaded;
 }
 
-namespace {
-
-/// The sheet's material must make sense at the process temperature: values that parse but
-/// would give a NaN later (E <= 0 by extrapolation, a non-convex Hill-48, a flow law whose
-/// initial yield strain underflows) are refused here, naming the keys.
-template <class Fail>
-void check_sheet_material(const CaseSpec& spec, const Fail& fail_at) {
-  const SheetSpec& sheet = spec.sheet;
-  const double t = spec.process.temperature_C;
-  material::SheetMaterial material;
-  material.youngs_modulus_20C_Pa = sheet.youngs_modulus_20C_Pa;
-  material.youngs_modulus_300C_Pa = sheet.youngs_modulus_300C_Pa;
-  material.r_slope_per_C = sheet.r_slope_per_C;
-  material.r_intercept = sheet.r_intercept;
-  const double youngs_modulus = material.youngs_modulus_Pa(t);
-  if (!(youngs_modulus > 0.0) || !std::isfinite(youngs_modulus))
-    fail_at({"sheet.youngs_modulus_300C", "sheet.youngs_modulus_20C", "process.temperature"},
-            fmt::format("E is linear through its 20 and 300 degC values and is {:.4g} Pa at "
-                        "{} degC; it must be > 0",
-                        youngs_modulus, t));
-  const double r = material.r_value(t);
-  if (!(r > -0.5) || !std::isfinite(r))
-    fail_at({"sheet.r_intercept", "sheet.r_slope", "process.temperature"},
-            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; Hill-48 needs "
-                        "r > -0.5 (measured values are > 0)",
-                        r, t));
-  if (sheet.flow_model != "power_law") return;
-  material::PowerFlowLaw law;
-  law.strength_coefficient_Pa = sheet.strength_coefficient_Pa;
-  law.hardening_exponent = sheet.hardening_exponent;
-  law.rate_sensitivity = sheet.rate_sensitivity;
-  law.thermal_softening_per_C = sheet.thermal_softening_per_C;
-  law.strain_rate_floor_per_s = sheet.strain_rate_floor_per_s;
-  material.flow = material::FlowCurve::power_law(law);
-  // eps0 grows with the rate (m >= 0): the floor gives the smallest, the M-K rate (or the
-  // floor, if higher) a typical one.
-  for (const double rate : {sheet.strain_rate_floor_per_s,
-                            std::max(spec.flc.strain_rate_per_s, sheet.strain_rate_floor_per_s)}) {
-    if (!material::initial_yield_is_usable(material, rate, t))
-      fail_at({"sheet.strength_coefficient", "sheet.hardening_exponent", "sheet.thermal_softening",
-               "sheet.rate_sensitivity", "sheet.strain_rate_floor", "sheet.youngs_modulus_20C",
-               "sheet.youngs_modulus_300C", "process.temperature"},
-              fmt::format("the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is "
-                          "{:.4g} at {} degC and {:.3g} 1/s: no usable first yield (eps0 must be "
-                          "in (0, 1] with a finite hardening slope n sigma / eps0)",
-                          material.flow.initial_yield_strain(rate, t, youngs_modulus), t, rate));
+void fail_at(const LoadedCase& loaded, const std::vector<std::string>& keys,
+             const std::string& message, const bool missing_first) {
+  if (keys.empty()) throw InputError(loaded.label, 0, {}, message);
+  std::string others;
+  const std::string* blamed = &keys.front();
+  const std::string* located = &keys.front();
+  for (const auto& key : keys) {
+    if (loaded.origins.count(key) != 0) {
+      located = &key;
+      break;
+    }
   }
+  if (!missing_first) blamed = located;
+  for (const auto& key : keys)
+    if (&key != blamed) others += (others.empty() ? "" : ", ") + key;
+  const std::string text = others.empty() ? message : fmt::format("{} (with {})", message, others);
+  const auto origin = loaded.origins.find(*located);
+  if (origin == loaded.origins.end()) throw InputError(loaded.label, 0, *blamed, text);
+  throw InputError(origin->second.file, origin->second.line, *blamed, text);
 }
-
-}  // namespace
 
 void check_consistency(const LoadedCase& loaded) {
   const CaseSpec& spec = loaded.spec;
-  // A check involves several keys; the message is about the first of them that the user
-  // set (in a file or by --set), so it points at a line the user wrote, and it names the
-  // others.  If none was set (a bad default) it names the first.  A missing key
-  // (missing_first) is named itself, at the line of the key that asks for it.
-  const auto fail_at = [&](const std::vector<std::string>& keys, const std::string& message,
-                           const bool missing_first = false) {
-    std::string others;
-    const std::string* blamed = &keys.front();
-    const std::string* located = &keys.front();
-    for (const auto& key : keys) {
-      if (loaded.origins.count(key) != 0) {
-        located = &key;
-        break;
-      }
-    }
-    if (!missing_first) blamed = located;
-    for (const auto& key : keys)
-      if (&key != blamed) others += (others.empty() ? "" : ", ") + key;
-    const std::string text =
-        others.empty() ? message : fmt::format("{} (with {})", message, others);
-    const auto origin = loaded.origins.find(*located);
-    if (origin == loaded.origins.end()) throw InputError(loaded.label, 0, *blamed, text);
-    throw InputError(origin->second.file, origin->second.line, *blamed, text);
-  };
-  if (spec.sheet.n_thickness_points % 2 == 0)
-    fail_at({"sheet.thickness_points"},
-            fmt::format("{} is even; Simpson's rule needs an odd number of points",
-                        spec.sheet.n_thickness_points));
   if (spec.sheet.flow_model == "table" && spec.sheet.flow_table_file.empty())
-    fail_at({"sheet.flow_table", "sheet.flow_model"},
+    fail_at(loaded, {"sheet.flow_table", "sheet.flow_model"},
             "sheet.flow_model = \"table\" needs a flow-curve file here", true);
   if (spec.flc.method == "table" && spec.flc.table_file.empty())
-    fail_at({"flc.table", "flc.method"}, "flc.method = \"table\" needs an FLC file here", true);
+    fail_at(loaded, {"flc.table", "flc.method"}, "flc.method = \"table\" needs an FLC file here",
+            true);
   if (spec.flc.path_ratio_min >= spec.flc.path_ratio_max)
-    fail_at({"flc.path_ratio_min", "flc.path_ratio_max"},
+    fail_at(loaded, {"flc.path_ratio_min", "flc.path_ratio_max"},
             "flc.path_ratio_min must be below flc.path_ratio_max");
-  if (spec.bed.real_diameters_m.size() != spec.bed.number_ratio.size())
-    fail_at({"bed.number_ratio", "bed.particle_diameters"},
-            fmt::format("bed.number_ratio has {} entries but bed.particle_diameters has {}",
-                        spec.bed.number_ratio.size(), spec.bed.real_diameters_m.size()));
-
-  // Tool geometry (spec section 4): the fillet of radius R_D is tangent to the face and to
-  // the cone, so the flat die face begins at r = d0/2 + R_D cos(alpha).
-  const ToolsSpec& tools = spec.tools;
-  const double face_start_m = 0.5 * tools.die_opening_diameter_m +
-                              tools.die_fillet_radius_m * std::cos(tools.cone_half_angle_rad);
-  const double blank_radius_m = 0.5 * spec.sheet.blank_diameter_m;
-  if (blank_radius_m <= face_start_m)
-    fail_at({"sheet.blank_diameter", "tools.die_opening_diameter", "tools.die_fillet_radius",
-             "tools.cone_half_angle"},
-            fmt::format("a blank of {} mm does not reach the die face, which begins at a "
-                        "diameter of {:.2f} mm",
-                        spec.sheet.blank_diameter_m * 1e3, 2e3 * face_start_m));
-  if (0.5 * tools.chamber_diameter_m >= blank_radius_m)
-    fail_at({"tools.chamber_diameter", "sheet.blank_diameter"},
-            fmt::format("the chamber ({} mm) is wider than the blank ({} mm): the blank holder "
-                        "would not clamp it",
-                        tools.chamber_diameter_m * 1e3, spec.sheet.blank_diameter_m * 1e3));
-  if (0.5 * tools.chamber_diameter_m < 0.5 * tools.die_opening_diameter_m)
-    fail_at({"tools.chamber_diameter", "tools.die_opening_diameter"},
-            "the chamber (tools.chamber_diameter) is narrower than the die opening");
-  const double cone_bottom_radius_m =
-      0.5 * tools.die_opening_diameter_m - tools.cone_depth_m * std::tan(tools.cone_half_angle_rad);
-  if (cone_bottom_radius_m <= 0.0)
-    fail_at({"tools.cone_depth", "tools.die_opening_diameter", "tools.cone_half_angle"},
-            "the cone closes before tools.cone_depth; make it shallower or the die wider");
-  if (spec.process.target_forming_height_m > tools.cone_depth_m)
-    fail_at({"process.target_forming_height", "tools.cone_depth"},
-            "process.target_forming_height is deeper than the die cone (tools.cone_depth)");
-  if (spec.process.simulated_punch_speed_m_per_s < spec.process.press_punch_speed_m_per_s)
-    fail_at({"process.simulated_punch_speed", "process.punch_speed"},
-            "process.simulated_punch_speed is slower than the press (process.punch_speed): nothing "
-            "to gain");
-
-  // The bed must fit in the chamber: at least a few particles across.
-  double largest_m = 0.0;
-  for (const double diameter : spec.bed.real_diameters_m) largest_m = std::max(largest_m, diameter);
-  largest_m *= spec.bed.size_amplification;
-  if (spec.bed.height_m < 5.0 * largest_m)
-    fail_at({"bed.height", "bed.particle_diameters", "bed.size_amplification"},
-            fmt::format("the bed is only {:.1f} particle diameters high",
-                        spec.bed.height_m / largest_m));
-  if (0.5 * tools.chamber_diameter_m < 5.0 * largest_m)
-    fail_at({"bed.size_amplification", "bed.particle_diameters", "tools.chamber_diameter"},
-            "the particles are too large for the chamber");
-
-  check_sheet_material(spec, fail_at);
 }
 
 }  // namespace hgmf::io

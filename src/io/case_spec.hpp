@@ -86,6 +86,8 @@ struct BedSpec {
   double gravity_m_per_s2{};
   std::string slice{};  ///< "half" (axis to chamber wall) or "full"
   double time_step_safety{};
+  double generation_local_damping{};  ///< PFC local damping during the bed generation
+  std::int64_t max_particles{};       ///< refuse a larger bed before making it
 };
 
 /// The forming process (spec sections 4 and 5).
@@ -104,7 +106,9 @@ struct CouplingSpec {
   std::string scheme{};  ///< or "staggered"
   double stroke_increment_m{};
   double settle_ratio{};
+  std::int64_t max_settle_steps{};  ///< staggered: DEM steps per increment at most
   double fe_equilibrium_tolerance{};
+  std::int64_t max_fe_steps{};      ///< staggered: FE relaxation steps per increment at most
   double record_interval_m{};       ///< concurrent: a history row every this much stroke
   double stage_interval_m{};        ///< a saved stage (sheet.csv, pressure.csv ...) every ...
   double checkpoint_interval_s{};   ///< wall-clock time between checkpoints

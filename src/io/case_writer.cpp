@@ -76,6 +76,14 @@ std::string si_value_toml(const KeyDeclaration& declaration, const Value& value)
   return {};
 }
 
+/// " (allowed: in [a, b] unit)" for the keys with a range (the bounds in SI), so that the
+/// help text shows the bounds the reader enforces.
+std::string allowed(const KeyDeclaration& declaration) {
+  const Range& range = declaration.range;
+  if (!range.min && !range.max) return {};
+  return fmt::format(" (allowed: {})", range.describe(declaration.unit));
+}
+
 template <class ValueText>
 std::string write_tables(const std::string& heading, ValueText value_text) {
   std::string out = heading;
@@ -89,7 +97,7 @@ std::string write_tables(const std::string& heading, ValueText value_text) {
       out += fmt::format("\n[{}]\n", section);
     }
     const std::string assignment = fmt::format("{} = {}", name, value_text(declaration));
-    out += fmt::format("{:<44} # {}\n", assignment, declaration.help);
+    out += fmt::format("{:<44} # {}{}\n", assignment, declaration.help, allowed(declaration));
   }
   return out;
 }

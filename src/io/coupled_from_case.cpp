@@ -1,48 +1,40 @@
 #include "io/coupled_from_case.hpp"
 
-#include <cmath>
-
-#include "core/constants.hpp"
-#include "core/errors.hpp"
-#include "io/bed_from_case.hpp"
-#include "io/sheet_from_case.hpp"
-#include "io/tooling_from_case.hpp"
+#include "io/parameter_keys.hpp"
 
 namespace hgmf::io {
 
-coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_threads) {
+coupling::CoupledSpec make_coupled_spec(const LoadedCase& loaded, const BedPieces& pieces,
+                                        const material::SheetMaterial& material,
+                                        const fe::ConicalToolingParameters& tooling) {
+  const CaseSpec& spec = loaded.spec;
   coupling::CoupledSpec coupled;
-  coupled.tooling = make_tooling(spec);
-  coupled.tooling.outer_extent_m =
-      std::max(coupled.tooling.outer_extent_m, spec.sheet.blank_diameter_m);
+  coupled.tooling = tooling;
 
-  coupled.sheet.material = make_sheet_material(spec);
+  coupled.sheet.material = material;
   coupled.sheet.n_elements = static_cast<int>(spec.sheet.n_elements);
-  coupled.sheet.n_thickness_points = static_cast<int>(spec.sheet.n_thickness_points);
+  fe::SheetSolverSettings& solver = coupled.sheet.solver;
+  solver.initial_thickness_m = spec.sheet.thickness_m;
+  solver.temperature_C = spec.process.temperature_C;
+  solver.n_thickness_points = static_cast<int>(spec.sheet.n_thickness_points);
+  // Physical per simulated time (spec section 5): the flow law sees the press's rates.
+  solver.time_scale =
+      spec.process.simulated_punch_speed_m_per_s / spec.process.press_punch_speed_m_per_s;
+  with_case_keys<fe::SheetSolverField>(loaded, [&] { fe::validate(solver); });
 
   coupling::BedParameters& bed = coupled.bed;
   const BedSpec& b = spec.bed;
-  bed.section = b.slice == "full" ? coupling::SliceSection::full : coupling::SliceSection::half;
   bed.height_m = b.height_m;
-  bed.diameters_m.clear();
-  for (const double d : b.real_diameters_m) bed.diameters_m.push_back(d * b.size_amplification);
-  bed.number_ratio = b.number_ratio;
-  bed.particle = make_bed_material(spec);
-  bed.contact_model = make_contact_model(spec);
-  bed.damping = make_damping(spec);
-  bed.wall_normal_stiffness_N_per_m2 = b.wall_normal_stiffness_N_per_m2;
-  bed.wall_shear_stiffness_N_per_m2 = b.wall_shear_stiffness_N_per_m2;
-  bed.chamber_wall_friction = b.chamber_wall_friction;
+  bed.particle = pieces.particle;
+  bed.chamber_wall = pieces.chamber_wall;
   bed.sheet_friction = b.sheet_friction;
-  bed.gravity_m_per_s2 = b.gravity_m_per_s2;
-  bed.seed = static_cast<std::uint64_t>(b.seed);
-  bed.time_step_safety = b.time_step_safety;
+  bed.dem = pieces.dem;
+  bed.bed_generation = make_bed_generation_params(loaded, BedScenario::coupled, b.n_layers);
   bed.generation = b.generation == "lattice"
                        ? coupling::BedParameters::Generation::lattice
                        : coupling::BedParameters::Generation::under_compaction;
-  bed.n_layers = static_cast<std::size_t>(b.n_layers);
-  bed.bottom_under_compaction = b.under_compaction;
-  bed.target_porosity = b.target_porosity;
+  bed.section = b.slice == "full" ? coupling::SliceSection::full : coupling::SliceSection::half;
+  bed.max_particles = static_cast<std::size_t>(b.max_particles);
 
   coupling::ProcessParameters& process = coupled.process;
   process.temperature_C = spec.process.temperature_C;
@@ -58,13 +50,15 @@ coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_thread
                                                  : coupling::CouplingScheme::concurrent;
   c.stroke_increment_m = spec.coupling.stroke_increment_m;
   c.settle_ratio = spec.coupling.settle_ratio;
+  c.max_settle_steps = static_cast<long>(spec.coupling.max_settle_steps);
   c.fe_equilibrium_tolerance = spec.coupling.fe_equilibrium_tolerance;
+  c.max_fe_steps = static_cast<long>(spec.coupling.max_fe_steps);
   c.record_interval_m = spec.coupling.record_interval_m;
   c.stage_interval_m = spec.coupling.stage_interval_m;
   c.checkpoint_interval_s = spec.coupling.checkpoint_interval_s;
   c.sheet_damping_fraction = spec.coupling.sheet_damping_fraction;
-  coupled.n_threads = n_threads;
-  coupling::validate(coupled);
+  coupled.n_threads = 0;
+  with_case_keys<coupling::CoupledField>(loaded, [&] { coupling::validate(coupled); });
   return coupled;
 }
 

@@ -1,12 +1,19 @@
 #pragma once
-// The case (spec sections 2-5) as the coupled run's plain spec struct.
+// The case (spec sections 2-5) as the coupled run's spec: the modules' structs, each built
+// once by io's builders, put together.
 #include "coupling/process_model.hpp"
-#include "io/case_spec.hpp"
+#include "io/bed_from_case.hpp"
+#include "io/case_reader.hpp"
 
 namespace hgmf::io {
 
-/// Maps every key the coupled run uses; the material via make_sheet_material.  Throws
-/// hgmf::InputError for settings the coupled run does not take (coupling::validate).
-[[nodiscard]] coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, int n_threads);
+/// Every key the coupled run uses, on the shared bed pieces, the (validated) sheet
+/// material and tooling; the sheet solver's settings checked by fe::validate, the whole by
+/// coupling::validate (the bed's size included: bed.max_particles).  Throws
+/// hgmf::InputError naming the key.  n_threads 0: the command sets it.
+[[nodiscard]] coupling::CoupledSpec make_coupled_spec(const LoadedCase& loaded,
+                                                      const BedPieces& pieces,
+                                                      const material::SheetMaterial& material,
+                                                      const fe::ConicalToolingParameters& tooling);
 
 }  // namespace hgmf::io

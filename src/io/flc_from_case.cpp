@@ -1,11 +1,12 @@
 #include "io/flc_from_case.hpp"
 
 #include "flc/fld.hpp"
+#include "io/parameter_keys.hpp"
 
 namespace hgmf::io {
 
-flc::MkOptions make_mk_options(const CaseSpec& spec) {
-  const FlcSpec& in = spec.flc;
+flc::MkOptions make_mk_options(const LoadedCase& loaded) {
+  const FlcSpec& in = loaded.spec.flc;
   flc::MkOptions options;
   options.imperfection_f0 = in.imperfection;
   options.strain_rate_per_s = in.strain_rate_per_s;
@@ -21,15 +22,19 @@ flc::MkOptions make_mk_options(const CaseSpec& spec) {
   options.strain_increment = in.strain_increment;
   options.localization_ratio = in.localization_ratio;
   options.max_eq_strain = in.max_eq_strain;
+  with_case_keys<flc::MkField>(loaded, [&] { flc::validate(options); });
   return options;
 }
 
-flc::FormingLimitCurveSet make_forming_limit_curves(const CaseSpec& spec,
+flc::FormingLimitCurveSet make_forming_limit_curves(const LoadedCase& loaded,
                                                     const material::SheetMaterial& material,
                                                     const std::vector<double>& temperatures_C) {
-  if (spec.flc.method == "table") return flc::read_flc_table_csv(spec.flc.table_file);
+  if (loaded.spec.flc.method == "table") {
+    if (loaded.resolved.flc_table) return *loaded.resolved.flc_table;
+    return flc::read_flc_table_csv(loaded.spec.flc.table_file);
+  }
   return flc::forming_limit_curves(
-      flc::compute_fld(material, temperatures_C, make_mk_options(spec), false));
+      flc::compute_fld(material, temperatures_C, loaded.resolved.mk_options, false));
 }
 
 }  // namespace hgmf::io

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/csv.hpp"
+#include "io/parameter_keys.hpp"
 
 namespace hgmf::io {
 
@@ -22,8 +23,9 @@ material::FlowCurve read_flow_table(const std::string& file) {
   }
 }
 
-material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
-  const SheetSpec& sheet = spec.sheet;
+material::SheetMaterial make_sheet_material(const LoadedCase& loaded,
+                                            const std::span<const double> temperatures_C) {
+  const SheetSpec& sheet = loaded.spec.sheet;
   material::SheetMaterial material;
   if (sheet.flow_model == "table") {
     material.flow = read_flow_table(sheet.flow_table_file);
@@ -42,8 +44,15 @@ material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
   material.density_kg_per_m3 = sheet.density_kg_per_m3;
   material.r_slope_per_C = sheet.r_slope_per_C;
   material.r_intercept = sheet.r_intercept;
-  material::validate(material);
+  with_case_keys<material::SheetMaterialField>(loaded, [&] {
+    material::validate(material, temperatures_C, loaded.spec.flc.strain_rate_per_s);
+  });
   return material;
+}
+
+material::SheetMaterial make_sheet_material(const LoadedCase& loaded) {
+  const double temperature_C = loaded.spec.process.temperature_C;
+  return make_sheet_material(loaded, std::span<const double>(&temperature_C, 1));
 }
 
 }  // namespace hgmf::io

@@ -1,14 +1,21 @@
 #pragma once
 // The sheet's material model as the case describes it (spec section 3): equation 1 or the
 // user's tabulated flow curves, E(T), nu, density, r(t).
-#include "io/case_spec.hpp"
+#include <span>
+#include <string>
+
+#include "io/case_reader.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::io {
 
-/// Builds and validates the material; a flow table is read from sheet.flow_table.  Throws
-/// hgmf::InputError naming the key or the table's file and line.
-[[nodiscard]] material::SheetMaterial make_sheet_material(const CaseSpec& spec);
+/// Builds the material (a flow table is read from sheet.flow_table) and checks it
+/// (material::validate) at `temperatures_C` and the M-K rate flc.strain_rate.  Throws
+/// hgmf::InputError naming the key (file and line) or the table's file and line.
+[[nodiscard]] material::SheetMaterial make_sheet_material(const LoadedCase& loaded,
+                                                          std::span<const double> temperatures_C);
+/// The same at process.temperature.
+[[nodiscard]] material::SheetMaterial make_sheet_material(const LoadedCase& loaded);
 
 /// Reads a flow-curve table: CSV with columns temperature_C, strain_rate_per_s,
 /// plastic_strain, stress_MPa (one row per point).

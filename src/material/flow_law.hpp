@@ -13,13 +13,13 @@ namespace hgmf::material {
 
 /// Spec equation 1: sigma = K * eps^n * rate^m * exp(-beta * t), sigma in Pa, t in degC,
 /// rate in 1/s, eps the total equivalent strain (see FlowCurve for the initial-yield
-/// convention).
+/// convention).  No defaults: the values come from the case (sheet.*, io/case_schema.cpp).
 struct PowerFlowLaw {
-  double strength_coefficient_Pa = 791.59e6;  ///< K (source)
-  double hardening_exponent = 0.1328;         ///< n, 0 <= n < 1 (source)
-  double rate_sensitivity = 0.0208;           ///< m, >= 0 (source)
-  double thermal_softening_per_C = 0.0017;    ///< beta [1/degC] (source)
-  double strain_rate_floor_per_s = 1e-5;      ///< (assumed) rates below are raised to it
+  double strength_coefficient_Pa{};  ///< K
+  double hardening_exponent{};       ///< n, 0 <= n < 1
+  double rate_sensitivity{};         ///< m, >= 0
+  double thermal_softening_per_C{};  ///< beta [1/degC]
+  double strain_rate_floor_per_s{};  ///< rates below are raised to it [1/s]
 };
 
 /// One point of a tabulated flow curve: the flow stress at a plastic strain, strain rate and

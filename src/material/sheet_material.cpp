@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -37,24 +40,6 @@ FlowCurveSlice SheetMaterial::flow_at(const double strain_rate_per_s,
   return flow.at(strain_rate_per_s, temperature_C, youngs_modulus_Pa(temperature_C));
 }
 
-void validate(const SheetMaterial& material) {
-  const auto require = [](const bool ok, const char* what, const double value) {
-    if (!ok) throw InputError(fmt::format("sheet material: {}, got {}", what, value));
-  };
-  require(std::isfinite(material.youngs_modulus_20C_Pa) && material.youngs_modulus_20C_Pa > 0.0,
-          "Young's modulus at 20 degC must be > 0 Pa", material.youngs_modulus_20C_Pa);
-  require(std::isfinite(material.youngs_modulus_300C_Pa) && material.youngs_modulus_300C_Pa > 0.0,
-          "Young's modulus at 300 degC must be > 0 Pa", material.youngs_modulus_300C_Pa);
-  require(material.poisson_ratio > -1.0 && material.poisson_ratio < 0.5,
-          "Poisson's ratio must be in (-1, 0.5)", material.poisson_ratio);
-  require(std::isfinite(material.density_kg_per_m3) && material.density_kg_per_m3 > 0.0,
-          "density must be > 0 kg/m^3", material.density_kg_per_m3);
-  require(std::isfinite(material.r_slope_per_C), "the r slope must be finite",
-          material.r_slope_per_C);
-  require(std::isfinite(material.r_intercept), "the r intercept must be finite",
-          material.r_intercept);
-}
-
 bool initial_yield_is_usable(const SheetMaterial& material, const double strain_rate_per_s,
                              const double temperature_C) noexcept {
   if (material.flow.kind() != FlowCurve::Kind::power_law) return true;
@@ -65,27 +50,55 @@ bool initial_yield_is_usable(const SheetMaterial& material, const double strain_
   return first.stress_Pa > 0.0 && std::isfinite(first.stress_Pa) && std::isfinite(first.slope_Pa);
 }
 
-void check_at_temperature(const SheetMaterial& material, const double temperature_C) {
-  const double r = material.r_value(temperature_C);
-  if (!(r > -0.5)) {
-    throw InputError(fmt::format(
-        "sheet material: r = r_slope * t + r_intercept = {} at {} degC; Hill-48 needs r > -0.5", r,
-        temperature_C));
-  }
-  const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
-  if (!(youngs_modulus > 0.0)) {
-    throw InputError(fmt::format(
-        "sheet material: Young's modulus {} Pa at {} degC (linear through the 20 and 300 degC "
-        "values) must be > 0",
-        youngs_modulus, temperature_C));
-  }
-  if (material.flow.kind() == FlowCurve::Kind::power_law) {
-    const double floor = material.flow.power_law_parameters().strain_rate_floor_per_s;
-    if (!initial_yield_is_usable(material, floor, temperature_C)) {
-      throw InputError(fmt::format(
-          "sheet material: the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is {} "
-          "at {} degC: no usable first yield (eps0 must be in (0, 1]); check K, n and E",
-          material.flow.initial_yield_strain(floor, temperature_C, youngs_modulus), temperature_C));
+void validate(const SheetMaterial& material, const std::span<const double> temperatures_C,
+              const double strain_rate_per_s) {
+  using Field = SheetMaterialField;
+  const auto require = [](const bool ok, std::vector<Field> fields, const std::string& what) {
+    if (!ok) throw ParameterError<Field>(std::move(fields), what);
+  };
+  const auto positive = [](const double value) { return std::isfinite(value) && value > 0.0; };
+  require(positive(material.youngs_modulus_20C_Pa), {Field::youngs_modulus_20C},
+          fmt::format("Young's modulus at 20 degC must be > 0 Pa, got {}",
+                      material.youngs_modulus_20C_Pa));
+  require(positive(material.youngs_modulus_300C_Pa), {Field::youngs_modulus_300C},
+          fmt::format("Young's modulus at 300 degC must be > 0 Pa, got {}",
+                      material.youngs_modulus_300C_Pa));
+  require(material.poisson_ratio > -1.0 && material.poisson_ratio < 0.5, {Field::poisson_ratio},
+          fmt::format("Poisson's ratio must be in (-1, 0.5), got {}", material.poisson_ratio));
+  require(positive(material.density_kg_per_m3), {Field::density},
+          fmt::format("the density must be > 0 kg/m^3, got {}", material.density_kg_per_m3));
+  require(std::isfinite(material.r_slope_per_C), {Field::r_slope},
+          fmt::format("the r slope must be finite, got {}", material.r_slope_per_C));
+  require(std::isfinite(material.r_intercept), {Field::r_intercept},
+          fmt::format("the r intercept must be finite, got {}", material.r_intercept));
+  const bool power_law = material.flow.kind() == FlowCurve::Kind::power_law;
+  const double floor =
+      power_law ? material.flow.power_law_parameters().strain_rate_floor_per_s : 0.0;
+  for (const double t : temperatures_C) {
+    require(std::isfinite(t), {Field::temperature}, "the temperature is not finite");
+    const double youngs_modulus = material.youngs_modulus_Pa(t);
+    require(youngs_modulus > 0.0 && std::isfinite(youngs_modulus),
+            {Field::youngs_modulus_300C, Field::youngs_modulus_20C, Field::temperature},
+            fmt::format("E is linear through its 20 and 300 degC values and is {:.4g} Pa at {} "
+                        "degC; it must be > 0",
+                        youngs_modulus, t));
+    const double r = material.r_value(t);
+    require(r > -0.5 && std::isfinite(r), {Field::r_intercept, Field::r_slope, Field::temperature},
+            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; Hill-48 needs "
+                        "r > -0.5 (measured values are > 0)",
+                        r, t));
+    if (!power_law) continue;
+    // eps0 grows with the rate (m >= 0): the floor gives the smallest, the given rate (or
+    // the floor, if higher) a typical one.
+    for (const double rate : {floor, std::max(strain_rate_per_s, floor)}) {
+      require(initial_yield_is_usable(material, rate, t),
+              {Field::strength_coefficient, Field::hardening_exponent, Field::thermal_softening,
+               Field::rate_sensitivity, Field::strain_rate_floor, Field::youngs_modulus_20C,
+               Field::youngs_modulus_300C, Field::temperature, Field::strain_rate},
+              fmt::format("the flow law's initial yield strain eps0 (E eps0 = sigma(eps0)) is "
+                          "{:.4g} at {} degC and {:.3g} 1/s: no usable first yield (eps0 must be "
+                          "in (0, 1] with a finite hardening slope n sigma / eps0)",
+                          material.flow.initial_yield_strain(rate, t, youngs_modulus), t, rate));
     }
   }
 }

@@ -2,18 +2,22 @@
 // The AA7075-T6 sheet: elasticity E(T), nu, density, the normal anisotropy r(t) of spec
 // equation 2 and the flow curve of spec equation 1 (or tables).  Parameters only, with the
 // derived quantities the FE solver and the FLC code need; the stress update is hill48.hpp.
+#include <span>
+
 #include "material/flow_law.hpp"
+#include "material/parameter_fields.hpp"
 
 namespace hgmf::material {
 
+/// No defaults: io builds it from the case (sheet.*, io/sheet_from_case.hpp).
 struct SheetMaterial {
-  FlowCurve flow = FlowCurve::power_law({});
-  double youngs_modulus_20C_Pa = 71e9;   ///< (assumed) linear in T down to ...
-  double youngs_modulus_300C_Pa = 60e9;  ///< ... at 300 degC (linear extrapolation outside)
-  double poisson_ratio = 0.33;           ///< (assumed)
-  double density_kg_per_m3 = 2810.0;     ///< (assumed)
-  double r_slope_per_C = 0.0011;         ///< spec equation 2: r = 0.0011 t + 0.4457 (source)
-  double r_intercept = 0.4457;
+  FlowCurve flow{};
+  double youngs_modulus_20C_Pa{};   ///< E at 20 degC, linear in T down to ...
+  double youngs_modulus_300C_Pa{};  ///< ... at 300 degC (linear extrapolation outside)
+  double poisson_ratio{};
+  double density_kg_per_m3{};
+  double r_slope_per_C{};  ///< spec equation 2: r = r_slope t + r_intercept
+  double r_intercept{};
 
   /// E [Pa] at temperature [degC]: the straight line through the 20 and 300 degC values.
   [[nodiscard]] double youngs_modulus_Pa(double temperature_C) const noexcept;
@@ -30,19 +34,19 @@ struct SheetMaterial {
                                        double temperature_C) const noexcept;
 };
 
-/// Throws hgmf::InputError naming the parameter when the material cannot be used
-/// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values).
-/// Check r > -0.5 at the temperatures of a run with check_at_temperature().
-void validate(const SheetMaterial& material);
+/// Throws ParameterError<SheetMaterialField> when the material cannot be used: E <= 0 at 20
+/// or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values; and at each of the
+/// temperatures it will be used at: r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0,
+/// or no usable first yield (initial_yield_is_usable) at the strain-rate floor or at
+/// `strain_rate_per_s` (0: the floor only).  The one check of a SheetMaterial; the solvers
+/// expect a validated one.
+void validate(const SheetMaterial& material, std::span<const double> temperatures_C,
+              double strain_rate_per_s = 0.0);
 /// Whether the flow curve has a usable first yield at this strain rate and temperature:
 /// for the power law, eps0 in (0, 1] and a finite, positive sigma_y(0) with a finite slope
 /// n sigma_y / eps0 (a tiny K or n -> 1 make eps0 underflow to 0, and the slope 0/0 = NaN);
 /// tables always have one.
 [[nodiscard]] bool initial_yield_is_usable(const SheetMaterial& material, double strain_rate_per_s,
                                            double temperature_C) noexcept;
-
-/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0, or the
-/// first yield is not usable (initial_yield_is_usable) at the strain-rate floor.
-void check_at_temperature(const SheetMaterial& material, double temperature_C);
 
 }  // namespace hgmf::material

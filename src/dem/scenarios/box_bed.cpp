@@ -6,25 +6,6 @@
 
 namespace hgmf::dem {
 
-Material nmg5_material() {
-  Material material;
-  material.normal_stiffness_N_per_m2 = 2.5e8;
-  material.shear_stiffness_N_per_m2 = 1.0e8;
-  material.friction = 0.15;
-  material.density_kg_per_m3 = 2600.0;
-  material.youngs_modulus_Pa = 50e9;
-  material.poisson_ratio = 0.25;
-  return material;
-}
-
-WallMaterial chamber_wall_material() {
-  WallMaterial wall;
-  wall.normal_stiffness_N_per_m2 = 2.5e8;
-  wall.shear_stiffness_N_per_m2 = 1.0e8;
-  wall.friction = 0.15;
-  return wall;
-}
-
 double highest_particle_top_m(const DemSystem& system) {
   const ParticleStore& p = system.particles();
   double top = -1e300;
@@ -39,22 +20,9 @@ double particle_area_m2(const DemSystem& system) {
 }
 
 BoxBed make_box_bed(const BoxBedParams& params, const ProgressCallback& progress) {
-  DemSettings settings;
-  settings.damping = params.damping;
-  settings.contact_model = params.contact_model;
-  settings.gravity_m_per_s2 = params.gravity_m_per_s2;
-  settings.time_step_safety = params.time_step_safety;
-  settings.n_threads = params.n_threads;
-  BoxBed box{DemSystem(settings), 0, 0, 0, 0, params.width_m, {}};
+  BoxBed box{DemSystem(params.dem), 0, 0, 0, 0, params.width_m, {}};
   box.material = box.system.add_material(params.material);
-  BedGenerationParams bed;
-  bed.n_particles = params.n_particles;
-  bed.n_layers = params.n_layers;
-  bed.seed = params.seed;
-  bed.size_amplification = params.size_amplification;
-  bed.real_diameters_m = params.real_diameters_m;
-  bed.number_ratio = params.number_ratio;
-  bed.bottom_under_compaction = params.bottom_under_compaction;
+  BedGenerationParams bed = params.bed;
   bed.x_min_m = 0.0;
   bed.x_max_m = params.width_m;
   bed.floor_y_m = 0.0;
@@ -68,7 +36,7 @@ BoxBed make_box_bed(const BoxBedParams& params, const ProgressCallback& progress
   double ratio_sum = 0.0;
   for (const double r : bed.number_ratio) ratio_sum += r;
   mean_area /= ratio_sum;
-  const double solid = mean_area * static_cast<double>(params.n_particles);
+  const double solid = mean_area * static_cast<double>(bed.n_particles);
   const double wall_height =
       3.0 * (solid / (0.8 * params.width_m) +
              solid / (0.35 * params.width_m * static_cast<double>(bed.n_layers)));

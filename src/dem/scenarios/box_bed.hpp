@@ -1,8 +1,8 @@
 #pragma once
 // The container of the DEM test scenarios: a 2D slice of the rigid cylinder, i.e. a box of
 // the cylinder's inner diameter with a bottom and two side walls, filled by the
-// multi-layer under-compaction method.  Defaults are those of medium 5# NMG (spec
-// section 2) and the chamber-wall friction of spec section 4.
+// multi-layer under-compaction method.  No defaults: io builds the parameters from the
+// case (bed.*, compression.*, pressure_test.*; io/bed_from_case.hpp).
 #include <cstddef>
 #include <cstdint>
 
@@ -12,30 +12,14 @@
 
 namespace hgmf::dem {
 
-/// 5# NMG (spec section 2): kn 2.5e8 N/m^2, ks 1e8 N/m^2, mu 0.15, rho 2600 kg/m^3,
-/// E 50 GPa, nu 0.25.
-[[nodiscard]] Material nmg5_material();
-/// The chamber wall: the particle's stiffness (spec: assumed equal), friction 0.15.
-[[nodiscard]] WallMaterial chamber_wall_material();
-
 struct BoxBedParams {
-  Material material = nmg5_material();
-  WallMaterial wall = chamber_wall_material();
-  DampingParams damping{};  ///< PFC local damping 0.7 by default
-  double width_m = 10e-3;   ///< inner width (the cylinder's diameter)
-  std::size_t n_particles = 1500;
-  std::size_t n_layers = 5;
-  std::uint64_t seed = 1;
-  double size_amplification = 2.5;
-  /// Real bead diameters and their number ratio (spec section 2: 0.117, 0.125, 0.140 mm,
-  /// 1 : 2 : 1), and the under-compaction of the lowest layer (Jiang et al. 2003).
-  std::vector<double> real_diameters_m = BedGenerationParams{}.real_diameters_m;
-  std::vector<double> number_ratio = BedGenerationParams{}.number_ratio;
-  double bottom_under_compaction = BedGenerationParams{}.bottom_under_compaction;
-  ContactModel contact_model = LinearModel{};
-  Vec2 gravity_m_per_s2{0.0, -9.81};
-  double time_step_safety = 0.2;  ///< fraction of the critical time step
-  int n_threads = 0;
+  Material material{};
+  WallMaterial wall{};  ///< bottom and side walls
+  DemSettings dem{};    ///< contact model, damping, gravity, time step, threads
+  /// The bed: sizes, count, layers, porosity, seed; its container (x range, floor) is set
+  /// by make_box_bed from width_m.
+  BedGenerationParams bed{};
+  double width_m{};  ///< inner width (the cylinder's diameter)
 };
 
 struct BoxBed {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "core/errors.hpp"
 
 namespace hgmf::dem {
@@ -20,6 +22,25 @@ double stress_at_strain(const std::span<const CurvePoint> curve, const double ax
     }
   }
   return curve.back().axial_stress_Pa;
+}
+
+void validate(const CalibrationParams& params) {
+  using Field = CalibrationField;
+  if (!(params.normal_stiffness_min_N_per_m2 > 0.0 &&
+        params.normal_stiffness_min_N_per_m2 < params.normal_stiffness_max_N_per_m2))
+    throw ParameterError<Field>(
+        {Field::normal_stiffness_min, Field::normal_stiffness_max},
+        fmt::format("the kn search range [{:.4g}, {:.4g}] N/m^2 must be positive and not empty",
+                    params.normal_stiffness_min_N_per_m2, params.normal_stiffness_max_N_per_m2));
+  if (!(params.shear_ratio_min > 0.0 && params.shear_ratio_min < params.shear_ratio_max))
+    throw ParameterError<Field>(
+        {Field::shear_ratio_min, Field::shear_ratio_max},
+        fmt::format("the ks/kn search range [{}, {}] must be positive and not empty",
+                    params.shear_ratio_min, params.shear_ratio_max));
+  if (params.n_search_steps < 1)
+    throw ParameterError<Field>(Field::n_search_steps, "at least one search step is needed");
+  if (params.n_rounds < 1)
+    throw ParameterError<Field>(Field::n_rounds, "at least one round is needed");
 }
 
 CalibrationResult calibrate_stiffness(const CalibrationParams& params,
@@ -50,7 +71,8 @@ CalibrationResult calibrate_stiffness(const CalibrationParams& params,
     material.shear_stiffness_N_per_m2 = ks;
     trial.system.set_material(trial.material, material);
     // The stiffest contact sets the stable step: rescale it with the trial stiffness.
-    trial.system.set_time_step(trial.system.recommended_time_step_s(0.2));
+    trial.system.set_time_step(
+        trial.system.recommended_time_step_s(compression.box.dem.time_step_safety));
     double height = 0.0;
     ++result.n_simulations;
     report_progress(

@@ -21,16 +21,32 @@ struct MeasuredPoint {
   double axial_stress_Pa = 0.0;
 };
 
+/// No defaults (compression.calibration_*, io/bed_from_case.hpp).
 struct CalibrationParams {
-  ConfinedCompressionParams compression{};       ///< the initial guess is compression.box.material
-  double normal_stiffness_min_N_per_m2 = 2.5e7;  ///< search range of the body kn
-  double normal_stiffness_max_N_per_m2 = 2.5e9;
-  bool fit_shear_stiffness = true;  ///< false: ks/kn stays at the initial guess's ratio
-  double shear_ratio_min = 0.1;     ///< search range of ks/kn
-  double shear_ratio_max = 1.0;
-  std::size_t n_search_steps = 14;  ///< golden-section steps per search
-  std::size_t n_rounds = 2;         ///< kn then ks/kn, repeated
+  ConfinedCompressionParams compression{};  ///< the initial guess is compression.box.material
+  double normal_stiffness_min_N_per_m2{};   ///< search range of the body kn
+  double normal_stiffness_max_N_per_m2{};
+  bool fit_shear_stiffness{};  ///< false: ks/kn stays at the initial guess's ratio
+  double shear_ratio_min{};    ///< search range of ks/kn
+  double shear_ratio_max{};
+  std::size_t n_search_steps{};  ///< golden-section steps per search
+  std::size_t n_rounds{};        ///< kn then ks/kn, repeated
 };
+
+/// The fields of CalibrationParams as validate() names them (ParameterError).
+enum class CalibrationField {
+  normal_stiffness_min,
+  normal_stiffness_max,
+  shear_ratio_min,
+  shear_ratio_max,
+  n_search_steps,
+  n_rounds,
+  count
+};
+
+/// Throws ParameterError<CalibrationField> for an empty or reversed search range, or no
+/// search step or round.
+void validate(const CalibrationParams& params);
 
 struct CalibrationResult {
   double normal_stiffness_N_per_m2 = 0.0;  ///< fitted body kn

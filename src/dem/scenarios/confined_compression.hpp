@@ -11,12 +11,13 @@
 
 namespace hgmf::dem {
 
+/// No defaults (compression.*, io/bed_from_case.hpp).
 struct ConfinedCompressionParams {
-  BoxBedParams box{};                    ///< container, bed and materials (5# NMG)
-  double indenter_speed_m_per_s = 0.05;  ///< slow enough to stay quasi-static
-  double max_axial_strain = 0.05;
-  double max_axial_stress_Pa = 30e6;  ///< stop early above this stress
-  std::size_t n_points = 50;          ///< curve points, equally spaced in strain
+  BoxBedParams box{};               ///< container, bed and materials
+  double indenter_speed_m_per_s{};  ///< slow enough to stay quasi-static
+  double max_axial_strain{};
+  double max_axial_stress_Pa{};  ///< stop early above this stress
+  std::size_t n_points{};        ///< curve points, equally spaced in strain
 };
 
 struct CurvePoint {

@@ -15,18 +15,14 @@
 
 namespace hgmf::dem {
 
+/// What the case sets has no default (pressure_test.*, io/bed_from_case.hpp); the servo's
+/// and the sampling's numerical knobs keep theirs.
 struct PressureTransferParams {
-  BoxBedParams box = [] {
-    BoxBedParams defaults;
-    defaults.width_m = 40e-3;
-    defaults.n_particles = 28800;
-    defaults.n_layers = 10;
-    return defaults;
-  }();
-  std::vector<double> loads_Pa{5e6, 10e6, 15e6, 20e6};
-  std::size_t n_radial_sensors = 12;
-  std::size_t n_axial_sensors = 12;
-  double servo_max_speed_m_per_s = 0.05;
+  BoxBedParams box{};
+  std::vector<double> loads_Pa;
+  std::size_t n_radial_sensors{};
+  std::size_t n_axial_sensors{};
+  double servo_max_speed_m_per_s{};
   double servo_relaxation = 0.2;     ///< fraction of the force error removed per step
   double pressure_tolerance = 0.02;  ///< |indenter pressure / load - 1| to accept a load
   double settled_ratio = 5e-3;       ///< settling_ratio() to accept a load

@@ -1,5 +1,4 @@
 #include "fe/scenarios/bulge.hpp"
-#include "fe/input_checks.hpp"
 
 #include <fmt/format.h>
 
@@ -24,30 +23,43 @@ double membrane_frequency_rad_per_s(const BulgeParameters& parameters, const dou
 
 }  // namespace
 
-BulgeResult run_bulge(const BulgeParameters& parameters, const ProgressCallback& progress) {
-  require_positive(parameters.sheet_thickness_m, "bulge.sheet_thickness");
-  require_positive(parameters.element_size_m, "bulge.element_size");
-  require_positive(parameters.max_pressure_Pa, "bulge.max_pressure");
-  require_positive(parameters.pressure_rate_Pa_per_s, "bulge.pressure_rate");
-  require_positive(parameters.ramp_periods, "bulge.ramp_periods");
-  require_positive(parameters.max_pole_height_m, "bulge.max_pole_height");
-  if (parameters.n_output_points < 1) {
-    throw InputError({}, 0, "bulge.output_points", "need at least one");
-  }
-  material::validate(parameters.material);
-  material::check_at_temperature(parameters.material, parameters.temperature_C);
+void validate(const BulgeParameters& parameters) {
+  using Field = BulgeField;
+  const auto require_positive = [](const double value, const Field field, const char* what) {
+    if (!(value > 0.0 && std::isfinite(value)))
+      throw ParameterError<Field>(field,
+                                  fmt::format("the {} must be positive, got {}", what, value));
+  };
+  require_positive(parameters.sheet_thickness_m, Field::sheet_thickness, "sheet thickness");
+  require_positive(parameters.element_size_m, Field::element_size, "element size");
+  require_positive(parameters.max_pressure_Pa, Field::max_pressure, "largest pressure");
+  require_positive(parameters.pressure_rate_Pa_per_s, Field::pressure_rate, "pressure rate");
+  require_positive(parameters.ramp_periods, Field::ramp_periods, "ramp length");
+  require_positive(parameters.max_pole_height_m, Field::max_pole_height, "largest pole height");
+  if (!(parameters.min_pole_thickness_ratio > 0.0 && parameters.min_pole_thickness_ratio < 1.0))
+    throw ParameterError<Field>(Field::min_pole_thickness_ratio,
+                                fmt::format("the burst thickness ratio must be in (0, 1), got {}",
+                                            parameters.min_pole_thickness_ratio));
+  if (parameters.n_thickness_points < 3 || parameters.n_thickness_points % 2 == 0)
+    throw ParameterError<Field>(
+        Field::n_thickness_points,
+        fmt::format("{} points through the thickness; Simpson's rule needs an odd number >= 3",
+                    parameters.n_thickness_points));
+  if (parameters.n_output_points < 1)
+    throw ParameterError<Field>(Field::n_output_points, "at least one output point is needed");
+  if (parameters.setup == BulgeSetup::clamped_circle)
+    require_positive(parameters.clamp_radius_m, Field::clamp_radius, "clamping radius");
+}
 
+BulgeResult run_bulge(const BulgeParameters& parameters, const ProgressCallback& progress) {
   const bool tooling = parameters.setup == BulgeSetup::conical_tooling;
   ConicalToolingParameters tools = parameters.tooling;
   tools.sheet_thickness_m = parameters.sheet_thickness_m;
   double sheet_radius_m = parameters.clamp_radius_m;
   double free_span_radius_m = parameters.clamp_radius_m;
   if (tooling) {
-    validate(tools);
     sheet_radius_m = 0.5 * tools.blank_diameter_m;
     free_span_radius_m = 0.5 * tools.die_opening_diameter_m;
-  } else {
-    require_positive(parameters.clamp_radius_m, "bulge.clamp_radius");
   }
   const int n_elements =
       std::max(4, static_cast<int>(std::lround(sheet_radius_m / parameters.element_size_m)));

@@ -21,32 +21,53 @@ enum class BulgeSetup {
   conical_tooling,  ///< blank on the die face under the blank holder, free to draw in
 };
 
-/// Parameters, SI, with the defaults of spec sections 3-5 (source values unless noted).
+/// Parameters, SI.  What the case sets has no default (io builds it, bulge.*,
+/// io/sheet_from_case.hpp); the numerical knobs keep theirs.
 struct BulgeParameters {
-  BulgeSetup setup = BulgeSetup::clamped_circle;
-  double clamp_radius_m = 0.040;       ///< clamped setup: a = d0/2, the die opening radius
+  BulgeSetup setup{};
+  double clamp_radius_m{};             ///< clamped setup: the clamping circle's radius
   ConicalToolingParameters tooling{};  ///< tooling setup (its blank, gap, friction)
-  double sheet_thickness_m = 1.0e-3;   ///< t0 (source)
-  double temperature_C = 250.0;        ///< (source)
-  material::SheetMaterial material{};  ///< AA7075 (source)
-  double element_size_m = 0.5e-3;      ///< target element length along the radius (assumed)
-  int n_thickness_points = 7;          ///< Simpson points (source: 7)
-  double max_pressure_Pa = 20e6;       ///< the ramp ends here (assumed)
-  /// Physical pressure rate [Pa/s] (assumed: 0.1 MPa/s, a hydraulic bulge test of a few
-  /// minutes); with the simulated ramp it fixes the time scale of spec section 5.
-  double pressure_rate_Pa_per_s = 0.1e6;
+  double sheet_thickness_m{};          ///< t0
+  double temperature_C{};              ///< isothermal [degC]
+  material::SheetMaterial material{};  ///< the sheet
+  double element_size_m{};             ///< target element length along the radius
+  int n_thickness_points{};            ///< Simpson points (odd)
+  double max_pressure_Pa{};            ///< the ramp ends here
+  /// Physical pressure rate [Pa/s]; with the simulated ramp it fixes the time scale of
+  /// spec section 5.
+  double pressure_rate_Pa_per_s{};
   /// Simulated ramp duration [s]; 0: `ramp_periods` periods of the sheet's lowest
   /// membrane mode, long enough for a quasi-static response.
   double simulated_ramp_time_s = 0.0;
-  double ramp_periods = 40.0;
+  double ramp_periods{};
   /// Mass-proportional damping [1/s]; negative: automatic, c = omega_1 (half critical
   /// for the lowest membrane mode).
   double damping_per_s = -1.0;
   double mass_scaling_target_step_s = 0.0;  ///< 0: no mass scaling
-  double max_pole_height_m = 0.050;         ///< stop when the pole has moved this far
-  double min_pole_thickness_ratio = 0.5;    ///< stop when the pole has thinned to this (burst)
-  int n_output_points = 200;                ///< history rows over the ramp
+  double max_pole_height_m{};               ///< stop when the pole has moved this far
+  double min_pole_thickness_ratio{};        ///< stop when the pole has thinned to this (burst)
+  int n_output_points{};                    ///< history rows over the ramp
 };
+
+/// The fields of BulgeParameters as validate() names them (ParameterError).
+enum class BulgeField {
+  clamp_radius,
+  sheet_thickness,
+  element_size,
+  n_thickness_points,
+  max_pressure,
+  pressure_rate,
+  ramp_periods,
+  max_pole_height,
+  min_pole_thickness_ratio,
+  n_output_points,
+  count
+};
+
+/// Throws ParameterError<BulgeField> for values the scenario cannot use (non-positive
+/// sizes or rates, an even point count, no output point).  The tooling and the material
+/// are checked by their own validate(); run_bulge expects all three validated.
+void validate(const BulgeParameters& parameters);
 
 struct BulgeHistoryPoint {
   double time_s = 0.0;  ///< physical time (simulated time times the time scale)
@@ -72,9 +93,8 @@ struct BulgeResult {
 /// Progress: fraction of the ramp done and a line for the log (with the quasi-static check).
 using ProgressCallback = std::function<void(double fraction_done, std::string_view what)>;
 
-/// Runs the scenario.  Throws hgmf::InputError for invalid parameters (tooling checks of
-/// fe/conical_tooling.hpp, non-positive sizes or rates) and hgmf::RunError if the solution
-/// goes non-finite.
+/// Runs the scenario (validated parameters, see validate()).  Throws hgmf::RunError if the
+/// solution goes non-finite.
 [[nodiscard]] BulgeResult run_bulge(const BulgeParameters& parameters,
                                     const ProgressCallback& progress = {});
 

@@ -5,12 +5,13 @@
 #include <cmath>
 
 #include "coupling/fracture_zone.hpp"
+#include "support/fe_defaults.hpp"
 
 using namespace hgmf;
 using namespace hgmf::coupling;
 
 namespace {
-const ZoneGeometry geometry = zone_geometry(fe::ConicalToolingParameters{});
+const ZoneGeometry geometry = zone_geometry(hgmf::testing::tooling());
 const double degree = std::acos(-1.0) / 180.0;
 }  // namespace
 

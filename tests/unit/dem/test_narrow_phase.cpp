@@ -6,6 +6,7 @@
 #include "core/constants.hpp"
 #include "dem/narrow_phase.hpp"
 #include "dem/wall.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -44,7 +45,7 @@ TEST(PolylineWall, ConvexVertexCountedOnce) {
   // A roof: (0,0) -> (1,1) -> (2,0).  A point straight above the apex touches only the
   // vertex; exactly one of the two segments may own that contact.
   const Vec2 vertices[] = {{0, 0}, {1, 1}, {2, 0}};
-  const Wall wall = make_polyline_wall(vertices, WallMaterial{});
+  const Wall wall = make_polyline_wall(vertices, hgmf::testing::chamber_wall_material());
   const Vec2 point{1.0, 1.5};
   int owners = 0;
   for (std::size_t s = 0; s < wall.n_segments(); ++s) {
@@ -57,7 +58,7 @@ TEST(PolylineWall, ConvexVertexCountedOnce) {
 TEST(PolylineWall, ConcaveCornerTouchesBothSegments) {
   // A valley: a point inside near the bottom touches both flanks (two real contacts).
   const Vec2 vertices[] = {{0, 1}, {1, 0}, {2, 1}};
-  const Wall wall = make_polyline_wall(vertices, WallMaterial{});
+  const Wall wall = make_polyline_wall(vertices, hgmf::testing::chamber_wall_material());
   const Vec2 point{1.0, 0.3};
   int owners = 0;
   for (std::size_t s = 0; s < wall.n_segments(); ++s) {
@@ -69,7 +70,7 @@ TEST(PolylineWall, ConcaveCornerTouchesBothSegments) {
 
 TEST(PolylineWall, VelocityIsInterpolatedAlongSegment) {
   const Vec2 vertices[] = {{0, 0}, {2, 0}};
-  Wall wall = make_polyline_wall(vertices, WallMaterial{});
+  Wall wall = make_polyline_wall(vertices, hgmf::testing::chamber_wall_material());
   wall.vertex_velocity_m_per_s = {{0, 0}, {0, 2}};
   const WallPoint c = wall_closest_point(wall, 0, {0.5, 1.0});
   EXPECT_DOUBLE_EQ(c.velocity_m_per_s.y, 0.5);

@@ -4,12 +4,13 @@
 // that yields by a given power law.
 #include "material/flow_law.hpp"
 #include "material/sheet_material.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::fe::testing {
 
 inline material::SheetMaterial elastic_isotropic_material() {
-  material::SheetMaterial sheet;
-  material::PowerFlowLaw law;
+  material::SheetMaterial sheet = hgmf::testing::sheet_material();
+  material::PowerFlowLaw law = hgmf::testing::power_flow_law();
   law.strength_coefficient_Pa = 1e15;  // yield strain ~ 1e15 / 7e10: never reached
   sheet.flow = material::FlowCurve::power_law(law);
   sheet.r_slope_per_C = 0.0;
@@ -19,7 +20,7 @@ inline material::SheetMaterial elastic_isotropic_material() {
 
 /// AA7075 flow law of spec equation 1 with a constant r.
 inline material::SheetMaterial plastic_material(const double r_value) {
-  material::SheetMaterial sheet;
+  material::SheetMaterial sheet = hgmf::testing::sheet_material();
   sheet.r_slope_per_C = 0.0;
   sheet.r_intercept = r_value;
   return sheet;

@@ -7,6 +7,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fe/conical_tooling.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -31,7 +32,7 @@ TEST(RigidProfile, ConvexArcHasItsMaterialInside) {
 TEST(ConicalTooling, DieGeometryMatchesTheSpecification) {
   // Spec section 4: fillet centre at r = 44.83 mm, z = -5 mm; fillet meets the cone at
   // r = 40 mm, z = -3.71 mm.
-  const DieGeometry die = die_geometry(ConicalToolingParameters{});
+  const DieGeometry die = die_geometry(hgmf::testing::tooling());
   EXPECT_NEAR(die.fillet_centre_m.x, 0.04483, 1e-5);
   EXPECT_NEAR(die.fillet_centre_m.y, -0.005, 1e-12);
   EXPECT_NEAR(die.flat_face_start_radius_m, 0.04483, 1e-5);
@@ -43,7 +44,7 @@ TEST(ConicalTooling, DieGeometryMatchesTheSpecification) {
 }
 
 TEST(ConicalTooling, DieProfileIsContinuousAndSeparatesSheetFromDie) {
-  const ConicalToolingParameters parameters;
+  const ConicalToolingParameters parameters = hgmf::testing::tooling();
   const RigidProfile die = die_profile(parameters);
   ASSERT_EQ(die.pieces.size(), 3u);
   for (std::size_t i = 1; i < die.pieces.size(); ++i) {
@@ -61,7 +62,7 @@ TEST(ConicalTooling, DieProfileIsContinuousAndSeparatesSheetFromDie) {
 }
 
 TEST(ConicalTooling, HolderFaceSitsAtTheGap) {
-  const ConicalToolingParameters parameters;
+  const ConicalToolingParameters parameters = hgmf::testing::tooling();
   const RigidProfile holder = holder_profile(parameters);
   EXPECT_NEAR(distance_to_profile(holder, {0.055, 0.0}).gap_m, parameters.holder_gap_m, 1e-12);
   EXPECT_LT(distance_to_profile(holder, {0.055, 0.002}).gap_m, 0.0);
@@ -69,16 +70,30 @@ TEST(ConicalTooling, HolderFaceSitsAtTheGap) {
 }
 
 TEST(ConicalTooling, RejectsImpossibleSetUps) {
-  ConicalToolingParameters small_blank;
+  const auto field_at_fault = [](const ConicalToolingParameters& parameters) {
+    try {
+      validate(parameters);
+    } catch (const ParameterError<ToolingField>& error) {
+      return error.fields().front();
+    }
+    return ToolingField::count;
+  };
+  ConicalToolingParameters small_blank = hgmf::testing::tooling();
   small_blank.blank_diameter_m = 0.085;  // inside the 89.7 mm where the die face begins
-  EXPECT_THROW(validate(small_blank), InputError);
-  ConicalToolingParameters tight_gap;
+  EXPECT_EQ(field_at_fault(small_blank), ToolingField::blank_diameter);
+  ConicalToolingParameters tight_gap = hgmf::testing::tooling();
   tight_gap.holder_gap_m = 0.9e-3;  // thinner than the 1 mm sheet
-  EXPECT_THROW(validate(tight_gap), InputError);
-  ConicalToolingParameters flat_cone;
-  flat_cone.cone_half_angle_deg = 90.0;
-  EXPECT_THROW(validate(flat_cone), InputError);
-  EXPECT_NO_THROW(validate(ConicalToolingParameters{}));
+  EXPECT_EQ(field_at_fault(tight_gap), ToolingField::holder_gap);
+  ConicalToolingParameters flat_cone = hgmf::testing::tooling();
+  flat_cone.cone_half_angle_rad = 0.5 * pi;
+  EXPECT_EQ(field_at_fault(flat_cone), ToolingField::cone_half_angle);
+  ConicalToolingParameters narrow_chamber = hgmf::testing::tooling();
+  narrow_chamber.holder_inner_radius_m = 0.039;  // inside the 40 mm die opening
+  EXPECT_EQ(field_at_fault(narrow_chamber), ToolingField::holder_inner_radius);
+  EXPECT_THROW(validate(tight_gap), InputError);  // exit status 2 if unmapped
+  // Zero-initialised parameters (no defaults of their own) are refused, not used.
+  EXPECT_EQ(field_at_fault(ConicalToolingParameters{}), ToolingField::die_opening_diameter);
+  EXPECT_NO_THROW(validate(hgmf::testing::tooling()));
 }
 
 }  // namespace

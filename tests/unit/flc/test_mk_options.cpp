@@ -7,24 +7,26 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "support/flc_defaults.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::flc {
 namespace {
 
 TEST(MkOptions, OptionsThatWouldNeverFinishAreInputErrors) {
-  MkOptions options;
+  MkOptions options = hgmf::testing::mk_options();
   options.groove_angle_step_rad = 1e-300;  // 1e299 groove angles; the int count overflowed
   EXPECT_THROW(validate(options), InputError);
-  options = {};
+  options = hgmf::testing::mk_options();
   options.strain_increment = 1e-300;  // 3e300 increments
   EXPECT_THROW(validate(options), InputError);
-  options = {};
+  options = hgmf::testing::mk_options();
   options.max_eq_strain = 1e300;
   EXPECT_THROW(validate(options), InputError);
-  options = {};
+  options = hgmf::testing::mk_options();
   options.localization_ratio = 1e300;  // never localises, increments shrink towards 0
   EXPECT_THROW(validate(options), InputError);
-  options = {};
+  options = hgmf::testing::mk_options();
   options.groove_angle_step_rad = min_groove_angle_step_rad;
   options.strain_increment = min_strain_increment;
   EXPECT_NO_THROW(validate(options));
@@ -33,8 +35,8 @@ TEST(MkOptions, OptionsThatWouldNeverFinishAreInputErrors) {
 TEST(MkOptions, TinyGrooveAngleToleranceStillEnds) {
   // The golden-section search used to loop for ever once the interval stopped shrinking in
   // floating point (a tolerance below its rounding, here 1e-300 rad); it is now capped.
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.groove_angle_step_rad = 15.0 * pi / 180.0;
   options.max_groove_angle_rad = 30.0 * pi / 180.0;
   options.strain_increment = 0.01;

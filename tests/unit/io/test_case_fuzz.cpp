@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <span>
 #include <string>
 #include <typeinfo>
 #include <variant>
@@ -48,24 +49,20 @@ void expect_finite_case(const CaseSpec& spec, const std::string& context) {
   }
 }
 
-/// A loaded case must also build its material and M-K options, and the material must be
-/// usable at the process temperature (check_consistency's job); otherwise an InputError.
+/// A loaded case has built its material and M-K options (resolve_case), and the material
+/// is usable at the process temperature (material::validate's job).
 void expect_usable(const LoadedCase& loaded, const std::string& context) {
   expect_finite_case(loaded.spec, context);
-  try {
-    const material::SheetMaterial material = make_sheet_material(loaded.spec);
-    EXPECT_NO_THROW(material::check_at_temperature(material, loaded.spec.process.temperature_C))
-        << context;
-    const double eps0 = material.flow.initial_yield_strain(
-        loaded.spec.flc.strain_rate_per_s, loaded.spec.process.temperature_C,
-        material.youngs_modulus_Pa(loaded.spec.process.temperature_C));
-    if (material.flow.kind() == material::FlowCurve::Kind::power_law) {
-      EXPECT_TRUE(eps0 > 0.0 && std::isfinite(eps0)) << "eps0 = " << eps0 << context;
-    }
-  } catch (const InputError&) {
-    // a flow table that cannot be read: fine
+  const material::SheetMaterial& material = loaded.resolved.sheet_material;
+  const double temperature = loaded.spec.process.temperature_C;
+  EXPECT_NO_THROW(material::validate(material, std::span<const double>(&temperature, 1)))
+      << context;
+  const double eps0 = material.flow.initial_yield_strain(
+      loaded.spec.flc.strain_rate_per_s, temperature, material.youngs_modulus_Pa(temperature));
+  if (material.flow.kind() == material::FlowCurve::Kind::power_law) {
+    EXPECT_TRUE(eps0 > 0.0 && std::isfinite(eps0)) << "eps0 = " << eps0 << context;
   }
-  EXPECT_NO_THROW(flc::validate(make_mk_options(loaded.spec))) << context;
+  EXPECT_NO_THROW(flc::validate(loaded.resolved.mk_options)) << context;
 }
 
 enum class Outcome { loaded, input_error, other };
@@ -367,7 +364,8 @@ TEST(CaseFuzz, ResolvedCaseOfRandomValidValuesReadsBack) {
   std::uniform_int_distribution<int> exponent(-30, 30);
   const auto path = temp_path("resolved");
   int n_accepted = 0;
-  for (int trial = 0; trial < 400; ++trial) {
+  // Every quantity has physical bounds: about one value in ten lands inside them.
+  for (int trial = 0; trial < 800; ++trial) {
     const auto& declaration = case_schema()[random() % case_schema().size()];
     if (declaration.kind != KeyKind::number && declaration.kind != KeyKind::quantity) continue;
     const double value =
@@ -400,17 +398,17 @@ TEST(CaseFuzz, ResolvedCaseOfRandomValidValuesReadsBack) {
 // Regressions for what the fuzzing found.
 
 TEST(CaseFuzz, NumbersThatPrintAsLongIntegersReadBack) {
-  // r_intercept has no range; 1.2345678901234567e21 was printed as a 22-digit integer that
-  // TOML cannot hold (int64), so `hgmf check` output did not read back.
-  LoadedCase loaded = load_case(std::nullopt, {"sheet.r_intercept=1.2345678901234567e21"});
+  // r_intercept had no range; 1.2345678901234567e21 was printed as a 22-digit integer that
+  // TOML cannot hold (int64), so `hgmf check` output did not read back.  Every number has
+  // physical bounds now; the largest plain numbers allowed must still read back.
+  LoadedCase loaded = load_case(std::nullopt, {"bed.number_ratio=[999999.9999999999, 2, 1]"});
   const auto path = temp_path("long_integer");
   {
     std::ofstream stream(path, std::ios::binary | std::ios::trunc);
     stream << resolved_case_toml(loaded.spec);
   }
-  // (An absurd r, but Hill-48 only needs r > -0.5.)
   const LoadedCase again = load_case(path, {});
-  EXPECT_EQ(again.spec.sheet.r_intercept, 1.2345678901234567e21);
+  EXPECT_EQ(again.spec.bed.number_ratio, loaded.spec.bed.number_ratio);
   std::filesystem::remove(path);
 }
 
@@ -453,7 +451,7 @@ TEST(CaseFuzz, FlcRangesOfTheCaseAgreeWithTheMkChecks) {
         "flc.groove_angle_tolerance=0 deg", "flc.max_groove_angle=0 deg",
         "flc.imperfection=0.9999999"}) {
     SCOPED_TRACE(assignment);
-    EXPECT_NO_THROW(flc::validate(make_mk_options(load_case(std::nullopt, {assignment}).spec)));
+    EXPECT_NO_THROW(flc::validate(load_case(std::nullopt, {assignment}).resolved.mk_options));
   }
 }
 

@@ -148,9 +148,10 @@ TEST_F(CaseFile, ASectionThatIsNotATableSaysSo) {
 }
 
 TEST_F(CaseFile, ACheckOfSeveralKeysBlamesTheOneTheUserSet) {
-  // The fillet was set, the cone depth was not: the message points at the --set.
+  // The fillet was set, the blank was not: the message points at the --set.  (A 100 mm
+  // fillet puts the die face's start at 2 x (40 + 100 cos 15 deg) = 273 mm.)
   try {
-    (void)load_case(std::nullopt, {"tools.die_fillet_radius=5 m"});
+    (void)load_case(std::nullopt, {"tools.die_fillet_radius=100 mm"});
     ADD_FAILURE() << "no error";
   } catch (const InputError& error) {
     EXPECT_EQ(error.file(), "--set");
@@ -183,15 +184,17 @@ TEST_F(CaseFile, NonConvexHillIsAnError) {
 }
 
 TEST_F(CaseFile, FlowLawWithoutInitialYieldIsAnError) {
-  // K so small that eps0 = (A / E)^(1 / (1 - n)) underflows to 0, and n so close to 1 that
-  // the power 1 / (1 - n) does the same: the slope n sigma / eps0 would be NaN.
-  for (const std::string text : {"[sheet]\nstrength_coefficient = \"1e-300 Pa\"\n",
-                                 "[sheet]\nhardening_exponent = 0.9999999999999999\n"}) {
+  // n so close to 1 that eps0 = (A / E)^(1 / (1 - n)) underflows to 0 (the power
+  // 1 / (1 - n) is 1e16), with the smallest K the range allows and without: the slope
+  // n sigma / eps0 would be NaN.  (K = 1e-300 Pa did the same; the range refuses it now.)
+  for (const std::string text :
+       {"[sheet]\nhardening_exponent = 0.9999999999999999\nstrength_coefficient = \"1 MPa\"\n",
+        "[sheet]\nhardening_exponent = 0.9999999999999999\n"}) {
     const InputError error = error_for(text);
     EXPECT_TRUE(error.key() == "sheet.strength_coefficient" ||
                 error.key() == "sheet.hardening_exponent")
         << error.what();
-    EXPECT_EQ(error.line(), 2);
+    EXPECT_EQ(error.line(), error.key() == "sheet.hardening_exponent" ? 2 : 3);
     EXPECT_NE(error.detail().find("eps0"), std::string::npos) << error.what();
   }
   EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.strength_coefficient=100 MPa"}));

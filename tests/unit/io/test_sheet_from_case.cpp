@@ -21,7 +21,7 @@ std::filesystem::path temp_file(const std::string& name, const std::string& text
 }
 
 TEST(SheetFromCase, DefaultIsEquationOne) {
-  const material::SheetMaterial material = make_sheet_material(default_case());
+  const material::SheetMaterial material = make_sheet_material(load_case(std::nullopt, {}));
   // Spec eq. 1 at eps = 0.2 total strain, rate 1/s, 250 degC, with eps0 from E eps0 = sigma(eps0):
   // the plastic curve is sigma(eps0 + eps_p), so at eps_p = 0.2 - eps0 it gives eq. 1 at 0.2.
   const double eps0 =
@@ -37,7 +37,7 @@ TEST(SheetFromCase, FlowTableFromCsv) {
                                "250,0.01,0.0,200\n250,0.01,0.1,260\n250,0.01,0.3,300\n");
   const LoadedCase loaded =
       load_case(std::nullopt, {"sheet.flow_model=table", "sheet.flow_table=" + table.string()});
-  const material::SheetMaterial material = make_sheet_material(loaded.spec);
+  const material::SheetMaterial material = make_sheet_material(loaded);
   // Linear in plastic strain between the table's points: halfway from 0.1 to 0.3.
   EXPECT_NEAR(material.flow_stress_Pa(0.2, 0.01, 250.0), 280e6, 1e-6);
   std::filesystem::remove(table);
@@ -47,10 +47,9 @@ TEST(SheetFromCase, BadFlowTableNamesTheFile) {
   const auto table = temp_file("bad_flow.csv",
                                "temperature_C,strain_rate_per_s,plastic_strain,stress_MPa\n"
                                "250,0.01,0.0,abc\n");
-  const LoadedCase loaded =
-      load_case(std::nullopt, {"sheet.flow_model=table", "sheet.flow_table=" + table.string()});
   try {
-    (void)make_sheet_material(loaded.spec);
+    // Loading resolves the case, which reads the table.
+    (void)load_case(std::nullopt, {"sheet.flow_model=table", "sheet.flow_table=" + table.string()});
     ADD_FAILURE() << "no error";
   } catch (const InputError& error) {
     EXPECT_EQ(error.file(), table.string());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::material {
 namespace {
@@ -18,7 +19,7 @@ double equation1_Pa(const double total_strain, const double rate, const double t
 }
 
 TEST(FlowLaw, InitialYieldStrainMeetsTheElasticLine) {
-  const FlowCurve curve = FlowCurve::power_law({});
+  const FlowCurve curve = FlowCurve::power_law(hgmf::testing::power_flow_law());
   for (const double t : {20.0, 200.0, 250.0, 300.0}) {
     for (const double rate : {1e-3, 1e-2, 1.0}) {
       const double eps0 = curve.initial_yield_strain(rate, t, kE);
@@ -31,7 +32,7 @@ TEST(FlowLaw, InitialYieldStrainMeetsTheElasticLine) {
 }
 
 TEST(FlowLaw, PlasticCurveIsEquationOneShiftedByEps0) {
-  const FlowCurve curve = FlowCurve::power_law({});
+  const FlowCurve curve = FlowCurve::power_law(hgmf::testing::power_flow_law());
   const double rate = 0.05;
   const double t = 250.0;
   const double eps0 = curve.initial_yield_strain(rate, t, kE);
@@ -44,7 +45,7 @@ TEST(FlowLaw, PlasticCurveIsEquationOneShiftedByEps0) {
 }
 
 TEST(FlowLaw, HardeningModulusIsTheSlope) {
-  const FlowCurve curve = FlowCurve::power_law({});
+  const FlowCurve curve = FlowCurve::power_law(hgmf::testing::power_flow_law());
   const double h = 1e-7;
   for (const double eps_p : {0.001, 0.05, 0.3}) {
     const double numeric = (curve.flow_stress_Pa(eps_p + h, 0.01, 250.0, kE) -
@@ -55,7 +56,7 @@ TEST(FlowLaw, HardeningModulusIsTheSlope) {
 }
 
 TEST(FlowLaw, RatesBelowTheFloorAreRaisedToIt) {
-  const FlowCurve curve = FlowCurve::power_law({});
+  const FlowCurve curve = FlowCurve::power_law(hgmf::testing::power_flow_law());
   const double at_floor = curve.flow_stress_Pa(0.1, 1e-5, 250.0, kE);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, 1e-8, 250.0, kE), at_floor);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.1, 0.0, 250.0, kE), at_floor);
@@ -66,7 +67,7 @@ TEST(FlowLaw, RatesBelowTheFloorAreRaisedToIt) {
   EXPECT_DOUBLE_EQ(curve.initial_yield_strain(std::nan(""), 250.0, kE),
                    curve.initial_yield_strain(1e-5, 250.0, kE));
   EXPECT_GT(curve.flow_stress_Pa(0.1, 2e-5, 250.0, kE), at_floor);
-  PowerFlowLaw law;
+  PowerFlowLaw law = hgmf::testing::power_flow_law();
   law.strain_rate_floor_per_s = 1e-3;
   const FlowCurve raised = FlowCurve::power_law(law);
   EXPECT_DOUBLE_EQ(raised.flow_stress_Pa(0.1, 1e-4, 250.0, kE),
@@ -74,7 +75,7 @@ TEST(FlowLaw, RatesBelowTheFloorAreRaisedToIt) {
 }
 
 TEST(FlowLaw, ThermalFactorAndRateSensitivity) {
-  const FlowCurve curve = FlowCurve::power_law({});
+  const FlowCurve curve = FlowCurve::power_law(hgmf::testing::power_flow_law());
   // At a fixed total strain the stress scales as exp(-0.0017 dt) and rate^0.0208; compare
   // through eps0-free ratios at large plastic strain where eps0 << eps_p is not needed:
   // use the exact eps0 of each state.
@@ -91,7 +92,7 @@ TEST(FlowLaw, ThermalFactorAndRateSensitivity) {
 }
 
 TEST(FlowLaw, BadParametersAreInputErrors) {
-  PowerFlowLaw law;
+  PowerFlowLaw law = hgmf::testing::power_flow_law();
   law.hardening_exponent = 1.0;
   EXPECT_THROW((void)FlowCurve::power_law(law), InputError);
   law = {};
@@ -163,7 +164,7 @@ TEST(FlowTable, UnusableTablesAreInputErrors) {
 // A table written from equation 1 (with its eps0 convention at each temperature and rate)
 // reproduces equation 1 between its nodes to the interpolation error.
 TEST(FlowTable, ReproducesEquationOneWhenTabulatedFromIt) {
-  const FlowCurve law = FlowCurve::power_law({});
+  const FlowCurve law = FlowCurve::power_law(hgmf::testing::power_flow_law());
   std::vector<FlowTablePoint> points;
   const std::vector<double> temperatures = {200.0, 225.0, 250.0, 275.0, 300.0};
   const std::vector<double> rates = {1e-4, 1e-3, 1e-2, 1e-1, 1.0};

@@ -1,4 +1,5 @@
 #include "material/hill48.hpp"
+#include "support/material_defaults.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@ constexpr double kRate = 0.01;
 
 /// A perfectly plastic sheet (flat table) at 200 MPa, so that yield points are exact.
 SheetMaterial perfectly_plastic(const double r) {
-  SheetMaterial material;
+  SheetMaterial material = hgmf::testing::sheet_material();
   material.flow = FlowCurve::tabulated({{kT, kRate, 0.0, 200e6}, {kT, kRate, 1.0, 200e6}});
   material.r_slope_per_C = 0.0;
   material.r_intercept = r;
@@ -84,7 +85,7 @@ TEST(Hill48, DualNormAndStressDirectionInvertTheFlowRule) {
 }
 
 TEST(Hill48Update, SmallIncrementIsElasticPlaneStress) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double e = material.youngs_modulus_Pa(kT);
   const double nu = material.poisson_ratio;
   const StrainIncrement d{1e-4, -2e-5, 3e-5};
@@ -99,7 +100,7 @@ TEST(Hill48Update, SmallIncrementIsElasticPlaneStress) {
 }
 
 TEST(Hill48Update, ReturnedStressLiesOnTheYieldSurface) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double r = material.r_value(kT);
   const std::vector<StrainIncrement> increments = {
       {0.01, 0, 0}, {0.01, 0.01, 0}, {0.02, -0.01, 0.005}, {-0.005, 0.003, -0.02}, {0.2, 0.1, 0}};
@@ -121,7 +122,7 @@ TEST(Hill48Update, ReturnedStressLiesOnTheYieldSurface) {
 // returned stress (backward Euler), has the equivalent strain d eps_p, and is isochoric:
 // the plastic thickness strain is -(d e11p + d e22p).
 TEST(Hill48Update, FlowRuleAndPlasticIncompressibility) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double e = material.youngs_modulus_Pa(kT);
   const double nu = material.poisson_ratio;
   const double r = material.r_value(kT);
@@ -149,7 +150,7 @@ TEST(Hill48Update, FlowRuleAndPlasticIncompressibility) {
 }
 
 TEST(Hill48Update, HugeIncrementStillConverges) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const StressUpdate u = hill48_update(material, {}, {0.5, -0.25, 0.3}, kRate, kT);
   ASSERT_TRUE(u.plastic);
   const double sigma_y = material.flow_stress_Pa(u.state.eq_plastic_strain, kRate, kT);
@@ -173,7 +174,7 @@ namespace hgmf::material {
 namespace {
 
 TEST(Hill48Update, SharedSliceOverloadGivesTheSameUpdate) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   MaterialPointState start;
   start.stress = {150e6, 60e6, 10e6};
   start.eq_plastic_strain = 0.05;

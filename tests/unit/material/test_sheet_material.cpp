@@ -2,15 +2,32 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
 #include <utility>
 
 #include "core/errors.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::material {
 namespace {
 
+/// validate() at one temperature.
+void validate_at(const SheetMaterial& material, const double temperature_C) {
+  validate(material, std::span<const double>(&temperature_C, 1));
+}
+
+/// The field a ParameterError of validate_at names first.
+SheetMaterialField field_at_fault(const SheetMaterial& material, const double temperature_C) {
+  try {
+    validate_at(material, temperature_C);
+  } catch (const ParameterError<SheetMaterialField>& error) {
+    return error.fields().front();
+  }
+  return SheetMaterialField::count;
+}
+
 TEST(SheetMaterial, RValueFollowsEquationTwo) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   EXPECT_NEAR(material.r_value(20.0), 0.4677, 1e-12);
   EXPECT_NEAR(material.r_value(200.0), 0.6657, 1e-12);
   EXPECT_NEAR(material.r_value(250.0), 0.7207, 1e-12);
@@ -18,7 +35,7 @@ TEST(SheetMaterial, RValueFollowsEquationTwo) {
 }
 
 TEST(SheetMaterial, YoungsModulusIsLinearBetween20And300C) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   EXPECT_DOUBLE_EQ(material.youngs_modulus_Pa(20.0), 71e9);
   EXPECT_DOUBLE_EQ(material.youngs_modulus_Pa(300.0), 60e9);
   EXPECT_NEAR(material.youngs_modulus_Pa(160.0), 65.5e9, 1e-3);
@@ -26,17 +43,16 @@ TEST(SheetMaterial, YoungsModulusIsLinearBetween20And300C) {
 }
 
 TEST(SheetMaterial, DefaultsAreThoseOfTheSpec) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   EXPECT_DOUBLE_EQ(material.poisson_ratio, 0.33);
   EXPECT_DOUBLE_EQ(material.density_kg_per_m3, 2810.0);
   ASSERT_EQ(material.flow.kind(), FlowCurve::Kind::power_law);
   EXPECT_DOUBLE_EQ(material.flow.power_law_parameters().hardening_exponent, 0.1328);
-  EXPECT_NO_THROW(validate(material));
-  EXPECT_NO_THROW(check_at_temperature(material, 250.0));
+  EXPECT_NO_THROW(validate_at(material, 250.0));
 }
 
 TEST(SheetMaterial, FlowStressUsesTheModulusAtTemperature) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double e = material.youngs_modulus_Pa(250.0);
   EXPECT_DOUBLE_EQ(material.flow_stress_Pa(0.05, 0.01, 250.0),
                    material.flow.flow_stress_Pa(0.05, 0.01, 250.0, e));
@@ -48,45 +64,48 @@ TEST(SheetMaterial, FlowStressUsesTheModulusAtTemperature) {
   EXPECT_NEAR(sigma0, 222e6, 1.5e6);
 }
 
-TEST(SheetMaterial, BadValuesAreInputErrors) {
-  SheetMaterial material;
+// validate() names the field at fault (io maps it to the case key).
+TEST(SheetMaterial, BadValuesNameTheirField) {
+  SheetMaterial material = hgmf::testing::sheet_material();
   material.poisson_ratio = 0.5;
-  EXPECT_THROW(validate(material), InputError);
-  material = {};
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::poisson_ratio);
+  material = hgmf::testing::sheet_material();
   material.youngs_modulus_300C_Pa = 0.0;
-  EXPECT_THROW(validate(material), InputError);
-  material = {};
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::youngs_modulus_300C);
+  material = hgmf::testing::sheet_material();
   material.r_intercept = -1.0;
   material.r_slope_per_C = 0.0;
-  EXPECT_THROW(check_at_temperature(material, 250.0), InputError);
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::r_intercept);
+  EXPECT_THROW(validate_at(material, 250.0), InputError);  // exit status 2 if unmapped
+  // A zero-initialised material (no defaults of its own) is refused, not used.
+  EXPECT_EQ(field_at_fault(SheetMaterial{}, 250.0), SheetMaterialField::youngs_modulus_20C);
 }
 
 TEST(SheetMaterial, FlowLawWithoutAFirstYieldIsAnInputError) {
   // K = 1e-300 Pa: eps0 = (A / E)^(1 / (1 - n)) underflows to 0, sigma_y(0) = 0 and the
   // slope n sigma_y / eps0 = 0/0.  The same for n -> 1, where the power 1/(1 - n) is 1e16.
   for (const auto& [k, n] : {std::pair{1e-300, 0.1328}, std::pair{791.59e6, 1.0 - 1e-16}}) {
-    SheetMaterial material;
-    PowerFlowLaw law;
+    SheetMaterial material = hgmf::testing::sheet_material();
+    PowerFlowLaw law = hgmf::testing::power_flow_law();
     law.strength_coefficient_Pa = k;
     law.hardening_exponent = n;
     material.flow = FlowCurve::power_law(law);
     EXPECT_FALSE(initial_yield_is_usable(material, 1e-5, 250.0));
-    EXPECT_THROW(check_at_temperature(material, 250.0), InputError);
+    EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::strength_coefficient);
   }
   // A rigid-plastic limit (huge E, eps0 ~ 1e-25) is still usable: finite stress and slope.
-  SheetMaterial rigid;
+  SheetMaterial rigid = hgmf::testing::sheet_material();
   rigid.youngs_modulus_20C_Pa = rigid.youngs_modulus_300C_Pa = 1e30;
   EXPECT_TRUE(initial_yield_is_usable(rigid, 1e-5, 250.0));
-  EXPECT_NO_THROW(check_at_temperature(rigid, 250.0));
-  EXPECT_NO_THROW(check_at_temperature(SheetMaterial{}, 250.0));
+  EXPECT_NO_THROW(validate_at(rigid, 250.0));
+  EXPECT_NO_THROW(validate_at(hgmf::testing::sheet_material(), 250.0));
 }
 
 TEST(SheetMaterial, ExtrapolatedYoungsModulusBelowZeroIsAnInputError) {
-  SheetMaterial material;
+  SheetMaterial material = hgmf::testing::sheet_material();
   material.youngs_modulus_300C_Pa = 10e9;  // E(400) = 71 - 61 * 380/280 = -11.8 GPa
-  EXPECT_NO_THROW(validate(material));
-  EXPECT_NO_THROW(check_at_temperature(material, 300.0));
-  EXPECT_THROW(check_at_temperature(material, 400.0), InputError);
+  EXPECT_NO_THROW(validate_at(material, 300.0));
+  EXPECT_EQ(field_at_fault(material, 400.0), SheetMaterialField::youngs_modulus_300C);
 }
 
 }  // namespace

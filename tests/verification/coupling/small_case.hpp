@@ -8,8 +8,7 @@
 
 namespace hgmf::coupling::test_cases {
 
-/// Defined in small_case.cpp (out of line: GCC's -Wdangling-pointer misfires when the
-/// spec's default constructor is inlined into a test body).
+/// The default case with the overrides of small_case.cpp, built by io like `hgmf run`.
 [[nodiscard]] CoupledSpec small_case();
 
 /// A plausible FLC (plane strain 0.15, rising on both sides) for the tests.

@@ -17,6 +17,7 @@
 #include "coupling/coupled_run.hpp"
 #include "fe/scenarios/bulge.hpp"
 #include "small_case.hpp"
+#include "support/fe_defaults.hpp"
 
 using namespace hgmf;
 using namespace hgmf::coupling;
@@ -44,10 +45,10 @@ struct CoupledResult {
 
 CoupledResult coupled_shape(const double amplification_over_source) {
   CoupledSpec spec = test_cases::small_case();
-  for (double& d : spec.bed.diameters_m) d *= amplification_over_source / 2.0;
+  spec.bed.bed_generation.size_amplification = 2.5 * amplification_over_source;
   spec.bed.particle.friction = 0.0;
   spec.bed.sheet_friction = 0.0;
-  spec.bed.chamber_wall_friction = 0.0;
+  spec.bed.chamber_wall.friction = 0.0;
   spec.process.limits.target_forming_height_m = target_height_m;
   const RunOutcome outcome = run_coupled(spec, test_cases::test_flc(), {});
   EXPECT_EQ(outcome.record.stop_reason, "forming_height");
@@ -75,7 +76,7 @@ CoupledResult coupled_shape(const double amplification_over_source) {
 }  // namespace
 
 TEST(BulgeLimit, FrictionlessFinerBedIsCloserToUniformPressure) {
-  fe::BulgeParameters bulge;
+  fe::BulgeParameters bulge = hgmf::testing::bulge_params();
   bulge.setup = fe::BulgeSetup::conical_tooling;
   bulge.element_size_m = 62.5e-3 / 50.0;
   bulge.n_thickness_points = 5;

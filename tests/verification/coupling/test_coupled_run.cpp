@@ -149,7 +149,7 @@ TEST(CoupledRun, CheckpointOfAnotherCaseIsRefused) {
   (void)run_coupled(spec, test_cases::test_flc(), callbacks);
   ASSERT_FALSE(checkpoint.empty());
   CoupledSpec other = spec;
-  other.bed.seed = 7;
+  other.bed.bed_generation.seed = 7;
   EXPECT_THROW((void)run_coupled(other, test_cases::test_flc(), {}, checkpoint), InputError);
   EXPECT_THROW((void)parse_checkpoint(checkpoint.substr(0, checkpoint.size() / 2)), InputError);
 }

@@ -44,7 +44,7 @@ CoupledSpec cli_small_case(const SliceSection section, const std::uint64_t seed)
   spec.process.limits.target_forming_height_m = 0.05;
   spec.process.limits.max_stroke_m = 2.75e-3;
   spec.bed.section = section;
-  spec.bed.seed = seed;
+  spec.bed.bed_generation.seed = seed;
   return spec;
 }
 

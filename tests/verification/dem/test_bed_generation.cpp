@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "dem/bed_generation.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -16,13 +17,14 @@ struct GeneratedBed {
 };
 
 GeneratedBed generate(const std::uint64_t seed) {
-  DemSystem system;
-  const MaterialIndex m = system.add_material(Material{});
+  DemSystem system(hgmf::testing::dem_settings());
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
   const double width = 6e-3;
-  system.add_wall(make_segment_wall({0, 0}, {width, 0}, WallMaterial{}));
-  system.add_wall(make_segment_wall({0, 0}, {0, 0.03}, WallMaterial{}));
-  system.add_wall(make_segment_wall({width, 0}, {width, 0.03}, WallMaterial{}));
-  BedGenerationParams params;
+  system.add_wall(make_segment_wall({0, 0}, {width, 0}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(make_segment_wall({0, 0}, {0, 0.03}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(
+      make_segment_wall({width, 0}, {width, 0.03}, hgmf::testing::chamber_wall_material()));
+  BedGenerationParams params = hgmf::testing::bed_generation_params();
   params.n_particles = 400;
   params.n_layers = 4;
   params.x_max_m = width;
@@ -52,7 +54,7 @@ TEST(BedGeneration, IsHomogeneousOverHeightAndReproducible) {
   const GeneratedBed again = generate(42);
   EXPECT_EQ(bed.positions, again.positions);  // bit for bit
   // Another seed gives another bed (its size order already differs).
-  BedGenerationParams params;
+  BedGenerationParams params = hgmf::testing::bed_generation_params();
   EXPECT_NE(particle_diameters(params, 400, 42), particle_diameters(params, 400, 43));
 }
 
@@ -61,16 +63,17 @@ TEST(BedGeneration, IsHomogeneousOverHeightAndReproducible) {
 // layer's target height (a compaction is not cut short by max_steps_per_stage), and the
 // generation leaves the system's damping and time step as it found them.
 TEST(BedGeneration, RunsEveryStageOfEveryLayer) {
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.damping.local_damping = 0.2;
   settings.time_step_s = 1e-7;
   DemSystem system(settings);
-  const MaterialIndex m = system.add_material(Material{});
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
   const double width = 4e-3;
-  system.add_wall(make_segment_wall({0, 0}, {width, 0}, WallMaterial{}));
-  system.add_wall(make_segment_wall({0, 0}, {0, 0.02}, WallMaterial{}));
-  system.add_wall(make_segment_wall({width, 0}, {width, 0.02}, WallMaterial{}));
-  BedGenerationParams params;
+  system.add_wall(make_segment_wall({0, 0}, {width, 0}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(make_segment_wall({0, 0}, {0, 0.02}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(
+      make_segment_wall({width, 0}, {width, 0.02}, hgmf::testing::chamber_wall_material()));
+  BedGenerationParams params = hgmf::testing::bed_generation_params();
   params.n_particles = 150;
   params.n_layers = 3;
   params.x_max_m = width;
@@ -101,7 +104,7 @@ TEST(BedGeneration, RunsEveryStageOfEveryLayer) {
 }
 
 TEST(BedGeneration, DiameterMixFollowsRatio) {
-  BedGenerationParams params;
+  BedGenerationParams params = hgmf::testing::bed_generation_params();
   const std::vector<double> d = particle_diameters(params, 400, 1);
   std::size_t small = 0, middle = 0, large = 0;
   for (const double value : d) {

@@ -8,15 +8,16 @@
 #include <cstdio>
 
 #include "dem/scenarios/calibration.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
 
 TEST(Calibration, RecoversKnownNormalStiffness) {
-  CalibrationParams params;
+  CalibrationParams params = hgmf::testing::calibration_params();
   params.compression.box.width_m = 4e-3;
-  params.compression.box.n_particles = 150;
-  params.compression.box.n_layers = 2;
+  params.compression.box.bed.n_particles = 150;
+  params.compression.box.bed.n_layers = 2;
   params.compression.indenter_speed_m_per_s = 0.2;
   params.compression.n_points = 8;
   params.compression.max_axial_strain = 0.015;
@@ -32,7 +33,8 @@ TEST(Calibration, RecoversKnownNormalStiffness) {
   true_material.normal_stiffness_N_per_m2 = true_kn;
   true_material.shear_stiffness_N_per_m2 = 0.4 * true_kn;
   truth.system.set_material(truth.material, true_material);
-  truth.system.set_time_step(truth.system.recommended_time_step_s(0.2));
+  truth.system.set_time_step(
+      truth.system.recommended_time_step_s(params.compression.box.dem.time_step_safety));
   double height = 0.0;
   const std::vector<CurvePoint> synthetic =
       compress_bed(std::move(truth), params.compression, height);

@@ -7,15 +7,16 @@
 #include <cstdio>
 
 #include "dem/scenarios/confined_compression.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
 
 ConfinedCompressionParams small_compression() {
-  ConfinedCompressionParams params;
+  ConfinedCompressionParams params = hgmf::testing::compression_params();
   params.box.width_m = 4e-3;
-  params.box.n_particles = 200;
-  params.box.n_layers = 2;
+  params.box.bed.n_particles = 200;
+  params.box.bed.n_layers = 2;
   params.indenter_speed_m_per_s = 0.2;
   params.max_axial_strain = 0.02;
   params.n_points = 10;

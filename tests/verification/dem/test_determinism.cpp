@@ -11,6 +11,7 @@
 #include "core/errors.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/random.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -21,18 +22,19 @@ struct State {
 };
 
 DemSystem poured_bed() {
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.n_threads = 1;
   settings.min_particles_for_threads = 0;  // really use the threads on this small bed
   settings.neighbour_skin_m = 1.5e-5;      // a thin skin: many list rebuilds and reorders
   settings.damping.normal_damping_ratio = 0.2;
   settings.gravity_m_per_s2 = {0.0, -2000.0};  // strong gravity: a dense bed quickly
   DemSystem system(settings);
-  const MaterialIndex m = system.add_material(Material{});
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
   const double width = 6e-3;
-  system.add_wall(make_segment_wall({0, 0}, {width, 0}, WallMaterial{}));
-  system.add_wall(make_segment_wall({0, 0}, {0, 0.05}, WallMaterial{}));
-  system.add_wall(make_segment_wall({width, 0}, {width, 0.05}, WallMaterial{}));
+  system.add_wall(make_segment_wall({0, 0}, {width, 0}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(make_segment_wall({0, 0}, {0, 0.05}, hgmf::testing::chamber_wall_material()));
+  system.add_wall(
+      make_segment_wall({width, 0}, {width, 0.05}, hgmf::testing::chamber_wall_material()));
   Random random(5);
   for (int row = 0; row < 20; ++row) {
     for (int col = 0; col < 18; ++col) {

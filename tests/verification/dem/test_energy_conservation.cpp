@@ -13,6 +13,7 @@
 
 #include "dem/dem_system.hpp"
 #include "dem/random.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -45,13 +46,13 @@ double potential_energy(const DemSystem& system, const Material& material,
 
 TEST(EnergyConservation, UndampedFrictionlessBedKeepsItsEnergy) {
   const double gravity = 1000.0;  // strong: the bed packs and stays in contact
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.gravity_m_per_s2 = {0.0, -gravity};
   settings.damping = {0.0, 0.0, 0.0, false};
   DemSystem system(settings);
-  Material material;
+  Material material = hgmf::testing::bead_material();
   material.friction = 0.0;
-  WallMaterial wall_material;
+  WallMaterial wall_material = hgmf::testing::chamber_wall_material();
   wall_material.friction = 0.0;
   const MaterialIndex m = system.add_material(material);
   system.add_wall(make_segment_wall({0, 0}, {width, 0}, wall_material));

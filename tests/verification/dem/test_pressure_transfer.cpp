@@ -15,15 +15,16 @@
 #include <cstdio>
 
 #include "dem/scenarios/pressure_transfer.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
 
 TEST(PressureTransfer, ForceBalanceAndJanssenTrend) {
-  PressureTransferParams params;
+  PressureTransferParams params = hgmf::testing::pressure_test_params();
   params.box.width_m = 5e-3;
-  params.box.n_particles = 500;
-  params.box.n_layers = 3;
+  params.box.bed.n_particles = 500;
+  params.box.bed.n_layers = 3;
   params.loads_Pa = {5e6, 10e6};
   params.n_radial_sensors = 6;
   params.n_axial_sensors = 3;

@@ -6,17 +6,18 @@
 
 #include "core/constants.hpp"
 #include "dem/dem_system.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
 
 TEST(RestingOverlap, IsWeightOverSeriesStiffness) {
-  DemSettings settings;  // local damping 0.7 settles the disk
+  DemSettings settings = hgmf::testing::dem_settings();  // local damping 0.7 settles the disk
   DemSystem system(settings);
-  Material material;
+  Material material = hgmf::testing::bead_material();
   material.normal_stiffness_N_per_m2 = 2e8;
   const MaterialIndex m = system.add_material(material);
-  WallMaterial wall_material;
+  WallMaterial wall_material = hgmf::testing::chamber_wall_material();
   wall_material.normal_stiffness_N_per_m2 = 6e8;
   system.add_wall(make_segment_wall({-1e-3, 0.0}, {1e-3, 0.0}, wall_material));
   const double radius = 1.5e-4;
@@ -39,11 +40,12 @@ namespace {
 // Hertz option: a disk at rest on a wall carries its weight with
 // m g = 4/3 E* sqrt(R) delta^(3/2), i.e. delta = (3 m g / (4 E* sqrt(R)))^(2/3).
 TEST(RestingOverlap, HertzFollowsHertzLaw) {
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.contact_model = HertzMindlinModel{};
   DemSystem system(settings);
-  const MaterialIndex m = system.add_material(Material{});
-  system.add_wall(make_segment_wall({-1e-3, 0.0}, {1e-3, 0.0}, WallMaterial{}));
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
+  system.add_wall(
+      make_segment_wall({-1e-3, 0.0}, {1e-3, 0.0}, hgmf::testing::chamber_wall_material()));
   const double radius = 1.5e-4;
   system.add_particle({0.0, radius}, radius, m);
   system.step(20000);
@@ -60,10 +62,11 @@ TEST(RestingOverlap, HertzFollowsHertzLaw) {
 // settles there with the overlap of a flat wall, m g / k_c (the bowl's curvature does not
 // enter a point contact's linear law).
 TEST(RestingOverlap, ArcBowlHoldsDiskAtItsLowestPoint) {
-  DemSystem system;
-  const MaterialIndex m = system.add_material(Material{});
+  DemSystem system(hgmf::testing::dem_settings());
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
   const double bowl = 2e-3;
-  system.add_wall(make_arc_wall({{0.0, bowl}, bowl, pi, pi}, WallMaterial{}));
+  system.add_wall(
+      make_arc_wall({{0.0, bowl}, bowl, pi, pi}, hgmf::testing::chamber_wall_material()));
   const double radius = 1.5e-4;
   system.add_particle({0.0, radius + 1e-7}, radius, m);
   system.step(40000);
@@ -80,10 +83,10 @@ TEST(RestingOverlap, ArcBowlHoldsDiskAtItsLowestPoint) {
 // two-segment polyline, resting on the shared vertex's neighbourhood, gives vertex
 // forces that add up to the wall force, which equals the disk's weight.
 TEST(PolylineWallForces, VertexForcesAddUpToWallForce) {
-  DemSystem system;
-  const MaterialIndex m = system.add_material(Material{});
+  DemSystem system(hgmf::testing::dem_settings());
+  const MaterialIndex m = system.add_material(hgmf::testing::bead_material());
   const Vec2 vertices[] = {{-1e-3, 0.0}, {0.5e-3, 0.0}, {2e-3, 0.0}};
-  Wall sheet = make_polyline_wall(vertices, WallMaterial{});
+  Wall sheet = make_polyline_wall(vertices, hgmf::testing::chamber_wall_material());
   sheet.drive = WallDrive::external;
   const WallId id = system.add_wall(sheet);
   const double radius = 1.5e-4;

@@ -11,6 +11,7 @@
 
 #include "core/constants.hpp"
 #include "dem/dem_system.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -23,13 +24,13 @@ struct CollisionOutcome {
 };
 
 CollisionOutcome collide(const double zeta) {
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.gravity_m_per_s2 = {};
   settings.damping.local_damping = 0.0;
   settings.damping.normal_damping_ratio = zeta;
   settings.damping.dashpot_tension_cutoff = false;
   DemSystem system(settings);
-  Material material;  // kn 2.5e8 per body -> 1.25e8 per contact
+  Material material = hgmf::testing::bead_material();  // kn 2.5e8 per body -> 1.25e8 per contact
   const MaterialIndex m = system.add_material(material);
   const double radius = 1.5e-4;
   const double speed = 0.1;

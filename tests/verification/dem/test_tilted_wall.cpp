@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dem/dem_system.hpp"
+#include "support/dem_defaults.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -15,14 +16,14 @@ namespace {
 double slide_distance(const double tan_theta, const double friction, const double duration) {
   const double theta = std::atan(tan_theta);
   const double g = 9.81;
-  DemSettings settings;
+  DemSettings settings = hgmf::testing::dem_settings();
   settings.gravity_m_per_s2 = {g * std::sin(theta), -g * std::cos(theta)};
   settings.damping.local_damping = 0.0;         // local damping would also brake the slide
   settings.damping.normal_damping_ratio = 0.7;  // kills the normal bounce
   DemSystem system(settings);
-  Material material;
+  Material material = hgmf::testing::bead_material();
   const MaterialIndex m = system.add_material(material);
-  WallMaterial wall_material;
+  WallMaterial wall_material = hgmf::testing::chamber_wall_material();
   wall_material.friction = friction;
   system.add_wall(make_segment_wall({-1.0, 0.0}, {1.0, 0.0}, wall_material));
   const double radius = 1.5e-4;

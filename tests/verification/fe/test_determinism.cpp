@@ -8,13 +8,14 @@
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
 
 SheetState run_with_threads(const int n_threads) {
-  const ConicalToolingParameters tooling;
-  SheetSolverSettings settings;
+  const ConicalToolingParameters tooling = hgmf::testing::tooling();
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.n_threads = n_threads;
   settings.time_scale = 1e4;
   SheetSolver solver(flat_sheet_mesh(0.5 * tooling.blank_diameter_m, 40, 0.5e-3),
@@ -50,10 +51,10 @@ namespace {
 // A checkpoint is the plain SheetState: restoring it into a solver built from the same
 // model and stepping on must reproduce the uninterrupted run exactly.
 TEST(Checkpoint, RestoredStateContinuesIdentically) {
-  const ConicalToolingParameters tooling;
+  const ConicalToolingParameters tooling = hgmf::testing::tooling();
   const material::SheetMaterial sheet = testing::plastic_material(0.7);
   const auto make_solver = [&] {
-    SheetSolverSettings settings;
+    SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
     settings.time_scale = 1e4;
     SheetSolver solver(flat_sheet_mesh(0.5 * tooling.blank_diameter_m, 30, 0.5e-3), sheet,
                        settings);

@@ -20,6 +20,7 @@
 
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -36,7 +37,7 @@ struct PlateRun {
 PlateRun clamped_or_supported_plate(const int n_elements, const double thickness_m,
                                     const bool clamped) {
   const material::SheetMaterial sheet = testing::elastic_isotropic_material();
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   settings.temperature_C = temperature_C;
   SheetSolver solver(flat_sheet_mesh(plate_radius_m, n_elements, 0.0), sheet, settings);

@@ -34,6 +34,7 @@
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "core/errors.hpp"
 #include "fe/scenarios/bulge.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -42,7 +43,7 @@ constexpr double clamp_radius_m = 0.040;
 constexpr double stop_height_m = 0.016;  // h/a = 0.4: a moderate dome, before instability
 
 BulgeResult bulge_run(const double r_value) {
-  BulgeParameters parameters;
+  BulgeParameters parameters = hgmf::testing::bulge_params();
   parameters.material = testing::plastic_material(r_value);
   parameters.clamp_radius_m = clamp_radius_m;
   // 2 mm elements: the pole thickness differs from a 1 mm mesh by < 0.2 % (checked), and
@@ -193,7 +194,7 @@ namespace hgmf::fe {
 namespace {
 
 TEST(BulgeDriver, ReportsProgressWithTheQuasiStaticCheck) {
-  BulgeParameters parameters;
+  BulgeParameters parameters = hgmf::testing::bulge_params();
   parameters.element_size_m = 5e-3;  // 8 elements: only the reporting is checked here
   parameters.max_pole_height_m = 3e-3;
   parameters.n_output_points = 20;
@@ -215,14 +216,28 @@ TEST(BulgeDriver, ReportsProgressWithTheQuasiStaticCheck) {
   EXPECT_GT(result.history.back().time_s, 0.0);
 }
 
-TEST(BulgeDriver, RejectsInvalidTooling) {
-  BulgeParameters parameters;
-  parameters.setup = BulgeSetup::conical_tooling;
-  parameters.tooling.blank_diameter_m = 0.085;  // falls into the die opening
-  EXPECT_THROW((void)run_bulge(parameters), InputError);
-  parameters.tooling.blank_diameter_m = 0.125;
-  parameters.tooling.holder_gap_m = 0.8e-3;  // thinner than the 1 mm sheet
-  EXPECT_THROW((void)run_bulge(parameters), InputError);
+// validate() names the field at fault (io maps it to the bulge.* key); run_bulge expects
+// validated parameters, and the tooling has its own validate() (tests/unit/fe).
+TEST(BulgeDriver, ValidateNamesTheBadField) {
+  const auto field_at_fault = [](const BulgeParameters& parameters) {
+    try {
+      validate(parameters);
+    } catch (const ParameterError<BulgeField>& error) {
+      return error.fields().front();
+    }
+    return BulgeField::count;
+  };
+  BulgeParameters parameters = hgmf::testing::bulge_params();
+  EXPECT_EQ(field_at_fault(parameters), BulgeField::count);
+  parameters.element_size_m = 0.0;
+  EXPECT_EQ(field_at_fault(parameters), BulgeField::element_size);
+  parameters = hgmf::testing::bulge_params();
+  parameters.n_thickness_points = 6;  // Simpson needs an odd count
+  EXPECT_EQ(field_at_fault(parameters), BulgeField::n_thickness_points);
+  parameters = hgmf::testing::bulge_params();
+  parameters.min_pole_thickness_ratio = 1.0;
+  EXPECT_EQ(field_at_fault(parameters), BulgeField::min_pole_thickness_ratio);
+  EXPECT_EQ(field_at_fault(BulgeParameters{}), BulgeField::sheet_thickness);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "core/constants.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -25,7 +26,7 @@ SheetSolver annulus(const SheetSolverSettings& settings) {
 }
 
 TEST(SolverInterface, LumpedMassIsThePhysicalMass) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   const double expected_kg = 2810.0 * thickness_m * pi * (0.030 * 0.030 - 0.010 * 0.010);
@@ -34,7 +35,7 @@ TEST(SolverInterface, LumpedMassIsThePhysicalMass) {
 }
 
 TEST(SolverInterface, NodalForcesTranslateAFreeSheetRigidly) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   SheetSolver solver = annulus(settings);
   // Forces proportional to the nodal masses (tributary ring areas of node_area_shares).
@@ -69,7 +70,7 @@ TEST(SolverInterface, NodalForcesTranslateAFreeSheetRigidly) {
 }
 
 TEST(SolverInterface, FacePolylineIsOffsetByHalfTheThickness) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   FacePolyline upper, lower;
@@ -86,7 +87,7 @@ TEST(SolverInterface, FacePolylineIsOffsetByHalfTheThickness) {
 }
 
 TEST(SolverInterface, MassScalingReachesTheTargetStep) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver unscaled = annulus(settings);
   const double target_s = 4.0 * unscaled.stable_time_step_s();
@@ -98,7 +99,7 @@ TEST(SolverInterface, MassScalingReachesTheTargetStep) {
 }
 
 TEST(SolverInterface, UndeformedSheetResults) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   const std::vector<ElementResult> results = solver.element_results();
@@ -126,7 +127,7 @@ namespace {
 // sigma = 254 MPa at eps_p = 0.006.
 TEST(SolverInterface, RelaxationUsesTheGivenStrainRate) {
   const material::SheetMaterial sheet = testing::plastic_material(1.0);
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = 1.0e-3;
   SheetSolver solver(straight_meridian_mesh(0.050, 0.0, 0.050, 0.010, 10), sheet, settings);
   solver.set_fixity(0, NodeFixity{false, true, false});  // hold the axial rigid-body mode

@@ -15,12 +15,13 @@
 
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
 
 double kinetic_growth(const double thickness_m, const double step_multiple) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   settings.stable_step_safety = 1.0;  // the estimate itself
   settings.temperature_C = 20.0;

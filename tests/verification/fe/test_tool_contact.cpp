@@ -22,6 +22,7 @@
 #include "core/constants.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -42,7 +43,7 @@ struct SlideRun {
 
 SlideRun slide(const double pull_over_friction) {
   const material::SheetMaterial sheet = testing::elastic_isotropic_material();
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   // The meridian runs up the tube: t = +z, so the +n face (where pressure acts) faces the
   // axis and the pressure pushes the tube outwards onto the wall.
@@ -107,9 +108,9 @@ TEST(SlidingTube, SlidesWithCoulombAcceleration) {
 }
 
 TEST(ConicalTooling, ToolReactionsBalanceThePressureAtEquilibrium) {
-  ConicalToolingParameters tooling;
+  ConicalToolingParameters tooling = hgmf::testing::tooling();
   const material::SheetMaterial sheet = testing::plastic_material(1.0);
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = tooling.sheet_thickness_m;
   SheetSolver solver(
       flat_sheet_mesh(0.5 * tooling.blank_diameter_m, 32, 0.5 * tooling.sheet_thickness_m), sheet,

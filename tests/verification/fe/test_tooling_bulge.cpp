@@ -12,13 +12,14 @@
 #include <cmath>
 
 #include "fe/scenarios/bulge.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
 
 const BulgeResult& tooling_run() {
   static const BulgeResult result = [] {
-    BulgeParameters parameters;
+    BulgeParameters parameters = hgmf::testing::bulge_params();
     parameters.setup = BulgeSetup::conical_tooling;
     parameters.element_size_m = 2e-3;  // 32 elements: coarse, but a second of run time
     parameters.max_pole_height_m = 0.020;

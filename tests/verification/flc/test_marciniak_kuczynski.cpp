@@ -35,6 +35,8 @@
 #include "core/errors.hpp"
 #include "flc/fld.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "support/flc_defaults.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::flc {
 namespace {
@@ -92,9 +94,9 @@ double hutchinson_neale_plane_strain(const double r, const double f0, const doub
 }
 
 material::SheetMaterial rigid_plastic_power_law(const double rate_sensitivity) {
-  material::SheetMaterial material;
+  material::SheetMaterial material = hgmf::testing::sheet_material();
   material.youngs_modulus_20C_Pa = material.youngs_modulus_300C_Pa = 1e30;  // eps0 -> 0
-  material::PowerFlowLaw law;
+  material::PowerFlowLaw law = hgmf::testing::power_flow_law();
   law.rate_sensitivity = rate_sensitivity;
   material.flow = material::FlowCurve::power_law(law);
   return material;
@@ -104,7 +106,7 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
   const material::SheetMaterial material = rigid_plastic_power_law(kM);
   const double r = material.r_value(kT);
   for (const double f0 : {0.99, 0.97}) {
-    MkOptions options;
+    MkOptions options = hgmf::testing::mk_options();
     options.imperfection_f0 = f0;
     options.strain_increment = 2.5e-4;
     const double mk = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
@@ -114,7 +116,7 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
     EXPECT_NEAR(mk / exact, 1.0, 1e-3) << "f0 = " << f0 << ": " << mk << " vs " << exact;
   }
   // The L -> infinity statement of HN78, approached with a large localisation ratio.
-  MkOptions options;
+  MkOptions options = hgmf::testing::mk_options();
   options.strain_increment = 2.5e-4;
   options.localization_ratio = 1000.0;
   const double mk = marciniak_kuczynski_point(material, kT, 0.0, 0.0, options).major_strain;
@@ -189,8 +191,8 @@ TEST(MarciniakKuczynski, RightSideMatchesAnIndependentPrincipalAxesSolution) {
   // options.  Both solve the same backward-Euler equations, the library to 1e-11 of the
   // force, the bisection to round-off, and take the same increments, so they agree to
   // about 1e-10 (measured: within 1e-9), far below the discretisation error (0.25 %).
-  const material::SheetMaterial material;
-  const MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  const MkOptions options = hgmf::testing::mk_options();
   for (const double rho : {0.0, 0.25, 0.5, 0.75, 1.0}) {
     const double library = marciniak_kuczynski_point(material, kT, rho, 0.0, options).major_strain;
     const double independent = principal_axes_mk(material, kT, rho, options);
@@ -201,8 +203,8 @@ TEST(MarciniakKuczynski, RightSideMatchesAnIndependentPrincipalAxesSolution) {
 TEST(MarciniakKuczynski, GrooveAtZeroIsCriticalOnTheRightSide) {
   // The library searches the groove angle only for rho < 0; on the right side psi0 = 0 is
   // Hill-48's critical groove.  A full search finds nothing lower (same to round-off).
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.search_right_side = true;
   for (const double rho : {0.05, 0.2, 0.5}) {
     const FlcPoint searched = marciniak_kuczynski_limit(material, kT, rho, options);
@@ -212,11 +214,11 @@ TEST(MarciniakKuczynski, GrooveAtZeroIsCriticalOnTheRightSide) {
 }
 
 TEST(MarciniakKuczynski, EquibiaxialLimitFallsAsRRises) {
-  MkOptions options;
+  MkOptions options = hgmf::testing::mk_options();
   double previous_biaxial = 1e9;
   double plane_strain_first = 0.0;
   for (const double r : {0.5, 0.7207, 1.0, 2.0}) {
-    material::SheetMaterial material;
+    material::SheetMaterial material = hgmf::testing::sheet_material();
     material.r_slope_per_C = 0.0;
     material.r_intercept = r;
     const double biaxial = marciniak_kuczynski_point(material, kT, 1.0, 0.0, options).major_strain;
@@ -232,7 +234,7 @@ TEST(MarciniakKuczynski, EquibiaxialLimitFallsAsRRises) {
 
 TEST(MarciniakKuczynski, RateIndependentLeftSideApproachesHillsLine) {
   const material::SheetMaterial material = rigid_plastic_power_law(0.0);
-  MkOptions options;
+  MkOptions options = hgmf::testing::mk_options();
   options.path_ratios = {-0.5, -0.3, -0.1, 0.0};
   double previous_worst = 0.0;
   for (const double f0 : {0.99, 0.999, 0.9999}) {
@@ -250,8 +252,8 @@ TEST(MarciniakKuczynski, RateIndependentLeftSideApproachesHillsLine) {
 }
 
 TEST(MarciniakKuczynski, SmallerImperfectionRaisesTheCurve) {
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.path_ratios = {-0.5, -0.2, 0.0, 0.3, 0.6, 1.0};
   options.imperfection_f0 = 0.98;
   const std::vector<FlcPoint> deep = marciniak_kuczynski_flc(material, kT, options);
@@ -263,8 +265,8 @@ TEST(MarciniakKuczynski, SmallerImperfectionRaisesTheCurve) {
 }
 
 TEST(MarciniakKuczynski, ConvergesAsTheStrainIncrementIsHalved) {
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.path_ratios = {-0.5, -0.2, 0.0, 0.5, 1.0};
   std::vector<std::vector<FlcPoint>> runs;
   for (const double increment : {4e-3, 2e-3, 1e-3, 5e-4}) {
@@ -285,8 +287,8 @@ TEST(MarciniakKuczynski, ConvergesAsTheStrainIncrementIsHalved) {
 }
 
 TEST(MarciniakKuczynski, LeftSideGrooveIsInclinedAndAboveHill) {
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.path_ratios = {-0.5, -0.3};
   const auto curves = compute_fld(material, {kT}, options);
   ASSERT_EQ(curves.size(), 2u);
@@ -298,8 +300,8 @@ TEST(MarciniakKuczynski, LeftSideGrooveIsInclinedAndAboveHill) {
 }
 
 TEST(MarciniakKuczynski, SameResultOnOneAndManyThreads) {
-  const material::SheetMaterial material;
-  MkOptions options;
+  const material::SheetMaterial material = hgmf::testing::sheet_material();
+  MkOptions options = hgmf::testing::mk_options();
   options.path_ratios = {-0.4, -0.1, 0.2, 0.7};
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
@@ -316,17 +318,26 @@ TEST(MarciniakKuczynski, SameResultOnOneAndManyThreads) {
   }
 }
 
-TEST(MarciniakKuczynski, BadOptionsAreInputErrors) {
-  const material::SheetMaterial material;
-  MkOptions options;
+// validate() refuses them, naming the option (the M-K functions expect validated options).
+TEST(MarciniakKuczynski, BadOptionsNameTheirField) {
+  const auto field_at_fault = [](const MkOptions& options) {
+    try {
+      validate(options);
+    } catch (const ParameterError<MkField>& error) {
+      return error.fields().front();
+    }
+    return MkField::count;
+  };
+  MkOptions options = hgmf::testing::mk_options();
   options.imperfection_f0 = 1.0;
-  EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
-  options = {};
+  EXPECT_EQ(field_at_fault(options), MkField::imperfection);
+  options = hgmf::testing::mk_options();
   options.path_ratios = {-1.0};
-  EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
-  options = {};
+  EXPECT_EQ(field_at_fault(options), MkField::path_ratios);
+  options = hgmf::testing::mk_options();
   options.strain_increment = 0.0;
-  EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
+  EXPECT_EQ(field_at_fault(options), MkField::strain_increment);
+  EXPECT_EQ(field_at_fault(hgmf::testing::mk_options()), MkField::count);
 }
 
 }  // namespace

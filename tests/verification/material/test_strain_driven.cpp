@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "material/hill48.hpp"
+#include "support/material_defaults.hpp"
 
 namespace hgmf::material {
 namespace {
@@ -38,7 +39,7 @@ StressUpdate uniaxial_step(const SheetMaterial& material, const MaterialPointSta
 }
 
 TEST(StrainDriven, UniaxialTensionReproducesTheFlowCurveAndR) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double e = material.youngs_modulus_Pa(kT);
   const double nu = material.poisson_ratio;
   const double r = material.r_value(kT);
@@ -71,7 +72,7 @@ TEST(StrainDriven, UniaxialTensionReproducesTheFlowCurveAndR) {
 }
 
 TEST(StrainDriven, PlaneStrainTendsToTheClosedForm) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double r = material.r_value(kT);
   MaterialPointState state;
   for (int step = 0; step < 400; ++step) {
@@ -84,7 +85,7 @@ TEST(StrainDriven, PlaneStrainTendsToTheClosedForm) {
 }
 
 TEST(StrainDriven, BiaxialPathGivesTheHill48StressRatio) {
-  const SheetMaterial material;
+  const SheetMaterial material = hgmf::testing::sheet_material();
   const double r = material.r_value(kT);
   const double a = r / (1 + r);
   for (const double rho : {-0.5, -0.25, 0.0, 0.3, 0.6, 1.0}) {
@@ -104,7 +105,7 @@ TEST(StrainDriven, PerfectPlasticityOnARadialPathReachesTheExactHillPoint) {
   // further increment is purely plastic, so by normality the stress is the Hill-48 point of
   // that strain path exactly: s22 = alpha s11, phi(s) = sigma_y, i.e.
   // s11 = sigma_y / sqrt(1 + alpha^2 - 2 a alpha).  Backward Euler reaches it to round-off.
-  SheetMaterial material;
+  SheetMaterial material = hgmf::testing::sheet_material();
   material.flow = FlowCurve::tabulated({{kT, kRate, 0.0, 200e6}, {kT, kRate, 1.0, 200e6}});
   const double r = material.r_value(kT);
   const double a = r / (1 + r);

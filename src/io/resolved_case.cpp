@@ -1,0 +1,30 @@
+#include "io/resolved_case.hpp"
+
+#include "io/bed_from_case.hpp"
+#include "io/bulge_from_case.hpp"
+#include "io/case_reader.hpp"
+#include "io/coupled_from_case.hpp"
+#include "io/flc_from_case.hpp"
+#include "io/sheet_from_case.hpp"
+#include "io/tooling_from_case.hpp"
+
+namespace hgmf::io {
+
+ResolvedCase resolve_case(const LoadedCase& loaded) {
+  ResolvedCase resolved;
+  resolved.sheet_material = make_sheet_material(loaded);
+  resolved.tooling = make_tooling(loaded);
+  resolved.mk_options = make_mk_options(loaded);
+  if (loaded.spec.flc.method == "table")
+    resolved.flc_table = flc::read_flc_table_csv(loaded.spec.flc.table_file);
+  const BedPieces pieces = make_bed_pieces(loaded);
+  resolved.coupled = make_coupled_spec(loaded, pieces, resolved.sheet_material, resolved.tooling);
+  resolved.bed_estimate = coupling::estimate_bed(resolved.coupled);
+  resolved.bulge = make_bulge_params(loaded, resolved.sheet_material, resolved.tooling);
+  resolved.compression = make_compression_params(loaded, pieces);
+  resolved.calibration = make_calibration_params(loaded, resolved.compression);
+  resolved.pressure_test = make_pressure_test_params(loaded, pieces);
+  return resolved;
+}
+
+}  // namespace hgmf::io
