@@ -1,6 +1,7 @@
 # Test tiers (docs/conventions.md): tests/unit/<module>/*.cpp are fast checks of pure
 # functions; tests/verification/<module>/*.cpp compare whole scenarios with analytical
-# solutions (spec section 6); tests/cli/ checks the command line.  One GoogleTest executable
+# solutions (spec section 6); tests/cli/ checks the command line; tests/regression/ pins
+# whole runs' key figures.  One GoogleTest executable
 # per module and tier, each test registered with CTest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -31,6 +32,9 @@ endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
+  add_subdirectory(regression)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plots/CMakeLists.txt)
   add_subdirectory(plots)

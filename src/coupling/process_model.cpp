@@ -276,8 +276,8 @@ void validate(const CoupledSpec& spec) {
                       clearance * 1e3, d_min * 1e3));
   const BedEstimate estimate = estimate_bed(spec);
   require(static_cast<double>(estimate.n_particles) <= static_cast<double>(bed.max_particles),
-          {Field::max_particles, Field::particle_sizes, Field::bed_height, Field::chamber,
-           Field::slice},
+          {Field::particle_sizes, Field::bed_height, Field::chamber, Field::slice,
+           Field::max_particles},
           fmt::format("the bed would hold about {:.4g} particles (about {:.3g} GB of memory), "
                       "more than the limit of {}",
                       static_cast<double>(estimate.n_particles), estimate.memory_bytes * 1e-9,

@@ -12,8 +12,11 @@
 namespace hgmf::dem {
 
 double estimated_bytes_per_particle() noexcept {
-  // Peak resident memory of `hgmf run` over the particle count, measured (docs/dem.md).
-  return 2000.0;
+  // Peak resident memory of `hgmf run` rises by 0.6 - 1.2 kB per particle (the small
+  // coupled case with 2,032, 8,288 and 23,272 particles: 34.6, 38.5, 56.2 MB; docs/dem.md,
+  // "Memory"); the vectors grow by doubling, so a bed just past a doubling holds up to
+  // twice its need.  1.5 kB covers that with the stage files' text buffers.
+  return 1500.0;
 }
 
 void validate(const DemSettings& settings) {

@@ -98,3 +98,29 @@ add_test(NAME cli.run_small_full_outputs COMMAND ${expect} 0 "outputs ok" -- bas
               "grep -q '\"bed_slice\": \"full\"' ${full_out}/summary.json && test -s ${full_out}/history.csv && test -s ${full_out}/sheet.csv && test -s ${full_out}/particles.pvd && head -1 ${full_out}/pressure.csv | grep -q pressure_minus_r_MPa && test $(wc -l < ${full_out}/pressure.csv) -gt 10 && echo outputs ok")
 set_tests_properties(cli.run_small_full_outputs PROPERTIES FIXTURES_REQUIRED run_small_full LABELS cli)
 hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+
+# check == run: every check that hgmf run makes, hgmf check makes too, at the file and line
+# of the value (a case whose beads fit under the holder passed check and failed in run,
+# naming tools.holder_gap_ratio without a location; 0.01 passed check).
+hgmf_cli_test(check_beads_under_holder 2 "small_amplification.toml:3: key 'bed.size_amplification': the gap between sheet and holder .0.15 mm. would let particles of 0.14 mm under the holder" check ${cases}/small_amplification.toml)
+hgmf_cli_test(run_beads_under_holder 2 "small_amplification.toml:3: key 'bed.size_amplification': the gap between sheet and holder" run ${cases}/small_amplification.toml --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(check_tiny_amplification 2 "tiny_amplification.toml:2: key 'bed.size_amplification': 0.01 is out of range" check ${cases}/tiny_amplification.toml)
+hgmf_cli_test(run_tiny_amplification 2 "tiny_amplification.toml:2: key 'bed.size_amplification': 0.01 is out of range" run ${cases}/tiny_amplification.toml --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+# The bed's size is known before it is made: check prints it, and a bed above
+# bed.max_particles is refused in check and run (0.05 made run hang for more than 10 minutes,
+# 0.005 die of bad_alloc; both are below the range of bed.size_amplification now).
+hgmf_cli_test(check_prints_bed_estimate 0 "# bed of hgmf run: about 27954 particles in the half section, about 42 MB" check)
+hgmf_cli_test(check_bed_limit 2 "key 'bed.max_particles': the bed would hold about 2.795e.04 particles .about 0.0419 GB of memory., more than the limit of 20000" check --set bed.max_particles=20000)
+hgmf_cli_test(run_bed_limit 2 "key 'bed.max_particles': the bed would hold about 2.795e.04 particles" run --set bed.max_particles=20000 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_bed_limit_by_size 2 "key 'bed.size_amplification': the bed would hold about 7.765e.04 particles .about 0.116 GB of memory., more than the limit of 50000 .with bed.particle_diameters, bed.height, tools.chamber_diameter, bed.slice, bed.max_particles." run --set bed.size_amplification=1.5 --set tools.holder_gap_ratio=1.01 --set bed.max_particles=50000 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_amplification_hang 2 "key 'bed.size_amplification': 0.05 is out of range" run --set bed.size_amplification=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_amplification_bad_alloc 2 "key 'bed.size_amplification': 0.005 is out of range" run --set bed.size_amplification=0.005 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(compress_too_many_particles 2 "key 'compression.particles': 6000000 particles .* more than the limit" compress --set compression.particles=6000000 --out ${CMAKE_CURRENT_BINARY_DIR}/compress_bad --force)
+# Physical ranges: a sheet of 1e-200 mm crashed run (SIGSEGV in the flow curve), 1e-6 mm
+# ended with "vtk revolve: a radius below 0"; the schema refuses both.
+hgmf_cli_test(run_sheet_1e-200_mm 2 "key 'sheet.thickness': .1e-200 mm. is out of range" run --set "sheet.thickness=1e-200 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_sheet_1e-6_mm 2 "key 'sheet.thickness': .1e-6 mm. is out of range" run --set "sheet.thickness=1e-6 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+# Before a fix these ran on (a bed generation or a crash minutes later): a bound fails fast.
+set_tests_properties(cli.run_tiny_amplification cli.run_amplification_hang cli.run_amplification_bad_alloc
+                     cli.run_sheet_1e-200_mm cli.run_sheet_1e-6_mm cli.run_beads_under_holder cli.run_bed_limit
+                     cli.run_bed_limit_by_size cli.compress_too_many_particles PROPERTIES TIMEOUT 60)
