@@ -11,6 +11,7 @@
 
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "core/constants.hpp"
+#include "core/errors.hpp"
 #include "fe/sheet_solver.hpp"
 #include "support/fe_defaults.hpp"
 
@@ -147,6 +148,37 @@ TEST(SolverInterface, RelaxationUsesTheGivenStrainRate) {
   // And not the flow stress at another rate: 100 times slower is 9 % weaker (100^m).
   EXPECT_GT(middle.hoop_stress_Pa / sheet.flow_stress_Pa(middle.eq_plastic_strain, 1e-4, 250.0),
             1.05);
+}
+
+}  // namespace
+}  // namespace hgmf::fe
+
+namespace hgmf::fe {
+namespace {
+
+// The settings from the case are checked by validate(), which names the field (io maps it
+// to sheet.thickness_points, ...); the solver's own guards of its numerical knobs name no
+// key (they used to name keys that do not exist, such as solver.damping).
+TEST(SolverInterface, BadSettingsNameAFieldOrNoKey) {
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
+  EXPECT_NO_THROW(validate(settings));
+  settings.n_thickness_points = 4;
+  try {
+    validate(settings);
+    ADD_FAILURE() << "an even point count passed";
+  } catch (const ParameterError<SheetSolverField>& error) {
+    EXPECT_EQ(error.fields().front(), SheetSolverField::n_thickness_points);
+    EXPECT_TRUE(error.key().empty());
+  }
+  settings = hgmf::testing::sheet_solver_settings();
+  settings.damping_per_s = -1.0;
+  try {
+    (void)annulus(settings);
+    ADD_FAILURE() << "a negative damping passed";
+  } catch (const InputError& error) {
+    EXPECT_TRUE(error.key().empty()) << error.what();
+  }
+  EXPECT_THROW(validate(SheetSolverSettings{}), InputError);  // no defaults of its own
 }
 
 }  // namespace
