@@ -1,4 +1,5 @@
-// `hgmf check [CASE]`: validate a case and print it resolved, every key in SI.
+// `hgmf check [CASE]`: validate a case (every check any command makes) and print it
+// resolved, every key in SI, after the estimated size of its beds.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -35,7 +36,9 @@ std::string bed_estimates(const io::LoadedCase& loaded) {
 Command register_check(CLI::App& parent) {
   auto options = std::make_shared<CommonOptions>();
   CLI::App* command = parent.add_subcommand(
-      "check", "validate a case file and print it fully resolved, defaults filled in, SI units");
+      "check",
+      "validate a case file (every check of every command) and print it fully resolved, "
+      "defaults filled in, SI units, with the particle count and memory of its beds");
   add_common_options(*command, *options, false);
   return {command, [options]() {
             // load_case resolves the case: every check of every command has passed here.
