@@ -1,9 +1,13 @@
 # Test tiers (docs/conventions.md): tests/unit/<module>/*.cpp are fast checks of pure
 # functions; tests/verification/<module>/*.cpp compare whole scenarios with analytical
-# solutions (spec section 6); tests/cli/ checks the command line.  One GoogleTest executable
+# solutions (spec section 6); tests/cli/ checks the command line; tests/regression/ pins
+# whole runs' key figures.  One GoogleTest executable
 # per module and tier, each test registered with CTest.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Every tier links hgmf_test_support (tests/support/CMakeLists.txt): the modules' structs
+# at the default case.
 
 function(hgmf_add_test_tier tier module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/${module}/*.cpp)
@@ -12,7 +16,8 @@ function(hgmf_add_test_tier tier module)
   endif()
   set(exe ${tier}_${module})
   add_executable(${exe} ${sources})
-  target_link_libraries(${exe} PRIVATE hgmf_${module} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE hgmf_${module} hgmf_test_support GTest::gtest
+                                       GTest::gtest_main)
   target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hgmf_set_warnings(${exe})
   # Tests are named "<module>.<Suite>.<Test>" (select a module with ctest -R '^dem\.') and
@@ -27,6 +32,9 @@ endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
+  add_subdirectory(regression)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plots/CMakeLists.txt)
   add_subdirectory(plots)

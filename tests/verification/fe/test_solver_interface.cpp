@@ -11,7 +11,9 @@
 
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "core/constants.hpp"
+#include "core/errors.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
@@ -25,7 +27,7 @@ SheetSolver annulus(const SheetSolverSettings& settings) {
 }
 
 TEST(SolverInterface, LumpedMassIsThePhysicalMass) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   const double expected_kg = 2810.0 * thickness_m * pi * (0.030 * 0.030 - 0.010 * 0.010);
@@ -34,7 +36,7 @@ TEST(SolverInterface, LumpedMassIsThePhysicalMass) {
 }
 
 TEST(SolverInterface, NodalForcesTranslateAFreeSheetRigidly) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   SheetSolver solver = annulus(settings);
   // Forces proportional to the nodal masses (tributary ring areas of node_area_shares).
@@ -69,7 +71,7 @@ TEST(SolverInterface, NodalForcesTranslateAFreeSheetRigidly) {
 }
 
 TEST(SolverInterface, FacePolylineIsOffsetByHalfTheThickness) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   FacePolyline upper, lower;
@@ -86,7 +88,7 @@ TEST(SolverInterface, FacePolylineIsOffsetByHalfTheThickness) {
 }
 
 TEST(SolverInterface, MassScalingReachesTheTargetStep) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver unscaled = annulus(settings);
   const double target_s = 4.0 * unscaled.stable_time_step_s();
@@ -98,7 +100,7 @@ TEST(SolverInterface, MassScalingReachesTheTargetStep) {
 }
 
 TEST(SolverInterface, UndeformedSheetResults) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = thickness_m;
   const SheetSolver solver = annulus(settings);
   const std::vector<ElementResult> results = solver.element_results();
@@ -126,7 +128,7 @@ namespace {
 // sigma = 254 MPa at eps_p = 0.006.
 TEST(SolverInterface, RelaxationUsesTheGivenStrainRate) {
   const material::SheetMaterial sheet = testing::plastic_material(1.0);
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = 1.0e-3;
   SheetSolver solver(straight_meridian_mesh(0.050, 0.0, 0.050, 0.010, 10), sheet, settings);
   solver.set_fixity(0, NodeFixity{false, true, false});  // hold the axial rigid-body mode
@@ -146,6 +148,37 @@ TEST(SolverInterface, RelaxationUsesTheGivenStrainRate) {
   // And not the flow stress at another rate: 100 times slower is 9 % weaker (100^m).
   EXPECT_GT(middle.hoop_stress_Pa / sheet.flow_stress_Pa(middle.eq_plastic_strain, 1e-4, 250.0),
             1.05);
+}
+
+}  // namespace
+}  // namespace hgmf::fe
+
+namespace hgmf::fe {
+namespace {
+
+// The settings from the case are checked by validate(), which names the field (io maps it
+// to sheet.thickness_points, ...); the solver's own guards of its numerical knobs name no
+// key (they used to name keys that do not exist, such as solver.damping).
+TEST(SolverInterface, BadSettingsNameAFieldOrNoKey) {
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
+  EXPECT_NO_THROW(validate(settings));
+  settings.n_thickness_points = 4;
+  try {
+    validate(settings);
+    ADD_FAILURE() << "an even point count passed";
+  } catch (const ParameterError<SheetSolverField>& error) {
+    EXPECT_EQ(error.fields().front(), SheetSolverField::n_thickness_points);
+    EXPECT_TRUE(error.key().empty());
+  }
+  settings = hgmf::testing::sheet_solver_settings();
+  settings.damping_per_s = -1.0;
+  try {
+    (void)annulus(settings);
+    ADD_FAILURE() << "a negative damping passed";
+  } catch (const InputError& error) {
+    EXPECT_TRUE(error.key().empty()) << error.what();
+  }
+  EXPECT_THROW(validate(SheetSolverSettings{}), InputError);  // no defaults of its own
 }
 
 }  // namespace
