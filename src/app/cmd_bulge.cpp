@@ -42,8 +42,9 @@ int run_bulge_command(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
   const fe::BulgeParameters parameters = bulge_parameters(loaded.spec);
-  const auto out = prepare_output_folder(options);
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  io::OutputFolder folder = prepare_output_folder(options, "bulge");
+  const auto& out = folder.path();
+  io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
 
   ProgressDisplay progress(options.quiet, "bulge");
   const fe::BulgeResult result = fe::run_bulge(
@@ -56,7 +57,7 @@ int run_bulge_command(const CommonOptions& options) {
   for (const auto& point : result.history)
     history.add_row({point.time_s, point.pressure_Pa * 1e-6, point.pole_height_m * 1e3,
                      point.pole_thickness_m * 1e3, point.kinetic_to_internal});
-  history.write(out / "history.csv");
+  history.write(folder.track("history.csv"));
 
   io::CsvTable sheet({"initial_radius_mm", "r_mm", "z_mm", "arc_mm", "thickness_mm", "major_strain",
                       "minor_strain", "eq_plastic_strain"});
@@ -64,7 +65,7 @@ int run_bulge_command(const CommonOptions& options) {
     sheet.add_row({element.initial_radius_m * 1e3, element.r_m * 1e3, element.z_m * 1e3,
                    element.arc_length_m * 1e3, element.thickness_m * 1e3, element.major_strain,
                    element.minor_strain, element.eq_plastic_strain});
-  sheet.write(out / "sheet_final.csv");
+  sheet.write(folder.track("sheet_final.csv"));
 
   if (!options.quiet) {
     const auto& last = result.history.back();
@@ -74,9 +75,9 @@ int run_bulge_command(const CommonOptions& options) {
     fmt::print("  {} steps, time scale {:.4g} physical s per simulated s; wrote {}\n", result.steps,
                result.time_scale, (out / "history.csv").string());
   }
-  run_python_tool("plots/plot_bulge.py",
-                  {(out / "history.csv").string(), "--out", out.string(), "--clamp-radius-mm",
-                   fmt::format("{}", 0.5e3 * loaded.spec.bulge.clamp_diameter_m)});
+  run_python_tool_into(folder, "plots/plot_bulge.py",
+                       {(out / "history.csv").string(), "--out", out.string(), "--clamp-radius-mm",
+                        fmt::format("{}", 0.5e3 * loaded.spec.bulge.clamp_diameter_m)});
   return 0;
 }
 

@@ -29,14 +29,15 @@ int run_compress(const CommonOptions& options) {
   const io::LoadedCase loaded = load_case(options);
   dem::ConfinedCompressionParams params = io::make_compression_params(loaded.spec);
   params.box.n_threads = options.threads;
-  const auto out = prepare_output_folder(options);
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  io::OutputFolder folder = prepare_output_folder(options, "compress");
+  const auto& out = folder.path();
+  io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "compress");
   const dem::ConfinedCompressionResult result = dem::run_confined_compression(
       params,
       [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
-  io::write_compression_csv(out / "compression.csv", result.curve);
+  io::write_compression_csv(folder.track("compression.csv"), result.curve);
   if (!options.quiet) {
     print_bed(result.bed);
     const auto& last = result.curve.back();
@@ -45,8 +46,8 @@ int run_compress(const CommonOptions& options) {
         last.axial_strain, last.axial_stress_Pa * 1e-6, last.porosity,
         (out / "compression.csv").string());
   }
-  run_python_tool("plots/plot_compression.py",
-                  {(out / "compression.csv").string(), "--out", out.string()});
+  run_python_tool_into(folder, "plots/plot_compression.py",
+                       {(out / "compression.csv").string(), "--out", out.string()});
   return 0;
 }
 
@@ -76,15 +77,16 @@ int run_calibrate(const CalibrateOptions& options) {
   for (const auto& point : measured) largest_strain = std::max(largest_strain, point.axial_strain);
   params.compression.max_axial_strain = std::max(largest_strain, 1e-6);
 
-  const auto out = prepare_output_folder(options.common);
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  io::OutputFolder folder = prepare_output_folder(options.common, "calibrate");
+  const auto& out = folder.path();
+  io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.common.quiet, "calibrate");
   const dem::CalibrationResult result = dem::calibrate_stiffness(
       params, measured,
       [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
 
-  io::write_compression_csv(out / "compression_fitted.csv", result.fitted_curve);
+  io::write_compression_csv(folder.track("compression_fitted.csv"), result.fitted_curve);
   const nlohmann::json report = {
       {"normal_stiffness_N_per_m2", result.normal_stiffness_N_per_m2},
       {"shear_stiffness_N_per_m2", result.shear_stiffness_N_per_m2},
@@ -95,7 +97,7 @@ int run_calibrate(const CalibrateOptions& options) {
       {"measured_file", options.measured_file},
       {"measured_points", measured.size()},
       {"fitted_curve", "compression_fitted.csv"}};
-  io::write_file_atomically(out / "calibration.json", report.dump(2) + "\n");
+  io::write_file_atomically(folder.track("calibration.json"), report.dump(2) + "\n");
   if (!options.common.quiet)
     fmt::print(
         "fitted kn = {:.4g} N/m^2, ks = {:.4g} N/m^2 (ks/kn = {:.3f}); rms error {:.4f} MPa "
@@ -104,9 +106,9 @@ int run_calibrate(const CalibrateOptions& options) {
         result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2,
         result.rms_error_Pa * 1e-6, 100.0 * result.relative_rms_error, result.n_simulations,
         (out / "calibration.json").string());
-  run_python_tool("plots/plot_compression.py",
-                  {(out / "compression_fitted.csv").string(), "--measured", options.measured_file,
-                   "--out", out.string()});
+  run_python_tool_into(folder, "plots/plot_compression.py",
+                       {(out / "compression_fitted.csv").string(), "--measured",
+                        options.measured_file, "--out", out.string()});
   return 0;
 }
 

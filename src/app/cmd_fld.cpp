@@ -78,10 +78,11 @@ int run_fld(const FldOptions& options) {
   } else {
     curves = flc::compute_fld(material, temperatures_C, io::make_mk_options(loaded.spec), true);
   }
-  const auto out = prepare_output_folder(options.common);
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
-  write_curves_csv(out / "fld.csv", curves, false);
-  write_curves_csv(out / "fld_hill.csv", curves, true);
+  io::OutputFolder folder = prepare_output_folder(options.common, "fld");
+  const auto& out = folder.path();
+  io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
+  write_curves_csv(folder.track("fld.csv"), curves, false);
+  write_curves_csv(folder.track("fld_hill.csv"), curves, true);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -97,8 +98,10 @@ int run_fld(const FldOptions& options) {
     }
     fmt::print("computed in {:.2f} s; wrote {}\n", seconds, (out / "fld.csv").string());
   }
-  run_python_tool("plots/plot_fld.py", {(out / "fld.csv").string(), (out / "fld.png").string(),
-                                        (out / "fld_hill.csv").string()});
+  folder.track("fld.png");
+  run_python_tool_into(
+      folder, "plots/plot_fld.py",
+      {(out / "fld.csv").string(), (out / "fld.png").string(), (out / "fld_hill.csv").string()});
   return 0;
 }
 

@@ -38,15 +38,16 @@ int run_pressure_test(const CommonOptions& options) {
   const io::LoadedCase loaded = load_case(options);
   dem::PressureTransferParams params = io::make_pressure_test_params(loaded.spec);
   params.box.n_threads = options.threads;
-  const auto out = prepare_output_folder(options);
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
+  io::OutputFolder folder = prepare_output_folder(options, "pressure-test");
+  const auto& out = folder.path();
+  io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "pressure-test");
   const dem::PressureTransferResult result = dem::run_pressure_transfer(
       params,
       [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
   progress.finish();
 
-  io::write_sensors_csv(out / "sensors.csv", result.sensors);
+  io::write_sensors_csv(folder.track("sensors.csv"), result.sensors);
   // Force balance per load: the indenter's force equals the bottom's reaction plus the side
   // walls' frictional support, less the bed's weight.
   io::CsvTable stages({"load_MPa", "indenter_pressure_MPa", "indenter_force_N_per_m",
@@ -62,7 +63,8 @@ int run_pressure_test(const CommonOptions& options) {
                     stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m, balance_error,
                     stage.settling_ratio, static_cast<std::int64_t>(stage.n_steps)});
     if (!stage.contacts.empty())
-      io::write_contacts_csv(out / fmt::format("contacts_stage{}.csv", i + 1), stage.contacts);
+      io::write_contacts_csv(folder.track(fmt::format("contacts_stage{}.csv", i + 1)),
+                             stage.contacts);
     if (!options.quiet)
       fmt::print(
           "load {:6.2f} MPa: indenter {:.3f} MPa; force balance: indenter {:.1f} N/m = "
@@ -71,7 +73,7 @@ int run_pressure_test(const CommonOptions& options) {
           stage.bottom_force_N_per_m, stage.side_wall_support_N_per_m, stage.bed_weight_N_per_m,
           balance_error);
   }
-  stages.write(out / "stages.csv");
+  stages.write(folder.track("stages.csv"));
   if (!options.quiet)
     fmt::print(
         "bed: {} particles, height {:.2f} mm, porosity {:.4f} (spread over height {:.4f}); wrote "
@@ -79,10 +81,10 @@ int run_pressure_test(const CommonOptions& options) {
         result.n_particles, result.bed_height_m * 1e3, result.bed.porosity,
         result.bed.porosity_spread, (out / "sensors.csv").string());
   if (!options.quiet) print_bed_stages(result.bed);
-  run_python_tool("plots/plot_sensors.py",
-                  {(out / "sensors.csv").string(), "--out", out.string(), "--diameter-mm",
-                   fmt::format("{}", loaded.spec.pressure_test.cylinder_diameter_m * 1e3)});
-  run_python_tool("plots/plot_run.py", {out.string()});  // the force chains per load
+  run_python_tool_into(folder, "plots/plot_sensors.py",
+                       {(out / "sensors.csv").string(), "--out", out.string(), "--diameter-mm",
+                        fmt::format("{}", loaded.spec.pressure_test.cylinder_diameter_m * 1e3)});
+  run_python_tool_into(folder, "plots/plot_run.py", {out.string()});  // the force chains per load
   return 0;
 }
 

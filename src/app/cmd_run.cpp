@@ -1,24 +1,34 @@
 // `hgmf run [CASE]`: the coupled DEM-FE simulation of the conical part (interface.md), into
 // summary.json, history.csv, sheet.csv, pressure.csv, contacts/particles per stage, run.log
-// and case.toml.  SIGINT and SIGTERM ask the run to checkpoint at its next record point and
-// stop (exit 1); `--resume` continues from the checkpoint, which is also written every
-// coupling.checkpoint_interval of wall time so that a killed run can resume too.
+// and case.toml.  SIGINT and SIGTERM stop the run within a second or two in any phase (the
+// bed generation included): it writes the checkpoint of its last record point (before the
+// bed is complete: a checkpoint without state, from which a resume generates the bed
+// again) and exits with 128 + the signal.  `--resume` continues from the checkpoint, which
+// is also written every coupling.checkpoint_interval of wall time so that a killed run can
+// resume too; it is refused, with the folder left as it was, when the case differs from
+// the checkpoint's (the message names the keys) or the checkpoint is damaged.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
 
-#include <unistd.h>
-
 #include "app/command.hpp"
+#include "app/interrupts.hpp"
+#include "app/progress_display.hpp"
 #include "app/python_tools.hpp"
 #include "core/errors.hpp"
+#include "coupling/checkpoint.hpp"
 #include "coupling/coupled_run.hpp"
 #include "io/atomic_file.hpp"
+#include "io/case_fingerprint.hpp"
 #include "io/case_writer.hpp"
 #include "io/coupled_from_case.hpp"
 #include "io/csv.hpp"
@@ -30,10 +40,6 @@
 namespace hgmf::app {
 namespace {
 
-volatile std::sig_atomic_t stop_requested = 0;
-
-extern "C" void request_stop(const int /*signal*/) { stop_requested = 1; }
-
 std::string read_whole_file(const std::filesystem::path& file) {
   std::ifstream input(file, std::ios::binary);
   std::ostringstream content;
@@ -41,84 +47,148 @@ std::string read_whole_file(const std::filesystem::path& file) {
   return content.str();
 }
 
-int run_run(const CommonOptions& options) {
+/// The checkpoint of --resume, checked before anything in the folder changes: it exists,
+/// it is intact (checksum) and it belongs to this case (every key, the versions).
+/// nullopt: the folder holds a finished run.
+std::optional<std::string> checkpoint_to_resume(const std::filesystem::path& folder,
+                                                const coupling::CheckpointIdentity& identity) {
+  const auto file = folder / "checkpoint.bin";
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    if (std::filesystem::is_regular_file(folder / "summary.json", error)) return std::nullopt;
+    throw InputError(folder.string(), 0, "--resume",
+                     "holds no checkpoint (checkpoint.bin) of an interrupted run: nothing to "
+                     "resume");
+  }
+  std::string bytes = read_whole_file(file);
+  coupling::CheckpointIdentity stored;
+  try {
+    stored = coupling::read_checkpoint_identity(bytes);
+  } catch (const InputError& damaged) {
+    throw InputError(file.string(), 0, "--resume",
+                     fmt::format("{}; start again with --force", damaged.detail()));
+  }
+  if (stored.fingerprint != identity.fingerprint) {
+    const std::vector<std::string> differences =
+        io::identity_differences(stored.description, identity.description);
+    std::string list;
+    constexpr std::size_t shown = 12;
+    for (std::size_t k = 0; k < std::min(differences.size(), shown); ++k)
+      list += "\n  " + differences[k];
+    if (differences.size() > shown)
+      list += fmt::format("\n  ... and {} more", differences.size() - shown);
+    if (differences.empty()) list = "\n  (the checkpoint's fingerprint differs)";
+    throw InputError(file.string(), 0, "--resume",
+                     fmt::format("the checkpoint belongs to another case; a resume needs the "
+                                 "case and --set values of the interrupted run (its case.toml "
+                                 "shows them). Differences:{}",
+                                 list));
+  }
+  return bytes;
+}
+
+/// --console-log: the process's standard output and error go to `name` in the folder from
+/// here on (appended to on a resume).
+void redirect_console(io::OutputFolder& folder, const std::string& name, const bool append) {
+  if (name.empty()) return;
+  if (name.find('/') != std::string::npos || name == "." || name == "..")
+    throw InputError(name, 0, "--console-log", "must be a file name inside --out, not a path");
+  const std::string file = folder.track(name).string();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const int descriptor =
+      open(file.c_str(), O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC) | O_CLOEXEC, 0644);
+  if (descriptor < 0) throw RunError(fmt::format("cannot open {}: {}", file, std::strerror(errno)));
+  dup2(descriptor, STDOUT_FILENO);
+  dup2(descriptor, STDERR_FILENO);
+  close(descriptor);
+}
+
+int run_run(const CommonOptions& options, const std::string& console_log) {
   const auto start = std::chrono::steady_clock::now();
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
   const coupling::CoupledSpec spec = io::make_coupled_spec(loaded.spec, options.threads);
   const material::SheetMaterial material = io::make_sheet_material(loaded.spec);
   material::check_at_temperature(material, spec.process.temperature_C);
-  const auto out = prepare_output_folder(options);
-  const auto checkpoint_file = out / "checkpoint.bin";
-  std::optional<std::string> checkpoint;
-  std::string log_text;
-  if (options.resume) {
-    if (std::filesystem::exists(checkpoint_file)) {
-      checkpoint = read_whole_file(checkpoint_file);
-      if (std::filesystem::exists(out / "run.log")) log_text = read_whole_file(out / "run.log");
-    } else if (std::filesystem::exists(out / "summary.json")) {
-      if (!options.quiet) fmt::print("{} holds a finished run; nothing to resume\n", out.string());
-      return 0;
-    }
-  }
-  io::write_file_atomically(out / "case.toml", io::resolved_case_toml(loaded.spec));
-
+  const coupling::CheckpointIdentity identity = io::checkpoint_identity(loaded.spec);
   const flc::FormingLimitCurve flc =
       io::make_forming_limit_curves(loaded.spec, material, {spec.process.temperature_C})
           .at_temperature(spec.process.temperature_C);
 
-  stop_requested = 0;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  io::OutputFolder folder = prepare_output_folder(options, "run");
+  const auto& out = folder.path();
+  std::optional<std::string> checkpoint;
+  std::string log_text;
+  if (options.resume) {
+    checkpoint = checkpoint_to_resume(out, identity);
+    if (!checkpoint) {
+      if (!options.quiet) fmt::print("{} holds a finished run; nothing to resume\n", out.string());
+      return 0;
+    }
+    if (std::filesystem::exists(out / "run.log")) log_text = read_whole_file(out / "run.log");
+  }
+  redirect_console(folder, console_log, options.resume);
 
   coupling::RunCallbacks callbacks;
   callbacks.log = [&](const std::string_view line) {
     log_text.append(line);
     log_text.push_back('\n');
   };
-  // Progress: one line rewritten in place on a terminal, a plain line every 10 s otherwise.
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  auto last_plain_line = std::chrono::steady_clock::now() - std::chrono::hours(1);
-  callbacks.progress = [&](const std::string_view line) {
-    if (options.quiet) return;
-    if (terminal) {
-      fmt::print(stderr, "\r\x1b[2K{}", line);
-      return;
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_plain_line < std::chrono::seconds(10)) return;
-    last_plain_line = now;
-    fmt::print(stderr, "{}\n", line);
+  // Nothing is written before the run has accepted the checkpoint (or starts afresh).
+  std::optional<io::RunVtkSeries> vtk_series;
+  callbacks.on_start = [&]() {
+    io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
+    for (const std::string& name : io::RunVtkSeries::folders()) folder.track_folder(name);
+    for (const std::string& name : io::RunVtkSeries::collections()) folder.track(name);
+    vtk_series.emplace(out, spec);
   };
-  io::RunVtkSeries vtk_series(out, spec);
+  ProgressDisplay bed_display(options.quiet, "bed");
+  ProgressDisplay run_display(options.quiet, "run");
+  callbacks.bed_progress = [&](const double fraction, const std::string_view what) {
+    bed_display.update(fraction, what);
+  };
+  callbacks.progress = [&](const double fraction, const std::string_view what) {
+    bed_display.finish();
+    run_display.update(fraction, what);
+  };
   callbacks.on_record = [&](const coupling::RunRecord& record) {
-    io::write_history_csv(out / "history.csv", record);
-    io::write_file_atomically(out / "run.log", log_text);
+    io::write_history_csv(folder.track("history.csv"), record);
+    io::write_file_atomically(folder.track("run.log"), log_text);
   };
   callbacks.on_stage = [&](const coupling::RunRecord& record, const coupling::Stage& stage,
                            const coupling::StageSnapshot& snapshot) {
-    io::write_sheet_csv(out / "sheet.csv", record);
-    io::write_pressure_csv(out / "pressure.csv", record);
+    io::write_sheet_csv(folder.track("sheet.csv"), record);
+    io::write_pressure_csv(folder.track("pressure.csv"), record);
+    for (const std::string& name : io::stage_snapshot_files(stage.index)) folder.track(name);
     io::write_stage_snapshot(out, stage, snapshot);
-    vtk_series.write_stage(stage, snapshot);
+    for (const std::string& name : io::RunVtkSeries::stage_files(stage.index)) folder.track(name);
+    vtk_series->write_stage(stage, snapshot);
   };
   callbacks.on_checkpoint = [&](const std::string& bytes) {
-    io::write_file_atomically(checkpoint_file, bytes);
+    io::write_file_atomically(folder.track("checkpoint.bin"), bytes);
   };
-  callbacks.interrupt_requested = []() { return stop_requested != 0; };
+  callbacks.interrupt_requested = []() { return interrupt_requested(); };
 
-  const coupling::RunOutcome outcome = coupling::run_coupled(spec, flc, callbacks, checkpoint);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (!options.quiet && terminal) fmt::print(stderr, "\n");
-  io::write_history_csv(out / "history.csv", outcome.record);
-  io::write_file_atomically(out / "run.log", log_text);
+  // SIGINT and SIGTERM stop the run cleanly; afterwards (the plots) they end the program.
+  const coupling::RunOutcome outcome = [&]() {
+    const InterruptGuard interrupts;
+    return coupling::run_coupled(spec, flc, callbacks, checkpoint, identity);
+  }();
+  bed_display.finish();
+  run_display.finish();
+  io::write_history_csv(folder.track("history.csv"), outcome.record);
+  io::write_file_atomically(folder.track("run.log"), log_text);
   if (outcome.status == coupling::RunStatus::interrupted) {
     fmt::print(stderr,
-               "hgmf run: interrupted at stroke {:.3f} mm; the checkpoint is in {}; continue "
-               "with the same command and --resume\n",
-               outcome.record.stroke_m * 1e3, checkpoint_file.string());
-    return 1;
+               "hgmf run: interrupted {}; the checkpoint in {} continues from {}; resume "
+               "with:\n  {}\n",
+               outcome.interrupted_during, (out / "checkpoint.bin").string(),
+               outcome.resume_stroke_m > 0.0
+                   ? fmt::format("stroke {:.3f} mm", outcome.resume_stroke_m * 1e3)
+                   : std::string("the start (the bed is generated again)"),
+               resume_command_line());
+    return interrupted_exit_status();
   }
   // Wall time over all invocations: the split is accumulated in the record.
   const coupling::RunRecord& r = outcome.record;
@@ -126,8 +196,8 @@ int run_run(const CommonOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double total_s =
       checkpoint ? r.bed_seconds + r.dem_seconds + r.fe_seconds + r.other_seconds : this_run_s;
-  io::write_file_atomically(out / "summary.json", io::summary_json(outcome, spec, total_s));
-  std::filesystem::remove(checkpoint_file);
+  io::write_file_atomically(folder.track("summary.json"), io::summary_json(outcome, spec, total_s));
+  std::filesystem::remove(out / "checkpoint.bin");
   if (!options.quiet) {
     const coupling::HistoryRow last = r.history.empty() ? coupling::HistoryRow{} : r.history.back();
     fmt::print("stopped: {}\n", r.stop_reason);
@@ -156,9 +226,10 @@ int run_run(const CommonOptions& options) {
   for (const auto& point : flc.points())
     flc_table.add_row({flc.temperature_C(), point.minor_strain / point.major_strain,
                        point.minor_strain, point.major_strain});
-  flc_table.write(out / "fld.csv");
-  run_python_tool("plots/plot_run.py", {out.string()});
-  run_python_tool("report/make_report.py", {out.string()});
+  flc_table.write(folder.track("fld.csv"));
+  run_python_tool_into(folder, "plots/plot_run.py", {out.string()});
+  folder.track("report.html");
+  run_python_tool_into(folder, "report/make_report.py", {out.string()});
   if (!options.quiet) fmt::print("plots and {}\n", (out / "report.html").string());
   return 0;
 }
@@ -170,7 +241,11 @@ Command register_run(CLI::App& parent) {
   CLI::App* command = parent.add_subcommand(
       "run", "the coupled DEM-FE simulation of the conical part (the main job)");
   add_common_options(*command, *options, true);
-  return {command, [options]() { return run_run(*options); }};
+  auto console_log = std::make_shared<std::string>();
+  command->add_option("--console-log", *console_log,
+                      "write the console output into this file in --out (as a sweep's cases "
+                      "do), once the folder is accepted");
+  return {command, [options, console_log]() { return run_run(*options, *console_log); }};
 }
 
 }  // namespace hgmf::app

@@ -1,8 +1,12 @@
 // `hgmf sweep [CASE] --vary KEY=V1,V2,... [--vary ...]`: the cross product of the varied
 // keys, each case an `hgmf run` in its own sub-folder, as many side by side as the cores
 // allow; a failing case is recorded and the others go on.  sweep.csv has one row per case:
-// the varied values, the status, then the summary.json scalars.
-#include <fcntl.h>
+// the varied values, the status, then the summary.json scalars.  SIGINT or SIGTERM stops
+// the sweep: no new case starts, the running cases get the signal once (they run in
+// process groups of their own, so a Ctrl-C reaches them only through the sweep) and stop
+// at their checkpoints; sweep.csv marks them interrupted and the sweep exits with 128 + the
+// signal.  `--resume` skips the finished cases, resumes those with a checkpoint and starts
+// the others afresh in their (the sweep's own) folders.
 #include <omp.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,6 +14,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.hpp"
+#include "app/interrupts.hpp"
 #include "app/python_tools.hpp"
 #include "app/sweep_plan.hpp"
 #include "core/errors.hpp"
@@ -38,7 +44,7 @@ struct SweepOptions {
 };
 
 struct CaseOutcome {
-  std::string status = "pending";  ///< ok, failed, invalid, pending
+  std::string status = "pending";  ///< ok, failed, invalid, interrupted, pending
   int exit_status = -1;
   std::map<std::string, io::CsvCell> summary;
 };
@@ -123,9 +129,14 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<Varied
   table.write(file);
 }
 
-/// Starts `hgmf run` for one case with its output going to console.log; returns the pid.
+/// How a case's `hgmf run` treats its folder.
+enum class CaseStart { fresh, replace, resume };
+
+/// Starts `hgmf run` for one case, in a process group of its own, its output going to
+/// console.log in its folder; returns the pid.
 pid_t start_case(const SweepOptions& options, const SweepCase& sweep_case,
-                 const std::filesystem::path& folder, const int threads_per_case) {
+                 const std::filesystem::path& folder, const int threads_per_case,
+                 const CaseStart how) {
   std::vector<std::string> arguments{"hgmf", "run"};
   if (!options.common.case_file.empty()) arguments.push_back(options.common.case_file);
   for (const auto& assignment : options.common.overrides) {
@@ -136,22 +147,24 @@ pid_t start_case(const SweepOptions& options, const SweepCase& sweep_case,
     arguments.push_back("--set");
     arguments.push_back(assignment);
   }
-  arguments.insert(arguments.end(), {"--out", folder.string(), "--quiet", "--threads",
-                                     std::to_string(threads_per_case)});
-  arguments.push_back(options.common.resume ? "--resume" : "--force");
+  arguments.insert(arguments.end(),
+                   {"--out", folder.string(), "--quiet", "--threads",
+                    std::to_string(threads_per_case), "--console-log", "console.log"});
+  if (how == CaseStart::resume) arguments.push_back("--resume");
+  if (how == CaseStart::replace) arguments.push_back("--force");
   std::vector<char*> argv;
   for (auto& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string log = (folder / "console.log").string();
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  // The case writes its console output itself (--console-log), once its folder is
+  // prepared: a case that refuses its folder says so on the sweep's standard error.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int error = posix_spawn(&pid, "/proc/self/exe", nullptr, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   if (error != 0)
     throw RunError(
         fmt::format("cannot start the case {}: {}", sweep_case.folder_name, std::strerror(error)));
@@ -186,11 +199,14 @@ int run_sweep(const SweepOptions& options) {
     }
   }
 
-  const std::filesystem::path out = prepare_output_folder(options.common);
+  io::OutputFolder folder = prepare_output_folder(options.common, "sweep");
+  const std::filesystem::path out = folder.path();
   const int threads_per_case = std::max(1, options.common.threads > 0 ? options.common.threads : 1);
   const int jobs =
       options.jobs > 0 ? options.jobs : std::max(1, omp_get_num_procs() / threads_per_case);
-  const auto sweep_csv = out / "sweep.csv";
+  const auto sweep_csv = folder.track("sweep.csv");
+  const InterruptGuard interrupts;
+  bool forwarded = false;
 
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
@@ -208,21 +224,32 @@ int run_sweep(const SweepOptions& options) {
         fmt::print(stderr, "{}: invalid: {}\n", cases[i].folder_name, invalid_messages[i]);
     }
   for (;;) {
-    while (next < n_cases && static_cast<int>(running.size()) < jobs) {
+    if (interrupt_requested() && !forwarded) {
+      // Once to each running case: a second signal would end it before its checkpoint.
+      for (const auto& [pid, index] : running) kill(pid, interrupt_signal());
+      forwarded = true;
+    }
+    while (!interrupt_requested() && next < n_cases && static_cast<int>(running.size()) < jobs) {
       const std::size_t i = next++;
       if (outcomes[i].status == "invalid") continue;
-      const auto folder = out / cases[i].folder_name;
+      const auto case_folder = folder.track_folder(cases[i].folder_name);
+      CaseStart how = CaseStart::fresh;
       if (options.common.resume) {
-        auto summary = read_summary(folder / "summary.json");
+        auto summary = read_summary(case_folder / "summary.json");
         if (!summary.empty()) {
           outcomes[i] = CaseOutcome{"ok", 0, std::move(summary)};
           ++finished;
           report(i);
           continue;
         }
+        std::error_code error;
+        if (std::filesystem::exists(case_folder / "checkpoint.bin", error))
+          how = CaseStart::resume;
+        else if (!std::filesystem::is_empty(case_folder, error) && !error)
+          how = CaseStart::replace;  // a case stopped before its first checkpoint
       }
-      std::filesystem::create_directories(folder);
-      running[start_case(options, cases[i], folder, threads_per_case)] = i;
+      std::filesystem::create_directories(case_folder);
+      running[start_case(options, cases[i], case_folder, threads_per_case, how)] = i;
       outcomes[i].status = "running";
     }
     if (running.empty()) break;
@@ -240,18 +267,33 @@ int run_sweep(const SweepOptions& options) {
     outcome.exit_status =
         WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
     outcome.summary = read_summary(out / cases[i].folder_name / "summary.json");
-    outcome.status = outcome.exit_status == 0 && !outcome.summary.empty() ? "ok" : "failed";
+    const bool stopped =
+        outcome.exit_status == 128 + SIGINT || outcome.exit_status == 128 + SIGTERM;
+    outcome.status = outcome.exit_status == 0 && !outcome.summary.empty() ? "ok"
+                     : stopped                                            ? "interrupted"
+                                                                          : "failed";
     ++finished;
     report(i);
     write_sweep_csv(sweep_csv, varied, cases, outcomes);
   }
   write_sweep_csv(sweep_csv, varied, cases, outcomes);
+  if (interrupt_requested()) {
+    const auto n_stopped = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) {
+      return o.status == "interrupted" || o.status == "pending";
+    });
+    fmt::print(stderr,
+               "hgmf sweep: interrupted; {} of {} cases not finished (sweep.csv marks them "
+               "interrupted or pending); resume with:\n  {}\n",
+               n_stopped, n_cases, resume_command_line());
+    return interrupted_exit_status();
+  }
   const auto n_ok = static_cast<std::size_t>(std::count_if(
       outcomes.begin(), outcomes.end(), [](const auto& o) { return o.status == "ok"; }));
   if (!options.common.quiet)
     fmt::print("sweep: {} of {} cases ran to the end; {}\n", n_ok, n_cases, sweep_csv.string());
-  run_python_tool("plots/plot_sweep.py", {sweep_csv.string(), "--out", out.string()});
-  run_python_tool("report/make_report.py", {out.string()});
+  run_python_tool_into(folder, "plots/plot_sweep.py", {sweep_csv.string(), "--out", out.string()});
+  folder.track("report.html");
+  run_python_tool_into(folder, "report/make_report.py", {out.string()});
   return n_ok == n_cases ? 0 : 1;
 }
 

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/python_tools.hpp"
 #include "core/errors.hpp"
 
 namespace hgmf::app {
@@ -22,8 +23,14 @@ void add_common_options(CLI::App& command, CommonOptions& options, const bool wr
   if (writes_results) {
     options.out_dir = fmt::format("results/{}", command.get_name());
     command.add_option("--out", options.out_dir, "folder for the results")->capture_default_str();
-    command.add_flag("--force", options.force, "replace results already in --out");
-    command.add_flag("--resume", options.resume, "continue an interrupted run in --out");
+    auto* force = command.add_flag(
+        "--force", options.force,
+        "replace the results of hgmf in --out (only hgmf's own files are removed; a folder "
+        "that holds anything else is refused)");
+    auto* resume = command.add_flag("--resume", options.resume,
+                                    "continue the interrupted run (or sweep) in --out from its "
+                                    "checkpoint, with the same CASE and --set values");
+    force->excludes(resume);
   }
 }
 
@@ -37,26 +44,79 @@ void apply_threads(const CommonOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
 }
 
-std::filesystem::path prepare_output_folder(const CommonOptions& options) {
-  const std::filesystem::path folder = options.out_dir;
+namespace {
+
+namespace fs = std::filesystem;
+
+bool can_resume(const std::string& command) { return command == "run" || command == "sweep"; }
+
+[[noreturn]] void refuse(const fs::path& folder, const std::string& message) {
+  throw InputError(folder.string(), 0, "--out", message);
+}
+
+}  // namespace
+
+io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::string& command) {
+  const fs::path folder = options.out_dir;
   std::error_code error;
-  if (std::filesystem::exists(folder, error)) {
-    if (!std::filesystem::is_directory(folder, error))
-      throw InputError(folder.string(), 0, "--out", "exists and is not a folder");
-    const bool empty = std::filesystem::is_empty(folder, error);
-    if (!empty && !options.force && !options.resume)
-      throw InputError(folder.string(), 0, "--out",
-                       "already holds results; give --force to replace them or --resume to "
-                       "continue the run");
-    if (!empty && options.force) {
-      for (const auto& entry : std::filesystem::directory_iterator(folder))
-        std::filesystem::remove_all(entry.path());
-    }
+  const auto status = fs::status(folder, error);
+  const bool exists = !error && status.type() != fs::file_type::not_found;
+  if (options.resume && !can_resume(command))
+    refuse(folder, fmt::format("hgmf {} keeps no checkpoint, so it cannot --resume; give --force "
+                               "to replace its results",
+                               command));
+  if (exists && status.type() != fs::file_type::directory)
+    refuse(folder, "exists and is not a folder");
+  if (!exists) {
+    if (options.resume) refuse(folder, "does not exist: there is no run to resume");
+    fs::create_directories(folder, error);
+    if (error) refuse(folder, "cannot create the folder: " + error.message());
+    return io::OutputFolder(folder, {command, {}, {}});
   }
-  std::filesystem::create_directories(folder, error);
-  if (error)
-    throw InputError(folder.string(), 0, "--out", "cannot create the folder: " + error.message());
-  return folder;
+  const std::optional<io::OutputManifest> manifest = io::read_manifest(folder);
+  const std::set<std::string> entries = io::folder_entries(folder);
+  if (!manifest) {
+    if (entries.empty()) {
+      if (options.resume) refuse(folder, "is empty: there is no run to resume");
+      return io::OutputFolder(folder, {command, {}, {}});
+    }
+    // Not hgmf's: neither --force nor --resume may touch it.
+    refuse(folder,
+           fmt::format("is not empty and holds no hgmf results (it has no {} listing what hgmf "
+                       "wrote; it holds '{}' among others); hgmf writes only into a new or "
+                       "empty folder or one of its own: choose another --out",
+                       io::manifest_file_name, *entries.begin()));
+  }
+  if (options.resume) {
+    if (manifest->command != command)
+      refuse(folder, fmt::format("holds the results of hgmf {}, not of an interrupted hgmf {}",
+                                 manifest->command, command));
+    return io::OutputFolder(folder, *manifest, false);
+  }
+  if (options.force) {
+    if (const auto foreign = io::first_foreign_entry(folder, *manifest))
+      refuse(folder, fmt::format("holds '{}', which hgmf did not write; --force removes only "
+                                 "hgmf's own files and refuses while anything else is there: "
+                                 "move it away or choose another --out",
+                                 *foreign));
+    io::remove_listed_entries(folder, *manifest);
+    return io::OutputFolder(folder, {command, {}, {}});
+  }
+  if (entries.empty()) return io::OutputFolder(folder, {command, {}, {}});
+  const bool resumable = can_resume(command) && manifest->command == command &&
+                         (command != "run" || fs::exists(folder / "checkpoint.bin", error));
+  refuse(folder, fmt::format("already holds the results of hgmf {}; give --force to replace "
+                             "them{}",
+                             manifest->command,
+                             resumable ? " or --resume to continue the interrupted run" : ""));
+}
+
+bool run_python_tool_into(io::OutputFolder& folder, const std::string& script,
+                          const std::vector<std::string>& arguments) {
+  const std::set<std::string> before = io::folder_entries(folder.path());
+  const bool ok = run_python_tool(script, arguments) == 0;
+  folder.track_new_entries(before);
+  return ok;
 }
 
 }  // namespace hgmf::app

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/case_reader.hpp"
+#include "io/output_manifest.hpp"
 
 namespace hgmf::app {
 
@@ -33,9 +34,18 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// Sets the OpenMP thread count from --threads.
 void apply_threads(const CommonOptions& options);
 
-/// Creates the output folder.  An existing folder that already holds results is an input
-/// error unless --force (its contents are replaced) or --resume is given.
-std::filesystem::path prepare_output_folder(const CommonOptions& options);
+/// Opens --out for `command` (docs/outputs.md, "Output folders"): a new or empty folder is
+/// created or taken; a folder hgmf wrote (it has a manifest, io/output_manifest.hpp) is
+/// replaced with --force (only hgmf's entries are removed, and only when it holds nothing
+/// else) or continued with --resume (run and sweep); any other folder is refused.  Throws
+/// hgmf::InputError (exit status 2) and changes nothing in the folder when it refuses.
+/// With --resume the manifest is kept as it is; otherwise a new one names `command`.
+io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::string& command);
+
+/// Runs a plot script (python_tools.hpp) that writes into `folder`, and records the files
+/// it made there in the folder's manifest.
+bool run_python_tool_into(io::OutputFolder& folder, const std::string& script,
+                          const std::vector<std::string>& arguments);
 
 /// One subcommand: registers itself on the top-level app and returns the action to run
 /// when it was chosen (the action returns the exit status).

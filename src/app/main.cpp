@@ -2,19 +2,23 @@
 // (interface.md).  Exit status: 0 success, 2 bad input, 1 a run that failed.
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "app/command.hpp"
+#include "app/interrupts.hpp"
 #include "core/errors.hpp"
+#include "core/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace hgmf;
   CLI::App app{"hgmf: hot granule-medium pressure forming of sheet metal (DEM bed + FE sheet)",
                "hgmf"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hgmf 0.1.0");
+  app.set_version_flag("--version", std::string("hgmf ") + program_version);
+  app::set_command_line(argc, argv);
   // One line per subcommand, in the order --help lists them.
   std::vector<app::Command> commands;
   commands.push_back(app::register_run(app));
@@ -40,6 +44,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     fmt::print(stderr, "hgmf: error: {}\n", error.what());
     return 2;
+  } catch (const Interrupted& error) {
+    fmt::print(stderr, "hgmf: interrupted {}\n", error.what());
+    return app::interrupted_exit_status();
   } catch (const RunError& error) {
     fmt::print(stderr, "hgmf: run failed: {}\n", error.what());
     return 1;

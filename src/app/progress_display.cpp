@@ -32,9 +32,14 @@ void ProgressDisplay::update(const double fraction_done, const std::string_view 
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double fraction = std::clamp(fraction_done, 0.0, 1.0);
+  if (first_fraction_ < 0.0) {
+    first_fraction_ = fraction;
+    start_ = now;
+  }
   const double elapsed_s = std::chrono::duration<double>(now - start_).count();
-  const double left_s = fraction > 1e-6 ? elapsed_s * (1.0 - fraction) / fraction
-                                        : std::numeric_limits<double>::quiet_NaN();
+  const double done = fraction - first_fraction_;
+  const double left_s =
+      done > 1e-6 ? elapsed_s * (1.0 - fraction) / done : std::numeric_limits<double>::quiet_NaN();
   if (terminal_) {
     // At most ten redraws a second.
     if (now - last_print_ < std::chrono::milliseconds(100) && fraction < 1.0) return;

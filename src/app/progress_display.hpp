@@ -16,6 +16,8 @@ class ProgressDisplay {
   ProgressDisplay& operator=(const ProgressDisplay&) = delete;
 
   /// fraction_done in [0, 1]; `what` is the command's own status ("stroke 12.0 mm ...").
+  /// The time left is estimated from the rate since the first update (a resumed run
+  /// starts part-way).
   void update(double fraction_done, std::string_view what);
   /// Ends the line on a terminal.
   void finish();
@@ -27,6 +29,7 @@ class ProgressDisplay {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
   double last_plain_fraction_ = -1.0;
+  double first_fraction_ = -1.0;  ///< at the first update (negative: none yet)
   bool line_open_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,7 +30,8 @@ std::string python_interpreter() {
   return "python3";
 }
 
-bool run_python_tool(const std::string& script, const std::vector<std::string>& arguments) {
+int run_python_tool(const std::string& script, const std::vector<std::string>& arguments,
+                    std::string* const output) {
   const auto script_path = tools_directory() / script;
   std::vector<std::string> words{python_interpreter(), script_path.string()};
   words.insert(words.end(), arguments.begin(), arguments.end());
@@ -51,26 +53,31 @@ bool run_python_tool(const std::string& script, const std::vector<std::string>& 
       posix_spawnp(&pid, words.front().c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   int status = -1;
-  if (error == 0) waitpid(pid, &status, 0);
-  std::string output;
+  if (error == 0) {
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  std::string text;
   if (log >= 0) {
     close(log);
     std::ifstream stream(log_name);
-    std::ostringstream text;
-    text << stream.rdbuf();
-    output = text.str();
+    std::ostringstream content;
+    content << stream.rdbuf();
+    text = content.str();
     std::remove(log_name);
   }
   if (error != 0) {
     fmt::print(stderr, "hgmf: warning: cannot run python3 for {}: {}\n", script,
                std::strerror(error));
-    return false;
+    return -1;
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fmt::print(stderr, "hgmf: warning: {} failed:\n{}", script, output);
-    return false;
+  const int exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (output) {
+    *output = text;
+  } else if (exit_status != 0) {
+    fmt::print(stderr, "hgmf: warning: {} failed:\n{}", script, text);
   }
-  return true;
+  return exit_status;
 }
 
 }  // namespace hgmf::app

@@ -11,8 +11,10 @@ namespace hgmf::app {
 /// tools/ of the source tree (or $HGMF_TOOLS_DIR).
 [[nodiscard]] std::filesystem::path tools_directory();
 
-/// Runs `python3 tools/<script> <arguments...>` (Debian's /usr/bin/python3 first); returns whether
-/// it succeeded, and prints a warning with the script's output otherwise.
-bool run_python_tool(const std::string& script, const std::vector<std::string>& arguments);
+/// Runs `python3 tools/<script> <arguments...>` (Debian's /usr/bin/python3 first); returns
+/// its exit status (-1 when it could not be started or was killed), and prints a warning
+/// with the script's output otherwise, unless `output` takes the output instead.
+int run_python_tool(const std::string& script, const std::vector<std::string>& arguments,
+                    std::string* output = nullptr);
 
 }  // namespace hgmf::app

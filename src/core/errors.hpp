@@ -1,6 +1,8 @@
 #pragma once
 // Error types that cross module boundaries.  InputError is bad user input (exit status 2);
-// RunError is a run that failed (diverged, non-finite values: exit status 1).
+// RunError is a run that failed (diverged, non-finite values: exit status 1); Interrupted
+// is a long computation stopped on the caller's request (the user's Ctrl-C: exit status
+// 128 + the signal).
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +29,14 @@ class InputError : public std::runtime_error {
 
 /// A run that failed on the way: the message says when and where.
 class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A computation that stopped because its interrupt callback asked it to (the modules poll
+/// a callback the caller passes in; they know nothing of signals).  The message says
+/// where it stopped.
+class Interrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -4,14 +4,24 @@
 #include <cstring>
 #include <type_traits>
 
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
 #include "core/errors.hpp"
+#include "core/fnv1a.hpp"
 
 namespace hgmf::coupling {
 
 namespace {
 
-// Format 3: pressure points carry both mirror sides (the full section).
-constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', '3'};
+// Formats 1 to 3 had the magic "HGMFCKP<n>" and no checksum; from 4 on the magic is fixed
+// and the version follows it.
+constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', 'T'};
+constexpr char old_magic_prefix[7] = {'H', 'G', 'M', 'F', 'C', 'K', 'P'};
+constexpr std::uint32_t flag_has_state = 1U;
+constexpr std::size_t checksum_bytes = sizeof(std::uint64_t);
 
 class Writer {
  public:
@@ -72,7 +82,7 @@ class Reader {
     if (at_ + n > bytes_.size()) fail();
   }
   [[noreturn]] static void fail() {
-    throw InputError("the checkpoint is truncated or damaged; start again without --resume");
+    throw InputError("the checkpoint is truncated or damaged (its sizes do not add up)");
   }
   const std::string& bytes_;
   std::size_t at_ = 0;
@@ -185,52 +195,174 @@ RunRecord read_record(Reader& in) {
   return r;
 }
 
-void mix(std::uint64_t& hash, const double value) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  for (int k = 0; k < 8; ++k) {
-    hash ^= (bits >> (8 * k)) & 0xFFU;
-    hash *= 0x100000001B3ULL;
+/// The checks of the bytes common to parse_checkpoint and read_checkpoint_identity: the
+/// magic, the format, the checksum.  Returns the flags.
+std::uint32_t check_envelope(const std::string& bytes) {
+  if (bytes.size() >= sizeof magic && std::memcmp(bytes.data(), magic, sizeof magic) != 0) {
+    if (std::memcmp(bytes.data(), old_magic_prefix, sizeof old_magic_prefix) == 0) {
+      throw InputError(fmt::format(
+          "the checkpoint is of an older hgmf (format {}, this one reads format {}); it cannot "
+          "be resumed",
+          bytes[sizeof old_magic_prefix], checkpoint_format_version));
+    }
+    throw InputError("the file is not an hgmf checkpoint");
   }
+  constexpr std::size_t smallest =
+      sizeof magic + 2 * sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t) + checksum_bytes;
+  if (bytes.size() < smallest) {
+    throw InputError(fmt::format("the checkpoint is truncated ({} bytes)", bytes.size()));
+  }
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + sizeof magic, sizeof version);
+  if (version != checkpoint_format_version) {
+    throw InputError(fmt::format(
+        "the checkpoint is of format {}, this hgmf reads format {}; it cannot be resumed", version,
+        checkpoint_format_version));
+  }
+  const std::string_view content(bytes.data(), bytes.size() - checksum_bytes);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + content.size(), checksum_bytes);
+  if (fnv1a(content) != stored) {
+    throw InputError(
+        "the checkpoint is damaged: its checksum does not match its content (a disk or copy "
+        "error, or an edit)");
+  }
+  std::uint32_t flags = 0;
+  std::memcpy(&flags, bytes.data() + sizeof magic + sizeof version, sizeof flags);
+  return flags;
+}
+
+void write_envelope_start(Writer& out, const CheckpointIdentity& identity, const bool has_state) {
+  out.pod(magic);
+  out.pod(checkpoint_format_version);
+  out.pod(has_state ? flag_has_state : 0U);
+  out.pod(identity.fingerprint);
+  out.str(identity.description);
+}
+
+std::string with_checksum(std::string bytes) {
+  const std::uint64_t checksum = fnv1a(bytes);
+  bytes.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+  return bytes;
+}
+
+CheckpointIdentity read_identity(Reader& in) {
+  (void)in.pod<std::array<char, 8>>();
+  (void)in.pod<std::uint32_t>();
+  (void)in.pod<std::uint32_t>();
+  CheckpointIdentity identity;
+  identity.fingerprint = in.pod<std::uint64_t>();
+  identity.description = in.str();
+  return identity;
+}
+
+// Checks of restore_model: the values a run writes are finite, its counts fit the model.
+void require_checkpoint(const bool ok, const std::string_view what) {
+  if (!ok) throw InputError(fmt::format("the checkpoint does not fit this model: {}", what));
+}
+
+bool finite(const Vec2 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+template <class T>
+bool all_finite(const std::vector<T>& values) {
+  for (const T& value : values) {
+    if constexpr (std::is_same_v<T, double>) {
+      if (!std::isfinite(value)) return false;
+    } else if (!finite(value)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void check_particles(const std::vector<ParticleRecord>& particles) {
+  require_checkpoint(!particles.empty(), "it holds no particles");
+  std::vector<bool> seen(particles.size(), false);
+  for (const ParticleRecord& p : particles) {
+    require_checkpoint(p.id < particles.size() && !seen[p.id],
+                       "the particle ids are not a permutation of 0..n-1");
+    seen[p.id] = true;
+    require_checkpoint(finite(p.position_m) && finite(p.velocity_m_per_s) &&
+                           std::isfinite(p.spin_rad_per_s) && std::isfinite(p.radius_m) &&
+                           p.radius_m > 0.0,
+                       "a particle's position, velocity, spin or radius is not a finite number "
+                       "(radius > 0)");
+  }
+}
+
+void check_sheet(const fe::SheetState& saved, const fe::SheetState& model) {
+  const auto fields = [](const fe::SheetState& s) {
+    return std::array<const std::vector<double>*, 19>{&s.r_m,
+                                                      &s.z_m,
+                                                      &s.rotation_rad,
+                                                      &s.velocity_r_m_per_s,
+                                                      &s.velocity_z_m_per_s,
+                                                      &s.angular_velocity_rad_per_s,
+                                                      &s.internal_force_r_N,
+                                                      &s.internal_force_z_N,
+                                                      &s.internal_moment_N_m,
+                                                      &s.thickness_m,
+                                                      &s.transverse_shear_N_per_m,
+                                                      &s.length_m,
+                                                      &s.mid_radius_m,
+                                                      &s.angle_rad,
+                                                      &s.stress_meridional_Pa,
+                                                      &s.stress_hoop_Pa,
+                                                      &s.stress_shear_Pa,
+                                                      &s.eq_plastic_strain,
+                                                      &s.friction_force_N};
+  };
+  const auto saved_fields = fields(saved);
+  const auto model_fields = fields(model);
+  for (std::size_t k = 0; k < saved_fields.size(); ++k) {
+    require_checkpoint(saved_fields[k]->size() == model_fields[k]->size(),
+                       "the sheet's state has other sizes than its mesh");
+    require_checkpoint(all_finite(*saved_fields[k]), "the sheet's state is not finite");
+  }
+  require_checkpoint(std::isfinite(saved.time_s) && std::isfinite(saved.previous_step_s),
+                     "the sheet's time is not finite");
+}
+
+/// The record's scalars are finite and its next record and stage points lie within one
+/// interval of its stroke (a run never writes others; the driver's loops assume it).
+void check_record(const RunRecord& r, const CoupledSpec& spec) {
+  for (const double value :
+       {r.stroke_m, r.next_record_m, r.next_stage_m, r.last_increment_strain_rate_per_s,
+        r.dem_seconds, r.fe_seconds, r.other_seconds, r.bed_seconds, r.punch_force_max_N,
+        r.max_inertial_number, r.max_balance_error, r.max_kinetic_to_internal, r.porosity,
+        r.porosity_spread, r.fracture.forming_height_m, r.fracture.stroke_m,
+        r.fracture.initial_radius_m}) {
+    require_checkpoint(std::isfinite(value), "a number of the run's record is not finite");
+  }
+  const double record_step = spec.coupling.scheme == CouplingScheme::staggered
+                                 ? spec.coupling.stroke_increment_m
+                                 : spec.coupling.record_interval_m;
+  require_checkpoint(
+      r.stroke_m >= 0.0 && r.stroke_m <= spec.process.limits.max_stroke_m + record_step,
+      "the stroke is outside the case's limits");
+  require_checkpoint(r.next_record_m > r.stroke_m - record_step &&
+                         r.next_record_m <= r.stroke_m + 2.0 * record_step,
+                     "the next record point is not one interval ahead of the stroke");
+  require_checkpoint(r.next_stage_m > r.stroke_m - spec.coupling.stage_interval_m &&
+                         r.next_stage_m <= r.stroke_m + 2.0 * spec.coupling.stage_interval_m,
+                     "the next saved stage is not one interval ahead of the stroke");
+  require_checkpoint(r.dem_steps >= 0 && r.fe_steps >= 0 && r.n_increments >= 0,
+                     "a step count is negative");
 }
 
 }  // namespace
 
-std::uint64_t spec_fingerprint(const CoupledSpec& spec) {
-  std::uint64_t hash = 0xCBF29CE484222325ULL;
-  const auto& t = spec.tooling;
-  for (const double value : {t.die_opening_diameter_m,
-                             t.die_fillet_radius_m,
-                             t.cone_half_angle_deg,
-                             t.cone_depth_m,
-                             t.holder_gap_m,
-                             t.holder_inner_radius_m,
-                             t.holder_round_radius_m,
-                             t.blank_diameter_m,
-                             t.sheet_thickness_m,
-                             t.friction_coefficient,
-                             spec.bed.height_m,
-                             spec.bed.particle.normal_stiffness_N_per_m2,
-                             spec.bed.particle.friction,
-                             static_cast<double>(spec.bed.seed),
-                             static_cast<double>(spec.sheet.n_elements),
-                             spec.process.temperature_C,
-                             spec.process.simulated_punch_speed_m_per_s,
-                             spec.process.press_punch_speed_m_per_s,
-                             spec.coupling.stroke_increment_m,
-                             spec.coupling.record_interval_m,
-                             spec.coupling.scheme == CouplingScheme::staggered ? 1.0 : 0.0,
-                             spec.bed.section == SliceSection::full ? 1.0 : 0.0}) {
-    mix(hash, value);
-  }
-  for (const double d : spec.bed.diameters_m) mix(hash, d);
-  return hash;
+std::string initial_checkpoint(const CheckpointIdentity& identity) {
+  Writer out;
+  write_envelope_start(out, identity, false);
+  return with_checksum(out.take());
 }
 
-CheckpointData capture_checkpoint(const CoupledSpec& spec, const ProcessModel& model,
-                                  const RunRecord& record) {
+CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& record,
+                                  const CheckpointIdentity& identity) {
   CheckpointData data;
-  data.fingerprint = spec_fingerprint(spec);
+  data.identity = identity;
+  data.has_state = true;
   data.punch_start_y_m = model.punch_start_y_m;
   const dem::ParticleStore& p = model.dem.particles();
   data.particles.resize(p.size());
@@ -238,7 +370,10 @@ CheckpointData capture_checkpoint(const CoupledSpec& spec, const ProcessModel& m
     data.particles[k] = ParticleRecord{p.position_m[k], p.velocity_m_per_s[k], p.spin_rad_per_s[k],
                                        p.radius_m[k], p.id[k]};
   }
+  // Active walls only: the bed generation's temporary platens stay in the DEM as inactive
+  // walls (their ids stay valid), which a model rebuilt for a resume never had.
   for (const dem::Wall& wall : model.dem.walls()) {
+    if (!wall.active) continue;
     data.walls.push_back(
         WallRecord{wall.vertices_m, wall.vertex_velocity_m_per_s, wall.velocity_m_per_s});
   }
@@ -251,69 +386,115 @@ CheckpointData capture_checkpoint(const CoupledSpec& spec, const ProcessModel& m
 
 std::string serialize_checkpoint(const CheckpointData& data) {
   Writer out;
-  out.pod(magic);
-  out.pod(data.fingerprint);
-  out.pod(data.punch_start_y_m);
-  out.vec(data.particles);
-  out.pod(static_cast<std::uint64_t>(data.walls.size()));
-  for (const WallRecord& wall : data.walls) {
-    out.vec(wall.vertices_m);
-    out.vec(wall.vertex_velocity_m_per_s);
-    out.pod(wall.velocity_m_per_s);
+  write_envelope_start(out, data.identity, data.has_state);
+  if (data.has_state) {
+    out.pod(data.punch_start_y_m);
+    out.vec(data.particles);
+    out.pod(static_cast<std::uint64_t>(data.walls.size()));
+    for (const WallRecord& wall : data.walls) {
+      out.vec(wall.vertices_m);
+      out.vec(wall.vertex_velocity_m_per_s);
+      out.pod(wall.velocity_m_per_s);
+    }
+    out.vec(data.pair_springs_N_per_m);
+    out.vec(data.wall_springs_N_per_m);
+    write_sheet(out, data.sheet);
+    write_record(out, data.record);
   }
-  out.vec(data.pair_springs_N_per_m);
-  out.vec(data.wall_springs_N_per_m);
-  write_sheet(out, data.sheet);
-  write_record(out, data.record);
-  return out.take();
+  return with_checksum(out.take());
+}
+
+CheckpointIdentity read_checkpoint_identity(const std::string& bytes) {
+  (void)check_envelope(bytes);
+  const std::string content = bytes.substr(0, bytes.size() - checksum_bytes);
+  Reader in(content);
+  return read_identity(in);
 }
 
 CheckpointData parse_checkpoint(const std::string& bytes) {
-  Reader in(bytes);
-  const auto head = in.pod<std::array<char, 8>>();
-  if (std::memcmp(head.data(), magic, sizeof magic) != 0) {
-    throw InputError("the file is not an hgmf checkpoint (or of an older format)");
-  }
+  const std::uint32_t flags = check_envelope(bytes);
+  if ((flags & ~flag_has_state) != 0U) throw InputError("the checkpoint has unknown flags");
+  const std::string content = bytes.substr(0, bytes.size() - checksum_bytes);
+  Reader in(content);
   CheckpointData data;
-  data.fingerprint = in.pod<std::uint64_t>();
-  data.punch_start_y_m = in.pod<double>();
-  data.particles = in.vec<ParticleRecord>();
-  const auto n_walls = in.pod<std::uint64_t>();
-  for (std::uint64_t w = 0; w < n_walls; ++w) {
-    WallRecord wall;
-    wall.vertices_m = in.vec<Vec2>();
-    wall.vertex_velocity_m_per_s = in.vec<Vec2>();
-    wall.velocity_m_per_s = in.pod<Vec2>();
-    data.walls.push_back(std::move(wall));
+  data.identity = read_identity(in);
+  data.has_state = (flags & flag_has_state) != 0U;
+  if (data.has_state) {
+    data.punch_start_y_m = in.pod<double>();
+    data.particles = in.vec<ParticleRecord>();
+    const auto n_walls = in.pod<std::uint64_t>();
+    for (std::uint64_t w = 0; w < n_walls; ++w) {
+      WallRecord wall;
+      wall.vertices_m = in.vec<Vec2>();
+      wall.vertex_velocity_m_per_s = in.vec<Vec2>();
+      wall.velocity_m_per_s = in.pod<Vec2>();
+      data.walls.push_back(std::move(wall));
+    }
+    data.pair_springs_N_per_m = in.vec<PairSpring>();
+    data.wall_springs_N_per_m = in.vec<WallSpring>();
+    data.sheet = read_sheet(in);
+    data.record = read_record(in);
   }
-  data.pair_springs_N_per_m = in.vec<PairSpring>();
-  data.wall_springs_N_per_m = in.vec<WallSpring>();
-  data.sheet = read_sheet(in);
-  data.record = read_record(in);
   if (!in.at_end()) throw InputError("the checkpoint has trailing bytes; it is damaged");
   return data;
 }
 
 std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const CheckpointData& data) {
-  if (data.fingerprint != spec_fingerprint(spec)) {
-    throw InputError(
-        "the checkpoint belongs to another case (geometry, bed, speeds or scheme differ); "
-        "run with --force to start again");
-  }
+  require_checkpoint(data.has_state, "it holds no state (the bed was not generated yet)");
+  check_particles(data.particles);
+  require_checkpoint(std::isfinite(data.punch_start_y_m), "the punch position is not finite");
+  check_record(data.record, spec);
   auto model = rebuild_process_model(spec, data.particles, data.punch_start_y_m);
-  if (data.walls.size() != model->dem.n_walls()) {
-    throw InputError("the checkpoint's walls do not match the model");
+  std::vector<dem::Wall*> walls;
+  for (std::size_t w = 0; w < model->dem.n_walls(); ++w) {
+    if (model->dem.wall(w).active) walls.push_back(&model->dem.wall(w));
   }
-  for (std::size_t w = 0; w < data.walls.size(); ++w) {
-    dem::Wall& wall = model->dem.wall(w);
-    wall.vertices_m = data.walls[w].vertices_m;
-    wall.vertex_velocity_m_per_s = data.walls[w].vertex_velocity_m_per_s;
-    wall.velocity_m_per_s = data.walls[w].velocity_m_per_s;
+  // Every particle and wall vertex of a run stays inside the tools' box (the walls as
+  // built, with half its size to spare): a point far outside would only blow up the cell
+  // list.
+  Vec2 low{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  Vec2 high = -low;
+  for (const dem::Wall* wall : walls) {
+    for (const Vec2 v : wall->vertices_m) {
+      low = {std::min(low.x, v.x), std::min(low.y, v.y)};
+      high = {std::max(high.x, v.x), std::max(high.y, v.y)};
+    }
   }
+  const Vec2 spare = 0.5 * (high - low);
+  const auto inside = [&](const Vec2 v) {
+    return v.x >= low.x - spare.x && v.x <= high.x + spare.x && v.y >= low.y - spare.y &&
+           v.y <= high.y + spare.y;
+  };
+  for (const ParticleRecord& p : data.particles) {
+    require_checkpoint(inside(p.position_m), "a particle lies far outside the tools");
+  }
+  for (const WallRecord& wall : data.walls) {
+    for (const Vec2 v : wall.vertices_m)
+      require_checkpoint(!finite(v) || inside(v), "a wall lies far outside the tools");
+  }
+  require_checkpoint(data.walls.size() == walls.size(),
+                     fmt::format("it has {} walls, the model {}", data.walls.size(), walls.size()));
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const WallRecord& saved = data.walls[w];
+    dem::Wall& wall = *walls[w];
+    require_checkpoint(
+        saved.vertices_m.size() == wall.vertices_m.size() &&
+            saved.vertex_velocity_m_per_s.size() == wall.vertex_velocity_m_per_s.size(),
+        fmt::format("wall {} has another number of vertices", w));
+    require_checkpoint(all_finite(saved.vertices_m) && all_finite(saved.vertex_velocity_m_per_s) &&
+                           finite(saved.velocity_m_per_s),
+                       fmt::format("wall {} is not finite", w));
+    wall.vertices_m = saved.vertices_m;
+    wall.vertex_velocity_m_per_s = saved.vertex_velocity_m_per_s;
+    wall.velocity_m_per_s = saved.velocity_m_per_s;
+  }
+  check_sheet(data.sheet, model->sheet->state());
   model->sheet->restore(data.sheet);
   model->sheet->face_polyline(+1, model->face);
   // Same positions, same walls: the rebuild gives the lists the run had when it
   // checkpointed (it rebuilds them at every record point); their springs come back.
+  require_checkpoint(all_finite(data.pair_springs_N_per_m) && all_finite(data.wall_springs_N_per_m),
+                     "a contact spring is not finite");
   try {
     model->dem.rebuild_lists_with_springs(data.pair_springs_N_per_m, data.wall_springs_N_per_m);
   } catch (const InputError&) {

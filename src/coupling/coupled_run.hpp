@@ -4,6 +4,7 @@
 // the saved stages, checks the stop rules and the FLC, writes checkpoints through a
 // callback, and resumes from one.  No files are touched here: io writes what the callbacks
 // hand over (io/run_outputs.hpp).
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "coupling/force_balance.hpp"
 #include "coupling/process_model.hpp"
 #include "coupling/stop_rules.hpp"
+#include "dem/progress.hpp"
 #include "flc/forming_limit_curve.hpp"
 
 namespace hgmf::coupling {
@@ -121,22 +123,47 @@ struct RunRecord {
 
 /// What the caller learns while the run goes.
 struct RunCallbacks {
-  std::function<void(std::string_view line)> log;       ///< a line for run.log
-  std::function<void(std::string_view line)> progress;  ///< progress display
+  std::function<void(std::string_view line)> log;  ///< a line for run.log
+  /// Called once, before anything else is handed out: when a checkpoint to resume from was
+  /// read and its model restored (a refused checkpoint never gets here), or when a fresh
+  /// run starts.
+  std::function<void()> on_start;
+  /// The bed generation's progress (fraction of the generation, its layer and stage).
+  dem::ProgressCallback bed_progress;
+  /// The stroke's progress: the fraction done towards the nearer of the stop limits
+  /// (stroke, forming height) and the state ("stroke 12.00 mm  H 10.31 mm ...").
+  dem::ProgressCallback progress;
   /// A new history row / a new stage (with all earlier ones in `record`).
   std::function<void(const RunRecord& record)> on_record;
   std::function<void(const RunRecord& record, const Stage& stage, const StageSnapshot& snapshot)>
       on_stage;
-  /// A checkpoint to be written atomically.
+  /// A checkpoint to be written atomically: the last record point's state, every
+  /// coupling.checkpoint_interval of wall time and when the run is interrupted.
   std::function<void(const std::string& bytes)> on_checkpoint;
-  /// Polled at every record point: true asks the run to checkpoint and return.
-  std::function<bool()> interrupt_requested;
+  /// Polled at least every 100 DEM steps, in the bed generation too: true asks the run to
+  /// stop.  The run then hands the last record point's checkpoint to on_checkpoint (the
+  /// stateless one while the bed is not complete) and returns RunStatus::interrupted.
+  dem::InterruptCheck interrupt_requested;
+};
+
+/// What a checkpoint belongs to.  The caller computes it (io/case_fingerprint.hpp: a hash
+/// of the whole resolved case with the program's and the checkpoint format's versions,
+/// and the resolved case as text for the caller's messages); the run stores it in every
+/// checkpoint and refuses a checkpoint whose fingerprint differs, and reads neither.
+struct CheckpointIdentity {
+  std::uint64_t fingerprint = 0;
+  std::string description;
 };
 
 enum class RunStatus { finished, interrupted };
 
 struct RunOutcome {
   RunStatus status = RunStatus::finished;
+  /// Interrupted: in which phase ("during the bed generation", "during the stroke"), and
+  /// the stroke of the checkpoint a resume continues from (0 when the bed must be made
+  /// again).
+  std::string interrupted_during;
+  double resume_stroke_m = 0.0;
   RunRecord record;
   std::size_t n_particles = 0;
   int n_elements = 0;
@@ -147,11 +174,14 @@ struct RunOutcome {
   double mass_scaling = 1.0;  ///< sheet mass with scaling over its physical mass
 };
 
-/// Runs (or, with `checkpoint`, resumes) the coupled simulation.  Throws hgmf::InputError
-/// for a bad spec or a checkpoint of another case, hgmf::RunError when the model diverges.
+/// Runs (or, with `checkpoint`, resumes) the coupled simulation; `identity` goes into every
+/// checkpoint it hands out and must match the one in `checkpoint`.  Throws
+/// hgmf::InputError for a bad spec or a checkpoint of another case (or damaged),
+/// hgmf::RunError when the model diverges.
 [[nodiscard]] RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& flc,
                                      const RunCallbacks& callbacks,
-                                     const std::optional<std::string>& checkpoint = std::nullopt);
+                                     const std::optional<std::string>& checkpoint = std::nullopt,
+                                     const CheckpointIdentity& identity = {});
 
 /// The forming height of the current sheet: depth of the lowest point of its lower face
 /// below the die face (z = 0) [m].

@@ -255,7 +255,8 @@ namespace {
 /// chamber: as many particles as fill the bed height at the target porosity, placed and
 /// compacted layer by layer on the sheet (dem/bed_generation.hpp).
 void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
-                               const SliceGeometry& slice) {
+                               const SliceGeometry& slice, const dem::ProgressCallback& progress,
+                               const dem::InterruptCheck& interrupted) {
   const BedParameters& bed = spec.bed;
   dem::BedGenerationParams params;
   params.real_diameters_m = bed.diameters_m;  // already the simulated sizes
@@ -276,13 +277,16 @@ void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
   const double solid_m2 =
       (1.0 - bed.target_porosity) * (slice.chamber_radius_m - slice.x_min_m) * bed.height_m;
   params.n_particles = static_cast<std::size_t>(solid_m2 / mean_area_m2);
-  const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
+  const dem::BedReport report =
+      dem::generate_bed(model.dem, model.bed_material, params, progress, interrupted);
   model.settling_steps += static_cast<long>(report.n_steps);
   model.dem.set_time_step(model.dem.recommended_time_step_s(bed.time_step_safety));
 }
 
 /// A triangular lattice of the largest diameter settled under raised, then normal gravity.
-void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice) {
+void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice,
+                      const dem::ProgressCallback& progress,
+                      const dem::InterruptCheck& interrupted) {
   const BedParameters& bed = spec.bed;
   // Sizes by number ratio, seeded.
   const double ratio_sum = std::accumulate(bed.number_ratio.begin(), bed.number_ratio.end(), 0.0);
@@ -323,9 +327,16 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     }
     return carried / (mass_kg_per_m * bed.gravity_m_per_s2 * gravity_factor);
   };
-  const auto settle = [&](const double gravity_factor, const long max_steps) {
+  // Progress: the raised-gravity settling, then the ramp, then the real gravity, each a
+  // third (an estimate: each ends when the bed is at rest).
+  const auto settle = [&](const double gravity_factor, const long max_steps, const int phase) {
     model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
+      dem::stop_if_interrupted(interrupted, "during the bed generation");
+      dem::report_progress(
+          progress, (phase + static_cast<double>(done) / static_cast<double>(max_steps)) / 3.0,
+          phase == 0 ? "bed generation: lattice settling under raised gravity"
+                     : "bed generation: lattice settling under gravity");
       model.dem.step(200);
       model.settling_steps += 200;
       if (done > 1000 && model.dem.settling_ratio() < bed.settle_ratio &&
@@ -335,33 +346,39 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     return false;
   };
   if (bed.gravity_m_per_s2 > 0.0 && bed.settling_gravity_factor > 1.0) {
-    settle(bed.settling_gravity_factor, bed.max_settling_steps);
+    settle(bed.settling_gravity_factor, bed.max_settling_steps, 0);
     // Back to the real gravity gradually: the contacts hold the raised weight, and
     // dropping it at once releases that elastic energy and throws the bed off the sheet
     // (it then carries a few per cent of the weight, the rest of the bed in the air).
     constexpr int n_ramp = 20;
     constexpr long ramp_steps = 100;
     for (int k = 1; k < n_ramp; ++k) {
+      dem::stop_if_interrupted(interrupted, "during the bed generation");
+      dem::report_progress(progress, (1.0 + static_cast<double>(k) / n_ramp) / 3.0,
+                           "bed generation: lattice, gravity back to normal");
       const double factor = std::pow(bed.settling_gravity_factor, 1.0 - double(k) / n_ramp);
       model.dem.set_gravity({0.0, -bed.gravity_m_per_s2 * factor});
       model.dem.step(ramp_steps);
       model.settling_steps += ramp_steps;
     }
   }
-  model.bed_settled = settle(1.0, bed.max_settling_steps);
+  model.bed_settled = settle(1.0, bed.max_settling_steps, 2);
+  dem::report_progress(progress, 1.0, "bed generation: settled");
 }
 
 }  // namespace
 
-std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
+std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec,
+                                                  const dem::ProgressCallback& progress,
+                                                  const dem::InterruptCheck& interrupted) {
   auto model = assemble(spec);
   const SliceGeometry slice = slice_geometry(spec);
   const BedParameters& bed = spec.bed;
 
   if (bed.generation == BedParameters::Generation::under_compaction) {
-    generate_under_compaction(*model, spec, slice);
+    generate_under_compaction(*model, spec, slice, progress, interrupted);
   } else {
-    generate_lattice(*model, spec, slice);
+    generate_lattice(*model, spec, slice, progress, interrupted);
   }
   measure_porosity(*model, slice);
 

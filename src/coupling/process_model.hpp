@@ -18,6 +18,7 @@
 #include "coupling/ring_loads.hpp"
 #include "coupling/stop_rules.hpp"
 #include "dem/dem_system.hpp"
+#include "dem/progress.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/sheet_solver.hpp"
 #include "material/sheet_material.hpp"
@@ -162,11 +163,16 @@ void across_section(SliceSection section, std::span<const Vec2> half, std::vecto
 [[nodiscard]] std::size_t sheet_wall_segment(const ProcessModel& model, int element, int side);
 
 /// Builds the tools, the sheet and the walls, fills the chamber with a bed and settles it,
-/// and places the punch on the bed.  Bed: the particles' sizes drawn by number ratio
-/// (seeded), laid on a triangular lattice of the largest diameter up to the bed height,
-/// then settled under raised gravity and then normal gravity (an interim generator until
-/// the DEM's multi-layer under-compaction lands; docs/coupling.md).
-[[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec);
+/// and places the punch on the bed.  Bed: by the multi-layer under-compaction method
+/// (dem/bed_generation.hpp), or the particles' sizes drawn by number ratio (seeded), laid on
+/// a triangular lattice of the largest diameter up to the bed height, then settled under
+/// raised gravity and then normal gravity (docs/coupling.md).  `progress` hears the
+/// generation's stages; `interrupted` is polled at least every few hundred steps and stops
+/// the generation with hgmf::Interrupted (the part-built model is discarded; a seeded bed
+/// generated again is the same).
+[[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(
+    const CoupledSpec& spec, const dem::ProgressCallback& progress = {},
+    const dem::InterruptCheck& interrupted = {});
 
 /// The same model with the bed taken from `particles` (in their stored order) and the
 /// punch at punch_y_m: the starting point of a resumed run.

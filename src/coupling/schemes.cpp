@@ -27,7 +27,8 @@ double punch_stroke_m(const ProcessModel& model) {
 }
 
 void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const double target_stroke_m,
-                        RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers) {
+                        RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers,
+                        const dem::InterruptCheck& interrupted) {
   const double speed = spec.process.simulated_punch_speed_m_per_s;
   const double dt = model.dem.time_step_s();
   set_punch_speed(model, speed);
@@ -37,6 +38,7 @@ void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const doub
   int n_sub = 1;
   for (long step = 0; step < n_steps; ++step) {
     if (step % 100 == 0) {
+      dem::stop_if_interrupted(interrupted, "during the stroke");
       // Sub-cycle the sheet should thinning bring its stable step below the shared one.
       n_sub = std::max(1, static_cast<int>(std::ceil(dt / model.sheet->stable_time_step_s())));
     }
@@ -56,7 +58,8 @@ void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const doub
 
 StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spec,
                                      const double target_stroke_m, RunRecord& record,
-                                     ForceAccumulator& forces, SchemeTimers& timers) {
+                                     ForceAccumulator& forces, SchemeTimers& timers,
+                                     const dem::InterruptCheck& interrupted) {
   StaggeredIncrement increment;
   const double speed = spec.process.simulated_punch_speed_m_per_s;
   const double dt = model.dem.time_step_s();
@@ -66,10 +69,14 @@ StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spe
   set_punch_speed(model, speed);
   increment.punch_steps = static_cast<long>(
       std::max(1.0, std::ceil((target_stroke_m - punch_stroke_m(model)) / (speed * dt) - 1e-9)));
-  model.dem.step(static_cast<std::size_t>(increment.punch_steps));
-  set_punch_speed(model, 0.0);
   constexpr long chunk = 100;
+  for (long done = 0; done < increment.punch_steps; done += chunk) {
+    dem::stop_if_interrupted(interrupted, "during the stroke");
+    model.dem.step(static_cast<std::size_t>(std::min(chunk, increment.punch_steps - done)));
+  }
+  set_punch_speed(model, 0.0);
   for (; increment.settle_steps < spec.coupling.max_settle_steps; increment.settle_steps += chunk) {
+    dem::stop_if_interrupted(interrupted, "during the stroke");
     model.dem.step(chunk);
     increment.settling_ratio = model.dem.settling_ratio();
     if (increment.settling_ratio < spec.coupling.settle_ratio) {
@@ -85,6 +92,7 @@ StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spe
   // rate is physical: the increment takes dS / v_press of press time, and its strain rate
   // is taken as the last increment's largest equivalent plastic strain increment over that
   // (relaxation steps run in pseudo-time, their own rates mean nothing).
+  dem::stop_if_interrupted(interrupted, "during the stroke");
   const Clock::time_point fe_start = Clock::now();
   apply_bed_loads(model);
   const double physical_s =

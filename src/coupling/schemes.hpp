@@ -20,9 +20,12 @@ struct SchemeTimers {
 };
 
 /// Concurrent steps until the stroke reaches target_stroke_m.  Adds each step's forces to
-/// `forces`, the steps to `record`.
+/// `forces`, the steps to `record`.  `interrupted` is polled every 100 steps: true stops
+/// the scheme with hgmf::Interrupted, the model part-way to the target (the driver goes
+/// back to its last checkpoint).
 void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, double target_stroke_m,
-                        RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers);
+                        RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers,
+                        const dem::InterruptCheck& interrupted = {});
 
 /// The convergence figures of one staggered increment (logged per increment).
 struct StaggeredIncrement {
@@ -35,10 +38,12 @@ struct StaggeredIncrement {
 };
 
 /// One staggered increment to target_stroke_m.  `forces`: the settled bed's forces and the
-/// relaxed sheet's reactions.
+/// relaxed sheet's reactions.  `interrupted` is polled every 100 DEM steps and before the
+/// sheet's relaxation (which runs to its end once started), as for advance_concurrent.
 [[nodiscard]] StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spec,
                                                    double target_stroke_m, RunRecord& record,
-                                                   ForceAccumulator& forces, SchemeTimers& timers);
+                                                   ForceAccumulator& forces, SchemeTimers& timers,
+                                                   const dem::InterruptCheck& interrupted = {});
 
 /// The current stroke: how far the punch has moved down from its start [m].
 [[nodiscard]] double punch_stroke_m(const ProcessModel& model);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <fmt/format.h>
+
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dem/random.hpp"
@@ -32,10 +34,66 @@ bool overlaps_walls(const DemSystem& system, const Vec2 centre, const double rad
   return false;
 }
 
-/// The generator's settling: run_until_settled in chunks of 100 steps.
-std::size_t settle(DemSystem& system, const double ratio, const std::size_t max_steps) {
-  return run_until_settled(system, ratio, max_steps, 100);
+/// The generator's settling (run_until_settled's rule) in chunks of 100 steps, with the
+/// caller's interrupt polled and `on_chunk(steps done)` told after each chunk.
+template <class OnChunk>
+std::size_t settle(DemSystem& system, const double ratio, const std::size_t max_steps,
+                   const InterruptCheck& interrupted, const OnChunk& on_chunk) {
+  constexpr std::size_t chunk = 100;
+  std::size_t steps = 0;
+  while (steps < max_steps) {
+    stop_if_interrupted(interrupted, "during the bed generation");
+    const std::size_t n = std::min(chunk, max_steps - steps);
+    system.step(n);
+    steps += n;
+    on_chunk(steps);
+    if (system.settling_ratio() < ratio) break;
+  }
+  return steps;
 }
+
+/// Shares of the generation for the progress display: layer k (0-based) costs about k + 1
+/// (the steps are as many per layer, the particles in the system grow layer by layer), the
+/// final settling about half the last layer; within a layer the compaction takes the first
+/// 60 %, the hold the next 30 %, the release the rest.
+class GenerationProgress {
+ public:
+  GenerationProgress(const ProgressCallback& progress, const std::size_t n_layers)
+      : progress_(progress), n_layers_(n_layers) {
+    const auto n = static_cast<double>(n_layers);
+    total_ = 0.5 * n * (n + 1.0) + 0.5 * n;
+  }
+  /// `within`: the fraction done of the layer's stage, in [0, 1].
+  void layer(const std::size_t layer, const BedStageKind kind, const double within) const {
+    if (!progress_) return;
+    const auto k = static_cast<double>(layer);
+    const double before = 0.5 * k * (k + 1.0);
+    const double share = k + 1.0;
+    const double start = kind == BedStageKind::compaction ? 0.0
+                         : kind == BedStageKind::hold     ? 0.6
+                                                          : 0.9;
+    const double width = kind == BedStageKind::compaction ? 0.6
+                         : kind == BedStageKind::hold     ? 0.3
+                                                          : 0.1;
+    report(
+        before + share * (start + width * std::clamp(within, 0.0, 1.0)),
+        fmt::format("bed generation: layer {} of {}, {}", layer + 1, n_layers_, stage_name(kind)));
+  }
+  void final_settling(const double within) const {
+    if (!progress_) return;
+    const auto n = static_cast<double>(n_layers_);
+    report(0.5 * n * (n + 1.0) + 0.5 * n * std::clamp(within, 0.0, 1.0),
+           "bed generation: final settling under gravity");
+  }
+
+ private:
+  void report(const double done, const std::string& what) const {
+    report_progress(progress_, done / total_, what);
+  }
+  const ProgressCallback& progress_;
+  std::size_t n_layers_;
+  double total_ = 1.0;
+};
 
 /// Zeroes all velocities and spins (the end of a quasi-static generation stage).
 void stop_particles(DemSystem& system) {
@@ -180,7 +238,8 @@ BedReport measure_bed(const DemSystem& system, const double x_min_m, const doubl
 }
 
 BedReport generate_bed(DemSystem& system, const MaterialIndex material,
-                       const BedGenerationParams& params, const ProgressCallback& progress) {
+                       const BedGenerationParams& params, const ProgressCallback& progress,
+                       const InterruptCheck& interrupted) {
   if (params.n_layers == 0 || params.n_particles == 0 || !(params.x_max_m > params.x_min_m)) {
     throw InputError("bed generation: needs particles, layers and a container width");
   }
@@ -207,7 +266,9 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
   double target_top = params.floor_y_m;
   std::size_t placed = 0;
   const std::size_t n_layers = params.n_layers;
+  const GenerationProgress shown(progress, n_layers);
   for (std::size_t layer = 0; layer < n_layers; ++layer) {
+    shown.layer(layer, BedStageKind::compaction, 0.0);
     const std::size_t end = params.n_particles * (layer + 1) / n_layers;
     double solid_area = 0.0;
     for (std::size_t k = placed; k < end; ++k)
@@ -225,6 +286,7 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     double zone_height = solid_area / (0.35 * width) + max_diameter;
     std::vector<Vec2> layer_centres;
     for (std::size_t k = placed; k < end; ++k) {
+      if ((k - placed) % 64 == 0) stop_if_interrupted(interrupted, "during the bed generation");
       const double radius = 0.5 * diameters[k];
       bool done = false;
       while (!done) {
@@ -272,6 +334,7 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     StageClock compaction_clock(system, layer, BedStageKind::compaction);
     while (system.wall(platen_id).vertices_m[0].y > target_top &&
            layer_steps < params.max_steps_per_stage) {
+      stop_if_interrupted(interrupted, "during the bed generation");
       const double remaining = system.wall(platen_id).vertices_m[0].y - target_top;
       const double speed = platen_speed(remaining);
       system.wall(platen_id).velocity_m_per_s = {0.0, -speed};
@@ -282,10 +345,7 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
       layer_steps += chunk;
       const double done =
           travel > 0.0 ? 1.0 - (system.wall(platen_id).vertices_m[0].y - target_top) / travel : 1.0;
-      report_progress(progress,
-                      (static_cast<double>(layer) + 0.8 * std::clamp(done, 0.0, 1.0)) /
-                          static_cast<double>(n_layers),
-                      "bed generation: compacting layer");
+      shown.layer(layer, BedStageKind::compaction, done);
     }
     stages.push_back(compaction_clock.end(layer_steps));
     system.wall(platen_id).drive = WallDrive::fixed;
@@ -293,10 +353,14 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     // The hold: until the layer is quasi-static under the platen (hold_settled_ratio), at
     // most max_hold_periods.  See BedGenerationParams for why the hold is bounded.
     const StageClock hold_clock(system, layer, BedStageKind::hold);
+    const std::size_t max_hold_steps = periods_to_steps(
+        params.max_hold_periods, bed_period_steps(system, target_top - params.floor_y_m));
     const std::size_t hold_steps =
-        settle(system, params.hold_settled_ratio,
-               periods_to_steps(params.max_hold_periods,
-                                bed_period_steps(system, target_top - params.floor_y_m)));
+        settle(system, params.hold_settled_ratio, max_hold_steps, interrupted,
+               [&](const std::size_t steps_done) {
+                 shown.layer(layer, BedStageKind::hold,
+                             static_cast<double>(steps_done) / static_cast<double>(max_hold_steps));
+               });
     stages.push_back(hold_clock.end(hold_steps));
     layer_steps += hold_steps;
     // Unload slowly: a platen pulled away at once would let the compacted layer spring up
@@ -306,7 +370,9 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     system.wall(platen_id).velocity_m_per_s = {0.0, params.platen_release_speed_m_per_s};
     const StageClock release_clock(system, layer, BedStageKind::release);
     std::size_t release_steps = 0;
+    shown.layer(layer, BedStageKind::release, 0.0);
     for (std::size_t k = 0; k < params.max_steps_per_stage; k += 10) {
+      if (k % 100 == 0) stop_if_interrupted(interrupted, "during the bed generation");
       system.step(10);
       release_steps += 10;
       if (system.wall(platen_id).n_contacts == 0) break;
@@ -316,20 +382,23 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     system.remove_wall(platen_id);
     stop_particles(system);
     steps += layer_steps;
-    report_progress(progress, static_cast<double>(layer + 1) / static_cast<double>(n_layers),
-                    "bed generation: layer done");
+    shown.layer(layer, BedStageKind::release, 1.0);
   }
   // Under gravity alone the contact forces are small and the ratio falls slowly; the bed
   // is already at rest (stopped after the last layer), so a bounded settle suffices.
   const StageClock final_clock(system, n_layers, BedStageKind::final_settling);
+  const std::size_t max_final_steps = periods_to_steps(
+      params.max_final_settle_periods,
+      bed_period_steps(system, bed_top(system, params.floor_y_m) - params.floor_y_m));
   const std::size_t final_steps =
-      settle(system, params.settled_ratio,
-             periods_to_steps(
-                 params.max_final_settle_periods,
-                 bed_period_steps(system, bed_top(system, params.floor_y_m) - params.floor_y_m)));
+      settle(system, params.settled_ratio, max_final_steps, interrupted,
+             [&](const std::size_t steps_done) {
+               shown.final_settling(static_cast<double>(steps_done) /
+                                    static_cast<double>(max_final_steps));
+             });
   stages.push_back(final_clock.end(final_steps));
   steps += final_steps;
-  report_progress(progress, 1.0, "bed generation: settled");
+  shown.final_settling(1.0);
   BedReport report = measure_bed(system, params.x_min_m, params.x_max_m, params.floor_y_m,
                                  params.n_porosity_bands);
   report.n_steps = steps;

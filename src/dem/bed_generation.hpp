@@ -91,8 +91,13 @@ struct BedReport {
                                                      std::size_t n, std::uint64_t seed);
 
 /// Fills the container (walls already in `system`) with a bed of `material` particles.
+/// `progress` hears the layer and stage; `interrupted` is polled at least every 100 steps
+/// (and between particles placed): when it returns true the generation stops with
+/// hgmf::Interrupted, leaving `system` part-filled (the caller discards it; a seeded
+/// generation started again gives the same bed).
 BedReport generate_bed(DemSystem& system, MaterialIndex material, const BedGenerationParams& params,
-                       const ProgressCallback& progress = {});
+                       const ProgressCallback& progress = {},
+                       const InterruptCheck& interrupted = {});
 
 /// Porosity of the bed between floor_y and top_y in n_bands horizontal bands over
 /// [x_min, x_max] (exact disk-band intersection areas).

@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/case_schema.hpp"
+#include "io/toml_prescan.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::io {
@@ -290,8 +291,12 @@ toml::table override_node(const KeyDeclaration& declaration, const std::string_v
   toml::table holder;
   const std::string stripped = strip_quotes(value_text);
   const auto as_toml = [&]() -> std::optional<toml::table> {
+    const std::string text = fmt::format("value = {}", value_text);
     try {
-      return toml::parse(fmt::format("value = {}", value_text));
+      check_toml_nesting(text, "--set");
+      return toml::parse(text);
+    } catch (const InputError&) {
+      return std::nullopt;
     } catch (const toml::parse_error&) {
       return std::nullopt;
     }
@@ -369,6 +374,7 @@ LoadedCase load_case_text(const std::string_view text, const std::filesystem::pa
   LoadedCase loaded{default_case(), {}, "built-in default case"};
   const std::string name = file.string();
   toml::table table;
+  check_toml_nesting(text, name);
   try {
     table = toml::parse(text, name);
   } catch (const toml::parse_error& error) {

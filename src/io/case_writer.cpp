@@ -110,4 +110,12 @@ std::string default_case_toml() {
       [](const KeyDeclaration& declaration) { return declaration.default_toml; });
 }
 
+std::string canonical_case_lines(const CaseSpec& spec) {
+  std::string out;
+  for (const auto& declaration : case_schema())
+    out += fmt::format("{} = {}\n", declaration.key,
+                       si_value_toml(declaration, declaration.read(spec)));
+  return out;
+}
+
 }  // namespace hgmf::io

@@ -14,4 +14,10 @@ namespace hgmf::io {
 /// The default case as TOML in the units the spec uses ("1.0 mm", "250 degC").
 [[nodiscard]] std::string default_case_toml();
 
+/// Every key of the case, one line each, "section.key = value" with the value as
+/// resolved_case_toml writes it (SI, the shortest text that reads back to the same
+/// double), in the schema's order and without comments: the canonical form of a case
+/// (what a checkpoint's fingerprint hashes, case_fingerprint.hpp).
+[[nodiscard]] std::string canonical_case_lines(const CaseSpec& spec);
+
 }  // namespace hgmf::io

@@ -56,6 +56,11 @@ void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRe
   table.write(file);
 }
 
+std::vector<std::string> stage_snapshot_files(const int stage_index) {
+  return {fmt::format("contacts_stage{}.csv", stage_index),
+          fmt::format("particles_stage{}.csv", stage_index)};
+}
+
 void write_stage_snapshot(const std::filesystem::path& folder, const coupling::Stage& stage,
                           const coupling::StageSnapshot& snapshot) {
   CsvTable contacts({"x1_mm", "y1_mm", "x2_mm", "y2_mm", "force_N_per_m"});
@@ -63,7 +68,8 @@ void write_stage_snapshot(const std::filesystem::path& folder, const coupling::S
     contacts.add_row({line.from_m.x * 1e3, line.from_m.y * 1e3, line.to_m.x * 1e3,
                       line.to_m.y * 1e3, line.force_N_per_m});
   }
-  contacts.write(folder / fmt::format("contacts_stage{}.csv", stage.index));
+  const std::vector<std::string> files = stage_snapshot_files(stage.index);
+  contacts.write(folder / files[0]);
   CsvTable particles({"x_mm", "y_mm", "radius_mm", "vx_m_per_s", "vy_m_per_s", "force_N_per_m",
                       "mean_stress_MPa"});
   for (const auto& p : snapshot.particles) {
@@ -71,7 +77,7 @@ void write_stage_snapshot(const std::filesystem::path& folder, const coupling::S
                        p.velocity_m_per_s.x, p.velocity_m_per_s.y, p.force_N_per_m,
                        p.mean_stress_Pa * 1e-6});
   }
-  particles.write(folder / fmt::format("particles_stage{}.csv", stage.index));
+  particles.write(folder / files[1]);
 }
 
 std::string summary_json(const coupling::RunOutcome& outcome, const coupling::CoupledSpec& spec,

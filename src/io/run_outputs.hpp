@@ -6,6 +6,7 @@
 // file.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "coupling/coupled_run.hpp"
 
@@ -19,6 +20,8 @@ void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRe
 /// (x_mm,y_mm,radius_mm,vx_m_per_s,vy_m_per_s,force_N_per_m) in `folder`.
 void write_stage_snapshot(const std::filesystem::path& folder, const coupling::Stage& stage,
                           const coupling::StageSnapshot& snapshot);
+/// The files write_stage_snapshot writes for stage `stage_index`, relative to the folder.
+[[nodiscard]] std::vector<std::string> stage_snapshot_files(int stage_index);
 
 /// summary.json of interface.md plus our keys (timing split, inertial number, force
 /// balance, porosity, stop reason).

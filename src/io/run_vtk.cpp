@@ -40,6 +40,22 @@ std::string stage_file(const std::string& series, const int stage, const char* e
 
 }  // namespace
 
+std::vector<std::string> RunVtkSeries::folders() {
+  return {"particles", "contacts", "sheet", "sheet_3d", "tools", "tools_3d"};
+}
+
+std::vector<std::string> RunVtkSeries::collections() {
+  std::vector<std::string> names;
+  for (const std::string& series : folders()) names.push_back(series + ".pvd");
+  return names;
+}
+
+std::vector<std::string> RunVtkSeries::stage_files(const int stage_index) {
+  return {stage_file("particles", stage_index, "vtp"), stage_file("contacts", stage_index, "vtp"),
+          stage_file("sheet", stage_index, "vtp"),     stage_file("sheet_3d", stage_index, "vtu"),
+          stage_file("tools", stage_index, "vtp"),     stage_file("tools_3d", stage_index, "vtu")};
+}
+
 RunVtkSeries::RunVtkSeries(const std::filesystem::path& folder, const coupling::CoupledSpec& spec)
     : folder_(folder),
       spec_(spec),
@@ -49,8 +65,7 @@ RunVtkSeries::RunVtkSeries(const std::filesystem::path& folder, const coupling::
       sheet_3d_(folder / "sheet_3d.pvd"),
       tools_(folder / "tools.pvd"),
       tools_3d_(folder / "tools_3d.pvd") {
-  for (const char* series : {"particles", "contacts", "sheet", "sheet_3d", "tools", "tools_3d"})
-    std::filesystem::create_directories(folder / series);
+  for (const std::string& series : folders()) std::filesystem::create_directories(folder / series);
 }
 
 void RunVtkSeries::write_stage(const coupling::Stage& stage,

@@ -4,6 +4,8 @@
 // holder, chamber wall, punch), one dataset per saved stage, each series a .pvd rewritten
 // atomically as stages are added (so a resumed run continues the same series).
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "coupling/coupled_run.hpp"
 #include "io/vtk_writer.hpp"
@@ -17,6 +19,12 @@ class RunVtkSeries {
   RunVtkSeries(const std::filesystem::path& folder, const coupling::CoupledSpec& spec);
 
   void write_stage(const coupling::Stage& stage, const coupling::StageSnapshot& snapshot);
+
+  /// What the series write, relative to the run's folder (for its manifest): the series'
+  /// folders, their .pvd collections, and the datasets of one stage.
+  [[nodiscard]] static std::vector<std::string> folders();
+  [[nodiscard]] static std::vector<std::string> collections();
+  [[nodiscard]] static std::vector<std::string> stage_files(int stage_index);
 
  private:
   std::filesystem::path folder_;
