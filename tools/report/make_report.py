@@ -11,18 +11,28 @@ the resolved case (case.toml) and the list of files.  Images are embedded as bas
 URIs and the style sheet is inline, so the page works offline, mailed or archived alone.
 A small inline script marks the page with data-images-ok="true" once every image decoded
 (used by the test; harmless otherwise).  Only the Python standard library is needed.
+
+A folder that holds no hgmf results (no .hgmf-manifest and none of the result files of the
+subcommands) is refused and nothing is written into it; a malformed result file (not UTF-8,
+not JSON, a summary.json that is not an object or whose known fields have the wrong type,
+a sweep.csv with text in a number column) is named in a one-line message.  Both exit with
+status 2; the page is then not written.  When the folder has a manifest, report.html is
+recorded in it (hgmf deletes only the files its manifest lists).
 """
 import argparse
 import base64
 import csv
 import datetime
 import html
+import io
 import json
 import math
 import os
 import pathlib
+import stat
 import sys
 import tempfile
+import urllib.parse
 
 # Known figures in the order they are shown, with their captions.  Unknown PNGs follow,
 # sorted by name, captioned by their file name.
@@ -116,6 +126,67 @@ class ReportInputError(Exception):
     pass
 
 
+MANIFEST = ".hgmf-manifest"
+# A result file of one of the subcommands marks a folder written before folders had a
+# manifest (src/app/cmd_report.cpp checks the same list).
+RESULT_FILES = ("summary.json", "sweep.csv", "fld.csv", "compression.csv",
+                "compression_fitted.csv", "calibration.json", "sensors.csv", "history.csv")
+# summary.json fields and sweep.csv columns that must hold numbers.
+NUMBER_FIELDS = ("forming_height_mm", "stroke_mm", "punch_force_max_kN", "min_thickness_mm",
+                 "min_thickness_initial_radius_mm", "thickness_difference_mm",
+                 "flange_diameter_ratio", "max_flc_ratio", "fracture.forming_height_mm",
+                 "fracture.initial_radius_mm", "wall_time_s", "particles", "elements")
+TEXT_FIELDS = ("fracture.zone", "coupling")
+
+
+def shown_name(name: str) -> str:
+    """A file name as text: bytes that are not UTF-8 (surrogate escapes) replaced."""
+    return os.fsencode(name).decode("utf-8", errors="replace")
+
+
+def holds_results(folder: pathlib.Path) -> bool:
+    return (folder / MANIFEST).is_file() or any((folder / name).is_file() for name in RESULT_FILES)
+
+
+def read_text(path: pathlib.Path) -> str:
+    """A result file's text; bad input (unreadable, not UTF-8) as ReportInputError."""
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise ReportInputError(f"{path}: cannot be read: {error.strerror}") from None
+    if b"\0" in data:
+        raise ReportInputError(f"{path}: is a binary file, expected text")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise ReportInputError(f"{path}: is not UTF-8 text (byte {error.start})") from None
+
+
+def is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def check_summary(path: pathlib.Path, summary):
+    if not isinstance(summary, dict):
+        raise ReportInputError(f"{path}: expected a JSON object of results, found "
+                               f"{type(summary).__name__}")
+    if "fracture" in summary and not isinstance(summary["fracture"], dict):
+        raise ReportInputError(f"{path}: 'fracture' must be an object")
+    flat = flatten(summary)
+    for key in NUMBER_FIELDS:
+        if key in flat and flat[key] is not None and not is_number(flat[key]):
+            raise ReportInputError(f"{path}: '{key}' is {json.dumps(flat[key])[:60]}, expected "
+                                   "a number")
+    for key in TEXT_FIELDS:
+        if key in flat and flat[key] is not None and not isinstance(flat[key], str):
+            raise ReportInputError(f"{path}: '{key}' is {json.dumps(flat[key])[:60]}, expected "
+                                   "a text")
+    if "fracture.predicted" in flat and not isinstance(flat["fracture.predicted"], bool):
+        raise ReportInputError(f"{path}: 'fracture.predicted' is "
+                               f"{json.dumps(flat['fracture.predicted'])[:60]}, expected true "
+                               "or false")
+
+
 def esc(value) -> str:
     return html.escape(str(value), quote=True)
 
@@ -171,20 +242,34 @@ def read_summary(folder: pathlib.Path):
     if not path.is_file():
         return None
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        summary = json.loads(read_text(path))
     except json.JSONDecodeError as error:
         raise ReportInputError(f"{path}:{error.lineno}: not valid JSON: {error.msg}") from None
+    except RecursionError:
+        raise ReportInputError(f"{path}: nests too deep for a summary") from None
+    check_summary(path, summary)
+    return summary
 
 
 def read_sweep(folder: pathlib.Path):
     path = folder / "sweep.csv"
     if not path.is_file():
         return None
-    with path.open(newline="", encoding="utf-8-sig") as stream:
-        rows = [row for row in csv.reader(stream) if row]
+    try:
+        rows = [row for row in csv.reader(io.StringIO(read_text(path), newline="")) if row]
+    except csv.Error as error:
+        raise ReportInputError(f"{path}: not a CSV table: {error}") from None
     if not rows:
         raise ReportInputError(f"{path}: is empty; expected a header row")
-    return rows[0], rows[1:]
+    header = rows[0]
+    for index, name in enumerate(header):
+        if name not in NUMBER_FIELDS:
+            continue
+        for line, row in enumerate(rows[1:], start=2):
+            if index < len(row) and row[index].strip() and not isinstance(parse_cell(row[index]), float):
+                raise ReportInputError(f"{path}:{line}: column '{name}' holds "
+                                       f"{row[index][:40]!r}, expected a number")
+    return header, rows[1:]
 
 
 def summary_section(summary) -> str:
@@ -242,12 +327,16 @@ def sweep_section(header, rows) -> str:
 
 def figures_section(folder: pathlib.Path) -> str:
     parts = []
-    for path in figure_order(folder.glob("*.png")):
-        data = base64.b64encode(path.read_bytes()).decode("ascii")
-        caption = caption_of(path.name)
-        parts.append(f'<figure id="{esc(path.stem)}"><img alt="{esc(path.name)}" '
+    for path in figure_order(p for p in folder.glob("*.png") if p.is_file()):
+        try:
+            data = base64.b64encode(path.read_bytes()).decode("ascii")
+        except OSError as error:
+            raise ReportInputError(f"{path}: cannot be read: {error.strerror}") from None
+        name = shown_name(path.name)
+        caption = caption_of(name)
+        parts.append(f'<figure id="{esc(shown_name(path.stem))}"><img alt="{esc(name)}" '
                      f'src="data:image/png;base64,{data}"><figcaption>{esc(caption)} '
-                     f"<code>{esc(path.name)}</code></figcaption></figure>")
+                     f"<code>{esc(name)}</code></figcaption></figure>")
     return "".join(parts) or '<p class="muted">No PNG figures in this folder.</p>'
 
 
@@ -273,7 +362,7 @@ def duration(seconds: float) -> str:
 def timing_section(summary, sweep) -> str:
     rows = []
     if summary is not None:
-        if "wall_time_s" in summary:
+        if is_number(summary.get("wall_time_s")) and math.isfinite(summary["wall_time_s"]):
             rows.append(("Wall time of the run", duration(summary["wall_time_s"])))
         for key, label in (("particles", "Particles"), ("elements", "Sheet elements")):
             if key in summary:
@@ -283,7 +372,8 @@ def timing_section(summary, sweep) -> str:
         if "wall_time_s" in header:
             index = header.index("wall_time_s")
             times = [float(row[index]) for row in cases
-                     if index < len(row) and isinstance(parse_cell(row[index]), float)]
+                     if index < len(row) and isinstance(parse_cell(row[index]), float)
+                     and math.isfinite(float(row[index]))]
             if times:
                 rows.append(("Wall time, all cases", duration(sum(times))))
                 rows.append(("Wall time, longest case", duration(max(times))))
@@ -304,13 +394,21 @@ def files_section(folder: pathlib.Path, report_name: str) -> str:
     for path in sorted(folder.iterdir()):
         if path.name == report_name or path.name.startswith("."):
             continue
-        if path.is_dir():
+        name = shown_name(path.name)
+        try:
+            info = path.lstat()
+        except OSError:
+            continue  # gone meanwhile
+        if stat.S_ISDIR(info.st_mode):
             sub_report = path / "report.html"
-            link = (f' <a href="{esc(path.name)}/report.html">report</a>' if sub_report.is_file() else "")
-            rows.append(f"<tr><td><code>{esc(path.name)}/</code>{link}</td><td>folder</td></tr>")
+            link = (f' <a href="{esc(urllib.parse.quote(name))}/report.html">report</a>'
+                    if sub_report.is_file() else "")
+            rows.append(f"<tr><td><code>{esc(name)}/</code>{link}</td><td>folder</td></tr>")
+        elif stat.S_ISLNK(info.st_mode):
+            rows.append(f"<tr><td><code>{esc(name)}</code></td><td>link</td></tr>")
         else:
-            rows.append(f"<tr><td><code>{esc(path.name)}</code></td>"
-                        f"<td class=\"number\">{path.stat().st_size / 1024:.1f} KiB</td></tr>")
+            rows.append(f"<tr><td><code>{esc(name)}</code></td>"
+                        f"<td class=\"number\">{info.st_size / 1024:.1f} KiB</td></tr>")
     return ("<p class=\"muted\">ParaView: open the <code>.pvd</code> files (File → Open) for the "
             "time series; see docs/outputs.md.</p><table><tr><th>file</th><th>size</th></tr>"
             + "".join(rows) + "</table>")
@@ -362,6 +460,17 @@ def write_atomically(path: pathlib.Path, text: str):
         raise
 
 
+def record_in_manifest(folder: pathlib.Path, out: pathlib.Path):
+    """Adds the report to the folder's manifest (when it has one and the report is in it)."""
+    manifest = folder / MANIFEST
+    if not manifest.is_file() or out.resolve().parent != folder.resolve():
+        return
+    lines = read_text(manifest).splitlines()
+    entry = f"file = {out.name}"
+    if entry not in lines:
+        write_atomically(manifest, "\n".join(lines + [entry]) + "\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("folder", type=pathlib.Path)
@@ -370,10 +479,18 @@ def main():
     try:
         if not args.folder.is_dir():
             raise ReportInputError(f"{args.folder}: is not a folder")
+        if not holds_results(args.folder):
+            raise ReportInputError(f"{args.folder}: holds no hgmf results (no {MANIFEST}, "
+                                   f"{', '.join(RESULT_FILES[:2])}, ...); nothing was written")
         out = args.out or args.folder / "report.html"
-        write_atomically(out, render(args.folder, out.name))
+        page = render(args.folder, out.name)
+        record_in_manifest(args.folder, out)
+        try:
+            write_atomically(out, page)
+        except OSError as error:
+            raise ReportInputError(f"{out}: cannot be written: {error.strerror}") from None
     except ReportInputError as error:
-        print(f"make_report: {error}", file=sys.stderr)
+        print(f"make_report: {shown_name(str(error))}", file=sys.stderr)
         return 2
     print(f"wrote {out}")
     return 0
