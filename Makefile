@@ -8,7 +8,7 @@ JOBS         ?= $(shell nproc)
 WERROR       := $(if $(filter true 1 yes,$(CI)),ON,OFF)
 CMAKE_FLAGS  ?=
 
-.PHONY: all deps build run test test-sanitize bench format format-check clean
+.PHONY: all deps build run test test-sanitize fuzz bench format format-check clean
 
 all: build
 
@@ -35,6 +35,17 @@ test-sanitize: deps
 	  -DHGMF_BUILD_BENCH=OFF -DHGMF_WARNINGS_AS_ERRORS=$(WERROR)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) -L unit
+
+# The fuzz tests alone (CTest names with "Fuzz": cases, TOML nesting, tables, units,
+# checkpoints, the report) under AddressSanitizer and UBSan, each for FUZZ_SECONDS of wall
+# time (make test gives them 1 s each).  The default: the 14 of them about an hour in all.
+FUZZ_SECONDS ?= 260
+fuzz: deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHGMF_SANITIZE=ON \
+	  -DHGMF_BUILD_BENCH=OFF -DHGMF_WARNINGS_AS_ERRORS=$(WERROR)
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	HGMF_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --test-dir $(SANITIZE_DIR) --output-on-failure \
+	  -j $(JOBS) -R Fuzz --timeout $$(( 2 * $(FUZZ_SECONDS) + 300 ))
 
 bench: build
 	@bash tools/install_deps.sh bench

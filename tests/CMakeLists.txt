@@ -14,6 +14,7 @@ function(hgmf_add_test_tier tier module)
   add_executable(${exe} ${sources})
   target_link_libraries(${exe} PRIVATE hgmf_${module} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # fuzz_budget.hpp
   hgmf_set_warnings(${exe})
   # Tests are named "<module>.<Suite>.<Test>" (select a module with ctest -R '^dem\.') and
   # labelled with their tier (ctest -L unit); gtest_discover_tests cannot pass a list of labels.

@@ -1,5 +1,6 @@
 #include "coupling/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <type_traits>
@@ -275,8 +276,13 @@ bool all_finite(const std::vector<T>& values) {
   return true;
 }
 
-void check_particles(const std::vector<ParticleRecord>& particles) {
+void check_particles(const std::vector<ParticleRecord>& particles, const BedParameters& bed) {
   require_checkpoint(!particles.empty(), "it holds no particles");
+  // Both generators draw each radius as half one of the bed's diameters.
+  const auto one_of_the_sizes = [&](const double radius) {
+    return std::any_of(bed.diameters_m.begin(), bed.diameters_m.end(),
+                       [&](const double d) { return std::abs(radius - 0.5 * d) <= 1e-12 * d; });
+  };
   std::vector<bool> seen(particles.size(), false);
   for (const ParticleRecord& p : particles) {
     require_checkpoint(p.id < particles.size() && !seen[p.id],
@@ -287,6 +293,7 @@ void check_particles(const std::vector<ParticleRecord>& particles) {
                            p.radius_m > 0.0,
                        "a particle's position, velocity, spin or radius is not a finite number "
                        "(radius > 0)");
+    require_checkpoint(one_of_the_sizes(p.radius_m), "a particle has a size the bed does not have");
   }
 }
 
@@ -441,7 +448,7 @@ CheckpointData parse_checkpoint(const std::string& bytes) {
 
 std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const CheckpointData& data) {
   require_checkpoint(data.has_state, "it holds no state (the bed was not generated yet)");
-  check_particles(data.particles);
+  check_particles(data.particles, spec.bed);
   require_checkpoint(std::isfinite(data.punch_start_y_m), "the punch position is not finite");
   check_record(data.record, spec);
   auto model = rebuild_process_model(spec, data.particles, data.punch_start_y_m);

@@ -2,6 +2,9 @@
 # crashes (interface.md).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+# Result folders of the tests.  A folder of its own (results/): build folders from before
+# output folders had a manifest hold result folders that --force now refuses to touch.
+set(out ${CMAKE_CURRENT_BINARY_DIR}/results)
 function(hgmf_cli_test name status pattern)
   add_test(NAME cli.${name} COMMAND ${expect} ${status} ${pattern} -- $<TARGET_FILE:hgmf> ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
@@ -35,16 +38,16 @@ hgmf_cli_test(flow_law_without_yield 2 "key 'sheet.strength_coefficient': the fl
 hgmf_cli_test(quantity_out_of_range 2 "key 'sheet.youngs_modulus_20C': .*out of range" check --set "sheet.youngs_modulus_20C=1e308 GPa")
 hgmf_cli_test(number_out_of_range 2 "key 'flc.imperfection': .*out of range" check --set "flc.imperfection=1e400")
 
-hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld --force)
-hgmf_cli_test(fld_existing_out 2 "already holds results" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice --temperature 250)
+hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${out}/fld --force)
+hgmf_cli_test(fld_existing_out 2 "already holds the results of hgmf fld. give --force" fld --out ${out}/fld_twice --temperature 250)
 set_tests_properties(cli.fld_existing_out PROPERTIES FIXTURES_REQUIRED fld_twice)
-add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice)
+add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force --out ${out}/fld_twice)
 set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABELS cli)
-hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
-hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)
-hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
-hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge --force)
-hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge_bad)
+hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${out}/fld_bad)
+hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${out}/fld_table)
+hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${out}/fld_from_table --force)
+hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${out}/bulge --force)
+hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${out}/bulge_bad)
 hgmf_cli_test(report_not_a_folder 2 "is not a result folder" report ${cases}/valid.toml)
 
 # Every case shipped in cases/ is valid (a smoke test of the examples).
@@ -57,26 +60,26 @@ endforeach()
 # The DEM commands on small beds (the full-size runs are benchmarks).
 set(small_compression --set compression.particles=150 --set compression.points=4
     --set compression.max_axial_strain=0.004 --set "compression.cylinder_diameter=4 mm")
-hgmf_cli_test(compress_small 0 "compressed to axial strain 0.004" compress ${small_compression} --out ${CMAKE_CURRENT_BINARY_DIR}/compress --force)
+hgmf_cli_test(compress_small 0 "compressed to axial strain 0.004" compress ${small_compression} --out ${out}/compress --force)
 hgmf_cli_test(calibrate_small 0 "fitted kn = " calibrate ${small_compression} --set compression.calibrate_ks=false
               --set compression.calibration_search_steps=2 --set compression.calibration_rounds=1
-              --measured ${cases}/measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate --force)
-hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_none)
-hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_bad)
+              --measured ${cases}/measured_compression.csv --out ${out}/calibrate --force)
+hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${out}/calibrate_none)
+hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
-              --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_test --force)
-hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_bad)
-hgmf_cli_test(fld_temperature_out_of_range 2 "--temperature.*out of range" fld --temperature 1000 --out ${CMAKE_CURRENT_BINARY_DIR}/fld_hot)
+              --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${out}/pressure_test --force)
+hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${out}/pressure_bad)
+hgmf_cli_test(fld_temperature_out_of_range 2 "--temperature.*out of range" fld --temperature 1000 --out ${out}/fld_hot)
 
 # hgmf run: bad geometry is an input error (exit 2) naming the key, before any simulation.
-hgmf_cli_test(run_small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" run --set "sheet.blank_diameter=70 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_thin_gap 2 "key 'tools.holder_gap_ratio'" run --set tools.holder_gap_ratio=0.95 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_wide_gap 2 "key 'tools.holder_gap_ratio': the gap between sheet and holder" run --set tools.holder_gap_ratio=1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': the particles are too large for the chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" run --set "sheet.blank_diameter=70 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_thin_gap 2 "key 'tools.holder_gap_ratio'" run --set tools.holder_gap_ratio=0.95 --out ${out}/run_bad --force)
+hgmf_cli_test(run_wide_gap 2 "key 'tools.holder_gap_ratio': the gap between sheet and holder" run --set tools.holder_gap_ratio=1.5 --out ${out}/run_bad --force)
+hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': the particles are too large for the chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${out}/run_bad --force)
 hgmf_cli_test(run_help 0 "--resume" run --help)
 
 # A sweep of the small coupled case: two valid cases run, an invalid combination is
@@ -85,16 +88,29 @@ set(small_run --set "bed.height=20 mm" --set bed.size_amplification=5 --set shee
     --set sheet.thickness_points=5 --set "process.target_forming_height=2 mm")
 hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_run}
               --vary tools.holder_gap_ratio=1.10,1.20 --vary "sheet.blank_diameter=125 mm,85 mm"
-              --out ${CMAKE_CURRENT_BINARY_DIR}/sweep --force)
-hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
-hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)
+              --out ${out}/sweep --force)
+hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${out}/sweep_bad)
+hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${out}/run_small --force)
 # The full section (wall to wall, no symmetry wall) runs the same case and writes the
 # same files; pressure.csv then carries both mirror sides.
 hgmf_cli_test(run_small_full 0 "in the full section" run ${small_run} --set bed.slice=full --threads 1
-              --out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full --force)
+              --out ${out}/run_small_full --force)
 set_tests_properties(cli.run_small_full PROPERTIES FIXTURES_SETUP run_small_full)
-set(full_out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full)
+set(full_out ${out}/run_small_full)
 add_test(NAME cli.run_small_full_outputs COMMAND ${expect} 0 "outputs ok" -- bash -c
               "grep -q '\"bed_slice\": \"full\"' ${full_out}/summary.json && test -s ${full_out}/history.csv && test -s ${full_out}/sheet.csv && test -s ${full_out}/particles.pvd && head -1 ${full_out}/pressure.csv | grep -q pressure_minus_r_MPa && test $(wc -l < ${full_out}/pressure.csv) -gt 10 && echo outputs ok")
 set_tests_properties(cli.run_small_full_outputs PROPERTIES FIXTURES_REQUIRED run_small_full LABELS cli)
-hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${out}/run_bad --force)
+
+# Nothing lost, nothing silently wrong (test_safety.py): output folders, resume refusals,
+# resume after SIGINT, SIGTERM and SIGKILL compared file by file with an uninterrupted run,
+# interrupts during the bed generation, the sweep, the TOML nesting limit, the report.
+find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HGMF_PYTHON3_CLI NAMES python3)
+foreach(group folders resume_refusals resume_signals interrupt_generation sweep toml report)
+  add_test(NAME cli.safety_${group}
+           COMMAND ${HGMF_PYTHON3_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/test_safety.py
+                   $<TARGET_FILE:hgmf> ${CMAKE_CURRENT_BINARY_DIR}/safety/${group} ${group})
+  set_tests_properties(cli.safety_${group} PROPERTIES LABELS "cli" TIMEOUT 600
+                       ENVIRONMENT "MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mplconfig")
+endforeach()

@@ -1,7 +1,8 @@
 // Robustness of the unit parser: random and adversarial quantity strings give either a
 // finite value or std::invalid_argument (the documented contract of this pure parser),
 // never another exception, a crash, undefined behaviour (run under UBSan too) or a
-// non-finite value.  Seeded, a bounded number of cases: deterministic and fast.
+// non-finite value.  Seeded; a minimum number of trials, then
+// more within the time budget (HGMF_FUZZ_SECONDS, fuzz_budget.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/units.hpp"
+#include "fuzz_budget.hpp"
 
 namespace hgmf::units {
 namespace {
@@ -55,7 +57,7 @@ TEST(UnitsFuzz, RandomConcatenationsOfTokens) {
   std::mt19937 random(20261212);
   std::uniform_int_distribution<std::size_t> pick(0, kPieces.size() - 1);
   std::uniform_int_distribution<int> length(1, 8);
-  for (int trial = 0; trial < 4000; ++trial) {
+  for (test::FuzzBudget budget(4000); budget.next();) {
     std::string text;
     const int n = length(random);
     for (int i = 0; i < n; ++i) text += kPieces[pick(random)];
@@ -67,7 +69,8 @@ TEST(UnitsFuzz, RandomBytes) {
   std::mt19937 random(7);
   std::uniform_int_distribution<int> byte(0, 255);
   std::uniform_int_distribution<int> length(0, 24);
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (test::FuzzBudget budget(3000); budget.next();) {
+    const long trial = budget.trial();
     std::string text = trial % 2 == 0 ? "1.5 " : "";
     const int n = length(random);
     for (int i = 0; i < n; ++i) text += static_cast<char>(byte(random));

@@ -4,7 +4,8 @@
 // UTF-8) and random --set strings.  Every outcome must be a case or an hgmf::InputError
 // whose message names the file; never another exception, a crash (run under ASan/UBSan
 // too) or a non-finite value in the case; and a case that loads must give a usable
-// material at its process temperature.  Seeded std::mt19937, a bounded number of cases.
+// material at its process temperature.  Seeded std::mt19937; a minimum number of
+// trials, then more within the time budget (HGMF_FUZZ_SECONDS, fuzz_budget.hpp).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 
 #include "core/errors.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "fuzz_budget.hpp"
 #include "io/case_reader.hpp"
 #include "io/case_schema.hpp"
 #include "io/case_writer.hpp"
@@ -284,7 +286,8 @@ TEST(CaseFuzz, MutatedDefaultCaseIsACaseOrAnInputError) {
   std::mt19937 random(12345);
   int n_loaded = 0;
   int n_errors = 0;
-  for (int trial = 0; trial < 700; ++trial) {
+  for (test::FuzzBudget budget(700); budget.next();) {
+    const long trial = budget.trial();
     std::string text = base;
     const int n_mutations = 1 + static_cast<int>(random() % 3);
     for (int m = 0; m < n_mutations; ++m) text = mutate(text, random);
@@ -328,7 +331,7 @@ TEST(CaseFuzz, RandomSetStrings) {
   const auto& values = replacement_values();
   const std::vector<std::string> junk{"=", "==", " ", "\"",   "'",  ",", "[", "]",  "{",
                                       "}", "\n", "#", "\xff", "mm", "1", ".", "\\", "\0"};
-  for (int trial = 0; trial < 1500; ++trial) {
+  for (test::FuzzBudget budget(1500); budget.next();) {
     std::string assignment;
     switch (random() % 4) {
       case 0:  // a real key, a nasty value
@@ -367,7 +370,7 @@ TEST(CaseFuzz, ResolvedCaseOfRandomValidValuesReadsBack) {
   std::uniform_int_distribution<int> exponent(-30, 30);
   const auto path = temp_path("resolved");
   int n_accepted = 0;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (test::FuzzBudget budget(400); budget.next();) {
     const auto& declaration = case_schema()[random() % case_schema().size()];
     if (declaration.kind != KeyKind::number && declaration.kind != KeyKind::quantity) continue;
     const double value =

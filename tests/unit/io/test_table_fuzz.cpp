@@ -2,7 +2,8 @@
 // parser (flc::parse_flc_table_csv) and the flow-curve table (parse_csv_table +
 // FlowCurve::tabulated, what read_flow_table does).  Every outcome is a table or an
 // hgmf::InputError naming the source; an accepted table holds only finite numbers and
-// answers every query with a finite value.  Seeded std::mt19937, bounded case counts.
+// answers every query with a finite value.  Seeded std::mt19937; a minimum number
+// of trials, then more within the time budget (HGMF_FUZZ_SECONDS, fuzz_budget.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "core/errors.hpp"
 #include "flc/forming_limit_curve.hpp"
+#include "fuzz_budget.hpp"
 #include "io/csv.hpp"
 #include "material/flow_law.hpp"
 
@@ -67,7 +69,7 @@ TEST(TableFuzz, CsvParserGivesATableOrAnInputError) {
   std::mt19937 random(31337);
   const std::vector<std::string> columns{"axial_strain", "axial_stress_MPa"};
   int n_tables = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (test::FuzzBudget budget(3000); budget.next();) {
     const std::string text = random_table(random, columns);
     try {
       const CsvColumns table = parse_csv_table(text, "fuzz.csv", columns);
@@ -87,7 +89,7 @@ TEST(TableFuzz, CsvParserGivesATableOrAnInputError) {
 
 TEST(TableFuzz, RandomBytesAreAnInputError) {
   std::mt19937 random(5);
-  for (int trial = 0; trial < 1000; ++trial) {
+  for (test::FuzzBudget budget(1000); budget.next();) {
     std::string text(random() % 200, '\0');
     for (char& c : text) c = static_cast<char>(random() % 256);
     try {
@@ -104,7 +106,7 @@ TEST(TableFuzz, FlowTableGivesAUsableCurveOrAnInputError) {
   const std::vector<std::string> columns{"temperature_C", "strain_rate_per_s", "plastic_strain",
                                          "stress_MPa"};
   int n_curves = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
+  for (test::FuzzBudget budget(2000); budget.next();) {
     const std::string text = random_table(random, columns);
     try {
       const CsvColumns table = parse_csv_table(text, "flow.csv", columns);
@@ -137,7 +139,8 @@ TEST(TableFuzz, FlcTableGivesUsableCurvesOrAnInputError) {
   const std::vector<std::string> columns{"temperature_C", "minor_strain", "major_strain"};
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int n_sets = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (test::FuzzBudget budget(3000); budget.next();) {
+    const long trial = budget.trial();
     std::string text;
     if (trial % 2 == 0) {
       text = random_table(random, columns);

@@ -140,16 +140,21 @@ TEST(CoupledRun, ResumeGivesTheSameResult) {
 }
 
 TEST(CoupledRun, CheckpointOfAnotherCaseIsRefused) {
+  // The identity is the caller's (io hashes the whole resolved case); the run stores it in
+  // every checkpoint and refuses one whose fingerprint differs from the one it is given.
   CoupledSpec spec = test_cases::small_case();
   spec.process.limits.max_stroke_m = 0.25e-3;
+  const CheckpointIdentity identity{0x1234, "case A"};
   std::string checkpoint;
   RunCallbacks callbacks;
   callbacks.interrupt_requested = []() { return true; };
   callbacks.on_checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
-  (void)run_coupled(spec, test_cases::test_flc(), callbacks);
+  const RunOutcome stopped = run_coupled(spec, test_cases::test_flc(), callbacks, {}, identity);
+  ASSERT_EQ(stopped.status, RunStatus::interrupted);
   ASSERT_FALSE(checkpoint.empty());
-  CoupledSpec other = spec;
-  other.bed.seed = 7;
-  EXPECT_THROW((void)run_coupled(other, test_cases::test_flc(), {}, checkpoint), InputError);
+  EXPECT_EQ(read_checkpoint_identity(checkpoint).description, "case A");
+  EXPECT_THROW((void)run_coupled(spec, test_cases::test_flc(), {}, checkpoint,
+                                 CheckpointIdentity{0x5678, "case B"}),
+               InputError);
   EXPECT_THROW((void)parse_checkpoint(checkpoint.substr(0, checkpoint.size() / 2)), InputError);
 }

@@ -1,0 +1,176 @@
+// A resumed run continues bit for bit as the uninterrupted one, for every bed generation
+// (lattice, under-compaction), both coupling schemes and both slices: interrupted at a
+// record point, within an interval (the schemes poll every 100 steps; the run goes back to
+// its last record point) and during the bed generation (the checkpoint then holds no
+// state and the resume generates the seeded bed again).  The under-compaction bed leaves
+// its temporary platens in the DEM as inactive walls, which a model rebuilt for a resume
+// never has: its resume used to be refused ("the checkpoint's walls do not match the
+// model").  The command line's own test (tests/cli/test_resume.py) does the same with
+// signals and compares every output file.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <functional>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "core/errors.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/coupled_run.hpp"
+#include "small_case.hpp"
+
+using namespace hgmf;
+using namespace hgmf::coupling;
+
+namespace {
+
+using Generation = BedParameters::Generation;
+using Variant = std::tuple<Generation, CouplingScheme, SliceSection>;
+
+/// The small case, lower (10 mm of bed: about 1,200 particles in the half slice) and
+/// shorter (1 mm of stroke, records and staggered increments every 0.25 mm, stages every
+/// 0.5 mm): a few seconds.
+CoupledSpec resume_case(const Variant& variant) {
+  CoupledSpec spec = test_cases::small_case();
+  spec.bed.height_m = 0.010;
+  spec.bed.generation = std::get<0>(variant);
+  spec.coupling.scheme = std::get<1>(variant);
+  spec.bed.section = std::get<2>(variant);
+  // To the stroke limit: a staggered increment of this low bed pushes the sheet some 4 mm
+  // deep at once, past the small case's 2 mm target.
+  spec.process.limits.max_stroke_m = 1.0e-3;
+  spec.process.limits.target_forming_height_m = 30e-3;
+  spec.coupling.stroke_increment_m = 0.25e-3;
+  spec.coupling.stage_interval_m = 0.5e-3;
+  return spec;
+}
+
+const CheckpointIdentity identity{42, "resume test"};
+
+const RunOutcome& baseline(const Variant& variant) {
+  static std::map<Variant, RunOutcome> outcomes;
+  auto found = outcomes.find(variant);
+  if (found == outcomes.end())
+    found = outcomes.emplace(variant, run_coupled(resume_case(variant), test_cases::test_flc(), {}))
+                .first;
+  return found->second;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+/// Every recorded number, bit for bit (the wall-clock split aside).
+void expect_same_record(const RunRecord& resumed, const RunRecord& whole) {
+  EXPECT_TRUE(same_bytes(resumed.history, whole.history)) << "history";
+  ASSERT_EQ(resumed.stages.size(), whole.stages.size());
+  for (std::size_t s = 0; s < whole.stages.size(); ++s) {
+    const Stage& a = resumed.stages[s];
+    const Stage& b = whole.stages[s];
+    EXPECT_EQ(a.index, b.index);
+    EXPECT_EQ(a.stroke_m, b.stroke_m) << s;
+    EXPECT_TRUE(same_bytes(a.pressure, b.pressure)) << "pressure of stage " << s;
+    ASSERT_EQ(a.sheet.size(), b.sheet.size());
+    for (std::size_t e = 0; e < b.sheet.size(); ++e) {
+      const SheetRow& x = a.sheet[e];
+      const SheetRow& y = b.sheet[e];
+      EXPECT_TRUE(x.r_m == y.r_m && x.z_m == y.z_m && x.thickness_m == y.thickness_m &&
+                  x.major_strain == y.major_strain && x.minor_strain == y.minor_strain &&
+                  x.eq_plastic_strain == y.eq_plastic_strain && x.flc_ratio == y.flc_ratio &&
+                  x.arc_m == y.arc_m && x.zone == y.zone)
+          << "stage " << s << " element " << e;
+    }
+  }
+  EXPECT_EQ(resumed.stop_reason, whole.stop_reason);
+  EXPECT_EQ(resumed.dem_steps, whole.dem_steps);
+  EXPECT_EQ(resumed.fe_steps, whole.fe_steps);
+  EXPECT_EQ(resumed.n_increments, whole.n_increments);
+  EXPECT_EQ(resumed.punch_force_max_N, whole.punch_force_max_N);
+  EXPECT_EQ(resumed.max_inertial_number, whole.max_inertial_number);
+  EXPECT_EQ(resumed.max_balance_error, whole.max_balance_error);
+  EXPECT_EQ(resumed.porosity, whole.porosity);
+  EXPECT_EQ(resumed.fracture.predicted, whole.fracture.predicted);
+}
+
+/// Runs with `interrupt(records so far)` polled, keeps the last checkpoint handed out, then
+/// resumes from it and compares with the uninterrupted run.
+void interrupt_and_resume(const Variant& variant, const std::function<bool(int)>& interrupt,
+                          const std::string& expected_phase, const bool expect_state) {
+  const CoupledSpec spec = resume_case(variant);
+  std::string checkpoint;
+  int records = 0;
+  RunCallbacks callbacks;
+  callbacks.on_record = [&](const RunRecord&) { ++records; };
+  callbacks.interrupt_requested = [&]() { return interrupt(records); };
+  callbacks.on_checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+  const RunOutcome stopped = run_coupled(spec, test_cases::test_flc(), callbacks, {}, identity);
+  ASSERT_EQ(stopped.status, RunStatus::interrupted);
+  EXPECT_EQ(stopped.interrupted_during, expected_phase);
+  ASSERT_FALSE(checkpoint.empty());
+  EXPECT_EQ(parse_checkpoint(checkpoint).has_state, expect_state);
+  const RunOutcome resumed = run_coupled(spec, test_cases::test_flc(), {}, checkpoint, identity);
+  ASSERT_EQ(resumed.status, RunStatus::finished);
+  expect_same_record(resumed.record, baseline(variant).record);
+}
+
+class Resume : public testing::TestWithParam<Variant> {};
+
+// One test per variant (each ctest test is a process of its own: the baseline is shared
+// only within a test).  The interrupts within an interval and within the generation are
+// checked for the default generation (under-compaction), whose resume was broken (the
+// generation's own interrupt for the concurrent scheme only: the generation is the same for
+// both); the lattice variants check the record point.
+TEST_P(Resume, BitForBitAfterAnInterrupt) {
+  ASSERT_EQ(baseline(GetParam()).status, RunStatus::finished);
+  ASSERT_GE(baseline(GetParam()).record.history.size(), 4U);
+  {
+    SCOPED_TRACE("at the second record point (the run asks there too)");
+    int polls_after_record = 0;
+    int seen = -1;
+    interrupt_and_resume(
+        GetParam(),
+        [&](const int records) {
+          if (records != seen) {
+            seen = records;
+            polls_after_record = 0;
+          }
+          // The first poll after a record is the record point's own.
+          return records >= 2 && ++polls_after_record == 1;
+        },
+        "during the stroke", true);
+  }
+  if (std::get<0>(GetParam()) != Generation::under_compaction) return;
+  {
+    SCOPED_TRACE("within the second interval: back to the first record point");
+    int polls = 0;
+    interrupt_and_resume(
+        GetParam(), [&](const int records) { return records >= 1 && ++polls == 3; },
+        "during the stroke", true);
+  }
+  // The generation is the same for both schemes.
+  if (std::get<1>(GetParam()) != CouplingScheme::concurrent) return;
+  {
+    SCOPED_TRACE("within the bed generation: the bed is generated again");
+    int polls = 0;
+    interrupt_and_resume(
+        GetParam(), [&](int) { return ++polls == 5; }, "during the bed generation", false);
+  }
+}
+
+std::string variant_name(const testing::TestParamInfo<Variant>& info) {
+  const auto [generation, scheme, section] = info.param;
+  return std::string(generation == Generation::lattice ? "Lattice" : "UnderCompaction") +
+         (scheme == CouplingScheme::concurrent ? "Concurrent" : "Staggered") +
+         (section == SliceSection::half ? "Half" : "Full");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryGenerationSchemeAndSlice, Resume,
+    testing::Combine(testing::Values(Generation::lattice, Generation::under_compaction),
+                     testing::Values(CouplingScheme::concurrent, CouplingScheme::staggered),
+                     testing::Values(SliceSection::half, SliceSection::full)),
+    variant_name);
+
+}  // namespace
