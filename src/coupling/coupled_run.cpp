@@ -231,19 +231,19 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
   const Clock::time_point loop_start = Clock::now();
   const double stroke_at_start = record.stroke_m;
 
-  // Interrupted within an interval (the schemes poll every 100 steps): back to the last
-  // record point, whose state the checkpoint holds and whose files are written.
-  try {
-    while (record.stop_reason.empty()) {
-      const double target = record.next_record_m;
-      ForceAccumulator forces;
-      std::string increment_line;
+  while (record.stop_reason.empty()) {
+    const double target = record.next_record_m;
+    ForceAccumulator forces;
+    std::string increment_line;
+    // Interrupted within the interval (the schemes poll every 100 steps): back to the last
+    // record point, whose state the checkpoint holds and whose files are written.
+    try {
       if (staggered) {
         const StaggeredIncrement inc = advance_staggered(*model, spec, target, record, forces,
                                                          timers, callbacks.interrupt_requested);
         increment_line = fmt::format(
-            "increment {}: S = {:.3f} mm, DEM {} punch + {} settling steps (settling ratio {:.2e}"
-            "{}), FE {} steps (residual {:.2e}{}), sheet moved {:.4f} mm",
+            "increment {}: S = {:.3f} mm, DEM {} punch + {} settling steps (settling ratio "
+            "{:.2e}{}), FE {} steps (residual {:.2e}{}), sheet moved {:.4f} mm",
             record.n_increments, target * 1e3, inc.punch_steps, inc.settle_steps,
             inc.settling_ratio, inc.settled ? "" : ", NOT settled", inc.relaxation.steps,
             inc.relaxation.residual, inc.relaxation.converged ? "" : ", NOT converged",
@@ -252,159 +252,160 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
         advance_concurrent(*model, spec, target, record, forces, timers,
                            callbacks.interrupt_requested);
       }
-      const Clock::time_point other_start = Clock::now();
-      record.stroke_m = punch_stroke_m(*model);
-      record.next_record_m +=
-          staggered ? spec.coupling.stroke_increment_m : spec.coupling.record_interval_m;
+    } catch (const Interrupted& stop) {
+      outcome.status = RunStatus::interrupted;
+      outcome.interrupted_during = stop.what();
+      if (keep_checkpoints) callbacks.on_checkpoint(last_safe_point);
+      break;
+    }
+    const Clock::time_point other_start = Clock::now();
+    record.stroke_m = punch_stroke_m(*model);
+    record.next_record_m +=
+        staggered ? spec.coupling.stroke_increment_m : spec.coupling.record_interval_m;
 
-      // The history row.
-      HistoryRow row;
-      row.stroke_m = record.stroke_m;
-      row.forming_height_m = forming_height_m(*model->sheet);
-      row.balance = forces.mean();
-      row.balance.bed_weight_N = bed_weight_N(*model, spec.bed.gravity_m_per_s2);
-      row.punch_force_N = row.balance.punch_N;
-      const fe::SheetState& state = model->sheet->state();
-      row.flange_diameter_ratio = 2.0 * state.r_m.back() / flange_denominator;
-      row.physical_time_s = record.stroke_m / spec.process.press_punch_speed_m_per_s;
-      const std::vector<SheetRow> rows = sheet_rows(*model, spec, flc);
-      row.min_thickness_m = rows.front().thickness_m;
-      const SheetRow* worst = &rows.front();
-      for (const SheetRow& e : rows) {
-        row.min_thickness_m = std::min(row.min_thickness_m, e.thickness_m);
-        if (e.flc_ratio > worst->flc_ratio) worst = &e;
-      }
-      row.max_flc_ratio = worst->flc_ratio;
-      // Inertial number: shear rate ~ punch speed over the bed's height, pressure = the
-      // punch's mean stress on the bed (force per metre over the slice's width).
-      const double bed_height =
-          model->dem.wall(model->punch_wall).vertices_m.front().y - spec.tooling.sheet_thickness_m;
-      const double punch_stress =
-          model->dem.wall(model->punch_wall).force_N_per_m.y / model->slice_width_m();
-      row.inertial_number =
-          staggered ? 0.0
-                    : inertial_number(
-                          spec.process.simulated_punch_speed_m_per_s / std::max(bed_height, d_mean),
-                          d_mean, punch_stress, spec.bed.particle.density_kg_per_m3);
-      row.sheet_kinetic_to_internal = model->sheet->energy().kinetic_to_internal();
-      if (!std::isfinite(row.forming_height_m) || !std::isfinite(row.punch_force_N)) {
-        throw RunError(
-            fmt::format("the coupled model diverged (non-finite sheet or punch force) "
-                        "at stroke {:.3f} mm",
-                        record.stroke_m * 1e3));
-      }
-      record.punch_force_max_N = std::max(record.punch_force_max_N, row.punch_force_N);
-      // The quasi-static checks count once the punch carries load (a bed still falling onto
-      // the punch has no pressure and no meaningful inertial number).
-      const bool loaded = row.punch_force_N > 1e-3 * spec.process.limits.max_punch_force_N;
-      if (loaded) {
-        record.max_inertial_number = std::max(record.max_inertial_number, row.inertial_number);
-        // The balance counts once the sheet forms (1 mm): before that the bed is still
-        // being compacted and its load has not reached the sheet.
-        if (row.forming_height_m >= 1e-3) {
-          record.max_balance_error =
-              std::max(record.max_balance_error, std::abs(row.balance.total_error()));
-          record.max_kinetic_to_internal =
-              std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
-        }
-      }
-      record.history.push_back(row);
-
-      if (!increment_line.empty()) say(callbacks.log, increment_line);
-      say(callbacks.log,
-          fmt::format(
-              "S = {:.3f} mm, H = {:.3f} mm, punch {:.3f} kN; balance: punch {:.3f} + "
-              "bed weight {:.4f} = sheet {:.3f} + chamber {:.3f} kN (bed error {:+.2e}); "
-              "sheet {:.3f} = die {:.3f} + holder {:.3f} kN (sheet error {:+.2e}); "
-              "total error {:+.2e}; slice (per metre) punch {:.4g} = sheet {:.4g} + "
-              "chamber {:.4g} N/m (slice error {:+.2e}); I = {:.2e}{}; sheet "
-              "kinetic/internal {:.2e}; max FLC ratio {:.3f}",
-              row.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3,
-              row.balance.punch_N * 1e-3, row.balance.bed_weight_N * 1e-3,
-              row.balance.bed_on_sheet_N * 1e-3, row.balance.chamber_N * 1e-3,
-              row.balance.bed_error(), row.balance.bed_on_sheet_N * 1e-3, row.balance.die_N * 1e-3,
-              row.balance.holder_N * 1e-3, row.balance.sheet_error(), row.balance.total_error(),
-              row.balance.slice_punch_N_per_m, row.balance.slice_sheet_N_per_m,
-              row.balance.slice_chamber_N_per_m, row.balance.slice_error(), row.inertial_number,
-              loaded && row.inertial_number > quasi_static_inertial_number
-                  ? " (WARNING: above 1e-3, the bed is not quasi-static)"
-                  : "",
-              row.sheet_kinetic_to_internal, row.max_flc_ratio));
-
-      // Fracture: the first element to reach the FLC.
-      if (!record.fracture.predicted && worst->flc_ratio >= 1.0) {
-        record.fracture = {true, row.forming_height_m, row.stroke_m, worst->initial_radius_m,
-                           worst->zone};
-        say(callbacks.log, fmt::format("fracture predicted at H = {:.3f} mm (stroke {:.3f} mm): "
-                                       "element at initial radius {:.3f} mm, {}",
-                                       row.forming_height_m * 1e3, row.stroke_m * 1e3,
-                                       worst->initial_radius_m * 1e3, worst->zone));
-      }
-      const auto stop = check_stop(spec.process.limits, {row.forming_height_m, row.stroke_m,
-                                                         row.punch_force_N, row.max_flc_ratio});
-      if (stop) record.stop_reason = std::string(stop_reason_key(*stop));
-      if (callbacks.on_record) callbacks.on_record(record);
-
-      if (record.stroke_m >= record.next_stage_m - 1e-12 || stop) {
-        Stage stage;
-        stage.index = static_cast<int>(record.stages.size()) + 1;
-        stage.stroke_m = record.stroke_m;
-        stage.forming_height_m = row.forming_height_m;
-        stage.sheet = rows;
-        stage.pressure = pressure_profile(*model);
-        record.stages.push_back(stage);
-        while (record.next_stage_m <= record.stroke_m + 1e-12) {
-          record.next_stage_m += spec.coupling.stage_interval_m;
-        }
-        if (callbacks.on_stage) callbacks.on_stage(record, record.stages.back(), snapshot(*model));
-      }
-      if (stop) {
-        say(callbacks.log, fmt::format("stopped: {}", stop_reason_text(*stop)));
-      }
-
-      // A safe point: the same list rebuild whether or not a checkpoint follows (checkpoint.hpp).
-      model->dem.rebuild_lists();
-      record.dem_seconds += timers.dem_s;
-      record.fe_seconds += timers.fe_s;
-      timers = {};
-      record.other_seconds += seconds_since(other_start);
-      const bool interrupt = callbacks.interrupt_requested && callbacks.interrupt_requested();
-      if (keep_checkpoints) {
-        last_safe_point = serialize_checkpoint(capture_checkpoint(*model, record, identity));
-        outcome.resume_stroke_m = record.stroke_m;
-        if (interrupt || seconds_since(last_checkpoint) >= spec.coupling.checkpoint_interval_s) {
-          callbacks.on_checkpoint(last_safe_point);
-          last_checkpoint = Clock::now();
-        }
-      }
-      if (callbacks.progress &&
-          (seconds_since(last_progress) >= 1.0 || !record.stop_reason.empty())) {
-        last_progress = Clock::now();
-        const double elapsed = seconds_since(loop_start);
-        const double done = record.stroke_m - stroke_at_start;
-        const double rate = done > 0.0 ? done / elapsed : 0.0;  // m of stroke per second
-        // Fraction done: towards the nearer of the stroke limit and the height target.
-        double fraction = record.stroke_m / spec.process.limits.max_stroke_m;
-        if (row.forming_height_m > 0.0) {
-          fraction = std::max(fraction,
-                              row.forming_height_m / spec.process.limits.target_forming_height_m);
-        }
-        callbacks.progress(record.stop_reason.empty() ? std::min(fraction, 0.999) : 1.0,
-                           fmt::format("stroke {:6.2f} mm  H {:6.2f} mm  force {:8.2f} kN  rate "
-                                       "{:.3f} mm/s",
-                                       record.stroke_m * 1e3, row.forming_height_m * 1e3,
-                                       row.punch_force_N * 1e-3, rate * 1e3));
-      }
-      if (interrupt && record.stop_reason.empty()) {
-        outcome.status = RunStatus::interrupted;
-        outcome.interrupted_during = "during the stroke";
-        break;
+    // The history row.
+    HistoryRow row;
+    row.stroke_m = record.stroke_m;
+    row.forming_height_m = forming_height_m(*model->sheet);
+    row.balance = forces.mean();
+    row.balance.bed_weight_N = bed_weight_N(*model, spec.bed.gravity_m_per_s2);
+    row.punch_force_N = row.balance.punch_N;
+    const fe::SheetState& state = model->sheet->state();
+    row.flange_diameter_ratio = 2.0 * state.r_m.back() / flange_denominator;
+    row.physical_time_s = record.stroke_m / spec.process.press_punch_speed_m_per_s;
+    const std::vector<SheetRow> rows = sheet_rows(*model, spec, flc);
+    row.min_thickness_m = rows.front().thickness_m;
+    const SheetRow* worst = &rows.front();
+    for (const SheetRow& e : rows) {
+      row.min_thickness_m = std::min(row.min_thickness_m, e.thickness_m);
+      if (e.flc_ratio > worst->flc_ratio) worst = &e;
+    }
+    row.max_flc_ratio = worst->flc_ratio;
+    // Inertial number: shear rate ~ punch speed over the bed's height, pressure = the
+    // punch's mean stress on the bed (force per metre over the slice's width).
+    const double bed_height =
+        model->dem.wall(model->punch_wall).vertices_m.front().y - spec.tooling.sheet_thickness_m;
+    const double punch_stress =
+        model->dem.wall(model->punch_wall).force_N_per_m.y / model->slice_width_m();
+    row.inertial_number =
+        staggered ? 0.0
+                  : inertial_number(
+                        spec.process.simulated_punch_speed_m_per_s / std::max(bed_height, d_mean),
+                        d_mean, punch_stress, spec.bed.particle.density_kg_per_m3);
+    row.sheet_kinetic_to_internal = model->sheet->energy().kinetic_to_internal();
+    if (!std::isfinite(row.forming_height_m) || !std::isfinite(row.punch_force_N)) {
+      throw RunError(
+          fmt::format("the coupled model diverged (non-finite sheet or punch force) "
+                      "at stroke {:.3f} mm",
+                      record.stroke_m * 1e3));
+    }
+    record.punch_force_max_N = std::max(record.punch_force_max_N, row.punch_force_N);
+    // The quasi-static checks count once the punch carries load (a bed still falling onto
+    // the punch has no pressure and no meaningful inertial number).
+    const bool loaded = row.punch_force_N > 1e-3 * spec.process.limits.max_punch_force_N;
+    if (loaded) {
+      record.max_inertial_number = std::max(record.max_inertial_number, row.inertial_number);
+      // The balance counts once the sheet forms (1 mm): before that the bed is still
+      // being compacted and its load has not reached the sheet.
+      if (row.forming_height_m >= 1e-3) {
+        record.max_balance_error =
+            std::max(record.max_balance_error, std::abs(row.balance.total_error()));
+        record.max_kinetic_to_internal =
+            std::max(record.max_kinetic_to_internal, row.sheet_kinetic_to_internal);
       }
     }
-  } catch (const Interrupted& stop) {
-    outcome.status = RunStatus::interrupted;
-    outcome.interrupted_during = stop.what();
-    if (keep_checkpoints) callbacks.on_checkpoint(last_safe_point);
+    record.history.push_back(row);
+
+    if (!increment_line.empty()) say(callbacks.log, increment_line);
+    say(callbacks.log,
+        fmt::format(
+            "S = {:.3f} mm, H = {:.3f} mm, punch {:.3f} kN; balance: punch {:.3f} + "
+            "bed weight {:.4f} = sheet {:.3f} + chamber {:.3f} kN (bed error {:+.2e}); "
+            "sheet {:.3f} = die {:.3f} + holder {:.3f} kN (sheet error {:+.2e}); "
+            "total error {:+.2e}; slice (per metre) punch {:.4g} = sheet {:.4g} + "
+            "chamber {:.4g} N/m (slice error {:+.2e}); I = {:.2e}{}; sheet "
+            "kinetic/internal {:.2e}; max FLC ratio {:.3f}",
+            row.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3,
+            row.balance.punch_N * 1e-3, row.balance.bed_weight_N * 1e-3,
+            row.balance.bed_on_sheet_N * 1e-3, row.balance.chamber_N * 1e-3,
+            row.balance.bed_error(), row.balance.bed_on_sheet_N * 1e-3, row.balance.die_N * 1e-3,
+            row.balance.holder_N * 1e-3, row.balance.sheet_error(), row.balance.total_error(),
+            row.balance.slice_punch_N_per_m, row.balance.slice_sheet_N_per_m,
+            row.balance.slice_chamber_N_per_m, row.balance.slice_error(), row.inertial_number,
+            loaded && row.inertial_number > quasi_static_inertial_number
+                ? " (WARNING: above 1e-3, the bed is not quasi-static)"
+                : "",
+            row.sheet_kinetic_to_internal, row.max_flc_ratio));
+
+    // Fracture: the first element to reach the FLC.
+    if (!record.fracture.predicted && worst->flc_ratio >= 1.0) {
+      record.fracture = {true, row.forming_height_m, row.stroke_m, worst->initial_radius_m,
+                         worst->zone};
+      say(callbacks.log, fmt::format("fracture predicted at H = {:.3f} mm (stroke {:.3f} mm): "
+                                     "element at initial radius {:.3f} mm, {}",
+                                     row.forming_height_m * 1e3, row.stroke_m * 1e3,
+                                     worst->initial_radius_m * 1e3, worst->zone));
+    }
+    const auto stop = check_stop(spec.process.limits, {row.forming_height_m, row.stroke_m,
+                                                       row.punch_force_N, row.max_flc_ratio});
+    if (stop) record.stop_reason = std::string(stop_reason_key(*stop));
+    if (callbacks.on_record) callbacks.on_record(record);
+
+    if (record.stroke_m >= record.next_stage_m - 1e-12 || stop) {
+      Stage stage;
+      stage.index = static_cast<int>(record.stages.size()) + 1;
+      stage.stroke_m = record.stroke_m;
+      stage.forming_height_m = row.forming_height_m;
+      stage.sheet = rows;
+      stage.pressure = pressure_profile(*model);
+      record.stages.push_back(stage);
+      while (record.next_stage_m <= record.stroke_m + 1e-12) {
+        record.next_stage_m += spec.coupling.stage_interval_m;
+      }
+      if (callbacks.on_stage) callbacks.on_stage(record, record.stages.back(), snapshot(*model));
+    }
+    if (stop) {
+      say(callbacks.log, fmt::format("stopped: {}", stop_reason_text(*stop)));
+    }
+
+    // A safe point: the same list rebuild whether or not a checkpoint follows (checkpoint.hpp).
+    model->dem.rebuild_lists();
+    record.dem_seconds += timers.dem_s;
+    record.fe_seconds += timers.fe_s;
+    timers = {};
+    record.other_seconds += seconds_since(other_start);
+    const bool interrupt = callbacks.interrupt_requested && callbacks.interrupt_requested();
+    if (keep_checkpoints) {
+      last_safe_point = serialize_checkpoint(capture_checkpoint(*model, record, identity));
+      outcome.resume_stroke_m = record.stroke_m;
+      if (interrupt || seconds_since(last_checkpoint) >= spec.coupling.checkpoint_interval_s) {
+        callbacks.on_checkpoint(last_safe_point);
+        last_checkpoint = Clock::now();
+      }
+    }
+    if (callbacks.progress &&
+        (seconds_since(last_progress) >= 1.0 || !record.stop_reason.empty())) {
+      last_progress = Clock::now();
+      const double elapsed = seconds_since(loop_start);
+      const double done = record.stroke_m - stroke_at_start;
+      const double rate = done > 0.0 ? done / elapsed : 0.0;  // m of stroke per second
+      // Fraction done: towards the nearer of the stroke limit and the height target.
+      double fraction = record.stroke_m / spec.process.limits.max_stroke_m;
+      if (row.forming_height_m > 0.0) {
+        fraction =
+            std::max(fraction, row.forming_height_m / spec.process.limits.target_forming_height_m);
+      }
+      callbacks.progress(record.stop_reason.empty() ? std::min(fraction, 0.999) : 1.0,
+                         fmt::format("stroke {:6.2f} mm  H {:6.2f} mm  force {:8.2f} kN  rate "
+                                     "{:.3f} mm/s",
+                                     record.stroke_m * 1e3, row.forming_height_m * 1e3,
+                                     row.punch_force_N * 1e-3, rate * 1e3));
+    }
+    if (interrupt && record.stop_reason.empty()) {
+      outcome.status = RunStatus::interrupted;
+      outcome.interrupted_during = "during the stroke";
+      break;
+    }
   }
   outcome.wall_time_s = seconds_since(run_start);
   return outcome;

@@ -308,6 +308,16 @@ def group_resume_signals():
 
 
 def group_interrupt_generation():
+    # The bed generation shows its layer, stage and the time left in the run's progress
+    # display (plain lines on a pipe), and nothing with --quiet.
+    loud = [a for a in SMALL if a != "--quiet"]
+    output = expect(0, "bed generation: layer 1 of 6, compaction", "run", *loud, "--out",
+                    fresh("progress"))
+    check("bed generation: final settling under gravity" in output and " left" in output,
+          f"no generation progress with an estimate:\n{output}")
+    output = expect(0, None, "run", *SMALL, "--out", fresh("progress_quiet"))
+    check("bed generation" not in output, f"--quiet showed the generation:\n{output}")
+
     # A bed whose generation takes minutes (the default bed): SIGINT one second in ends the
     # run within seconds, with exit 130, during the bed generation; SIGTERM the same with 143.
     for sig in (signal.SIGINT, signal.SIGTERM):
