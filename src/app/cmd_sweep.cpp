@@ -14,13 +14,16 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -205,7 +208,9 @@ int run_sweep(const SweepOptions& options) {
   const int jobs =
       options.jobs > 0 ? options.jobs : std::max(1, omp_get_num_procs() / threads_per_case);
   const auto sweep_csv = folder.track("sweep.csv");
-  const InterruptGuard interrupts;
+  // SIGINT and SIGTERM stop the cases while they run; afterwards (the plots) they end the
+  // program.
+  std::optional<InterruptGuard> interrupts(std::in_place);
   bool forwarded = false;
 
   std::map<pid_t, std::size_t> running;
@@ -224,11 +229,6 @@ int run_sweep(const SweepOptions& options) {
         fmt::print(stderr, "{}: invalid: {}\n", cases[i].folder_name, invalid_messages[i]);
     }
   for (;;) {
-    if (interrupt_requested() && !forwarded) {
-      // Once to each running case: a second signal would end it before its checkpoint.
-      for (const auto& [pid, index] : running) kill(pid, interrupt_signal());
-      forwarded = true;
-    }
     while (!interrupt_requested() && next < n_cases && static_cast<int>(running.size()) < jobs) {
       const std::size_t i = next++;
       if (outcomes[i].status == "invalid") continue;
@@ -253,8 +253,20 @@ int run_sweep(const SweepOptions& options) {
       outcomes[i].status = "running";
     }
     if (running.empty()) break;
+    // A signal that came before the wait (or woke it: EINTR) is passed on here, once to
+    // each running case: a second one would end it before its checkpoint.
+    if (interrupt_requested() && !forwarded) {
+      for (const auto& [pid, index] : running) kill(pid, interrupt_signal());
+      forwarded = true;
+    }
+    // Polled rather than blocking, so that a signal between the check above and the wait
+    // is not left waiting for a case to end.
     int wait_status = 0;
-    const pid_t pid = waitpid(-1, &wait_status, 0);
+    const pid_t pid = waitpid(-1, &wait_status, WNOHANG);
+    if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       break;
@@ -276,6 +288,7 @@ int run_sweep(const SweepOptions& options) {
     report(i);
     write_sweep_csv(sweep_csv, varied, cases, outcomes);
   }
+  interrupts.reset();
   write_sweep_csv(sweep_csv, varied, cases, outcomes);
   if (interrupt_requested()) {
     const auto n_stopped = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) {
