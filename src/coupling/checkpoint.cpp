@@ -35,6 +35,7 @@ class Writer {
   void vec(const std::vector<T>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
     pod(static_cast<std::uint64_t>(values.size()));
+    if (values.empty()) return;  // data() may be null
     bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   void str(const std::string& text) {
@@ -65,7 +66,8 @@ class Reader {
     if (n > bytes_.size()) fail();
     need(n * sizeof(T));
     std::vector<T> values(n);
-    std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
+    // memcpy's pointers must not be null even for 0 bytes (UBSan, found by fuzzing).
+    if (n > 0) std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
     return values;
   }

@@ -61,12 +61,14 @@ class Scanner {
   }
 
   void key_character(const char c) {
+    if (c == '}' || c == ',' || c == ']') {
+      value_character(c);  // an empty inline table "{}" or a stray separator (it advances)
+      return;
+    }
     if (c == '.') {
       count_key_part();
     } else if (c == '=') {
       key_context_ = false;
-    } else if (c == '}' || c == ',' || c == ']') {
-      value_character(c);  // an empty inline table "{}" or a stray separator
     }
     ++at_;
   }

@@ -225,6 +225,7 @@ std::string mutate(const std::string& base, std::mt19937& random) {
     case 7:
     case 8: {  // replace a value by another type or a nasty number
       std::vector<std::string> lines = split_lines(text);
+      if (lines.empty()) break;  // (found by a longer fuzzing run: a truncated text)
       const auto i = position(lines.size());
       const auto equals = lines[i].find(" = ");
       if (equals == std::string::npos) break;
@@ -243,12 +244,14 @@ std::string mutate(const std::string& base, std::mt19937& random) {
     }
     case 9: {  // delete a line
       std::vector<std::string> lines = split_lines(text);
+      if (lines.empty()) break;
       lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(position(lines.size())));
       text = join_lines(lines);
       break;
     }
     case 10: {  // duplicate a line (a key or a table twice)
       std::vector<std::string> lines = split_lines(text);
+      if (lines.empty()) break;
       const auto i = position(lines.size());
       lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(position(lines.size())), lines[i]);
       text = join_lines(lines);

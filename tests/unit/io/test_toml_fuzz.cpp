@@ -67,8 +67,11 @@ TEST(TomlPrescan, StringsAndCommentsDoNotCount) {
            "x = 1.5 # " + many_brackets + "\n", std::string("x = 1979-05-27T07:32:00.999Z\n")}) {
     EXPECT_NO_THROW(check_toml_nesting(text, "f")) << text.substr(0, 80);
   }
-  // A string does not hide what follows it.
+  // A string does not hide what follows it, nor an empty inline table (the scan skipped the
+  // character after "{}" and lost the next line's header: found by a longer fuzzing run).
   expect_refused_at("x = \"[\"\ny = " + std::string(100, '[') + "\n", 2, "nests");
+  expect_refused_at("x = [{}]\n[" + repeated("a", 50, ".") + "]\n", 2, "table name");
+  expect_refused_at("x = [{ a = {} }, {}]\n[" + repeated("a", 50, ".") + "]\n", 2, "table name");
 }
 
 TEST(TomlPrescan, TheCrashOfTheIssueIsAnInputError) {
