@@ -18,17 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// What marks a folder written before output folders had a manifest: a result file of one
-/// of the subcommands.
-bool holds_results_without_manifest(const fs::path& folder) {
-  std::error_code error;
-  for (const char* name :
-       {"summary.json", "sweep.csv", "fld.csv", "compression.csv", "compression_fitted.csv",
-        "calibration.json", "sensors.csv", "history.csv"})
-    if (fs::is_regular_file(folder / name, error)) return true;
-  return false;
-}
-
 /// The script's message without its "make_report: " prefix, on one line.
 std::string script_message(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
@@ -45,7 +34,7 @@ int run_report(const std::string& folder_name, const bool quiet) {
   if (!fs::is_directory(dir, error))
     throw InputError(dir.string(), 0, {}, "is not a result folder (not a folder)");
   const std::optional<io::OutputManifest> manifest = io::read_manifest(dir);
-  if (!manifest && !holds_results_without_manifest(dir))
+  if (!manifest && !io::holds_results_without_manifest(dir))
     throw InputError(dir.string(), 0, {},
                      "is not a result folder: it holds no hgmf results (no .hgmf-manifest, "
                      "summary.json, sweep.csv, ...); nothing was written");

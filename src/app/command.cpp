@@ -81,6 +81,11 @@ io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::
       return io::OutputFolder(folder, {command, {}, {}});
     }
     // Not hgmf's: neither --force nor --resume may touch it.
+    if (io::holds_results_without_manifest(folder))
+      refuse(folder, fmt::format("holds results of an hgmf from before output folders had a "
+                                 "manifest ({}), so hgmf cannot tell its files from others "
+                                 "there: remove them yourself or choose another --out",
+                                 io::manifest_file_name));
     refuse(folder,
            fmt::format("is not empty and holds no hgmf results (it has no {} listing what hgmf "
                        "wrote; it holds '{}' among others); hgmf writes only into a new or "

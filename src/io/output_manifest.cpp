@@ -186,6 +186,16 @@ std::optional<std::string> first_foreign_entry(const fs::path& folder,
   return foreign_in(folder, {}, manifest);
 }
 
+bool holds_results_without_manifest(const fs::path& folder) {
+  std::error_code error;
+  if (fs::exists(folder / manifest_file_name, error)) return false;
+  for (const char* name :
+       {"summary.json", "sweep.csv", "fld.csv", "compression.csv", "compression_fitted.csv",
+        "calibration.json", "sensors.csv", "history.csv"})
+    if (fs::is_regular_file(folder / name, error)) return true;
+  return false;
+}
+
 std::set<std::string> folder_entries(const fs::path& folder) {
   std::set<std::string> names;
   for (const auto& entry : sorted_entries(folder)) {

@@ -44,6 +44,10 @@ void write_manifest(const std::filesystem::path& folder, const OutputManifest& m
 [[nodiscard]] std::optional<std::string> first_foreign_entry(const std::filesystem::path& folder,
                                                              const OutputManifest& manifest);
 
+/// Whether `folder` holds a result file of one of the commands (summary.json, sweep.csv,
+/// fld.csv, ...) without a manifest: the results of an hgmf from before manifests.
+[[nodiscard]] bool holds_results_without_manifest(const std::filesystem::path& folder);
+
 /// The entries directly in `folder` other than the manifest (names, in order).
 [[nodiscard]] std::set<std::string> folder_entries(const std::filesystem::path& folder);
 
