@@ -81,6 +81,24 @@ def fresh(name) -> pathlib.Path:
     return folder
 
 
+def unlisted_entries(folder: pathlib.Path):
+    """Files and folders below `folder` that its manifest does not list (temporaries of
+    listed files aside)."""
+    files, folders = set(), set()
+    for line in (folder / ".hgmf-manifest").read_text().splitlines():
+        kind, _, value = line.partition(" = ")
+        (files if kind == "file" else folders if kind == "folder" else set()).add(value)
+    unlisted = []
+    for path in sorted(folder.rglob("*")):
+        relative = str(path.relative_to(folder))
+        if relative == ".hgmf-manifest":
+            continue
+        if path.is_dir() and relative in folders or path.is_file() and relative in files:
+            continue
+        unlisted.append(relative)
+    return unlisted
+
+
 def foreign_folder(name) -> pathlib.Path:
     folder = fresh(name)
     folder.mkdir(parents=True)
@@ -137,8 +155,10 @@ def group_folders():
     expect(2, ".git", "fld", "--quiet", "--out", tree, "--force")
     check(snapshot(tree) == before, "--force on a source tree changed it")
 
-    # hgmf's own results are replaced with --force; not without it.  Each command writes
-    # twice into the same folder (the sweep in group_sweep).
+    # hgmf's own results are refused without --force; the manifest lists every file each
+    # command wrote (else --force would refuse its own results), and a file of yours added
+    # afterwards is refused.  fld and run write twice into one folder (the sweep in
+    # group_sweep).
     for name, arguments in commands.items():
         if name == "sweep":
             continue
@@ -146,10 +166,13 @@ def group_folders():
         code, output = hgmf(*arguments, "--out", folder)
         check(code == 0, f"{name} exit {code}: {output}")
         check((folder / ".hgmf-manifest").is_file(), f"{name} wrote no manifest")
+        unlisted = unlisted_entries(folder)
+        check(unlisted == [], f"{name}: files not in the manifest: {unlisted}")
         expect(2, "--force", *arguments, "--out", folder)
-        code, output = hgmf(*arguments, "--out", folder, "--force")
-        check(code == 0, f"{name} --force exit {code}: {output}")
-        # The manifest lists everything now in the folder: --force would find nothing foreign.
+        if name in ("fld", "run"):
+            code, output = hgmf(*arguments, "--out", folder, "--force")
+            check(code == 0, f"{name} --force exit {code}: {output}")
+            check(unlisted_entries(folder) == [], f"{name}: files not in the manifest after --force")
         (folder / "notes.txt").write_text("mine\n")
         expect(2, "notes.txt", *arguments, "--out", folder, "--force")
         check((folder / "notes.txt").is_file(), f"{name}: --force removed notes.txt")
@@ -277,8 +300,8 @@ def group_resume_signals():
     periodic = ["--set", "coupling.checkpoint_interval=0.001 s"]  # a checkpoint every record
     whole = fresh("whole")
     expect(0, None, "run", *SMALL, *periodic, "--out", whole)
+    # (SIGTERM takes SIGINT's path; its exit status is checked in group_interrupt_generation.)
     for label, sig, rows in (("SIGINT during the stroke", signal.SIGINT, 3),
-                             ("SIGTERM during the stroke", signal.SIGTERM, 5),
                              ("SIGKILL during the stroke", signal.SIGKILL, 4),
                              ("SIGKILL during the bed generation", signal.SIGKILL, -1),
                              ("SIGINT during the bed generation", signal.SIGINT, -1)):
@@ -376,7 +399,12 @@ def group_sweep():
     (case / "mine.csv").write_text("1\n")
     expect(2, f"{case.name}/mine.csv", *arguments, "--out", folder, "--force")
     (case / "mine.csv").unlink()
-    expect(0, "2 of 2 cases", *arguments, "--out", folder, "--force")
+    # A sweep of one other case: --force removes both case folders of before.
+    one_case = [a if a != "tools.holder_gap_ratio=1.10,1.20" else "tools.holder_gap_ratio=1.15"
+                for a in arguments]
+    expect(0, "1 of 1 cases", *one_case, "--out", folder, "--force")
+    check(sorted(p.name for p in folder.iterdir() if p.is_dir()) == ["000_holder_gap_ratio-1.15"],
+          f"sweep --force left: {sorted(p.name for p in folder.iterdir())}")
 
 
 # --- TOML nesting --------------------------------------------------------------------------

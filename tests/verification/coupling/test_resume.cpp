@@ -12,8 +12,9 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <ostream>
 #include <string>
-#include <tuple>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "coupling/checkpoint.hpp"
@@ -26,7 +27,33 @@ using namespace hgmf::coupling;
 namespace {
 
 using Generation = BedParameters::Generation;
-using Variant = std::tuple<Generation, CouplingScheme, SliceSection>;
+
+struct Variant {
+  Generation generation;
+  CouplingScheme scheme;
+  SliceSection section;
+  auto operator<=>(const Variant&) const = default;
+};
+
+std::string variant_name(const Variant& variant) {
+  return std::string(variant.generation == Generation::lattice ? "Lattice" : "UnderCompaction") +
+         (variant.scheme == CouplingScheme::concurrent ? "Concurrent" : "Staggered") +
+         (variant.section == SliceSection::half ? "Half" : "Full");
+}
+
+// gtest prints the parameter by its name.
+[[maybe_unused]] void PrintTo(const Variant& variant, std::ostream* out) {
+  *out << variant_name(variant);
+}
+
+std::vector<Variant> every_variant() {
+  std::vector<Variant> variants;
+  for (const Generation generation : {Generation::lattice, Generation::under_compaction})
+    for (const CouplingScheme scheme : {CouplingScheme::concurrent, CouplingScheme::staggered})
+      for (const SliceSection section : {SliceSection::half, SliceSection::full})
+        variants.push_back({generation, scheme, section});
+  return variants;
+}
 
 /// The small case, lower (10 mm of bed: about 1,200 particles in the half slice) and
 /// shorter (1 mm of stroke, records and staggered increments every 0.25 mm, stages every
@@ -34,9 +61,9 @@ using Variant = std::tuple<Generation, CouplingScheme, SliceSection>;
 CoupledSpec resume_case(const Variant& variant) {
   CoupledSpec spec = test_cases::small_case();
   spec.bed.height_m = 0.010;
-  spec.bed.generation = std::get<0>(variant);
-  spec.coupling.scheme = std::get<1>(variant);
-  spec.bed.section = std::get<2>(variant);
+  spec.bed.generation = variant.generation;
+  spec.coupling.scheme = variant.scheme;
+  spec.bed.section = variant.section;
   // To the stroke limit: a staggered increment of this low bed pushes the sheet some 4 mm
   // deep at once, past the small case's 2 mm target.
   spec.process.limits.max_stroke_m = 1.0e-3;
@@ -119,9 +146,10 @@ class Resume : public testing::TestWithParam<Variant> {};
 
 // One test per variant (each ctest test is a process of its own: the baseline is shared
 // only within a test).  The interrupts within an interval and within the generation are
-// checked for the default generation (under-compaction), whose resume was broken (the
-// generation's own interrupt for the concurrent scheme only: the generation is the same for
-// both); the lattice variants check the record point.
+// checked for the default generation (under-compaction), whose resume was broken, in the
+// half slice (the interval's and the generation's code is the same for both slices; the
+// generation's interrupt for the concurrent scheme only, the generation being the same for
+// both schemes); the other variants check the record point.
 TEST_P(Resume, BitForBitAfterAnInterrupt) {
   ASSERT_EQ(baseline(GetParam()).status, RunStatus::finished);
   ASSERT_GE(baseline(GetParam()).record.history.size(), 4U);
@@ -141,7 +169,9 @@ TEST_P(Resume, BitForBitAfterAnInterrupt) {
         },
         "during the stroke", true);
   }
-  if (std::get<0>(GetParam()) != Generation::under_compaction) return;
+  // The interval's interrupt is the same code for both slices.
+  if (GetParam().generation != Generation::under_compaction) return;
+  if (GetParam().section != SliceSection::half) return;
   {
     SCOPED_TRACE("within the second interval: back to the first record point");
     int polls = 0;
@@ -150,7 +180,7 @@ TEST_P(Resume, BitForBitAfterAnInterrupt) {
         "during the stroke", true);
   }
   // The generation is the same for both schemes.
-  if (std::get<1>(GetParam()) != CouplingScheme::concurrent) return;
+  if (GetParam().scheme != CouplingScheme::concurrent) return;
   {
     SCOPED_TRACE("within the bed generation: the bed is generated again");
     int polls = 0;
@@ -159,18 +189,9 @@ TEST_P(Resume, BitForBitAfterAnInterrupt) {
   }
 }
 
-std::string variant_name(const testing::TestParamInfo<Variant>& info) {
-  const auto [generation, scheme, section] = info.param;
-  return std::string(generation == Generation::lattice ? "Lattice" : "UnderCompaction") +
-         (scheme == CouplingScheme::concurrent ? "Concurrent" : "Staggered") +
-         (section == SliceSection::half ? "Half" : "Full");
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    EveryGenerationSchemeAndSlice, Resume,
-    testing::Combine(testing::Values(Generation::lattice, Generation::under_compaction),
-                     testing::Values(CouplingScheme::concurrent, CouplingScheme::staggered),
-                     testing::Values(SliceSection::half, SliceSection::full)),
-    variant_name);
+INSTANTIATE_TEST_SUITE_P(EveryGenerationSchemeAndSlice, Resume, testing::ValuesIn(every_variant()),
+                         [](const testing::TestParamInfo<Variant>& param_info) {
+                           return variant_name(param_info.param);
+                         });
 
 }  // namespace
