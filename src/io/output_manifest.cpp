@@ -46,15 +46,33 @@ bool is_plain_folder(const fs::directory_entry& entry) {
   return entry.symlink_status(error).type() == fs::file_type::directory;
 }
 
-/// An atomic write's temporary of a listed file: ".NAME.<suffix>" in the same folder
-/// (io/atomic_file.cpp writes ".NAME.tmp.<pid>.<n>", the report script ".NAME.<random>").
+/// An atomic write's temporary suffix: "tmp.<pid>.<n>" (io/atomic_file.cpp) or 8 letters,
+/// digits or '_' (Python's tempfile, tools/report/make_report.py).
+bool is_temporary_suffix(const std::string_view suffix) {
+  const auto digits = [](const std::string_view text) {
+    return !text.empty() &&
+           std::all_of(text.begin(), text.end(), [](const char c) { return c >= '0' && c <= '9'; });
+  };
+  if (suffix.starts_with("tmp.")) {
+    const std::string_view rest = suffix.substr(4);
+    const std::size_t dot = rest.find('.');
+    return dot != std::string_view::npos && digits(rest.substr(0, dot)) &&
+           digits(rest.substr(dot + 1));
+  }
+  return suffix.size() == 8 && std::all_of(suffix.begin(), suffix.end(), [](const char c) {
+           return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+         });
+}
+
+/// An atomic write's temporary of a listed file: ".NAME.<temporary suffix>" in the same
+/// folder.  A hidden file of yours such as ".history.csv.bak" is not one.
 bool is_temporary_of_listed(const std::string& prefix, const std::string& name,
                             const OutputManifest& manifest) {
   if (name.size() < 3 || name[0] != '.') return false;
   for (std::size_t dot = name.find('.', 1); dot != std::string::npos;
        dot = name.find('.', dot + 1)) {
     const std::string base = name.substr(1, dot - 1);
-    if (base.empty() || dot + 1 >= name.size()) continue;
+    if (base.empty() || !is_temporary_suffix(std::string_view(name).substr(dot + 1))) continue;
     if (prefix.empty() && base == manifest_file_name) return true;
     if (manifest.files.count(join(prefix, base))) return true;
   }

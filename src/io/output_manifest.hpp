@@ -4,10 +4,10 @@
 // removes the listed entries and nothing else, and refuses while the folder holds an
 // entry the manifest does not list.  Entries are recorded before they are written, so a
 // run that is killed leaves no file of its own unlisted (the plot scripts' figures are
-// recorded just after they appear).  An atomic write's temporary ".NAME.<suffix>" beside a
-// listed NAME is hgmf's too.  A listed folder that holds a manifest of its own (a sweep's
-// case) answers for its content by that manifest.  Links are never followed; a link is
-// never hgmf's.
+// recorded just after they appear).  An atomic write's temporary beside a listed NAME
+// (".NAME.tmp.<pid>.<n>", or ".NAME.<8 characters>" of Python's tempfile) is hgmf's too.  A listed
+// folder that holds a manifest of its own (a sweep's case) answers for its content by that
+// manifest.  Links are never followed; a link is never hgmf's.
 //
 // The file is plain text, one entry a line, so that tools/report/make_report.py adds
 // report.html to it the same way:

@@ -56,11 +56,16 @@ TEST_F(OutputManifestTest, AtomicWriteTemporariesOfListedFilesAreHgmfs) {
   OutputFolder out(folder_, {"run", {}, {}});
   out.track("history.csv");
   write(".history.csv.tmp.1234.0");  // io/atomic_file.cpp, killed mid-write
-  write(".report.html.x8k2_a");      // make_report.py's, of an unlisted file
+  write(".history.csv.a1b2_c3d");    // Python's tempfile (make_report.py)
+  write(".report.html.x8k2_a9z");    // make_report.py's, of an unlisted file
+  write(".history.csv.bak");         // yours
   write("..hgmf-manifest.tmp.99.1");
-  EXPECT_EQ(first_foreign_entry(folder_, out.manifest()), ".report.html.x8k2_a");
+  EXPECT_EQ(first_foreign_entry(folder_, out.manifest()), ".history.csv.bak");
+  fs::remove(folder_ / ".history.csv.bak");
+  EXPECT_EQ(first_foreign_entry(folder_, out.manifest()), ".report.html.x8k2_a9z");
   remove_listed_entries(folder_, out.manifest());
-  EXPECT_TRUE(fs::exists(folder_ / ".report.html.x8k2_a"));
+  EXPECT_TRUE(fs::exists(folder_ / ".report.html.x8k2_a9z"));
+  EXPECT_FALSE(fs::exists(folder_ / ".history.csv.a1b2_c3d"));
   EXPECT_FALSE(fs::exists(folder_ / ".history.csv.tmp.1234.0"));
   EXPECT_FALSE(fs::exists(folder_ / "..hgmf-manifest.tmp.99.1"));
 }
