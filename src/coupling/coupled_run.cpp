@@ -143,21 +143,55 @@ double forming_height_m(const fe::SheetSolver& sheet) {
 }
 
 RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& flc,
-                       const RunCallbacks& callbacks,
-                       const std::optional<std::string>& checkpoint) {
+                       const RunCallbacks& callbacks, const std::optional<std::string>& checkpoint,
+                       const CheckpointIdentity& identity) {
   const Clock::time_point run_start = Clock::now();
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   std::unique_ptr<ProcessModel> model;
+  // The state of the last record point as a checkpoint (what an interrupt goes back to),
+  // kept only when the caller takes checkpoints.
+  const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint);
+  std::string last_safe_point;
   if (checkpoint) {
     CheckpointData data = parse_checkpoint(*checkpoint);
-    model = restore_model(spec, data);
-    record = std::move(data.record);
-    say(callbacks.log,
-        fmt::format("resumed from the checkpoint at stroke {:.3f} mm", record.stroke_m * 1e3));
-  } else {
+    if (data.identity.fingerprint != identity.fingerprint) {
+      throw InputError(
+          "the checkpoint belongs to another case (or another version of hgmf); resume with the "
+          "case and --set values of the interrupted run");
+    }
+    if (data.has_state) {
+      model = restore_model(spec, data);
+      record = std::move(data.record);
+      if (keep_checkpoints) last_safe_point = *checkpoint;
+      outcome.resume_stroke_m = record.stroke_m;
+      if (callbacks.on_start) callbacks.on_start();
+      say(callbacks.log,
+          fmt::format("resumed from the checkpoint at stroke {:.3f} mm", record.stroke_m * 1e3));
+    } else {
+      say(callbacks.log,
+          "resumed from a checkpoint written before the bed was complete: generating the bed "
+          "again (seeded: the same bed)");
+    }
+  }
+  if (!model) {
+    // A fresh run hands out its stateless checkpoint first, so that a run killed during
+    // the bed generation can be resumed too (it generates the bed again).
+    if (callbacks.on_start) callbacks.on_start();
+    if (keep_checkpoints) {
+      last_safe_point = initial_checkpoint(identity);
+      callbacks.on_checkpoint(last_safe_point);
+    }
     const Clock::time_point bed_start = Clock::now();
-    model = build_process_model(spec);
+    try {
+      model = build_process_model(spec, callbacks.bed_progress, callbacks.interrupt_requested);
+    } catch (const Interrupted& stop) {
+      outcome.status = RunStatus::interrupted;
+      outcome.interrupted_during = stop.what();
+      if (keep_checkpoints) callbacks.on_checkpoint(last_safe_point);
+      outcome.wall_time_s = seconds_since(run_start);
+      return outcome;
+    }
     record.bed_seconds = seconds_since(bed_start);
     record.porosity = model->porosity;
     record.porosity_spread = model->porosity_spread;
@@ -202,17 +236,28 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     const double target = record.next_record_m;
     ForceAccumulator forces;
     std::string increment_line;
-    if (staggered) {
-      const StaggeredIncrement inc =
-          advance_staggered(*model, spec, target, record, forces, timers);
-      increment_line = fmt::format(
-          "increment {}: S = {:.3f} mm, DEM {} punch + {} settling steps (settling ratio {:.2e}"
-          "{}), FE {} steps (residual {:.2e}{}), sheet moved {:.4f} mm",
-          record.n_increments, target * 1e3, inc.punch_steps, inc.settle_steps, inc.settling_ratio,
-          inc.settled ? "" : ", NOT settled", inc.relaxation.steps, inc.relaxation.residual,
-          inc.relaxation.converged ? "" : ", NOT converged", inc.sheet_change_m * 1e3);
-    } else {
-      advance_concurrent(*model, spec, target, record, forces, timers);
+    // Interrupted within the interval (the schemes poll every 100 steps): back to the last
+    // record point, whose state the checkpoint holds and whose files are written.
+    try {
+      if (staggered) {
+        const StaggeredIncrement inc = advance_staggered(*model, spec, target, record, forces,
+                                                         timers, callbacks.interrupt_requested);
+        increment_line = fmt::format(
+            "increment {}: S = {:.3f} mm, DEM {} punch + {} settling steps (settling ratio "
+            "{:.2e}{}), FE {} steps (residual {:.2e}{}), sheet moved {:.4f} mm",
+            record.n_increments, target * 1e3, inc.punch_steps, inc.settle_steps,
+            inc.settling_ratio, inc.settled ? "" : ", NOT settled", inc.relaxation.steps,
+            inc.relaxation.residual, inc.relaxation.converged ? "" : ", NOT converged",
+            inc.sheet_change_m * 1e3);
+      } else {
+        advance_concurrent(*model, spec, target, record, forces, timers,
+                           callbacks.interrupt_requested);
+      }
+    } catch (const Interrupted& stop) {
+      outcome.status = RunStatus::interrupted;
+      outcome.interrupted_during = stop.what();
+      if (keep_checkpoints) callbacks.on_checkpoint(last_safe_point);
+      break;
     }
     const Clock::time_point other_start = Clock::now();
     record.stroke_m = punch_stroke_m(*model);
@@ -331,10 +376,13 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     timers = {};
     record.other_seconds += seconds_since(other_start);
     const bool interrupt = callbacks.interrupt_requested && callbacks.interrupt_requested();
-    if (callbacks.on_checkpoint &&
-        (interrupt || seconds_since(last_checkpoint) >= spec.coupling.checkpoint_interval_s)) {
-      callbacks.on_checkpoint(serialize_checkpoint(capture_checkpoint(spec, *model, record)));
-      last_checkpoint = Clock::now();
+    if (keep_checkpoints) {
+      last_safe_point = serialize_checkpoint(capture_checkpoint(*model, record, identity));
+      outcome.resume_stroke_m = record.stroke_m;
+      if (interrupt || seconds_since(last_checkpoint) >= spec.coupling.checkpoint_interval_s) {
+        callbacks.on_checkpoint(last_safe_point);
+        last_checkpoint = Clock::now();
+      }
     }
     if (callbacks.progress &&
         (seconds_since(last_progress) >= 1.0 || !record.stop_reason.empty())) {
@@ -342,22 +390,21 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
       const double elapsed = seconds_since(loop_start);
       const double done = record.stroke_m - stroke_at_start;
       const double rate = done > 0.0 ? done / elapsed : 0.0;  // m of stroke per second
-      // Time left: to the nearer of the stroke limit and the height target, assuming H
-      // grows with the stroke at its mean rate so far.
-      double to_go = spec.process.limits.max_stroke_m - record.stroke_m;
+      // Fraction done: towards the nearer of the stroke limit and the height target.
+      double fraction = record.stroke_m / spec.process.limits.max_stroke_m;
       if (row.forming_height_m > 0.0) {
-        const double height_rate = row.forming_height_m / record.stroke_m;
-        to_go =
-            std::min(to_go, (spec.process.limits.target_forming_height_m - row.forming_height_m) /
-                                height_rate);
+        fraction =
+            std::max(fraction, row.forming_height_m / spec.process.limits.target_forming_height_m);
       }
-      callbacks.progress(fmt::format(
-          "stroke {:6.2f} mm  H {:6.2f} mm  force {:8.2f} kN  rate {:.3f} mm/s  left ~{:.0f} s",
-          record.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3, rate * 1e3,
-          rate > 0.0 ? std::max(0.0, to_go) / rate : 0.0));
+      callbacks.progress(record.stop_reason.empty() ? std::min(fraction, 0.999) : 1.0,
+                         fmt::format("stroke {:6.2f} mm  H {:6.2f} mm  force {:8.2f} kN  rate "
+                                     "{:.3f} mm/s",
+                                     record.stroke_m * 1e3, row.forming_height_m * 1e3,
+                                     row.punch_force_N * 1e-3, rate * 1e3));
     }
     if (interrupt && record.stop_reason.empty()) {
       outcome.status = RunStatus::interrupted;
+      outcome.interrupted_during = "during the stroke";
       break;
     }
   }

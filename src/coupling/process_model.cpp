@@ -318,19 +318,23 @@ namespace {
 /// chamber: as many particles as fill the bed height at the target porosity, placed and
 /// compacted layer by layer on the sheet (dem/bed_generation.hpp).
 void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
-                               const SliceGeometry& slice) {
+                               const SliceGeometry& slice, const dem::ProgressCallback& progress,
+                               const dem::InterruptCheck& interrupted) {
   dem::BedGenerationParams params = spec.bed.bed_generation;
   params.x_min_m = slice.x_min_m;
   params.x_max_m = slice.chamber_radius_m;
   params.floor_y_m = slice.sheet_top_m;
   params.n_particles = estimate_bed(spec).n_particles;
-  const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
+  const dem::BedReport report =
+      dem::generate_bed(model.dem, model.bed_material, params, progress, interrupted);
   model.settling_steps += static_cast<long>(report.n_steps);
   model.dem.set_time_step(model.dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
 }
 
 /// A triangular lattice of the largest diameter settled under raised, then normal gravity.
-void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice) {
+void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceGeometry& slice,
+                      const dem::ProgressCallback& progress,
+                      const dem::InterruptCheck& interrupted) {
   const BedParameters& bed = spec.bed;
   const std::vector<double> diameters = bed.diameters_m();
   const std::vector<double>& number_ratio = bed.bed_generation.number_ratio;
@@ -375,9 +379,16 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     }
     return carried / (mass_kg_per_m * gravity * gravity_factor);
   };
-  const auto settle = [&](const double gravity_factor, const long max_steps) {
+  // Progress: the raised-gravity settling, then the ramp, then the real gravity, each a
+  // third (an estimate: each ends when the bed is at rest).
+  const auto settle = [&](const double gravity_factor, const long max_steps, const int phase) {
     model.dem.set_gravity({0.0, -gravity * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
+      dem::stop_if_interrupted(interrupted, "during the bed generation");
+      dem::report_progress(
+          progress, (phase + static_cast<double>(done) / static_cast<double>(max_steps)) / 3.0,
+          phase == 0 ? "bed generation: lattice settling under raised gravity"
+                     : "bed generation: lattice settling under gravity");
       model.dem.step(200);
       model.settling_steps += 200;
       if (done > 1000 && model.dem.settling_ratio() < bed.lattice.settle_ratio &&
@@ -387,33 +398,39 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     return false;
   };
   if (gravity > 0.0 && bed.lattice.gravity_factor > 1.0) {
-    settle(bed.lattice.gravity_factor, bed.lattice.max_steps);
+    settle(bed.lattice.gravity_factor, bed.lattice.max_steps, 0);
     // Back to the real gravity gradually: the contacts hold the raised weight, and
     // dropping it at once releases that elastic energy and throws the bed off the sheet
     // (it then carries a few per cent of the weight, the rest of the bed in the air).
     constexpr int n_ramp = 20;
     constexpr long ramp_steps = 100;
     for (int k = 1; k < n_ramp; ++k) {
+      dem::stop_if_interrupted(interrupted, "during the bed generation");
+      dem::report_progress(progress, (1.0 + static_cast<double>(k) / n_ramp) / 3.0,
+                           "bed generation: lattice, gravity back to normal");
       const double factor = std::pow(bed.lattice.gravity_factor, 1.0 - double(k) / n_ramp);
       model.dem.set_gravity({0.0, -gravity * factor});
       model.dem.step(ramp_steps);
       model.settling_steps += ramp_steps;
     }
   }
-  model.bed_settled = settle(1.0, bed.lattice.max_steps);
+  model.bed_settled = settle(1.0, bed.lattice.max_steps, 2);
+  dem::report_progress(progress, 1.0, "bed generation: settled");
 }
 
 }  // namespace
 
-std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec) {
+std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec,
+                                                  const dem::ProgressCallback& progress,
+                                                  const dem::InterruptCheck& interrupted) {
   auto model = assemble(spec);
   const SliceGeometry slice = slice_geometry(spec);
   const BedParameters& bed = spec.bed;
 
   if (bed.generation == BedParameters::Generation::under_compaction) {
-    generate_under_compaction(*model, spec, slice);
+    generate_under_compaction(*model, spec, slice, progress, interrupted);
   } else {
-    generate_lattice(*model, spec, slice);
+    generate_lattice(*model, spec, slice, progress, interrupted);
   }
   measure_porosity(*model, slice);
 

@@ -2,6 +2,9 @@
 # crashes (interface.md).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+# Result folders of the tests.  A folder of its own (results/): build folders from before
+# output folders had a manifest hold result folders that --force now refuses to touch.
+set(out ${CMAKE_CURRENT_BINARY_DIR}/results)
 function(hgmf_cli_test name status pattern)
   add_test(NAME cli.${name} COMMAND ${expect} ${status} ${pattern} -- $<TARGET_FILE:hgmf> ${ARGN})
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
@@ -35,16 +38,16 @@ hgmf_cli_test(flow_law_without_yield 2 "key 'sheet.hardening_exponent': the flow
 hgmf_cli_test(quantity_out_of_range 2 "key 'sheet.youngs_modulus_20C': .*out of range" check --set "sheet.youngs_modulus_20C=1e308 GPa")
 hgmf_cli_test(number_out_of_range 2 "key 'flc.imperfection': .*out of range" check --set "flc.imperfection=1e400")
 
-hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld --force)
-hgmf_cli_test(fld_existing_out 2 "already holds results" fld --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice --temperature 250)
+hgmf_cli_test(fld_writes_csv 0 "FLC .Marciniak-Kuczynski. at 250 degC" fld --out ${out}/fld --force)
+hgmf_cli_test(fld_existing_out 2 "already holds the results of hgmf fld. give --force" fld --out ${out}/fld_twice --temperature 250)
 set_tests_properties(cli.fld_existing_out PROPERTIES FIXTURES_REQUIRED fld_twice)
-add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/fld_twice)
+add_test(NAME cli.fld_first_run COMMAND $<TARGET_FILE:hgmf> fld --quiet --force --out ${out}/fld_twice)
 set_tests_properties(cli.fld_first_run PROPERTIES FIXTURES_SETUP fld_twice LABELS cli)
-hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${CMAKE_CURRENT_BINARY_DIR}/fld_bad)
-hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${CMAKE_CURRENT_BINARY_DIR}/fld_table)
-hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fld_from_table --force)
-hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge --force)
-hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/bulge_bad)
+hgmf_cli_test(fld_bad_temperature 2 "--temperature" fld --temperature hot --out ${out}/fld_bad)
+hgmf_cli_test(fld_table_without_file 2 "flc.table" fld --set flc.method=table --out ${out}/fld_table)
+hgmf_cli_test(fld_from_table 0 "FLC .table. at 250 degC" fld ${cases}/flc_table.toml --out ${out}/fld_from_table --force)
+hgmf_cli_test(bulge_small 0 "pole height" bulge --set "bulge.max_pressure=3 MPa" --set "bulge.element_size=2 mm" --out ${out}/bulge --force)
+hgmf_cli_test(bulge_tooling_small_blank 2 "sheet.blank_diameter" bulge --set bulge.setup=tooling --set "sheet.blank_diameter=85 mm" --out ${out}/bulge_bad)
 hgmf_cli_test(report_not_a_folder 2 "is not a result folder" report ${cases}/valid.toml)
 
 # Every case shipped in cases/ is valid (a smoke test of the examples).
@@ -57,26 +60,26 @@ endforeach()
 # The DEM commands on small beds (the full-size runs are benchmarks).
 set(small_compression --set compression.particles=150 --set compression.points=4
     --set compression.max_axial_strain=0.004 --set "compression.cylinder_diameter=4 mm")
-hgmf_cli_test(compress_small 0 "compressed to axial strain 0.004" compress ${small_compression} --out ${CMAKE_CURRENT_BINARY_DIR}/compress --force)
+hgmf_cli_test(compress_small 0 "compressed to axial strain 0.004" compress ${small_compression} --out ${out}/compress --force)
 hgmf_cli_test(calibrate_small 0 "fitted kn = " calibrate ${small_compression} --set compression.calibrate_ks=false
               --set compression.calibration_search_steps=2 --set compression.calibration_rounds=1
-              --measured ${cases}/measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate --force)
-hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_none)
-hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${CMAKE_CURRENT_BINARY_DIR}/calibrate_bad)
+              --measured ${cases}/measured_compression.csv --out ${out}/calibrate --force)
+hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${out}/calibrate_none)
+hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
-              --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_test --force)
-hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${CMAKE_CURRENT_BINARY_DIR}/pressure_bad)
-hgmf_cli_test(fld_temperature_out_of_range 2 "--temperature.*out of range" fld --temperature 1000 --out ${CMAKE_CURRENT_BINARY_DIR}/fld_hot)
+              --set pressure_test.radial_sensors=3 --set pressure_test.axial_sensors=3 --out ${out}/pressure_test --force)
+hgmf_cli_test(pressure_test_bad_load 2 "pressure_test.loads" pressure-test --set "pressure_test.loads=1 MPa,-2 MPa" --out ${out}/pressure_bad)
+hgmf_cli_test(fld_temperature_out_of_range 2 "--temperature.*out of range" fld --temperature 1000 --out ${out}/fld_hot)
 
 # hgmf run: bad geometry is an input error (exit 2) naming the key, before any simulation.
-hgmf_cli_test(run_small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" run --set "sheet.blank_diameter=70 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_thin_gap 2 "key 'tools.holder_gap_ratio'" run --set tools.holder_gap_ratio=0.95 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_wide_gap 2 "key 'tools.holder_gap_ratio': the gap between sheet and holder" run --set tools.holder_gap_ratio=1.5 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': particles of 9.8 mm do not fit 5 across the half chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does not reach the die face" run --set "sheet.blank_diameter=70 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_thin_gap 2 "key 'tools.holder_gap_ratio'" run --set tools.holder_gap_ratio=0.95 --out ${out}/run_bad --force)
+hgmf_cli_test(run_wide_gap 2 "key 'tools.holder_gap_ratio': the gap between sheet and holder" run --set tools.holder_gap_ratio=1.5 --out ${out}/run_bad --force)
+hgmf_cli_test(run_low_bed 2 "key 'bed.height'" run --set "bed.height=1 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_huge_particles 2 "key 'bed.size_amplification': particles of 9.8 mm do not fit 5 across the half chamber" run --set bed.size_amplification=70 --set "bed.height=70 mm" --set "tools.cone_depth=75 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools.chamber_diameter=130 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${out}/run_bad --force)
 hgmf_cli_test(run_help 0 "--resume" run --help)
 
 # A sweep of the small coupled case: two valid cases run, an invalid combination is
@@ -85,42 +88,55 @@ set(small_run --set "bed.height=20 mm" --set bed.size_amplification=5 --set shee
     --set sheet.thickness_points=5 --set "process.target_forming_height=2 mm")
 hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_run}
               --vary tools.holder_gap_ratio=1.10,1.20 --vary "sheet.blank_diameter=125 mm,85 mm"
-              --out ${CMAKE_CURRENT_BINARY_DIR}/sweep --force)
-hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
-hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${CMAKE_CURRENT_BINARY_DIR}/run_small --force)
+              --out ${out}/sweep --force)
+hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${out}/sweep_bad)
+hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${out}/run_small --force)
 # The full section (wall to wall, no symmetry wall) runs the same case and writes the
 # same files; pressure.csv then carries both mirror sides.
 hgmf_cli_test(run_small_full 0 "in the full section" run ${small_run} --set bed.slice=full --threads 1
-              --out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full --force)
+              --out ${out}/run_small_full --force)
 set_tests_properties(cli.run_small_full PROPERTIES FIXTURES_SETUP run_small_full)
-set(full_out ${CMAKE_CURRENT_BINARY_DIR}/run_small_full)
+set(full_out ${out}/run_small_full)
 add_test(NAME cli.run_small_full_outputs COMMAND ${expect} 0 "outputs ok" -- bash -c
               "grep -q '\"bed_slice\": \"full\"' ${full_out}/summary.json && test -s ${full_out}/history.csv && test -s ${full_out}/sheet.csv && test -s ${full_out}/particles.pvd && head -1 ${full_out}/pressure.csv | grep -q pressure_minus_r_MPa && test $(wc -l < ${full_out}/pressure.csv) -gt 10 && echo outputs ok")
 set_tests_properties(cli.run_small_full_outputs PROPERTIES FIXTURES_REQUIRED run_small_full LABELS cli)
-hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_bad_generation 2 "bed.generation" run --set bed.generation=poured --out ${out}/run_bad --force)
 
 # check == run: every check that hgmf run makes, hgmf check makes too, at the file and line
 # of the value (a case whose beads fit under the holder passed check and failed in run,
 # naming tools.holder_gap_ratio without a location; 0.01 passed check).
 hgmf_cli_test(check_beads_under_holder 2 "small_amplification.toml:3: key 'bed.size_amplification': the gap between sheet and holder .0.15 mm. would let particles of 0.14 mm under the holder" check ${cases}/small_amplification.toml)
-hgmf_cli_test(run_beads_under_holder 2 "small_amplification.toml:3: key 'bed.size_amplification': the gap between sheet and holder" run ${cases}/small_amplification.toml --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_beads_under_holder 2 "small_amplification.toml:3: key 'bed.size_amplification': the gap between sheet and holder" run ${cases}/small_amplification.toml --out ${out}/run_bad --force)
 hgmf_cli_test(check_tiny_amplification 2 "tiny_amplification.toml:2: key 'bed.size_amplification': 0.01 is out of range" check ${cases}/tiny_amplification.toml)
-hgmf_cli_test(run_tiny_amplification 2 "tiny_amplification.toml:2: key 'bed.size_amplification': 0.01 is out of range" run ${cases}/tiny_amplification.toml --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_tiny_amplification 2 "tiny_amplification.toml:2: key 'bed.size_amplification': 0.01 is out of range" run ${cases}/tiny_amplification.toml --out ${out}/run_bad --force)
 # The bed's size is known before it is made: check prints it, and a bed above
 # bed.max_particles is refused in check and run (0.05 made run hang for more than 10 minutes,
 # 0.005 die of bad_alloc; both are below the range of bed.size_amplification now).
 hgmf_cli_test(check_prints_bed_estimate 0 "# bed of hgmf run: about 27954 particles in the half section, about 42 MB" check)
 hgmf_cli_test(check_bed_limit 2 "key 'bed.max_particles': the bed would hold about 2.795e.04 particles .about 0.0419 GB of memory., more than the limit of 20000" check --set bed.max_particles=20000)
-hgmf_cli_test(run_bed_limit 2 "key 'bed.max_particles': the bed would hold about 2.795e.04 particles" run --set bed.max_particles=20000 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_bed_limit_by_size 2 "key 'bed.size_amplification': the bed would hold about 7.765e.04 particles .about 0.116 GB of memory., more than the limit of 50000 .with bed.particle_diameters, bed.height, tools.chamber_diameter, bed.slice, bed.max_particles." run --set bed.size_amplification=1.5 --set tools.holder_gap_ratio=1.01 --set bed.max_particles=50000 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_amplification_hang 2 "key 'bed.size_amplification': 0.05 is out of range" run --set bed.size_amplification=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_amplification_bad_alloc 2 "key 'bed.size_amplification': 0.005 is out of range" run --set bed.size_amplification=0.005 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(compress_too_many_particles 2 "key 'compression.particles': 6000000 particles .* more than the limit" compress --set compression.particles=6000000 --out ${CMAKE_CURRENT_BINARY_DIR}/compress_bad --force)
+hgmf_cli_test(run_bed_limit 2 "key 'bed.max_particles': the bed would hold about 2.795e.04 particles" run --set bed.max_particles=20000 --out ${out}/run_bad --force)
+hgmf_cli_test(run_bed_limit_by_size 2 "key 'bed.size_amplification': the bed would hold about 7.765e.04 particles .about 0.116 GB of memory., more than the limit of 50000 .with bed.particle_diameters, bed.height, tools.chamber_diameter, bed.slice, bed.max_particles." run --set bed.size_amplification=1.5 --set tools.holder_gap_ratio=1.01 --set bed.max_particles=50000 --out ${out}/run_bad --force)
+hgmf_cli_test(run_amplification_hang 2 "key 'bed.size_amplification': 0.05 is out of range" run --set bed.size_amplification=0.05 --out ${out}/run_bad --force)
+hgmf_cli_test(run_amplification_bad_alloc 2 "key 'bed.size_amplification': 0.005 is out of range" run --set bed.size_amplification=0.005 --out ${out}/run_bad --force)
+hgmf_cli_test(compress_too_many_particles 2 "key 'compression.particles': 6000000 particles .* more than the limit" compress --set compression.particles=6000000 --out ${out}/compress_bad --force)
 # Physical ranges: a sheet of 1e-200 mm crashed run (SIGSEGV in the flow curve), 1e-6 mm
 # ended with "vtk revolve: a radius below 0"; the schema refuses both.
-hgmf_cli_test(run_sheet_1e-200_mm 2 "key 'sheet.thickness': .1e-200 mm. is out of range" run --set "sheet.thickness=1e-200 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
-hgmf_cli_test(run_sheet_1e-6_mm 2 "key 'sheet.thickness': .1e-6 mm. is out of range" run --set "sheet.thickness=1e-6 mm" --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --force)
+hgmf_cli_test(run_sheet_1e-200_mm 2 "key 'sheet.thickness': .1e-200 mm. is out of range" run --set "sheet.thickness=1e-200 mm" --out ${out}/run_bad --force)
+hgmf_cli_test(run_sheet_1e-6_mm 2 "key 'sheet.thickness': .1e-6 mm. is out of range" run --set "sheet.thickness=1e-6 mm" --out ${out}/run_bad --force)
 # Before a fix these ran on (a bed generation or a crash minutes later): a bound fails fast.
 set_tests_properties(cli.run_tiny_amplification cli.run_amplification_hang cli.run_amplification_bad_alloc
                      cli.run_sheet_1e-200_mm cli.run_sheet_1e-6_mm cli.run_beads_under_holder cli.run_bed_limit
                      cli.run_bed_limit_by_size cli.compress_too_many_particles PROPERTIES TIMEOUT 60)
+
+# Nothing lost, nothing silently wrong (test_safety.py): output folders, resume refusals,
+# resume after SIGINT, SIGTERM and SIGKILL compared file by file with an uninterrupted run,
+# interrupts during the bed generation, the sweep, the TOML nesting limit, the report.
+find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HGMF_PYTHON3_CLI NAMES python3)
+foreach(group folders resume_refusals resume_signals interrupt_generation sweep toml report)
+  add_test(NAME cli.safety_${group}
+           COMMAND ${HGMF_PYTHON3_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/test_safety.py
+                   $<TARGET_FILE:hgmf> ${CMAKE_CURRENT_BINARY_DIR}/safety/${group} ${group})
+  set_tests_properties(cli.safety_${group} PROPERTIES LABELS "cli" TIMEOUT 600
+                       ENVIRONMENT "MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mplconfig")
+endforeach()
