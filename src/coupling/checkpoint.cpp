@@ -81,12 +81,26 @@ class Reader {
 void write_sheet(Writer& out, const fe::SheetState& s) {
   out.pod(s.time_s);
   out.pod(s.previous_step_s);
-  for (const auto* v :
-       {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-        &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
-        &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
-        &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
-        &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
+  for (const auto* v : {&s.r_m,
+                        &s.z_m,
+                        &s.rotation_rad,
+                        &s.velocity_r_m_per_s,
+                        &s.velocity_z_m_per_s,
+                        &s.angular_velocity_rad_per_s,
+                        &s.internal_force_r_N,
+                        &s.internal_force_z_N,
+                        &s.internal_moment_N_m,
+                        &s.thickness_m,
+                        &s.transverse_shear_N_per_m,
+                        &s.length_m,
+                        &s.mid_radius_m,
+                        &s.angle_rad,
+                        &s.stress_meridional_Pa,
+                        &s.stress_hoop_Pa,
+                        &s.stress_shear_Pa,
+                        &s.eq_plastic_strain,
+                        &s.friction_force_N,
+                        &s.restraint_force_N}) {
     out.vec(*v);
   }
   out.pod(s.energy);
@@ -96,11 +110,26 @@ fe::SheetState read_sheet(Reader& in) {
   fe::SheetState s;
   s.time_s = in.pod<double>();
   s.previous_step_s = in.pod<double>();
-  for (auto* v : {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-                  &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
-                  &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
-                  &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
-                  &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
+  for (auto* v : {&s.r_m,
+                  &s.z_m,
+                  &s.rotation_rad,
+                  &s.velocity_r_m_per_s,
+                  &s.velocity_z_m_per_s,
+                  &s.angular_velocity_rad_per_s,
+                  &s.internal_force_r_N,
+                  &s.internal_force_z_N,
+                  &s.internal_moment_N_m,
+                  &s.thickness_m,
+                  &s.transverse_shear_N_per_m,
+                  &s.length_m,
+                  &s.mid_radius_m,
+                  &s.angle_rad,
+                  &s.stress_meridional_Pa,
+                  &s.stress_hoop_Pa,
+                  &s.stress_shear_Pa,
+                  &s.eq_plastic_strain,
+                  &s.friction_force_N,
+                  &s.restraint_force_N}) {
     *v = in.vec<double>();
   }
   s.energy = in.pod<fe::EnergyAccount>();

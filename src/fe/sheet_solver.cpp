@@ -191,6 +191,52 @@ void SheetSolver::set_nodal_force(const int node, const Vec2 force_N, const doub
   nodal_moment_N_m_[index(node)] = moment_N_m;
 }
 
+void SheetSolver::set_restraint_caps(const std::span<const double> cap_N) {
+  require(cap_N.size() == index(n_nodes_), "sheet.restraint", "one cap per node");
+  restraint_cap_N_.assign(cap_N.begin(), cap_N.end());
+  has_restraint_ = std::any_of(cap_N.begin(), cap_N.end(), [](const double c) { return c > 0.0; });
+  if (state_.restraint_force_N.size() != index(n_nodes_))
+    state_.restraint_force_N.assign(index(n_nodes_), 0.0);
+}
+
+void SheetSolver::add_restraint_forces() noexcept {
+  // The same stick spring as the tools' friction (tool_contact.hpp): stiffness from the
+  // contact penalty, slip from the node's velocity along the generatrix over the last step,
+  // the force capped at the restraint.  Added to the friction forces, so its work is booked
+  // as friction in the energy account.
+  const double penalty_per_mass =
+      settings_.contact_penalty_factor / (penalty_reference_step_s_ * penalty_reference_step_s_);
+  const std::size_t n_nodes = index(n_nodes_);
+  if (tools_.empty()) {  // compute_contact_forces did not clear them
+    std::fill(friction_r_.begin(), friction_r_.end(), 0.0);
+    std::fill(friction_z_.begin(), friction_z_.end(), 0.0);
+    std::fill(friction_m_.begin(), friction_m_.end(), 0.0);
+  }
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    double& spring_N = state_.restraint_force_N[i];
+    const double cap_N = restraint_cap_N_[i];
+    if (cap_N <= 0.0) {
+      spring_N = 0.0;
+      continue;
+    }
+    // The generatrix at the node: the chord through its neighbours.
+    const std::size_t before = i == 0 ? 0 : i - 1;
+    const std::size_t after = i + 1 < n_nodes ? i + 1 : i;
+    const Vec2 chord{state_.r_m[after] - state_.r_m[before],
+                     state_.z_m[after] - state_.z_m[before]};
+    const double length = norm(chord);
+    if (length <= 0.0) continue;
+    const Vec2 tangent = chord / length;
+    const double slip_m =
+        dot(Vec2{state_.velocity_r_m_per_s[i], state_.velocity_z_m_per_s[i]}, tangent) *
+        state_.previous_step_s;
+    const double trial_N = spring_N - penalty_per_mass * mass_kg_[i] * slip_m;
+    spring_N = std::clamp(trial_N, -cap_N, cap_N);
+    friction_r_[i] += tangent.x * spring_N;
+    friction_z_[i] += tangent.y * spring_N;
+  }
+}
+
 void SheetSolver::clear_nodal_forces() noexcept {
   std::fill(nodal_force_r_N_.begin(), nodal_force_r_N_.end(), 0.0);
   std::fill(nodal_force_z_N_.begin(), nodal_force_z_N_.end(), 0.0);
@@ -340,6 +386,7 @@ void SheetSolver::step(const double dt_s) {
   HGMF_ASSERT(dt_s > 0.0);
   compute_external_forces();
   if (!tools_.empty()) compute_contact_forces();
+  if (has_restraint_) add_restraint_forces();
 
   // Central difference with mass-proportional damping (Belytschko et al., chapter 6):
   //   m (v+ - v-) / dt = f - c m (v+ + v-) / 2,
@@ -619,6 +666,8 @@ void SheetSolver::restore(const SheetState& state) {
               state.friction_force_N.size() == state_.friction_force_N.size(),
           "checkpoint", "the state does not belong to this model");
   state_ = state;
+  if (state_.restraint_force_N.empty() && !restraint_cap_N_.empty())
+    state_.restraint_force_N.assign(index(n_nodes_), 0.0);
   std::fill(contact_clearance_m_.begin(), contact_clearance_m_.end(), -1.0);  // query again
 }
 

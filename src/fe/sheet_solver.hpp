@@ -139,6 +139,15 @@ class SheetSolver {
   /// Nodal ring force and moment added to the loads until changed [N, N m].
   void set_nodal_force(int node, Vec2 force_N, double moment_N_m = 0.0);
   void clear_nodal_forces() noexcept;
+  /// A drawing restraint on each node, until changed: a stick-slip force along the
+  /// generatrix that opposes the node's sliding and is capped at cap_N[node] [N, ring]
+  /// (the restraint of a wrinkled flange, fe/wrinkle_restraint.hpp).  Size n_nodes; zeros
+  /// switch it off.  Its spring force is part of the state, so a restored run continues.
+  void set_restraint_caps(std::span<const double> cap_N);
+  /// The restraint's force on each node during the last step, along the generatrix [N].
+  [[nodiscard]] std::span<const double> restraint_forces_N() const noexcept {
+    return state_.restraint_force_N;
+  }
 
   // --- time integration --------------------------------------------------------------
   /// Stable step of the current configuration (with mass scaling) times the safety factor.
@@ -184,6 +193,7 @@ class SheetSolver {
   void compute_contact_forces();
   void update_elements(double dt_s);
   void shrink_contact_clearances(double dt_s) noexcept;
+  void add_restraint_forces() noexcept;
   void gather_internal_forces() noexcept;
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
   [[nodiscard]] Vec2 director(int node) const noexcept;
@@ -222,6 +232,8 @@ class SheetSolver {
   // Loads.
   std::vector<double> element_pressure_Pa_;
   std::vector<double> nodal_force_r_N_, nodal_force_z_N_, nodal_moment_N_m_;
+  std::vector<double> restraint_cap_N_;  ///< per node; empty or all zero: no restraint
+  bool has_restraint_ = false;
 
   // Force arrays (per node), recomputed every step.
   std::vector<double> external_r_, external_z_, external_m_;

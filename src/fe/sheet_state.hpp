@@ -37,6 +37,10 @@ struct SheetState {
   // Per tool and node, index tool * n_nodes + node.
   std::vector<double> friction_force_N;  ///< stick-spring force along the tool tangent
 
+  // Per node: the drawing restraint's stick-spring force along the generatrix
+  // (SheetSolver::set_restraint_caps); empty until a restraint is set.
+  std::vector<double> restraint_force_N;
+
   EnergyAccount energy;
 };
 
