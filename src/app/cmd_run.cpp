@@ -97,7 +97,7 @@ int run_run(const CommonOptions& options) {
   };
   callbacks.on_stage = [&](const coupling::RunRecord& record, const coupling::Stage& stage,
                            const coupling::StageSnapshot& snapshot) {
-    io::write_sheet_csv(out / "sheet.csv", record);
+    io::write_sheet_csv(out / "sheet.csv", record, spec.tooling.sheet_thickness_m);
     io::write_pressure_csv(out / "pressure.csv", record);
     io::write_stage_snapshot(out, stage, snapshot);
     vtk_series.write_stage(stage, snapshot);

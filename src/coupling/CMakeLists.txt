@@ -1,6 +1,7 @@
 hgmf_add_module(coupling
   SOURCES
     fracture_zone.cpp
+    flange_analysis.cpp
     stop_rules.cpp
     process_model.cpp
     schemes.cpp

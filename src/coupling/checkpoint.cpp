@@ -152,6 +152,11 @@ void write_record(Writer& out, const RunRecord& r) {
   out.pod(r.fracture.stroke_m);
   out.pod(r.fracture.initial_radius_m);
   out.str(r.fracture.zone);
+  out.pod(static_cast<std::uint8_t>(r.wrinkling.predicted));
+  out.pod(r.wrinkling.forming_height_m);
+  out.pod(r.wrinkling.stroke_m);
+  out.pod(static_cast<std::int64_t>(r.wrinkling.waves));
+  out.pod(r.wrinkle_height_max_m);
   out.str(r.stop_reason);
   out.vec(r.history);
   out.pod(static_cast<std::uint64_t>(r.stages.size()));
@@ -164,7 +169,7 @@ void write_record(Writer& out, const RunRecord& r) {
     for (const SheetRow& row : stage.sheet) {
       for (const double value :
            {row.initial_radius_m, row.r_m, row.z_m, row.arc_m, row.thickness_m, row.major_strain,
-            row.minor_strain, row.eq_plastic_strain, row.flc_ratio}) {
+            row.minor_strain, row.eq_plastic_strain, row.flc_ratio, row.wrinkle_height_m}) {
         out.pod(value);
       }
       out.str(row.zone);
@@ -189,6 +194,11 @@ RunRecord read_record(Reader& in) {
   r.fracture.stroke_m = in.pod<double>();
   r.fracture.initial_radius_m = in.pod<double>();
   r.fracture.zone = in.str();
+  r.wrinkling.predicted = in.pod<std::uint8_t>() != 0;
+  r.wrinkling.forming_height_m = in.pod<double>();
+  r.wrinkling.stroke_m = in.pod<double>();
+  r.wrinkling.waves = static_cast<int>(in.pod<std::int64_t>());
+  r.wrinkle_height_max_m = in.pod<double>();
   r.stop_reason = in.str();
   r.history = in.vec<HistoryRow>();
   const auto n_stages = in.pod<std::uint64_t>();
@@ -201,9 +211,9 @@ RunRecord read_record(Reader& in) {
     const auto n_rows = in.pod<std::uint64_t>();
     for (std::uint64_t k = 0; k < n_rows; ++k) {
       SheetRow row;
-      for (double* value :
-           {&row.initial_radius_m, &row.r_m, &row.z_m, &row.arc_m, &row.thickness_m,
-            &row.major_strain, &row.minor_strain, &row.eq_plastic_strain, &row.flc_ratio}) {
+      for (double* value : {&row.initial_radius_m, &row.r_m, &row.z_m, &row.arc_m, &row.thickness_m,
+                            &row.major_strain, &row.minor_strain, &row.eq_plastic_strain,
+                            &row.flc_ratio, &row.wrinkle_height_m}) {
         *value = in.pod<double>();
       }
       row.zone = in.str();

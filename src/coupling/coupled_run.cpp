@@ -37,9 +37,10 @@ double mean_diameter_m(const BedParameters& bed) {
   return weighted / total;
 }
 
-/// The sheet's elements as sheet.csv rows, with their FLC ratio and zone.
+/// The sheet's elements as sheet.csv rows, with their FLC ratio, zone and wrinkle height.
 std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& spec,
-                                 const flc::FormingLimitCurve& flc) {
+                                 const flc::FormingLimitCurve& flc,
+                                 const std::vector<double>& wrinkle_height_m) {
   const ZoneGeometry geometry = zone_geometry(spec.tooling);
   const fe::SheetState& state = model.sheet->state();
   std::vector<SheetRow> rows;
@@ -55,6 +56,7 @@ std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& s
     row.eq_plastic_strain = e.eq_plastic_strain;
     row.flc_ratio = flc.flc_ratio(e.major_strain, e.minor_strain);
     const std::size_t k = rows.size();
+    row.wrinkle_height_m = k < wrinkle_height_m.size() ? wrinkle_height_m[k] : 0.0;
     const double slope =
         std::atan2(state.z_m[k + 1] - state.z_m[k], state.r_m[k + 1] - state.r_m[k]);
     row.zone = std::string(zone_name(classify_zone(geometry, {e.r_m, e.z_m}, slope)));
@@ -130,6 +132,23 @@ StageSnapshot snapshot(const ProcessModel& model) {
   return shot;
 }
 
+/// The flange against the wrinkling model, and its restraint handed to the sheet.
+FlangeAnalysis update_flange(ProcessModel& model, const CoupledSpec& spec) {
+  if (spec.coupling.flange_wrinkling == FlangeWrinklingModel::off) return {};
+  FlangeAnalysisInput input;
+  input.sheet = model.sheet.get();
+  input.tooling = spec.tooling;
+  input.temperature_C = spec.process.temperature_C;
+  // A representative forming rate for the slope of the flow curve: the press's punch speed
+  // over the die opening radius.
+  input.strain_rate_per_s =
+      spec.process.press_punch_speed_m_per_s / (0.5 * spec.tooling.die_opening_diameter_m);
+  FlangeAnalysis analysis = analyse_flange(input);
+  if (spec.coupling.flange_wrinkling == FlangeWrinklingModel::restraint)
+    model.sheet->set_restraint_caps(analysis.restraint_cap_N);
+  return analysis;
+}
+
 }  // namespace
 
 double forming_height_m(const fe::SheetSolver& sheet) {
@@ -172,6 +191,9 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                     model->porosity_spread, model->bed_settled ? "settled" : "NOT settled",
                     model->settling_steps, record.bed_seconds));
   }
+  // The restraint depends on the state alone: set it from the state the run starts from (a
+  // resumed run then continues with the caps it was checkpointed with).
+  (void)update_flange(*model, spec);
   outcome.n_particles = model->dem.particles().size();
   outcome.n_elements = model->sheet->n_elements();
   outcome.dem_time_step_s = model->dem.time_step_s();
@@ -228,7 +250,23 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     const fe::SheetState& state = model->sheet->state();
     row.flange_diameter_ratio = 2.0 * state.r_m.back() / flange_denominator;
     row.physical_time_s = record.stroke_m / spec.process.press_punch_speed_m_per_s;
-    const std::vector<SheetRow> rows = sheet_rows(*model, spec, flc);
+    const FlangeAnalysis flange = update_flange(*model, spec);
+    row.wrinkling_load_ratio = flange.wrinkling.load_ratio;
+    row.wrinkle_waves = flange.wrinkling.n_waves;
+    for (const double h : flange.height_m)
+      row.wrinkle_height_max_m = std::max(row.wrinkle_height_max_m, h);
+    row.wrinkle_restraint_bending_N = flange.restraint_bending_N;
+    row.wrinkle_restraint_friction_N = flange.restraint_friction_N;
+    record.wrinkle_height_max_m = std::max(record.wrinkle_height_max_m, row.wrinkle_height_max_m);
+    if (!record.wrinkling.predicted && flange.wrinkling.wrinkled) {
+      record.wrinkling = {true, row.forming_height_m, row.stroke_m, flange.wrinkling.n_waves};
+      say(callbacks.log,
+          fmt::format("flange wrinkles at H = {:.3f} mm (stroke {:.3f} mm): {} waves, load ratio "
+                      "{:.3g}",
+                      row.forming_height_m * 1e3, row.stroke_m * 1e3, flange.wrinkling.n_waves,
+                      flange.wrinkling.load_ratio));
+    }
+    const std::vector<SheetRow> rows = sheet_rows(*model, spec, flc, flange.height_m);
     row.min_thickness_m = rows.front().thickness_m;
     const SheetRow* worst = &rows.front();
     for (const SheetRow& e : rows) {

@@ -30,6 +30,12 @@ struct HistoryRow {
   double inertial_number = 0.0;
   double sheet_kinetic_to_internal = 0.0;
   ForceBalance balance{};
+  // The flange's wrinkling (docs/wrinkling.md).
+  double wrinkling_load_ratio = 0.0;          ///< >= 1: the flange wrinkles
+  int wrinkle_waves = 0;                      ///< waves of the critical mode
+  double wrinkle_height_max_m = 0.0;          ///< peak-to-peak, the largest over the flange
+  double wrinkle_restraint_bending_N = 0.0;   ///< ring force of bending and unbending
+  double wrinkle_restraint_friction_N = 0.0;  ///< ring force of friction on both tools
 };
 
 /// One element of a saved stage (a row of sheet.csv).
@@ -43,6 +49,7 @@ struct SheetRow {
   double minor_strain = 0.0;
   double eq_plastic_strain = 0.0;
   double flc_ratio = 0.0;
+  double wrinkle_height_m = 0.0;  ///< peak-to-peak wrinkle height (0 off the flange)
   std::string zone;
 };
 
@@ -94,6 +101,14 @@ struct Fracture {
   std::string zone;
 };
 
+/// The first record point at which the flange wrinkled.
+struct WrinklingOnset {
+  bool predicted = false;
+  double forming_height_m = 0.0;
+  double stroke_m = 0.0;
+  int waves = 0;
+};
+
 /// Everything the run accumulates; checkpointed whole.
 struct RunRecord {
   double stroke_m = 0.0;
@@ -114,7 +129,9 @@ struct RunRecord {
   double porosity = 0.0;
   double porosity_spread = 0.0;
   Fracture fracture;
-  std::string stop_reason;  ///< stop_reason_key, empty while running
+  WrinklingOnset wrinkling;
+  double wrinkle_height_max_m = 0.0;  ///< the largest over the run
+  std::string stop_reason;            ///< stop_reason_key, empty while running
   std::vector<HistoryRow> history;
   std::vector<Stage> stages;
 };

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "coupling/flange_analysis.hpp"
 #include "coupling/force_balance.hpp"
 #include "coupling/ring_loads.hpp"
 #include "coupling/stop_rules.hpp"
@@ -93,6 +94,8 @@ struct CouplingParameters {
   /// (with the mass scaling) [-] (concurrent scheme).
   double sheet_damping_fraction = 0.1;
   double checkpoint_interval_s = 60.0;  ///< wall-clock seconds between checkpoints
+  /// The flange's wrinkling in the holder clearance (docs/wrinkling.md).
+  FlangeWrinklingModel flange_wrinkling = FlangeWrinklingModel::restraint;
 };
 
 struct CoupledSpec {

@@ -222,6 +222,11 @@ std::vector<KeyDeclaration> declare_all() {
                "inner diameter of the bed chamber, d0 + 2 R_D (assumed)"),
       number("tools.friction", &T::sheet_tool_friction, tools, "0.08", between(0.0, 2.0),
              "Coulomb friction sheet-die and sheet-holder (source)"),
+      choice("tools.flange_wrinkling", &T::flange_wrinkling, tools,
+             {"restraint", "indicator", "off"},
+             "flange wrinkling in the holder clearance (docs/wrinkling.md): evaluate it and add "
+             "the restraint of the waves to the draw (restraint), only evaluate and report it "
+             "(indicator), or neither (off)"),
 
       // --- bed: 5# NMG, spec section 2 ---
       quantity("bed.height", &B::height_m, bed, "m", "60 mm", positive(),

@@ -57,6 +57,7 @@ struct ToolsSpec {
   double holder_edge_radius_m{};
   double chamber_diameter_m{};
   double sheet_tool_friction{};
+  std::string flange_wrinkling{};  ///< "restraint", "indicator" or "off"
 };
 
 /// The granule bed, medium 5# NMG (spec section 2).

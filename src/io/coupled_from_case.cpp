@@ -63,6 +63,11 @@ coupling::CoupledSpec make_coupled_spec(const CaseSpec& spec, const int n_thread
   c.stage_interval_m = spec.coupling.stage_interval_m;
   c.checkpoint_interval_s = spec.coupling.checkpoint_interval_s;
   c.sheet_damping_fraction = spec.coupling.sheet_damping_fraction;
+  c.flange_wrinkling = spec.tools.flange_wrinkling == "off"
+                           ? coupling::FlangeWrinklingModel::off
+                           : (spec.tools.flange_wrinkling == "indicator"
+                                  ? coupling::FlangeWrinklingModel::indicator
+                                  : coupling::FlangeWrinklingModel::restraint);
   coupled.n_threads = n_threads;
   coupling::validate(coupled);
   return coupled;

@@ -12,32 +12,67 @@
 namespace hgmf::io {
 
 void write_history_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
-  CsvTable table({"stroke_mm", "forming_height_mm", "punch_force_kN", "flange_diameter_ratio",
-                  "physical_time_s", "max_flc_ratio", "min_thickness_mm", "inertial_number",
-                  "sheet_kinetic_to_internal", "sheet_load_kN", "die_reaction_kN",
-                  "holder_reaction_kN", "chamber_reaction_kN", "balance_error",
-                  "slice_balance_error"});
+  CsvTable table({"stroke_mm",
+                  "forming_height_mm",
+                  "punch_force_kN",
+                  "flange_diameter_ratio",
+                  "physical_time_s",
+                  "max_flc_ratio",
+                  "min_thickness_mm",
+                  "inertial_number",
+                  "sheet_kinetic_to_internal",
+                  "sheet_load_kN",
+                  "die_reaction_kN",
+                  "holder_reaction_kN",
+                  "chamber_reaction_kN",
+                  "balance_error",
+                  "slice_balance_error",
+                  "wrinkling_load_ratio",
+                  "wrinkle_waves",
+                  "wrinkle_height_max_mm",
+                  "wrinkle_restraint_bending_kN",
+                  "wrinkle_restraint_friction_kN"});
   for (const coupling::HistoryRow& row : record.history) {
-    table.add_row({row.stroke_m * 1e3, row.forming_height_m * 1e3, row.punch_force_N * 1e-3,
-                   row.flange_diameter_ratio, row.physical_time_s, row.max_flc_ratio,
-                   row.min_thickness_m * 1e3, row.inertial_number, row.sheet_kinetic_to_internal,
-                   row.balance.bed_on_sheet_N * 1e-3, row.balance.die_N * 1e-3,
-                   row.balance.holder_N * 1e-3, row.balance.chamber_N * 1e-3,
-                   row.balance.total_error(), row.balance.slice_error()});
+    table.add_row({row.stroke_m * 1e3,
+                   row.forming_height_m * 1e3,
+                   row.punch_force_N * 1e-3,
+                   row.flange_diameter_ratio,
+                   row.physical_time_s,
+                   row.max_flc_ratio,
+                   row.min_thickness_m * 1e3,
+                   row.inertial_number,
+                   row.sheet_kinetic_to_internal,
+                   row.balance.bed_on_sheet_N * 1e-3,
+                   row.balance.die_N * 1e-3,
+                   row.balance.holder_N * 1e-3,
+                   row.balance.chamber_N * 1e-3,
+                   row.balance.total_error(),
+                   row.balance.slice_error(),
+                   row.wrinkling_load_ratio,
+                   std::int64_t{row.wrinkle_waves},
+                   row.wrinkle_height_max_m * 1e3,
+                   row.wrinkle_restraint_bending_N * 1e-3,
+                   row.wrinkle_restraint_friction_N * 1e-3});
   }
   table.write(file);
 }
 
-void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record) {
+double thinning_percent(const double thickness_m, const double initial_thickness_m) noexcept {
+  return 100.0 * (initial_thickness_m - thickness_m) / initial_thickness_m;
+}
+
+void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record,
+                     const double initial_thickness_m) {
   CsvTable table({"stage", "forming_height_mm", "initial_radius_mm", "r_mm", "z_mm", "arc_mm",
                   "thickness_mm", "major_strain", "minor_strain", "eq_plastic_strain", "flc_ratio",
-                  "stroke_mm", "zone"});
+                  "stroke_mm", "zone", "thinning_percent", "wrinkle_height_mm"});
   for (const coupling::Stage& stage : record.stages) {
     for (const coupling::SheetRow& row : stage.sheet) {
-      table.add_row({std::int64_t{stage.index}, stage.forming_height_m * 1e3,
-                     row.initial_radius_m * 1e3, row.r_m * 1e3, row.z_m * 1e3, row.arc_m * 1e3,
-                     row.thickness_m * 1e3, row.major_strain, row.minor_strain,
-                     row.eq_plastic_strain, row.flc_ratio, stage.stroke_m * 1e3, row.zone});
+      table.add_row(
+          {std::int64_t{stage.index}, stage.forming_height_m * 1e3, row.initial_radius_m * 1e3,
+           row.r_m * 1e3, row.z_m * 1e3, row.arc_m * 1e3, row.thickness_m * 1e3, row.major_strain,
+           row.minor_strain, row.eq_plastic_strain, row.flc_ratio, stage.stroke_m * 1e3, row.zone,
+           thinning_percent(row.thickness_m, initial_thickness_m), row.wrinkle_height_m * 1e3});
     }
   }
   table.write(file);
@@ -103,11 +138,45 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
     }
   }
   for (const auto& row : record.history) max_flc = std::max(max_flc, row.max_flc_ratio);
+  // The formed part inside the die opening, and the flange apart (on the die face).
+  double part_min_t = 0.0, part_max_t = 0.0, flange_max_t = 0.0;
+  bool part_seen = false;
+  if (!record.stages.empty()) {
+    for (const auto& row : record.stages.back().sheet) {
+      if (row.zone == "flange") flange_max_t = std::max(flange_max_t, row.thickness_m);
+      if (row.r_m >= 0.5 * spec.tooling.die_opening_diameter_m) continue;
+      part_min_t = part_seen ? std::min(part_min_t, row.thickness_m) : row.thickness_m;
+      part_max_t = part_seen ? std::max(part_max_t, row.thickness_m) : row.thickness_m;
+      part_seen = true;
+    }
+  }
   json["min_thickness_mm"] = min_t * 1e3;
   json["min_thickness_initial_radius_mm"] = min_t_radius * 1e3;
   json["thickness_difference_mm"] = (max_t - min_t) * 1e3;
   json["flange_diameter_ratio"] = last.flange_diameter_ratio;
   json["max_flc_ratio"] = max_flc;
+  const double t0 = spec.tooling.sheet_thickness_m;
+  json["thinning_max_percent"] = record.stages.empty() ? 0.0 : thinning_percent(min_t, t0);
+  json["wall_thickness_difference_mm"] = (part_max_t - part_min_t) * 1e3;
+  json["flange_thickness_max_mm"] = flange_max_t * 1e3;
+  nlohmann::ordered_json wrinkling;
+  wrinkling["predicted"] = record.wrinkling.predicted;
+  wrinkling["onset_forming_height_mm"] =
+      record.wrinkling.predicted ? nlohmann::ordered_json(record.wrinkling.forming_height_m * 1e3)
+                                 : nlohmann::ordered_json(nullptr);
+  wrinkling["onset_stroke_mm"] = record.wrinkling.predicted
+                                     ? nlohmann::ordered_json(record.wrinkling.stroke_m * 1e3)
+                                     : nlohmann::ordered_json(nullptr);
+  wrinkling["waves_at_onset"] = record.wrinkling.waves;
+  wrinkling["height_max_mm"] = record.wrinkle_height_max_m * 1e3;
+  wrinkling["final_height_max_mm"] = last.wrinkle_height_max_m * 1e3;
+  wrinkling["model"] =
+      spec.coupling.flange_wrinkling == coupling::FlangeWrinklingModel::restraint
+          ? "restraint"
+          : (spec.coupling.flange_wrinkling == coupling::FlangeWrinklingModel::indicator
+                 ? "indicator"
+                 : "off");
+  json["wrinkling"] = wrinkling;
   nlohmann::ordered_json fracture;
   fracture["predicted"] = record.fracture.predicted;
   if (record.fracture.predicted) {

@@ -12,7 +12,10 @@
 namespace hgmf::io {
 
 void write_history_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
-void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
+/// Thinning in percent of the initial thickness (negative where the sheet thickened).
+[[nodiscard]] double thinning_percent(double thickness_m, double initial_thickness_m) noexcept;
+void write_sheet_csv(const std::filesystem::path& file, const coupling::RunRecord& record,
+                     double initial_thickness_m);
 void write_pressure_csv(const std::filesystem::path& file, const coupling::RunRecord& record);
 /// contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m: centre to centre, or
 /// centre to the wall contact point) and particles_stage<N>.csv

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "fe/conical_tooling.hpp"
+#include "io/run_outputs.hpp"
 
 namespace hgmf::io {
 namespace {
@@ -102,7 +103,8 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
   // The sheet: a polyline through the element mid-points, the element results as point data.
   const std::size_t n_elements = stage.sheet.size();
   std::vector<double> r(n_elements), z(n_elements), thickness(n_elements), major(n_elements),
-      minor(n_elements), plastic(n_elements), flc(n_elements), initial_r(n_elements);
+      minor(n_elements), plastic(n_elements), flc(n_elements), initial_r(n_elements),
+      thinning(n_elements), wrinkle(n_elements);
   for (std::size_t i = 0; i < n_elements; ++i) {
     const auto& element = stage.sheet[i];
     r[i] = element.r_m;
@@ -113,6 +115,8 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
     plastic[i] = element.eq_plastic_strain;
     flc[i] = element.flc_ratio;
     initial_r[i] = element.initial_radius_m;
+    thinning[i] = thinning_percent(element.thickness_m, spec_.tooling.sheet_thickness_m);
+    wrinkle[i] = element.wrinkle_height_m;
   }
   vtk::Generatrix generatrix{r,
                              z,
@@ -121,7 +125,9 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
                               {"minor_strain", minor, 1},
                               {"eq_plastic_strain", plastic, 1},
                               {"flc_ratio", flc, 1},
-                              {"initial_radius_m", initial_r, 1}},
+                              {"initial_radius_m", initial_r, 1},
+                              {"thinning_percent", thinning, 1},
+                              {"wrinkle_height_m", wrinkle, 1}},
                              {}};
   const std::string sheet_file = stage_file("sheet", stage.index, "vtp");
   vtk::write_vtp(folder_ / sheet_file, vtk::generatrix_polydata(generatrix));

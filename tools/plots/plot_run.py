@@ -9,7 +9,8 @@ case.toml (the process temperature, and the die outline drawn on the contour),
 and when present fld.csv (the FLC; the curve at the process temperature of case.toml or
 --temperature is drawn) and contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m).
 Writes PNGs into --out (default RESULT_DIR): fld_strains.png, fld_strains_stages.png,
-thickness.png, history.png, pressure.png, contour.png, force_chains_stage<N>.png.  A figure
+thickness.png, thinning.png, history.png, flange.png (wrinkling in the holder clearance),
+pressure.png, contour.png, force_chains_stage<N>.png.  A figure
 whose input is missing is skipped with a note; a malformed input is an error (status 2).
 """
 import argparse
@@ -217,6 +218,79 @@ def plot_thickness(sheet, summary, out, written):
     pc.save(fig, out, "thickness.png", written)
 
 
+def plot_thinning(sheet, summary, out, written):
+    """Thinning in percent of t0 against the initial radius per stage (negative: thickened)."""
+    if "thinning_percent" not in sheet or not isinstance(sheet["thinning_percent"], np.ndarray):
+        return
+    stages, heights = stages_of(sheet)
+    colours = pc.stage_colours(len(stages))
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    for stage, colour in zip(stages, colours):
+        rows = sheet["stage"] == stage
+        order = np.argsort(sheet["initial_radius_mm"][rows])
+        ax.plot(sheet["initial_radius_mm"][rows][order], sheet["thinning_percent"][rows][order],
+                color=colour, lw=1.3)
+    ax.axhline(0.0, color="0.4", lw=0.8, ls=":")
+    if summary and summary.get("thinning_max_percent") is not None:
+        ax.scatter([summary.get("min_thickness_initial_radius_mm", np.nan)],
+                   [summary["thinning_max_percent"]], marker="v", s=70, color="red", zorder=3,
+                   label=f"largest thinning: {summary['thinning_max_percent']:.3g} %")
+        ax.legend(loc="best")
+    ax.set_xlabel("initial radius (mm)")
+    ax.set_ylabel("thinning (% of t0; < 0: thickened)")
+    ax.set_title("Thinning against initial radius")
+    pc.stage_colorbar(fig, ax, heights, "forming height H (mm)")
+    pc.save(fig, out, "thinning.png", written)
+
+
+def plot_flange(sheet, history, summary, out, written):
+    """The flange in the holder clearance: wrinkle height per stage, and the wrinkling load
+    ratio and the restraint of the waves against stroke (docs/wrinkling.md)."""
+    has_sheet = sheet is not None and isinstance(sheet.get("wrinkle_height_mm"), np.ndarray)
+    has_history = history is not None and isinstance(history.get("wrinkling_load_ratio"),
+                                                     np.ndarray)
+    if not has_sheet and not has_history:
+        return
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12.0, 4.6))
+    if has_sheet:
+        stages, heights = stages_of(sheet)
+        colours = pc.stage_colours(len(stages))
+        for stage, colour in zip(stages, colours):
+            rows = (sheet["stage"] == stage) & (sheet["wrinkle_height_mm"] > 0.0)
+            if not np.any(rows):
+                continue
+            order = np.argsort(sheet["r_mm"][rows])
+            left.plot(sheet["r_mm"][rows][order], sheet["wrinkle_height_mm"][rows][order],
+                      color=colour, lw=1.3)
+        pc.stage_colorbar(fig, left, heights, "forming height H (mm)")
+    left.set_xlabel("current radius r (mm)")
+    left.set_ylabel("peak-to-peak wrinkle height (mm)")
+    left.set_title("Wrinkles in the holder clearance (at most the clearance)")
+    if has_history:
+        stroke = history["stroke_mm"]
+        right.semilogy(stroke, np.maximum(history["wrinkling_load_ratio"], 1e-6), "C0-", lw=1.5,
+                       label="wrinkling load ratio (>= 1: wrinkles)")
+        right.axhline(1.0, color="C0", ls=":", lw=1.0)
+        right.set_ylabel("wrinkling load ratio")
+        right.set_xlabel("punch stroke (mm)")
+        twin = right.twinx()
+        restraint = history.get("wrinkle_restraint_bending_kN", 0.0) + history.get(
+            "wrinkle_restraint_friction_kN", 0.0)
+        if isinstance(restraint, np.ndarray):
+            twin.plot(stroke, restraint, "C3-", lw=1.3, label="restraint of the waves (kN)")
+            twin.set_ylabel("restraint of the waves, ring force (kN)")
+        lines = right.get_legend_handles_labels()
+        more = twin.get_legend_handles_labels()
+        right.legend(lines[0] + more[0], lines[1] + more[1], loc="best")
+        wrinkling = (summary or {}).get("wrinkling") or {}
+        onset = wrinkling.get("onset_forming_height_mm")
+        title = "Flange wrinkling"
+        if onset is not None:
+            title += f": onset at H = {onset:.3g} mm"
+        right.set_title(title)
+    pc.save(fig, out, "flange.png", written)
+
+
 def plot_history(history, summary, out, written):
     has_flange = "flange_diameter_ratio" in history and isinstance(history["flange_diameter_ratio"], np.ndarray)
     n = 3 if has_flange else 2
@@ -326,6 +400,8 @@ def main():
         print(f"plot_run: FLC at {flc[0]:g} degC (process temperature "
               f"{'unknown' if temperature is None else f'{temperature:g} degC'})")
 
+    sheet = None
+    history = None
     if (result_dir / "sheet.csv").is_file():
         sheet = pc.read_table(result_dir / "sheet.csv", SHEET_COLUMNS)
         if pc.n_rows(sheet) == 0:
@@ -333,13 +409,16 @@ def main():
         plot_fld(sheet, flc, summary, out, written)
         plot_fld_stages(sheet, flc, out, written)
         plot_thickness(sheet, summary, out, written)
+        plot_thinning(sheet, summary, out, written)
         plot_contour(sheet, read_case(result_dir), out, written)
     else:
         print(f"plot_run: no sheet.csv in {result_dir}; FLD, thickness and contour skipped")
     if (result_dir / "history.csv").is_file():
-        plot_history(pc.read_table(result_dir / "history.csv", HISTORY_COLUMNS), summary, out, written)
+        history = pc.read_table(result_dir / "history.csv", HISTORY_COLUMNS)
+        plot_history(history, summary, out, written)
     else:
         print(f"plot_run: no history.csv in {result_dir}; history skipped")
+    plot_flange(sheet, history, summary, out, written)
     if (result_dir / "pressure.csv").is_file():
         plot_pressure(pc.read_table(result_dir / "pressure.csv", PRESSURE_COLUMNS), out, written)
     for path in sorted(result_dir.glob("contacts_stage*.csv")):
