@@ -8,4 +8,4 @@ hgmf_add_module(fe
     flange_wrinkling.cpp
     wrinkle_restraint.cpp
     scenarios/bulge.cpp
-  DEPENDS hgmf_core hgmf_material fmt::fmt OpenMP::OpenMP_CXX)
+  DEPENDS hgmf_core hgmf_material fmt::fmt OpenMP::OpenMP_CXX Eigen3::Eigen)

@@ -1,34 +1,65 @@
 #include "fe/flange_wrinkling.hpp"
 
+// GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code it inlines here (the
+// _mm256_undefined_pd() of avx512fintrin.h, a known false positive); silenced for this file.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "core/constants.hpp"
-
 namespace hgmf::fe {
 namespace {
 
 // Three-point Gauss-Legendre rule on [-1, 1]: exact for polynomials of degree 5, so the
-// element integrals (smooth in r inside an element) are resolved far below the
-// discretisation error of the element-wise constant forces.
+// element integrals are resolved far below the discretisation error of the element-wise
+// constant forces.
 constexpr std::array<double, 3> gauss_points{-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr std::array<double, 3> gauss_weights{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
 
-struct EnergyPair {
-  double bending = 0.0;   // U / (pi/2 A^2)
-  double membrane = 0.0;  // V / (pi/2 A^2)
+int edge_order(const EdgeSupport support) noexcept {
+  switch (support) {
+    case EdgeSupport::free:
+      return 0;
+    case EdgeSupport::hinged:
+      return 1;
+    case EdgeSupport::clamped:
+      return 2;
+  }
+  return 0;
+}
+
+// x^n for integer n, 0 for negative n (those terms carry a zero factor).
+double integer_power(const double x, const int n) noexcept {
+  if (n < 0) return 0.0;
+  double result = 1.0;
+  for (int k = 0; k < n; ++k) result *= x;
+  return result;
+}
+
+// At most this many Ritz terms: the matrices live on the stack, and Eigen takes its small-matrix
+// paths (no blocked products, no allocation).
+constexpr int max_terms = 8;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_terms, max_terms>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_terms, 1>;
+
+struct ModeMatrices {
+  Matrix bending;   // K: U = (pi/2) c^T K c
+  Matrix membrane;  // G: V = (pi/2) c^T G c
 };
 
-EnergyPair mode_energies(const std::span<const FlangeElement> flange, const double hinge_radius_m,
-                         const double span_outer_radius_m, const RimSupport support,
-                         const int n_waves, const double poisson_ratio) {
-  EnergyPair energy;
+ModeMatrices mode_matrices(const std::span<const FlangeElement> flange, const double hinge_radius_m,
+                           const double span_outer_radius_m, const ModeBasis& basis,
+                           const int n_waves, const double poisson_ratio) {
+  const auto n = static_cast<Eigen::Index>(std::clamp(basis.n_terms, 1, max_terms));
+  ModeMatrices matrices{Matrix::Zero(n, n), Matrix::Zero(n, n)};
   const double width_m = span_outer_radius_m - hinge_radius_m;
-  if (width_m <= 0.0) return energy;
-  const double n = static_cast<double>(n_waves);
-  const double n2 = n * n;
+  if (width_m <= 0.0) return matrices;
+  const double waves = static_cast<double>(n_waves);
+  const double waves2 = waves * waves;
+  Vector phi(n), k_rr(n), k_tt(n), k_rt(n), dphi(n);
   for (const FlangeElement& element : flange) {
     const double r_a = std::max(element.inner_radius_m, hinge_radius_m);
     const double r_b = std::min(element.outer_radius_m, span_outer_radius_m);
@@ -38,54 +69,92 @@ EnergyPair mode_energies(const std::span<const FlangeElement> flange, const doub
     for (std::size_t q = 0; q < gauss_points.size(); ++q) {
       const double r = middle + half * gauss_points[q];
       const double weight = half * gauss_weights[q] * r;  // r dr
-      const ModeShapeValue shape = wrinkling_mode_shape(support, (r - hinge_radius_m) / width_m);
-      const double phi = shape.phi;
-      const double dphi = shape.dphi_dxi / width_m;
-      const double d2phi = shape.d2phi_dxi2 / (width_m * width_m);
-      const double k_rr = d2phi;
-      const double k_tt = dphi / r - n2 * phi / (r * r);
-      const double k_rt = n * (dphi / r - phi / (r * r));
-      const double trace = k_rr + k_tt;
-      energy.bending += weight * element.bending_stiffness_N_m *
-                        (trace * trace - 2.0 * (1.0 - poisson_ratio) * (k_rr * k_tt - k_rt * k_rt));
-      energy.membrane += weight * (element.radial_force_N_per_m * dphi * dphi +
-                                   element.hoop_force_N_per_m * n2 * phi * phi / (r * r));
+      const double xi = (r - hinge_radius_m) / width_m;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const ShapeValue shape = mode_basis_function(basis, static_cast<int>(i), xi);
+        phi[i] = shape.phi;
+        dphi[i] = shape.dphi_dxi / width_m;
+        k_rr[i] = shape.d2phi_dxi2 / (width_m * width_m);
+        k_tt[i] = dphi[i] / r - waves2 * phi[i] / (r * r);
+        k_rt[i] = waves * (dphi[i] / r - phi[i] / (r * r));
+      }
+      // The energy densities as symmetric bilinear forms of two shapes.
+      const Vector trace = k_rr + k_tt;
+      const double D = element.bending_stiffness_N_m;
+      matrices.bending.noalias() +=
+          weight * D *
+          (trace * trace.transpose() -
+           (1.0 - poisson_ratio) *
+               (k_rr * k_tt.transpose() + k_tt * k_rr.transpose() - 2.0 * k_rt * k_rt.transpose()));
+      matrices.membrane.noalias() +=
+          weight * (element.radial_force_N_per_m * dphi * dphi.transpose() +
+                    element.hoop_force_N_per_m * waves2 / (r * r) * phi * phi.transpose());
     }
   }
-  return energy;
+  return matrices;
+}
+
+double shape_at(const ModeBasis& basis, const std::vector<double>& coefficients, const double xi) {
+  double value = 0.0;
+  for (std::size_t i = 0; i < coefficients.size(); ++i)
+    value += coefficients[i] * mode_basis_function(basis, static_cast<int>(i), xi).phi;
+  return value;
 }
 
 }  // namespace
 
-ModeShapeValue wrinkling_mode_shape(const RimSupport support, const double xi) noexcept {
-  if (support == RimSupport::free) return {xi, 1.0, 0.0};
-  return {std::sin(pi * xi), pi * std::cos(pi * xi), -pi * pi * std::sin(pi * xi)};
+ShapeValue mode_basis_function(const ModeBasis& basis, const int term, const double xi) noexcept {
+  // f = xi^a (1 - xi)^b and its first two derivatives.
+  const int a = edge_order(basis.inner) + term;
+  const int b = edge_order(basis.outer);
+  const double s = 1.0 - xi;
+  const double da = static_cast<double>(a);
+  const double db = static_cast<double>(b);
+  ShapeValue value;
+  value.phi = integer_power(xi, a) * integer_power(s, b);
+  value.dphi_dxi = da * integer_power(xi, a - 1) * integer_power(s, b) -
+                   db * integer_power(xi, a) * integer_power(s, b - 1);
+  value.d2phi_dxi2 = da * (da - 1.0) * integer_power(xi, a - 2) * integer_power(s, b) -
+                     2.0 * da * db * integer_power(xi, a - 1) * integer_power(s, b - 1) +
+                     db * (db - 1.0) * integer_power(xi, a) * integer_power(s, b - 2);
+  return value;
 }
 
 double plate_bending_stiffness(const double youngs_modulus_Pa, const double hardening_modulus_Pa,
                                const bool yielding, const double thickness_m,
                                const double poisson_ratio) noexcept {
-  const double modulus_Pa = yielding ? youngs_modulus_Pa * std::max(hardening_modulus_Pa, 0.0) /
-                                           (youngs_modulus_Pa + std::max(hardening_modulus_Pa, 0.0))
-                                     : youngs_modulus_Pa;
+  const double hardening_Pa = std::max(hardening_modulus_Pa, 0.0);
+  const double modulus_Pa =
+      yielding ? youngs_modulus_Pa * hardening_Pa / (youngs_modulus_Pa + hardening_Pa)
+               : youngs_modulus_Pa;
   return modulus_Pa * thickness_m * thickness_m * thickness_m /
          (12.0 * (1.0 - poisson_ratio * poisson_ratio));
 }
 
-double wrinkling_load_ratio(const std::span<const FlangeElement> flange,
-                            const double hinge_radius_m, const double span_outer_radius_m,
-                            const RimSupport support, const int n_waves,
-                            const double poisson_ratio) {
-  const EnergyPair energy =
-      mode_energies(flange, hinge_radius_m, span_outer_radius_m, support, n_waves, poisson_ratio);
-  if (energy.membrane >= 0.0) return 0.0;
-  if (energy.bending <= 0.0) return std::numeric_limits<double>::infinity();
-  return -energy.membrane / energy.bending;
+RadialMode critical_radial_mode(const std::span<const FlangeElement> flange,
+                                const double hinge_radius_m, const double span_outer_radius_m,
+                                const ModeBasis& basis, const int n_waves,
+                                const double poisson_ratio) {
+  RadialMode mode;
+  const ModeMatrices m =
+      mode_matrices(flange, hinge_radius_m, span_outer_radius_m, basis, n_waves, poisson_ratio);
+  if (m.bending.size() == 0) return mode;
+  // The largest lambda of (-G) c = lambda K c; K is positive definite for D > 0.
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(-m.membrane, m.bending);
+  if (solver.info() != Eigen::Success) return mode;
+  const Eigen::Index last = solver.eigenvalues().size() - 1;
+  const double ratio = solver.eigenvalues()[last];
+  if (!(ratio > 0.0)) return mode;
+  mode.load_ratio = ratio;
+  const Vector c = solver.eigenvectors().col(last);
+  mode.coefficients.assign(c.data(), c.data() + c.size());
+  return mode;
 }
 
 FlangeWrinkling analyse_flange_wrinkling(const std::span<const FlangeElement> flange,
                                          const double hinge_radius_m, const double gap_m,
-                                         const double poisson_ratio, const int max_waves) {
+                                         const double poisson_ratio, const int max_waves,
+                                         const int n_terms) {
   FlangeWrinkling result;
   result.height_m.assign(flange.size(), 0.0);
   result.pressing.assign(flange.size(), false);
@@ -93,39 +162,48 @@ FlangeWrinkling analyse_flange_wrinkling(const std::span<const FlangeElement> fl
   // The span runs out to the first element pinched between die and holder.
   std::size_t n_span = 0;
   while (n_span < flange.size() && flange[n_span].thickness_m < gap_m) ++n_span;
-  result.support = n_span == flange.size() ? RimSupport::free : RimSupport::held;
+  result.basis = {EdgeSupport::clamped,
+                  n_span == flange.size() ? EdgeSupport::free : EdgeSupport::clamped, n_terms};
   result.span_outer_radius_m =
       n_span == flange.size() ? flange.back().outer_radius_m : flange[n_span].inner_radius_m;
   if (n_span == 0 || result.span_outer_radius_m <= hinge_radius_m) return result;
   const std::span<const FlangeElement> span = flange.first(n_span);
 
+  RadialMode best;
   for (int n = 2; n <= max_waves; ++n) {
-    const double ratio = wrinkling_load_ratio(span, hinge_radius_m, result.span_outer_radius_m,
-                                              result.support, n, poisson_ratio);
-    if (ratio > result.load_ratio) {
-      result.load_ratio = ratio;
+    RadialMode mode = critical_radial_mode(span, hinge_radius_m, result.span_outer_radius_m,
+                                           result.basis, n, poisson_ratio);
+    if (mode.load_ratio > best.load_ratio) {
+      best = std::move(mode);
       result.n_waves = n;
     }
   }
+  result.load_ratio = best.load_ratio;
   result.wrinkled = result.load_ratio >= 1.0;
   if (!result.wrinkled) return result;
 
-  // The largest amplitude of the mode shape that fits the clearance, then the heights: the
-  // elements that press on the tools fill their clearance, the others follow the shape.
+  // The shape normalised to its largest magnitude over the span, the largest amplitude that
+  // fits the clearance, then the heights: the elements that press on the tools fill their
+  // clearance, the others follow the shape.
   const double width_m = result.span_outer_radius_m - hinge_radius_m;
   std::vector<double> shape(n_span, 0.0);
-  double amplitude_m = std::numeric_limits<double>::infinity();
+  double largest = 0.0;
   for (std::size_t e = 0; e < n_span; ++e) {
     const double r_a = std::max(span[e].inner_radius_m, hinge_radius_m);
     const double r_b = std::min(span[e].outer_radius_m, result.span_outer_radius_m);
     if (r_b <= r_a) continue;
     const double r_mid = 0.5 * (r_a + r_b);
     shape[e] =
-        std::abs(wrinkling_mode_shape(result.support, (r_mid - hinge_radius_m) / width_m).phi);
-    if (shape[e] > 0.0)
-      amplitude_m = std::min(amplitude_m, 0.5 * (gap_m - span[e].thickness_m) / shape[e]);
+        std::abs(shape_at(result.basis, best.coefficients, (r_mid - hinge_radius_m) / width_m));
+    largest = std::max(largest, shape[e]);
     const double k = static_cast<double>(result.n_waves) / r_mid;
     result.pressing[e] = -span[e].hoop_force_N_per_m > span[e].bending_stiffness_N_m * k * k;
+  }
+  double amplitude_m = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < n_span; ++e) {
+    if (largest > 0.0) shape[e] /= largest;
+    if (shape[e] > 0.0)
+      amplitude_m = std::min(amplitude_m, 0.5 * (gap_m - span[e].thickness_m) / shape[e]);
   }
   if (!std::isfinite(amplitude_m)) amplitude_m = 0.0;
   for (std::size_t e = 0; e < n_span; ++e) {
@@ -137,3 +215,5 @@ FlangeWrinkling analyse_flange_wrinkling(const std::span<const FlangeElement> fl
 }
 
 }  // namespace hgmf::fe
+
+#pragma GCC diagnostic pop

@@ -29,24 +29,36 @@ std::vector<FlangeElement> uniform_flange(const double hinge_m, const double wid
   return flange;
 }
 
-TEST(FlangeWrinkling, ModeShapesAndTheirDerivatives) {
-  for (const RimSupport support : {RimSupport::free, RimSupport::held}) {
-    const ModeShapeValue at_hinge = wrinkling_mode_shape(support, 0.0);
-    EXPECT_DOUBLE_EQ(at_hinge.phi, 0.0);  // both modes are hinged at the die edge
-    for (const double xi : {0.1, 0.4, 0.8}) {
-      const double h = 1e-6;
-      const ModeShapeValue value = wrinkling_mode_shape(support, xi);
-      const double slope =
-          (wrinkling_mode_shape(support, xi + h).phi - wrinkling_mode_shape(support, xi - h).phi) /
-          (2.0 * h);
-      const double curvature = (wrinkling_mode_shape(support, xi + h).dphi_dxi -
-                                wrinkling_mode_shape(support, xi - h).dphi_dxi) /
-                               (2.0 * h);
-      EXPECT_NEAR(value.dphi_dxi, slope, 1e-6);
-      EXPECT_NEAR(value.d2phi_dxi2, curvature, 1e-5);
+TEST(FlangeWrinkling, BasisFunctionsMeetTheirEdgeConditions) {
+  for (const EdgeSupport inner : {EdgeSupport::free, EdgeSupport::hinged, EdgeSupport::clamped}) {
+    for (const EdgeSupport outer : {EdgeSupport::free, EdgeSupport::hinged, EdgeSupport::clamped}) {
+      const ModeBasis basis{inner, outer, 4};
+      for (int term = 0; term < 4; ++term) {
+        const ShapeValue at_inner = mode_basis_function(basis, term, 0.0);
+        const ShapeValue at_outer = mode_basis_function(basis, term, 1.0);
+        if (inner != EdgeSupport::free) {
+          EXPECT_EQ(at_inner.phi, 0.0);
+        }
+        if (inner == EdgeSupport::clamped) {
+          EXPECT_EQ(at_inner.dphi_dxi, 0.0);
+        }
+        if (outer != EdgeSupport::free) {
+          EXPECT_EQ(at_outer.phi, 0.0);
+        }
+        if (outer == EdgeSupport::clamped) {
+          EXPECT_EQ(at_outer.dphi_dxi, 0.0);
+        }
+        for (const double xi : {0.1, 0.4, 0.8}) {
+          const double h = 1e-6;
+          const ShapeValue value = mode_basis_function(basis, term, xi);
+          const ShapeValue up = mode_basis_function(basis, term, xi + h);
+          const ShapeValue down = mode_basis_function(basis, term, xi - h);
+          EXPECT_NEAR(value.dphi_dxi, (up.phi - down.phi) / (2.0 * h), 1e-6);
+          EXPECT_NEAR(value.d2phi_dxi2, (up.dphi_dxi - down.dphi_dxi) / (2.0 * h), 1e-5);
+        }
+      }
     }
   }
-  EXPECT_NEAR(wrinkling_mode_shape(RimSupport::held, 1.0).phi, 0.0, 1e-15);
 }
 
 TEST(FlangeWrinkling, TangentModulusStiffness) {
@@ -57,57 +69,97 @@ TEST(FlangeWrinkling, TangentModulusStiffness) {
   EXPECT_NEAR(plastic / elastic, h / (E + h), 1e-15);
 }
 
-// A narrow annulus far from the axis is a long strip hinged on one edge and free on the other.
-// The energy method with w = y sin(k x) gives (Timoshenko & Gere, Theory of Elastic Stability,
-// 1961, sec. 9.3) sigma_cr t = D (k^2 + 6 (1 - nu) / b^2); for nu = 0.25 its long-wave
-// coefficient 6 (1 - nu) / pi^2 is the book's 0.456.
-TEST(FlangeWrinkling, NarrowFreeRimAnnulusIsTimoshenkosPlateWithOneFreeEdge) {
-  const double nu = 0.25, D = 5.0, b = 0.02, hinge = 20.0;
+// The narrow annuli below lie far from the axis (b / r = 1e-3): long strips, whose results
+// the ring reproduces to its curvature corrections of order b / r.
+constexpr double strip_hinge_m = 20.0;
+constexpr double strip_width_m = 0.02;
+double strip_ratio(const ModeBasis& basis, const double k, const double hoop_N_per_m,
+                   const double radial_N_per_m, const double D, const double nu) {
+  const double r_mid = strip_hinge_m + 0.5 * strip_width_m;
+  const int n_waves = static_cast<int>(std::lround(k * r_mid));
+  const auto flange =
+      uniform_flange(strip_hinge_m, strip_width_m, 40, radial_N_per_m, hoop_N_per_m, D);
+  return critical_radial_mode(flange, strip_hinge_m, strip_hinge_m + strip_width_m, basis, n_waves,
+                              nu)
+      .load_ratio;
+}
+
+// Hinged on one edge, free on the other, one term (w = y sin kx): the energy solution of
+// Timoshenko & Gere (Theory of Elastic Stability, 1961, sec. 9.3), sigma_cr t = D (k^2 +
+// 6 (1 - nu) / b^2), whose long-wave coefficient 6 (1 - nu) / pi^2 is the book's 0.456 for
+// nu = 0.25 and the design value 0.425 for nu = 0.3 (exact at long waves: the plate turns
+// about the hinge).  More terms can only lower the critical force (Ritz), and at long waves
+// they cannot improve on the exact linear mode.
+TEST(FlangeWrinkling, HingedFreeStripIsTimoshenkosPlateWithOneFreeEdge) {
+  const double nu = 0.25, D = 5.0, b = strip_width_m;
   EXPECT_NEAR(6.0 * (1.0 - nu) / (pi * pi), 0.456, 5e-4);
-  for (const int n_waves : {50, 500, 2000}) {
-    const double r_mid = hinge + 0.5 * b;
-    const double k = n_waves / r_mid;
+  for (const double k : {2.5, 25.0, 100.0}) {
     const double critical_N_per_m = D * (k * k + 6.0 * (1.0 - nu) / (b * b));
-    const auto flange = uniform_flange(hinge, b, 40, 0.0, -0.5 * critical_N_per_m, D);
-    const double ratio =
-        wrinkling_load_ratio(flange, hinge, hinge + b, RimSupport::free, n_waves, nu);
-    // Curvature of the ring: corrections of order b / r = 1e-3.
-    EXPECT_NEAR(ratio, 0.5, 0.5 * 3e-3) << n_waves;
+    const double one_term = strip_ratio({EdgeSupport::hinged, EdgeSupport::free, 1}, k,
+                                        -0.5 * critical_N_per_m, 0.0, D, nu);
+    EXPECT_NEAR(one_term, 0.5, 0.5 * 3e-3) << k;
+    const double four_terms = strip_ratio({EdgeSupport::hinged, EdgeSupport::free, 4}, k,
+                                          -0.5 * critical_N_per_m, 0.0, D, nu);
+    EXPECT_GE(four_terms, one_term * (1.0 - 1e-12)) << k;
+    if (k * b < 0.1) {
+      EXPECT_NEAR(four_terms, one_term, 1e-3 * one_term) << k;
+    }
   }
 }
 
-// Hinged on both edges: w = sin(pi y / b) sin(k x) is the exact mode of the long simply
-// supported plate, sigma_cr t = D (k^2 + pi^2 / b^2)^2 / k^2 (Timoshenko & Gere, sec. 9.2),
-// least at k = pi / b with the classical coefficient 4.
-TEST(FlangeWrinkling, NarrowHeldRimAnnulusIsTheSimplySupportedPlate) {
-  const double nu = 0.3, D = 5.0, b = 0.02, hinge = 20.0;
-  const double r_mid = hinge + 0.5 * b;
-  for (const int n_waves : {1000, 3142, 6000}) {
-    const double k = n_waves / r_mid;
+// Hinged on both edges: the exact mode sin(pi y / b) of the long simply supported plate,
+// sigma_cr t = D (k^2 + pi^2 / b^2)^2 / k^2 (Timoshenko & Gere, sec. 9.2), least at k = pi / b
+// with the classical coefficient 4: the four-term polynomial Ritz sum reaches it.
+TEST(FlangeWrinkling, HingedHingedStripIsTheSimplySupportedPlate) {
+  const double nu = 0.3, D = 5.0, b = strip_width_m;
+  for (const double k : {50.0, pi / b, 300.0}) {
     const double sum = k * k + pi * pi / (b * b);
     const double critical_N_per_m = D * sum * sum / (k * k);
-    const auto flange = uniform_flange(hinge, b, 40, 0.0, -critical_N_per_m, D);
-    EXPECT_NEAR(wrinkling_load_ratio(flange, hinge, hinge + b, RimSupport::held, n_waves, nu), 1.0,
-                3e-3)
-        << n_waves;
+    EXPECT_NEAR(strip_ratio({EdgeSupport::hinged, EdgeSupport::hinged, 4}, k, -critical_N_per_m,
+                            0.0, D, nu),
+                1.0, 3e-3)
+        << k;
   }
 }
 
-// Radial tension stabilises the free-rim mode: with w = y sin(k x) its energy N_r / (2 b) per
-// unit length gives sigma_cr t = D (k^2 + 6 (1 - nu) / b^2) + 3 N_r / (b^2 k^2), least at
-// k^4 = 3 N_r / (D b^2) (117 /m here).  Checked around that optimum: far below it the two
-// membrane terms nearly cancel and the ring's curvature corrections, of order b / r, dominate.
+// Clamped at the die edge, free at the rim, one term w = (y/b)^2 sin kx: by the same energy
+// method (derived here) sigma_cr t = D (20 / (k^2 b^4) - 20 / (3 b^2) + k^2 + 20 (1 - nu) / b^2).
+// The converged Ritz sum lies below it; its least value over k, for a long plate with
+// nu = 0.25, is Timoshenko and Gere's 1.328 pi^2 D / b^2 for the plate with one edge built in
+// and one free (sec. 9.3).
+TEST(FlangeWrinkling, ClampedFreeStripIsTimoshenkosBuiltInAndFreePlate) {
+  const double nu = 0.25, D = 5.0, b = strip_width_m;
+  for (const double k : {100.0, 224.0, 400.0}) {
+    const double one_term_N_per_m = D * (20.0 / (k * k * b * b * b * b) - 20.0 / (3.0 * b * b) +
+                                         k * k + 20.0 * (1.0 - nu) / (b * b));
+    EXPECT_NEAR(
+        strip_ratio({EdgeSupport::clamped, EdgeSupport::free, 1}, k, -one_term_N_per_m, 0.0, D, nu),
+        1.0, 3e-3)
+        << k;
+  }
+  double least_coefficient = 1e30;
+  for (double k = 40.0; k <= 400.0; k += 2.0) {
+    const double ratio = strip_ratio({EdgeSupport::clamped, EdgeSupport::free, 5}, k,
+                                     -pi * pi * D / (b * b), 0.0, D, nu);
+    least_coefficient = std::min(least_coefficient, 1.0 / ratio);
+  }
+  EXPECT_NEAR(least_coefficient, 1.328, 0.005);
+}
+
+// Radial tension stabilises the hinged-free mode: with w = y sin(k x) its energy N_r / (2 b)
+// per unit length gives sigma_cr t = D (k^2 + 6 (1 - nu) / b^2) + 3 N_r / (b^2 k^2), least at
+// k^4 = 3 N_r / (D b^2) (117 /m here).  The load ratio scales N_r and N_theta together, so at
+// the critical N_theta it is 1.  Checked around the optimum: far below it the two membrane
+// terms nearly cancel and the ring's curvature corrections dominate.
 TEST(FlangeWrinkling, RadialTensionRaisesTheCriticalHoopForce) {
-  const double nu = 0.3, D = 2.0, b = 0.02, hinge = 20.0, radial = 5e4;
-  const double r_mid = hinge + 0.5 * b;
-  for (const int n_waves : {1500, 2340, 4000}) {
-    const double k = n_waves / r_mid;
+  const double nu = 0.3, D = 2.0, b = strip_width_m, radial = 5e4;
+  for (const double k : {75.0, 117.0, 200.0}) {
     const double critical_N_per_m =
         D * (k * k + 6.0 * (1.0 - nu) / (b * b)) + 3.0 * radial / (b * b * k * k);
-    const auto flange = uniform_flange(hinge, b, 40, radial, -critical_N_per_m, D);
-    EXPECT_NEAR(wrinkling_load_ratio(flange, hinge, hinge + b, RimSupport::free, n_waves, nu), 1.0,
-                3e-3)
-        << n_waves;
+    EXPECT_NEAR(strip_ratio({EdgeSupport::hinged, EdgeSupport::free, 1}, k, -critical_N_per_m,
+                            radial, D, nu),
+                1.0, 3e-3)
+        << k;
   }
 }
 
@@ -128,7 +180,8 @@ TEST(FlangeWrinkling, CompressedFlangeFillsItsClearance) {
   EXPECT_GT(state.load_ratio, 1.0);
   EXPECT_GT(state.n_waves, 2);
   EXPECT_LT(state.n_waves, 300);
-  EXPECT_EQ(state.support, RimSupport::free);
+  EXPECT_EQ(state.basis.outer, EdgeSupport::free);
+  EXPECT_EQ(state.basis.inner, EdgeSupport::clamped);
   for (std::size_t e = 0; e < flange.size(); ++e) {
     EXPECT_LE(state.height_m[e], gap - flange[e].thickness_m + 1e-15);
     EXPECT_GE(state.height_m[e], 0.0);
@@ -138,9 +191,10 @@ TEST(FlangeWrinkling, CompressedFlangeFillsItsClearance) {
   }
   // The most critical mode is the maximum over N of the load ratio.
   for (const int n : {state.n_waves - 1, state.n_waves + 1})
-    EXPECT_LE(wrinkling_load_ratio(flange, hinge, flange.back().outer_radius_m, RimSupport::free, n,
-                                   0.33),
-              state.load_ratio);
+    EXPECT_LE(
+        critical_radial_mode(flange, hinge, flange.back().outer_radius_m, state.basis, n, 0.33)
+            .load_ratio,
+        state.load_ratio);
 }
 
 TEST(FlangeWrinkling, RimPinchedAtTheGapEndsTheSpan) {
@@ -148,23 +202,26 @@ TEST(FlangeWrinkling, RimPinchedAtTheGapEndsTheSpan) {
   auto flange = uniform_flange(hinge, 0.0177, 30, 2e4, -3e5, 0.05, 1.05e-3);
   for (std::size_t e = 25; e < flange.size(); ++e) flange[e].thickness_m = 1.16e-3;
   const FlangeWrinkling state = analyse_flange_wrinkling(flange, hinge, gap, 0.33, 300);
-  EXPECT_EQ(state.support, RimSupport::held);
+  EXPECT_EQ(state.basis.outer, EdgeSupport::clamped);
   EXPECT_DOUBLE_EQ(state.span_outer_radius_m, flange[25].inner_radius_m);
   ASSERT_TRUE(state.wrinkled);
   for (std::size_t e = 25; e < flange.size(); ++e) EXPECT_EQ(state.height_m[e], 0.0);
   for (std::size_t e = 0; e < 25; ++e) EXPECT_LE(state.height_m[e], gap - 1.05e-3 + 1e-15);
 }
 
-TEST(FlangeWrinkling, StiffFlangeDoesNotWrinkle) {
-  // Elastic D of a 1 mm sheet (5.5 N m) over a 17.7 mm flange: the long-wave critical hoop
-  // force is 6 (1 - nu) D / b^2 = 70 kN/m; at a quarter of it nothing wrinkles.
+TEST(FlangeWrinkling, LoadRatioScalesWithTheForcesAndWrinklesAtOne) {
+  // Elastic D of a 1 mm sheet (5.5 N m) over the default flange, 17.7 mm wide.
   const double hinge = 0.04483, b = 0.0177, D = 5.5, nu = 0.33;
-  const double critical_N_per_m = 6.0 * (1.0 - nu) * D / (b * b);
-  const auto flange = uniform_flange(hinge, b, 30, 0.0, -0.25 * critical_N_per_m, D);
-  const FlangeWrinkling state = analyse_flange_wrinkling(flange, hinge, 1.15e-3, nu, 300);
-  EXPECT_FALSE(state.wrinkled);
-  EXPECT_LT(state.load_ratio, 0.3);
-  EXPECT_GT(state.load_ratio, 0.2);
+  const auto probe = uniform_flange(hinge, b, 30, 1e4, -1e5, D);
+  const double ratio = analyse_flange_wrinkling(probe, hinge, 1.15e-3, nu, 300).load_ratio;
+  ASSERT_GT(ratio, 0.0);
+  for (const double target : {0.5, 2.0}) {
+    const auto flange =
+        uniform_flange(hinge, b, 30, 1e4 * target / ratio, -1e5 * target / ratio, D);
+    const FlangeWrinkling state = analyse_flange_wrinkling(flange, hinge, 1.15e-3, nu, 300);
+    EXPECT_NEAR(state.load_ratio, target, 1e-9 * target);
+    EXPECT_EQ(state.wrinkled, target >= 1.0);
+  }
 }
 
 }  // namespace
