@@ -158,7 +158,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
   };
   callbacks.on_stage = [&](const coupling::RunRecord& record, const coupling::Stage& stage,
                            const coupling::StageSnapshot& snapshot) {
-    io::write_sheet_csv(folder.track("sheet.csv"), record);
+    io::write_sheet_csv(folder.track("sheet.csv"), record, spec.tooling.sheet_thickness_m);
     io::write_pressure_csv(folder.track("pressure.csv"), record);
     for (const std::string& name : io::stage_snapshot_files(stage.index)) folder.track(name);
     io::write_stage_snapshot(out, stage, snapshot);

@@ -94,12 +94,26 @@ class Reader {
 void write_sheet(Writer& out, const fe::SheetState& s) {
   out.pod(s.time_s);
   out.pod(s.previous_step_s);
-  for (const auto* v :
-       {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-        &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
-        &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
-        &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
-        &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
+  for (const auto* v : {&s.r_m,
+                        &s.z_m,
+                        &s.rotation_rad,
+                        &s.velocity_r_m_per_s,
+                        &s.velocity_z_m_per_s,
+                        &s.angular_velocity_rad_per_s,
+                        &s.internal_force_r_N,
+                        &s.internal_force_z_N,
+                        &s.internal_moment_N_m,
+                        &s.thickness_m,
+                        &s.transverse_shear_N_per_m,
+                        &s.length_m,
+                        &s.mid_radius_m,
+                        &s.angle_rad,
+                        &s.stress_meridional_Pa,
+                        &s.stress_hoop_Pa,
+                        &s.stress_shear_Pa,
+                        &s.eq_plastic_strain,
+                        &s.friction_force_N,
+                        &s.restraint_force_N}) {
     out.vec(*v);
   }
   out.pod(s.energy);
@@ -109,11 +123,26 @@ fe::SheetState read_sheet(Reader& in) {
   fe::SheetState s;
   s.time_s = in.pod<double>();
   s.previous_step_s = in.pod<double>();
-  for (auto* v : {&s.r_m, &s.z_m, &s.rotation_rad, &s.velocity_r_m_per_s, &s.velocity_z_m_per_s,
-                  &s.angular_velocity_rad_per_s, &s.internal_force_r_N, &s.internal_force_z_N,
-                  &s.internal_moment_N_m, &s.thickness_m, &s.transverse_shear_N_per_m, &s.length_m,
-                  &s.mid_radius_m, &s.angle_rad, &s.stress_meridional_Pa, &s.stress_hoop_Pa,
-                  &s.stress_shear_Pa, &s.eq_plastic_strain, &s.friction_force_N}) {
+  for (auto* v : {&s.r_m,
+                  &s.z_m,
+                  &s.rotation_rad,
+                  &s.velocity_r_m_per_s,
+                  &s.velocity_z_m_per_s,
+                  &s.angular_velocity_rad_per_s,
+                  &s.internal_force_r_N,
+                  &s.internal_force_z_N,
+                  &s.internal_moment_N_m,
+                  &s.thickness_m,
+                  &s.transverse_shear_N_per_m,
+                  &s.length_m,
+                  &s.mid_radius_m,
+                  &s.angle_rad,
+                  &s.stress_meridional_Pa,
+                  &s.stress_hoop_Pa,
+                  &s.stress_shear_Pa,
+                  &s.eq_plastic_strain,
+                  &s.friction_force_N,
+                  &s.restraint_force_N}) {
     *v = in.vec<double>();
   }
   s.energy = in.pod<fe::EnergyAccount>();
@@ -136,6 +165,11 @@ void write_record(Writer& out, const RunRecord& r) {
   out.pod(r.fracture.stroke_m);
   out.pod(r.fracture.initial_radius_m);
   out.str(r.fracture.zone);
+  out.pod(static_cast<std::uint8_t>(r.wrinkling.predicted));
+  out.pod(r.wrinkling.forming_height_m);
+  out.pod(r.wrinkling.stroke_m);
+  out.pod(static_cast<std::int64_t>(r.wrinkling.waves));
+  out.pod(r.wrinkle_height_max_m);
   out.str(r.stop_reason);
   out.vec(r.history);
   out.pod(static_cast<std::uint64_t>(r.stages.size()));
@@ -148,7 +182,7 @@ void write_record(Writer& out, const RunRecord& r) {
     for (const SheetRow& row : stage.sheet) {
       for (const double value :
            {row.initial_radius_m, row.r_m, row.z_m, row.arc_m, row.thickness_m, row.major_strain,
-            row.minor_strain, row.eq_plastic_strain, row.flc_ratio}) {
+            row.minor_strain, row.eq_plastic_strain, row.flc_ratio, row.wrinkle_height_m}) {
         out.pod(value);
       }
       out.str(row.zone);
@@ -173,6 +207,11 @@ RunRecord read_record(Reader& in) {
   r.fracture.stroke_m = in.pod<double>();
   r.fracture.initial_radius_m = in.pod<double>();
   r.fracture.zone = in.str();
+  r.wrinkling.predicted = in.pod<std::uint8_t>() != 0;
+  r.wrinkling.forming_height_m = in.pod<double>();
+  r.wrinkling.stroke_m = in.pod<double>();
+  r.wrinkling.waves = static_cast<int>(in.pod<std::int64_t>());
+  r.wrinkle_height_max_m = in.pod<double>();
   r.stop_reason = in.str();
   r.history = in.vec<HistoryRow>();
   const auto n_stages = in.pod<std::uint64_t>();
@@ -185,9 +224,9 @@ RunRecord read_record(Reader& in) {
     const auto n_rows = in.pod<std::uint64_t>();
     for (std::uint64_t k = 0; k < n_rows; ++k) {
       SheetRow row;
-      for (double* value :
-           {&row.initial_radius_m, &row.r_m, &row.z_m, &row.arc_m, &row.thickness_m,
-            &row.major_strain, &row.minor_strain, &row.eq_plastic_strain, &row.flc_ratio}) {
+      for (double* value : {&row.initial_radius_m, &row.r_m, &row.z_m, &row.arc_m, &row.thickness_m,
+                            &row.major_strain, &row.minor_strain, &row.eq_plastic_strain,
+                            &row.flc_ratio, &row.wrinkle_height_m}) {
         *value = in.pod<double>();
       }
       row.zone = in.str();
@@ -302,7 +341,7 @@ void check_particles(const std::vector<ParticleRecord>& particles, const BedPara
 
 void check_sheet(const fe::SheetState& saved, const fe::SheetState& model) {
   const auto fields = [](const fe::SheetState& s) {
-    return std::array<const std::vector<double>*, 19>{&s.r_m,
+    return std::array<const std::vector<double>*, 20>{&s.r_m,
                                                       &s.z_m,
                                                       &s.rotation_rad,
                                                       &s.velocity_r_m_per_s,
@@ -320,7 +359,8 @@ void check_sheet(const fe::SheetState& saved, const fe::SheetState& model) {
                                                       &s.stress_hoop_Pa,
                                                       &s.stress_shear_Pa,
                                                       &s.eq_plastic_strain,
-                                                      &s.friction_force_N};
+                                                      &s.friction_force_N,
+                                                      &s.restraint_force_N};
   };
   const auto saved_fields = fields(saved);
   const auto model_fields = fields(model);
@@ -336,12 +376,26 @@ void check_sheet(const fe::SheetState& saved, const fe::SheetState& model) {
 /// The record's scalars are finite and its next record and stage points lie within one
 /// interval of its stroke (a run never writes others; the driver's loops assume it).
 void check_record(const RunRecord& r, const CoupledSpec& spec) {
-  for (const double value :
-       {r.stroke_m, r.next_record_m, r.next_stage_m, r.last_increment_strain_rate_per_s,
-        r.dem_seconds, r.fe_seconds, r.other_seconds, r.bed_seconds, r.punch_force_max_N,
-        r.max_inertial_number, r.max_balance_error, r.max_kinetic_to_internal, r.porosity,
-        r.porosity_spread, r.fracture.forming_height_m, r.fracture.stroke_m,
-        r.fracture.initial_radius_m}) {
+  for (const double value : {r.stroke_m,
+                             r.next_record_m,
+                             r.next_stage_m,
+                             r.last_increment_strain_rate_per_s,
+                             r.dem_seconds,
+                             r.fe_seconds,
+                             r.other_seconds,
+                             r.bed_seconds,
+                             r.punch_force_max_N,
+                             r.max_inertial_number,
+                             r.max_balance_error,
+                             r.max_kinetic_to_internal,
+                             r.porosity,
+                             r.porosity_spread,
+                             r.fracture.forming_height_m,
+                             r.fracture.stroke_m,
+                             r.fracture.initial_radius_m,
+                             r.wrinkling.forming_height_m,
+                             r.wrinkling.stroke_m,
+                             r.wrinkle_height_max_m}) {
     require_checkpoint(std::isfinite(value), "a number of the run's record is not finite");
   }
   const double record_step = spec.coupling.scheme == CouplingScheme::staggered

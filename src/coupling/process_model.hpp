@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "coupling/flange_analysis.hpp"
 #include "coupling/force_balance.hpp"
 #include "coupling/ring_loads.hpp"
 #include "coupling/stop_rules.hpp"
@@ -105,6 +106,8 @@ struct CouplingParameters {
   /// (with the mass scaling) [-] (concurrent scheme).
   double sheet_damping_fraction{};
   double checkpoint_interval_s{};  ///< wall-clock seconds between checkpoints
+  /// The flange's wrinkling in the holder clearance (docs/wrinkling.md).
+  FlangeWrinklingModel flange_wrinkling{};
 };
 
 struct CoupledSpec {
