@@ -402,7 +402,9 @@ std::vector<KeyDeclaration> declare_all() {
                between(1e-6, 2.0),
                "a saved stage (sheet.csv, pressure.csv, contacts) every this much stroke"),
       quantity("coupling.checkpoint_interval", &C::checkpoint_interval_s, coupling, "s", "60 s",
-               between(1.0, 1e7), "wall-clock time between checkpoints (for --resume)"),
+               between(1e-3, 1e7),
+               "wall-clock time between checkpoints (for --resume); a short one checkpoints at "
+               "every record point, at the cost of writing the whole state each time"),
       number("coupling.sheet_damping", &C::sheet_damping_fraction, coupling, "0.1",
              between(0.0, 2.0),
              "concurrent scheme: mass-proportional sheet damping over its lowest membrane "
