@@ -27,6 +27,7 @@
 #include "core/errors.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/coupled_run.hpp"
+#include "coupling/part_limit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_fingerprint.hpp"
 #include "io/case_writer.hpp"
@@ -102,6 +103,25 @@ void redirect_console(io::OutputFolder& folder, const std::string& name, const b
   dup2(descriptor, STDOUT_FILENO);
   dup2(descriptor, STDERR_FILENO);
   close(descriptor);
+}
+
+/// The answer of --to-fracture: how deep the part can be formed, where and how it tears.
+void print_part_limit(const coupling::PartLimit& limit) {
+  if (!limit.lower_bound) {
+    fmt::print(
+        "limit: H_max = {:.2f} mm; it tears in the {} (initial radius {:.2f} mm) "
+        "under {} (minor/major strain {:.2f})\n",
+        limit.forming_height_m * 1e3, limit.zone, limit.initial_radius_m * 1e3, limit.strain_path,
+        limit.strain_ratio);
+    return;
+  }
+  const std::string why =
+      limit.limited_by == "cone_depth"        ? "the part is as deep as the die cone"
+      : limit.limited_by == "max_punch_force" ? "the punch force reached process.max_punch_force"
+      : limit.limited_by == "max_stroke"      ? "the punch reached process.max_stroke"
+                                              : "the run stopped (" + limit.limited_by + ")";
+  fmt::print("limit: no fracture up to H = {:.2f} mm, where {}: H_max is at least that\n",
+             limit.forming_height_m * 1e3, why);
 }
 
 int run_run(const CommonOptions& options, const std::string& console_log) {
@@ -213,6 +233,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
     } else {
       fmt::print("no fracture predicted (max FLC ratio {:.3f})\n", last.max_flc_ratio);
     }
+    if (options.to_fracture) print_part_limit(coupling::part_limit(r, spec));
     fmt::print(
         "{} particles in the {} section, {} elements; wall time {:.1f} s (bed {:.1f}, DEM {:.1f}, "
         "FE {:.1f}, other {:.1f}); max inertial number {:.2e}; max force-balance error {:.3f}\n",
@@ -241,6 +262,7 @@ Command register_run(CLI::App& parent) {
   CLI::App* command = parent.add_subcommand(
       "run", "the coupled DEM-FE simulation of the conical part (the main job)");
   add_common_options(*command, *options, true);
+  add_to_fracture_option(*command, *options);
   auto console_log = std::make_shared<std::string>();
   command->add_option("--console-log", *console_log,
                       "write the console output into this file in --out (as a sweep's cases "

@@ -97,6 +97,8 @@ std::vector<std::string> summary_columns(const std::vector<CaseOutcome>& outcome
                                    "fracture_forming_height_mm",
                                    "fracture_initial_radius_mm",
                                    "fracture_zone",
+                                   "limit_forming_height_mm",
+                                   "limited_by",
                                    "coupling",
                                    "wall_time_s",
                                    "particles",
@@ -153,6 +155,7 @@ pid_t start_case(const SweepOptions& options, const SweepCase& sweep_case,
   arguments.insert(arguments.end(),
                    {"--out", folder.string(), "--quiet", "--threads",
                     std::to_string(threads_per_case), "--console-log", "console.log"});
+  if (options.common.to_fracture) arguments.push_back("--to-fracture");
   if (how == CaseStart::resume) arguments.push_back("--resume");
   if (how == CaseStart::replace) arguments.push_back("--force");
   std::vector<char*> argv;
@@ -317,6 +320,7 @@ Command register_sweep(CLI::App& parent) {
   CLI::App* command = parent.add_subcommand(
       "sweep", "run the cross product of varied case keys (a process-window study)");
   add_common_options(*command, options->common, true);
+  add_to_fracture_option(*command, options->common);
   command
       ->add_option("--vary", options->vary,
                    "KEY=V1,V2,... a key and its values, e.g. "

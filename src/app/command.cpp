@@ -37,7 +37,29 @@ void add_common_options(CLI::App& command, CommonOptions& options, const bool wr
 io::LoadedCase load_case(const CommonOptions& options) {
   std::optional<std::filesystem::path> file;
   if (!options.case_file.empty()) file = options.case_file;
-  return io::load_case(file, options.overrides);
+  io::LoadedCase loaded = io::load_case(file, options.overrides);
+  if (!options.to_fracture) return loaded;
+  // The limits from the case as the user's --set values leave it (the cone depth and the
+  // bed height included), then the --set values once more, so that a --set of one of the
+  // limits wins over --to-fracture's.
+  std::vector<std::string> overrides = to_fracture_overrides(loaded.spec);
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  return io::load_case(file, overrides);
+}
+
+std::vector<std::string> to_fracture_overrides(const io::CaseSpec& spec) {
+  // Full precision: the values go through the schema's text form and back.
+  return {"process.stop_at_fracture=true",
+          fmt::format("process.target_forming_height={:.17g} m", spec.tools.cone_depth_m),
+          fmt::format("process.max_stroke={:.17g} m", spec.bed.height_m)};
+}
+
+void add_to_fracture_option(CLI::App& command, CommonOptions& options) {
+  command.add_flag("--to-fracture", options.to_fracture,
+                   "run to the part's limit: until a fracture is predicted, the part is as "
+                   "deep as the die cone, the punch force reaches process.max_punch_force "
+                   "or the punch reaches the die face (sets process.stop_at_fracture, "
+                   "target_forming_height and max_stroke; --set still wins)");
 }
 
 void apply_threads(const CommonOptions& options) {

@@ -22,14 +22,27 @@ struct CommonOptions {
   bool quiet = false;
   bool force = false;
   bool resume = false;
+  /// run and sweep: run until a fracture is predicted or the cone depth, the force limit or
+  /// the stroke limit is reached (to_fracture_overrides()).
+  bool to_fracture = false;
 };
 
 /// Adds CASE, --set, --threads and --quiet to a subcommand; with `writes_results`, also
 /// --out (default results/<name>), --force and --resume.
 void add_common_options(CLI::App& command, CommonOptions& options, bool writes_results);
 
-/// The case named by the options, checked.  Throws hgmf::InputError.
+/// The case named by the options, checked; with to_fracture, with to_fracture_overrides()
+/// applied before the --set values (so that --set still wins).  Throws hgmf::InputError.
 [[nodiscard]] io::LoadedCase load_case(const CommonOptions& options);
+
+/// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;
+/// process.target_forming_height = tools.cone_depth (the part cannot get deeper than the
+/// die); process.max_stroke = bed.height (the punch face has reached the die face's level,
+/// the geometric end of the stroke).  process.max_punch_force stays the case's (the press).
+[[nodiscard]] std::vector<std::string> to_fracture_overrides(const io::CaseSpec& spec);
+
+/// Adds --to-fracture to `command` (run and sweep).
+void add_to_fracture_option(CLI::App& command, CommonOptions& options);
 
 /// Sets the OpenMP thread count from --threads.
 void apply_threads(const CommonOptions& options);

@@ -1,6 +1,7 @@
 hgmf_add_module(coupling
   SOURCES
     fracture_zone.cpp
+    part_limit.cpp
     flange_analysis.cpp
     stop_rules.cpp
     process_model.cpp

@@ -165,6 +165,8 @@ void write_record(Writer& out, const RunRecord& r) {
   out.pod(r.fracture.stroke_m);
   out.pod(r.fracture.initial_radius_m);
   out.str(r.fracture.zone);
+  out.pod(r.fracture.major_strain);
+  out.pod(r.fracture.minor_strain);
   out.pod(static_cast<std::uint8_t>(r.wrinkling.predicted));
   out.pod(r.wrinkling.forming_height_m);
   out.pod(r.wrinkling.stroke_m);
@@ -207,6 +209,8 @@ RunRecord read_record(Reader& in) {
   r.fracture.stroke_m = in.pod<double>();
   r.fracture.initial_radius_m = in.pod<double>();
   r.fracture.zone = in.str();
+  r.fracture.major_strain = in.pod<double>();
+  r.fracture.minor_strain = in.pod<double>();
   r.wrinkling.predicted = in.pod<std::uint8_t>() != 0;
   r.wrinkling.forming_height_m = in.pod<double>();
   r.wrinkling.stroke_m = in.pod<double>();
@@ -393,6 +397,8 @@ void check_record(const RunRecord& r, const CoupledSpec& spec) {
                              r.fracture.forming_height_m,
                              r.fracture.stroke_m,
                              r.fracture.initial_radius_m,
+                             r.fracture.major_strain,
+                             r.fracture.minor_strain,
                              r.wrinkling.forming_height_m,
                              r.wrinkling.stroke_m,
                              r.wrinkle_height_max_m}) {

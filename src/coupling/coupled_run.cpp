@@ -378,8 +378,9 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
 
     // Fracture: the first element to reach the FLC.
     if (!record.fracture.predicted && worst->flc_ratio >= 1.0) {
-      record.fracture = {true, row.forming_height_m, row.stroke_m, worst->initial_radius_m,
-                         worst->zone};
+      record.fracture = {
+          true,        row.forming_height_m, row.stroke_m,       worst->initial_radius_m,
+          worst->zone, worst->major_strain,  worst->minor_strain};
       say(callbacks.log, fmt::format("fracture predicted at H = {:.3f} mm (stroke {:.3f} mm): "
                                      "element at initial radius {:.3f} mm, {}",
                                      row.forming_height_m * 1e3, row.stroke_m * 1e3,

@@ -101,6 +101,10 @@ struct Fracture {
   double stroke_m = 0.0;
   double initial_radius_m = 0.0;
   std::string zone;
+  /// The element's true strains (in the sheet's plane) when it reached the FLC: the strain
+  /// path that tore it (minor / major: 1 equibiaxial, 0 plane strain, < 0 drawing).
+  double major_strain = 0.0;
+  double minor_strain = 0.0;
 };
 
 /// The first record point at which the flange wrinkled.

@@ -166,6 +166,7 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
   state_.velocity_r_m_per_s.assign(nodes, 0.0);
   state_.velocity_z_m_per_s.assign(nodes, 0.0);
   state_.angular_velocity_rad_per_s.assign(nodes, 0.0);
+  state_.restraint_force_N.assign(nodes, 0.0);  // no restraint until set_restraint_caps
   state_.thickness_m.assign(elements, thickness_m);
   state_.transverse_shear_N_per_m.assign(elements, 0.0);
   state_.length_m = initial_length_m_;
@@ -217,8 +218,6 @@ void SheetSolver::set_restraint_caps(const std::span<const double> cap_N) {
   require(cap_N.size() == index(n_nodes_), "one restraint cap per node expected");
   restraint_cap_N_.assign(cap_N.begin(), cap_N.end());
   has_restraint_ = std::any_of(cap_N.begin(), cap_N.end(), [](const double c) { return c > 0.0; });
-  if (state_.restraint_force_N.size() != index(n_nodes_))
-    state_.restraint_force_N.assign(index(n_nodes_), 0.0);
 }
 
 void SheetSolver::add_restraint_forces() noexcept {
@@ -685,11 +684,10 @@ RelaxationResult SheetSolver::relax_to_equilibrium(const RelaxationSettings& rel
 void SheetSolver::restore(const SheetState& state) {
   require(state.r_m.size() == index(n_nodes_) && state.thickness_m.size() == index(n_elements_) &&
               state.stress_meridional_Pa.size() == state_.stress_meridional_Pa.size() &&
-              state.friction_force_N.size() == state_.friction_force_N.size(),
+              state.friction_force_N.size() == state_.friction_force_N.size() &&
+              state.restraint_force_N.size() == state_.restraint_force_N.size(),
           "the restored state does not belong to this model");
   state_ = state;
-  if (state_.restraint_force_N.empty() && !restraint_cap_N_.empty())
-    state_.restraint_force_N.assign(index(n_nodes_), 0.0);
   std::fill(contact_clearance_m_.begin(), contact_clearance_m_.end(), -1.0);  // query again
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "coupling/part_limit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 
@@ -196,6 +197,29 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
     fracture["zone"] = nullptr;
   }
   json["fracture"] = fracture;
+  // The part's limit (coupling/part_limit.hpp): flat for sweep.csv, and in full.
+  const coupling::PartLimit limit = coupling::part_limit(record, spec);
+  json["limit_forming_height_mm"] = limit.forming_height_m * 1e3;
+  json["limited_by"] = limit.limited_by;
+  nlohmann::ordered_json limit_json;
+  limit_json["forming_height_mm"] = limit.forming_height_m * 1e3;
+  limit_json["limited_by"] = limit.limited_by;
+  limit_json["lower_bound"] = limit.lower_bound;
+  limit_json["to_fracture"] =
+      spec.process.limits.stop_at_fracture &&
+      spec.process.limits.target_forming_height_m >= spec.tooling.cone_depth_m;
+  if (limit.lower_bound) {
+    limit_json["zone"] = nullptr;
+    limit_json["initial_radius_mm"] = nullptr;
+    limit_json["strain_ratio"] = nullptr;
+    limit_json["strain_path"] = nullptr;
+  } else {
+    limit_json["zone"] = limit.zone;
+    limit_json["initial_radius_mm"] = limit.initial_radius_m * 1e3;
+    limit_json["strain_ratio"] = limit.strain_ratio;
+    limit_json["strain_path"] = limit.strain_path;
+  }
+  json["limit"] = limit_json;
   json["coupling"] =
       spec.coupling.scheme == coupling::CouplingScheme::staggered ? "staggered" : "concurrent";
   json["wall_time_s"] = total_wall_time_s;

@@ -82,6 +82,30 @@ hgmf_cli_test(run_wide_chamber 2 "key 'tools.chamber_diameter'" run --set "tools
 hgmf_cli_test(run_deep_target 2 "key 'process.target_forming_height'" run --set "process.target_forming_height=80 mm" --out ${out}/run_bad --force)
 hgmf_cli_test(run_help 0 "--resume" run --help)
 
+# --to-fracture: the small coupled case with an FLC far below the sheet's tears within a
+# few millimetres; the answer names H_max, the zone and the strain path, summary.json
+# carries the limit, case.toml the limits --to-fracture set (the cone depth, the bed height).
+set(small_bed --set "bed.height=20 mm" --set bed.size_amplification=5 --set sheet.elements=50
+    --set sheet.thickness_points=5 --threads 1)
+hgmf_cli_test(run_to_fracture 0 "limit: H_max = [0-9.]+ mm. it tears in the [a-z-]+ .initial radius [0-9.]+ mm. under [a-z ]+ .minor/major strain"
+              run ${cases}/low_flc.toml ${small_bed} --to-fracture --out ${out}/to_fracture --force)
+set_tests_properties(cli.run_to_fracture PROPERTIES FIXTURES_SETUP to_fracture)
+add_test(NAME cli.run_to_fracture_outputs COMMAND ${expect} 0 "limit ok" -- bash -c
+         "grep -q '\"limited_by\": \"fracture\"' ${out}/to_fracture/summary.json && grep -q '\"lower_bound\": false' ${out}/to_fracture/summary.json && grep -q 'stop_at_fracture = true' ${out}/to_fracture/case.toml && grep -q 'target_forming_height = \"0.07 m\"' ${out}/to_fracture/case.toml && grep -q 'max_stroke = \"0.02 m\"' ${out}/to_fracture/case.toml && echo limit ok")
+set_tests_properties(cli.run_to_fracture_outputs PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
+# Without a fracture the height reached is a lower bound, and the answer says what stopped
+# the run; a --set of a limit wins over --to-fracture's.
+hgmf_cli_test(run_to_fracture_lower_bound 0 "limit: no fracture up to H = [0-9.]+ mm, where the punch reached process.max_stroke: H_max is at least that"
+              run ${small_bed} --to-fracture --set "process.max_stroke=2 mm" --out ${out}/to_fracture_bound --force)
+hgmf_cli_test(run_help_to_fracture 0 "--to-fracture" run --help)
+# The window of a --to-fracture sweep: H_max per case in sweep.csv and the map.
+hgmf_cli_test(sweep_to_fracture 0 "sweep: 2 of 2 cases ran to the end" sweep ${cases}/low_flc.toml ${small_bed}
+              --to-fracture --vary tools.holder_gap_ratio=1.10,1.20 --out ${out}/sweep_to_fracture --force)
+set_tests_properties(cli.sweep_to_fracture PROPERTIES FIXTURES_SETUP sweep_to_fracture)
+add_test(NAME cli.sweep_to_fracture_window COMMAND ${expect} 0 "window ok" -- bash -c
+         "head -1 ${out}/sweep_to_fracture/sweep.csv | grep -q limit_forming_height_mm,limited_by && test $(grep -c ',fracture,' ${out}/sweep_to_fracture/sweep.csv) -eq 2 && test -s ${out}/sweep_to_fracture/sweep_limit.png && grep -q sweep_limit.png ${out}/sweep_to_fracture/report.html && echo window ok")
+set_tests_properties(cli.sweep_to_fracture_window PROPERTIES FIXTURES_REQUIRED sweep_to_fracture LABELS cli)
+
 # A sweep of the small coupled case: two valid cases run, an invalid combination is
 # recorded and the others go on (exit 1: not every case ran to the end).
 set(small_run --set "bed.height=20 mm" --set bed.size_amplification=5 --set sheet.elements=50

@@ -129,7 +129,8 @@ SWEEP_SCALARS = ["forming_height_mm", "stroke_mm", "punch_force_max_kN", "min_th
                  "min_thickness_initial_radius_mm", "thickness_difference_mm",
                  "flange_diameter_ratio", "max_flc_ratio", "fracture_predicted", "fracture_zone",
                  "fracture_forming_height_mm", "fracture_initial_radius_mm", "coupling",
-                 "wall_time_s", "particles", "elements"]
+                 "wall_time_s", "particles", "elements", "limit_forming_height_mm",
+                 "limited_by"]
 
 
 def write_sweep(folder: pathlib.Path, n_keys: int, word_key: bool = False):
@@ -149,7 +150,9 @@ def write_sweep(folder: pathlib.Path, n_keys: int, word_key: bool = False):
             values = [height, height * 1.5, 60 - 0.1 * temperature, 0.6 + 0.001 * temperature,
                       28.0, 0.4, 0.9 + 0.05 * gap, 1.2 if fracture else 0.8,
                       "true" if fracture else "false", zone, height - 3 if fracture else "",
-                      28.0 if fracture else "", "concurrent", 1000.0, 28800, 60]
+                      28.0 if fracture else "", "concurrent", 1000.0, 28800, 60,
+                      height - 3 if fracture else height,
+                      "fracture" if fracture else "cone_depth"]
             if status == "failed":
                 values = [""] * len(values)
             second = schemes[gap] if word_key else gap

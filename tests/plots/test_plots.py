@@ -120,7 +120,7 @@ def test_compression(work):
 def test_sweep(work, n_keys, word_key=False):
     synthetic.write_sweep(work, n_keys, word_key)
     run("plot_sweep.py", work / "sweep.csv")
-    names = ["sweep_window.png", "sweep_vs_process_temperature.png"]
+    names = ["sweep_window.png", "sweep_limit.png", "sweep_vs_process_temperature.png"]
     if n_keys == 2:
         names.append("sweep_vs_coupling_scheme.png" if word_key
                      else "sweep_vs_tools_holder_gap_ratio.png")

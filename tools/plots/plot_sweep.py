@@ -11,6 +11,12 @@ and `status` (ok / failed).  Writes into --out (default: the CSV's folder):
   sweep_window.png        safe (circle) or fracture (cross, coloured by zone) per case; with
                           one varied key against the forming height, with two or more a grid
                           for each pair of keys, the forming height written beside each case;
+  sweep_limit.png         (a sweep with --to-fracture) the process window as the limit height
+                          H_max of each case: with one varied key H_max against it (a cross
+                          coloured by zone where the part tears, a triangle where it did not
+                          tear and H_max is only a lower bound); with two or more a map over
+                          the first two keys, each cell coloured by H_max and labelled with it,
+                          the zone or what stopped the run;
   sweep_vs_<key>.png      each numeric summary scalar against that key (one line per value of
                           another varied key), dots in '<key>' replaced by '_'.
 """
@@ -27,7 +33,10 @@ from plot_common import np, plt  # noqa: E402
 ZONES = ["bottom", "bottom-fillet", "cone", "die-fillet", "flange"]
 ZONE_COLOURS = dict(zip(ZONES, ["C0", "C1", "C3", "C4", "C5"]))
 NOT_SCALARS = {"status", "fracture_predicted", "fracture_zone", "coupling", "particles",
-               "elements"}
+               "elements", "limited_by"}
+# What stopped a case that did not tear (summary.json's limited_by), as the map writes it.
+LIMIT_WORDS = {"cone_depth": ">= cone depth", "max_punch_force": ">= force limit",
+               "max_stroke": ">= stroke limit", "forming_height": ">= target H"}
 UNITS = {"_mm": "mm", "_kN": "kN", "_s": "s", "_C": "°C", "_MPa": "MPa"}
 
 
@@ -127,6 +136,85 @@ def plot_window(table, keys, out, written):
     pc.save(fig, out, "sweep_window.png", written)
 
 
+def limit_of(table):
+    """Per case: H_max (nan where unknown) and the label of what limits it."""
+    n = pc.n_rows(table)
+    heights = table.get("limit_forming_height_mm")
+    heights = heights if isinstance(heights, np.ndarray) else np.full(n, np.nan)
+    by = table.get("limited_by", [""] * n)
+    by = ["" if isinstance(b, float) else b.strip() for b in by]
+    status, _, zones = cases_of(table)
+    labels = []
+    for s, b, z in zip(status, by, zones):
+        if s != "ok":
+            labels.append(s)
+        elif b == "fracture":
+            labels.append(z or "fracture")
+        else:
+            labels.append(LIMIT_WORDS.get(b, b))
+    return heights, by, labels, status
+
+
+def plot_limit(table, keys, out, written):
+    """The process window of a --to-fracture sweep: H_max over the varied keys."""
+    if "limit_forming_height_mm" not in table or "limited_by" not in table:
+        return
+    heights, by, labels, status = limit_of(table)
+    if np.all(np.isnan(heights)):
+        return
+    torn = np.array([b == "fracture" for b in by])
+    ok = np.array([s == "ok" for s in status]) & ~np.isnan(heights)
+    if len(keys) == 1:
+        x = table[keys[0]]
+        fig, ax = plt.subplots()
+        order = np.argsort(x)
+        ax.plot(x[order][ok[order]], heights[order][ok[order]], "-", color="0.6", lw=1.0, zorder=1)
+        seen = set()
+        for xi, hi, t, good, label in zip(x, heights, torn, ok, labels):
+            if not good:
+                continue
+            kind = f"tears: {label}" if t else f"no fracture ({label})"
+            style = (dict(marker="X", color=ZONE_COLOURS.get(label, "k"), s=110) if t else
+                     dict(marker="^", color="C2", s=90))
+            ax.scatter([xi], [hi], label=None if kind in seen else kind, edgecolor="k", lw=0.6,
+                       zorder=3, **style)
+            seen.add(kind)
+        key_axis(ax, keys[0])
+        ax.set_ylabel("limit forming height H_max (mm)")
+        ax.set_title("Process window: how deep the part can be formed")
+        ax.legend(loc="best", fontsize=8)
+    else:
+        x_key, y_key = keys[0], keys[1]
+        xs, ys = np.unique(table[x_key]), np.unique(table[y_key])
+        grid = np.full((len(ys), len(xs)), np.nan)
+        text = [["" for _ in xs] for _ in ys]
+        for row in range(pc.n_rows(table)):
+            i = int(np.searchsorted(ys, table[y_key][row]))
+            j = int(np.searchsorted(xs, table[x_key][row]))
+            if ok[row]:
+                grid[i, j] = heights[row]
+            # With more than two varied keys a cell shows the last case that falls in it.
+            h = f"{heights[row]:.1f}" if ok[row] else ""
+            text[i][j] = f"{h}\n{labels[row]}" if h else labels[row]
+        fig, ax = plt.subplots(figsize=(1.6 * len(xs) + 3.0, 1.0 * len(ys) + 2.5))
+        image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", cmap="viridis",
+                          aspect="auto")
+        ax.grid(False)
+        fig.colorbar(image, ax=ax, label="limit forming height H_max (mm)")
+        for i in range(len(ys)):
+            for j in range(len(xs)):
+                ax.text(j, i, text[i][j], ha="center", va="center", fontsize=7, color="w"
+                        if not np.isnan(grid[i, j]) and grid[i, j] < np.nanmean(grid) else "k")
+        ax.set_xticks(range(len(xs)), [shown(x_key, v) for v in xs])
+        ax.set_yticks(range(len(ys)), [shown(y_key, v) for v in ys])
+        ax.set_xlabel(x_key)
+        ax.set_ylabel(y_key)
+        extra = f" (other keys: {', '.join(keys[2:])})" if len(keys) > 2 else ""
+        ax.set_title("Process window: H_max, and where the part tears or what stopped it" + extra,
+                     fontsize=9)
+    pc.save(fig, out, "sweep_limit.png", written)
+
+
 def plot_scalars(table, keys, out, written):
     scalars = [name for name, values in table.items()
                if name not in keys and name not in NOT_SCALARS and isinstance(values, np.ndarray)
@@ -176,6 +264,7 @@ def main():
     out = args.out or args.sweep.parent
     written = []
     plot_window(table, keys, out, written)
+    plot_limit(table, keys, out, written)
     plot_scalars(table, keys, out, written)
     return written
 

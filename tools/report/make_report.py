@@ -54,6 +54,9 @@ CAPTIONS = {
     "sensors.png": "Pressure-transfer test: wall pressures against height with Janssen fits, "
                    "bottom pressures against radius, per load.",
     "sweep_window.png": "Process window: safe and fracturing cases over the varied keys.",
+    "sweep_limit.png": "Process window of a --to-fracture sweep: the limit forming height "
+                       "H_max of each case, where the part tears, or (no fracture: H_max is "
+                       "only a lower bound) what stopped the run.",
 }
 PREFIX_CAPTIONS = {
     "force_chains_stage": "Force chains of the bed at stage {}: contact lines, width and colour "
@@ -74,6 +77,13 @@ SUMMARY_FIELDS = [
     ("fracture.forming_height_mm", "Fracture at forming height", "mm"),
     ("fracture.initial_radius_mm", "Fracture at initial radius", "mm"),
     ("fracture.zone", "Fracture zone", ""),
+    ("limit.forming_height_mm", "Limit forming height H_max (a lower bound without fracture)",
+     "mm"),
+    ("limit.limited_by", "Limited by", ""),
+    ("limit.strain_path", "Strain path where it tears", ""),
+    ("wrinkling.onset_forming_height_mm", "Flange wrinkling from forming height", "mm"),
+    ("thinning_max_percent", "Largest thinning", "%"),
+    ("wall_thickness_difference_mm", "Wall-thickness difference inside the die opening", "mm"),
     ("coupling", "Coupling scheme", ""),
     ("particles", "Particles", ""),
     ("elements", "Sheet elements", ""),

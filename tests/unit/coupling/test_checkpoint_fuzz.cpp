@@ -6,6 +6,8 @@
 // never a crash, another exception or undefined behaviour (run under ASan and UBSan too).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -155,13 +157,15 @@ TEST(Checkpoint, WithoutStateHoldsTheIdentityOnly) {
 }
 
 TEST(Checkpoint, OtherFilesAndFormatsAreNamed) {
-  std::string format_5 = checkpoint_bytes();
-  format_5[8] = 5;  // the format version follows the 8-byte magic
+  // A format this hgmf does not read (the version follows the 8-byte magic).
+  std::string format_next = checkpoint_bytes();
+  format_next[8] = static_cast<char>(checkpoint_format_version + 1);
+  const std::string next_words = fmt::format("format {}", checkpoint_format_version + 1);
   for (const auto& [bytes, words] : std::vector<std::pair<std::string, std::string>>{
            {"", "truncated"},
            {"HGMFCKP3" + std::string(100, '\0'), "older hgmf (format 3"},
            {"[sheet]\nthickness = 1\n", "not an hgmf checkpoint"},
-           {format_5, "format 5"}}) {
+           {format_next, next_words}}) {
     try {
       (void)parse_checkpoint(bytes);
       ADD_FAILURE() << "accepted: " << words;

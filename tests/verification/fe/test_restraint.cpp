@@ -14,12 +14,13 @@
 
 #include "../../unit/fe/fe_test_materials.hpp"
 #include "fe/sheet_solver.hpp"
+#include "support/fe_defaults.hpp"
 
 namespace hgmf::fe {
 namespace {
 
 SheetSolver tube(const double damping_per_s) {
-  SheetSolverSettings settings;
+  SheetSolverSettings settings = hgmf::testing::sheet_solver_settings();
   settings.initial_thickness_m = 1e-3;
   settings.damping_per_s = damping_per_s;
   return SheetSolver(straight_meridian_mesh(0.05, 0.0, 0.05, 0.01, 10),
