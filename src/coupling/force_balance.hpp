@@ -18,6 +18,19 @@ struct ForceBalance {
   double bed_weight_N = 0.0;    ///< sum m g 2 pi r of the particles
   double die_N = 0.0;           ///< sheet on the die, downwards
   double holder_N = 0.0;  ///< sheet on the holder, downwards (negative: the holder is pushed up)
+  /// The bed's load on the sheet split where the sheet stands (the punch-force budget,
+  /// docs/forming_limit.md): on nodes free of the tools, the load that forms the part, and
+  /// on nodes a tool backs (the die face, its fillet, the cone), the load the die carries
+  /// through the sheet.  Their sum is the bed's load on the sheet as the sheet takes it.
+  double bed_on_free_sheet_N = 0.0;
+  double bed_on_backed_sheet_N = 0.0;
+
+  /// punch + weight - sheet - chamber: what the bed's own balance does not pass on, the
+  /// share of its local damping and inertia together with the mismatch of the planar
+  /// slice's ring loads (docs/coupling.md).  Made by the model, not by the process.
+  [[nodiscard]] double bed_unbalanced_N() const noexcept {
+    return punch_N + bed_weight_N - bed_on_sheet_N - chamber_N;
+  }
 
   // The same balance in the planar slice, per metre of depth [N/m]: it closes up to the
   // bed's inertia.  The ring loads above weight each force by its radius, so the bed's

@@ -490,20 +490,29 @@ void update_sheet_wall(ProcessModel& model, const bool with_velocities) {
                               model.face_across_axis.velocity_m_per_s);
 }
 
-Vec2 apply_bed_loads(ProcessModel& model) {
+namespace {
+
+/// The bed's ring load on one node of the sheet [N].
+Vec2 bed_load_on_node(const ProcessModel& model, const int node) {
   const dem::Wall& wall = model.dem.wall(model.sheet_wall);
-  const bool full = model.section == SliceSection::full;
+  const std::size_t plus = model.sheet_axis_vertex + static_cast<std::size_t>(node);
+  // The full section: the mean of the two mirror points (ring_loads.hpp).  At the pole
+  // (node 0) both are the axis vertex, which carries both sides' shares; its ring load
+  // is zero (r = 0) either way.
+  const Vec2 force = model.section == SliceSection::full
+                         ? mirror_mean(wall.vertex_force_N_per_m[plus],
+                                       wall.vertex_force_N_per_m[model.sheet_axis_vertex -
+                                                                 static_cast<std::size_t>(node)])
+                         : wall.vertex_force_N_per_m[plus];
+  return ring_force_N(force, wall.vertices_m[plus].x);
+}
+
+}  // namespace
+
+Vec2 apply_bed_loads(ProcessModel& model) {
   Vec2 total{};
   for (int node = 0; node < model.sheet->n_nodes(); ++node) {
-    const std::size_t plus = model.sheet_axis_vertex + static_cast<std::size_t>(node);
-    // The full section: the mean of the two mirror points (ring_loads.hpp).  At the pole
-    // (node 0) both are the axis vertex, which carries both sides' shares; its ring load
-    // is zero (r = 0) either way.
-    const Vec2 force = full ? mirror_mean(wall.vertex_force_N_per_m[plus],
-                                          wall.vertex_force_N_per_m[model.sheet_axis_vertex -
-                                                                    static_cast<std::size_t>(node)])
-                            : wall.vertex_force_N_per_m[plus];
-    const Vec2 load = ring_force_N(force, wall.vertices_m[plus].x);
+    const Vec2 load = bed_load_on_node(model, node);
     model.sheet->set_nodal_force(node, load);
     total += load;
   }
@@ -545,6 +554,13 @@ ForceBalance measure_forces(const ProcessModel& model) {
   balance.slice_bed_carried_N_per_m = -net_y - weight;
   balance.die_N = -model.sheet->tool_reaction_N(model.die_tool).y;
   balance.holder_N = -model.sheet->tool_reaction_N(model.holder_tool).y;
+  // A node that a tool pushes on (contact or friction) is backed by it.
+  for (int node = 0; node < model.sheet->n_nodes(); ++node) {
+    const double down_N = -bed_load_on_node(model, node).y;
+    const Vec2 contact = model.sheet->node_contact_force_N(node);
+    (contact.x != 0.0 || contact.y != 0.0 ? balance.bed_on_backed_sheet_N
+                                          : balance.bed_on_free_sheet_N) += down_N;
+  }
   return balance;
 }
 

@@ -32,7 +32,10 @@ void write_history_csv(const std::filesystem::path& file, const coupling::RunRec
                   "wrinkle_waves",
                   "wrinkle_height_max_mm",
                   "wrinkle_restraint_bending_kN",
-                  "wrinkle_restraint_friction_kN"});
+                  "wrinkle_restraint_friction_kN",
+                  "bed_on_free_sheet_kN",
+                  "bed_on_backed_sheet_kN",
+                  "bed_unbalanced_kN"});
   for (const coupling::HistoryRow& row : record.history) {
     table.add_row({row.stroke_m * 1e3,
                    row.forming_height_m * 1e3,
@@ -53,7 +56,10 @@ void write_history_csv(const std::filesystem::path& file, const coupling::RunRec
                    std::int64_t{row.wrinkle_waves},
                    row.wrinkle_height_max_m * 1e3,
                    row.wrinkle_restraint_bending_N * 1e-3,
-                   row.wrinkle_restraint_friction_N * 1e-3});
+                   row.wrinkle_restraint_friction_N * 1e-3,
+                   row.balance.bed_on_free_sheet_N * 1e-3,
+                   row.balance.bed_on_backed_sheet_N * 1e-3,
+                   row.balance.bed_unbalanced_N() * 1e-3});
   }
   table.write(file);
 }
