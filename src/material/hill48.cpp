@@ -53,9 +53,16 @@ StressUpdate hill48_update(const SheetMaterial& material, const MaterialPointSta
 StressUpdate hill48_update(const SheetMaterial& material, const FlowCurveSlice& flow,
                            const MaterialPointState& before, const StrainIncrement& increment,
                            const double temperature_C) noexcept {
-  const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
-  const double nu = material.poisson_ratio;
-  const double r = material.r_value(temperature_C);
+  return hill48_update({material.youngs_modulus_Pa(temperature_C), material.poisson_ratio},
+                       material.r_value(temperature_C), flow, before, increment);
+}
+
+StressUpdate hill48_update(const PlaneStressElasticity& elasticity, const double r_value,
+                           const FlowCurveSlice& flow, const MaterialPointState& before,
+                           const StrainIncrement& increment) noexcept {
+  const double youngs_modulus = elasticity.youngs_modulus_Pa;
+  const double nu = elasticity.poisson_ratio;
+  const double r = r_value;
 
   // Elastic predictor in (sa, sb, s12).
   const double bulk_plane = youngs_modulus / (1.0 - nu);  // sa = bulk_plane * ea

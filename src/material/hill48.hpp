@@ -11,31 +11,10 @@
 // and the consistency condition is one scalar equation solved by safeguarded Newton
 // (Simo & Hughes 1998, section 3.4; de Souza Neto, Peric & Owen 2008, section 9.4).
 // See docs/material.md.
+#include "material/plane_stress.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::material {
-
-struct PlaneStress {
-  double s11_Pa = 0;
-  double s22_Pa = 0;
-  double s12_Pa = 0;
-};
-/// Strain increment in the sheet plane; g12 is the engineering shear (2 * eps12).
-struct StrainIncrement {
-  double e11 = 0;
-  double e22 = 0;
-  double g12 = 0;
-};
-struct MaterialPointState {
-  PlaneStress stress;
-  double eq_plastic_strain = 0;
-};
-struct StressUpdate {
-  MaterialPointState state;                ///< after the increment
-  double thickness_strain_increment = 0;   ///< d eps33 (elastic + plastic, plane stress)
-  double eq_plastic_strain_increment = 0;  ///< d eps_p (work-conjugate to phi)
-  bool plastic = false;                    ///< whether the point yielded in this increment
-};
 
 /// Hill-48 equivalent stress phi [Pa] (formula above); r > -0.5.
 [[nodiscard]] double hill48_equivalent_stress(const PlaneStress& stress, double r_value) noexcept;
@@ -70,5 +49,12 @@ struct StressUpdate {
                                          const MaterialPointState& before,
                                          const StrainIncrement& increment,
                                          double temperature_C) noexcept;
+
+/// The same update with the elasticity and r already taken at the point's temperature (the
+/// form the yield-function dispatch calls, material/yield_locus.hpp).
+[[nodiscard]] StressUpdate hill48_update(const PlaneStressElasticity& elasticity, double r_value,
+                                         const FlowCurveSlice& flow,
+                                         const MaterialPointState& before,
+                                         const StrainIncrement& increment) noexcept;
 
 }  // namespace hgmf::material

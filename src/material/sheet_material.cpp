@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::material {
 
@@ -53,6 +54,12 @@ void validate(const SheetMaterial& material) {
           material.r_slope_per_C);
   require(std::isfinite(material.r_intercept), "the r intercept must be finite",
           material.r_intercept);
+  require(material.yield.exponent >= min_yield_exponent &&
+              material.yield.exponent <= max_yield_exponent,
+          "the yield function's exponent must be in [2, 16]", material.yield.exponent);
+  require(
+      material.yield.biaxial_yield_ratio > 0.0 && std::isfinite(material.yield.biaxial_yield_ratio),
+      "the biaxial yield ratio must be > 0", material.yield.biaxial_yield_ratio);
 }
 
 bool initial_yield_is_usable(const SheetMaterial& material, const double strain_rate_per_s,
@@ -67,10 +74,12 @@ bool initial_yield_is_usable(const SheetMaterial& material, const double strain_
 
 void check_at_temperature(const SheetMaterial& material, const double temperature_C) {
   const double r = material.r_value(temperature_C);
-  if (!(r > -0.5)) {
-    throw InputError(fmt::format(
-        "sheet material: r = r_slope * t + r_intercept = {} at {} degC; Hill-48 needs r > -0.5", r,
-        temperature_C));
+  try {
+    (void)make_yield_locus(material.yield, r);
+  } catch (const InputError& error) {
+    throw InputError(
+        fmt::format("sheet material: r = r_slope * t + r_intercept = {} at {} degC: {}", r,
+                    temperature_C, error.detail()));
   }
   const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);
   if (!(youngs_modulus > 0.0)) {

@@ -1,8 +1,10 @@
 #pragma once
 // The AA7075-T6 sheet: elasticity E(T), nu, density, the normal anisotropy r(t) of spec
-// equation 2 and the flow curve of spec equation 1 (or tables).  Parameters only, with the
-// derived quantities the FE solver and the FLC code need; the stress update is hill48.hpp.
+// equation 2, the flow curve of spec equation 1 (or tables) and the choice of yield
+// function.  Parameters only, with the derived quantities the FE solver and the FLC code
+// need; the yield function at a temperature and its stress update are yield_locus.hpp.
 #include "material/flow_law.hpp"
+#include "material/yield_function.hpp"
 
 namespace hgmf::material {
 
@@ -14,6 +16,7 @@ struct SheetMaterial {
   double density_kg_per_m3 = 2810.0;     ///< (assumed)
   double r_slope_per_C = 0.0011;         ///< spec equation 2: r = 0.0011 t + 0.4457 (source)
   double r_intercept = 0.4457;
+  YieldFunction yield{};  ///< Hill-48, Hosford or Yld2000-2d (docs/material.md)
 
   /// E [Pa] at temperature [degC]: the straight line through the 20 and 300 degC values.
   [[nodiscard]] double youngs_modulus_Pa(double temperature_C) const noexcept;
@@ -31,7 +34,9 @@ struct SheetMaterial {
 };
 
 /// Throws hgmf::InputError naming the parameter when the material cannot be used
-/// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values).
+/// (E <= 0 at 20 or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values, a
+/// yield exponent outside [min_yield_exponent, max_yield_exponent], a biaxial yield ratio
+/// <= 0).
 /// Check r > -0.5 at the temperatures of a run with check_at_temperature().
 void validate(const SheetMaterial& material);
 /// Whether the flow curve has a usable first yield at this strain rate and temperature:
@@ -41,8 +46,10 @@ void validate(const SheetMaterial& material);
 [[nodiscard]] bool initial_yield_is_usable(const SheetMaterial& material, double strain_rate_per_s,
                                            double temperature_C) noexcept;
 
-/// Throws hgmf::InputError if r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0, or the
-/// first yield is not usable (initial_yield_is_usable) at the strain-rate floor.
+/// Throws hgmf::InputError if the yield function does not exist at r(t) (make_yield_locus():
+/// r <= -0.5 for Hill-48, r <= 0 for the others, no Yld2000-2d with these constants),
+/// E(t) <= 0, or the first yield is not usable (initial_yield_is_usable) at the strain-rate
+/// floor.
 void check_at_temperature(const SheetMaterial& material, double temperature_C);
 
 }  // namespace hgmf::material

@@ -1,0 +1,341 @@
+#include "material/non_quadratic_locus.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hgmf::material {
+
+namespace {
+
+/// Sums of the terms and their first and second derivatives at a point of unit scale.
+struct TermSums {
+  double f = 0, f_s = 0, f_r = 0, f_ss = 0, f_sr = 0, f_rr = 0;
+};
+
+}  // namespace
+
+NonQuadraticLocus::NonQuadraticLocus(const std::array<Term, 3>& terms, const double normaliser,
+                                     const double exponent) noexcept
+    : terms_(terms), inverse_normaliser_(1.0 / normaliser), exponent_(exponent) {
+  // Integer fast paths: |u|^(a-2) by multiplication for an even a (a = 8 for aluminium), the
+  // 1/a-th root by square roots for a = 2, 4, 8, 16.  Both give the same function as pow().
+  const double half = 0.5 * (exponent - 2.0);
+  if (half >= 0.0 && half <= 16.0 && half == std::floor(half)) {
+    even_power_half_ = static_cast<int>(half);
+  }
+  for (int k = 1; k <= 4; ++k) {
+    if (exponent == std::ldexp(1.0, k)) root_halvings_ = k;
+  }
+  const double equibiaxial = value(1.0, 0.0);
+  const double shear = value(0.0, 1.0);
+  equibiaxial_square_ = equibiaxial * equibiaxial;
+  shear_square_ = shear * shear;
+}
+
+namespace {
+
+/// |u|^(a-2), with the even-integer fast path.
+inline double power_a_minus_two(const double u, const int even_power_half,
+                                const double exponent) noexcept {
+  if (even_power_half >= 0) {
+    const double u2 = u * u;
+    double p = 1.0;
+    for (int k = 0; k < even_power_half; ++k) p *= u2;
+    return p;
+  }
+  return std::pow(std::abs(u), exponent - 2.0);
+}
+
+/// z^(1/a), with square roots for a = 2^k.
+inline double root_a(const double z, const int root_halvings, const double exponent) noexcept {
+  if (root_halvings > 0) {
+    double x = z;
+    for (int k = 0; k < root_halvings; ++k) x = std::sqrt(x);
+    return x;
+  }
+  return std::pow(z, 1.0 / exponent);
+}
+
+}  // namespace
+
+double NonQuadraticLocus::value(const double mean_Pa, const double radius_Pa) const noexcept {
+  // Evaluated at unit scale (phi is homogeneous of degree 1), so that |u|^a neither
+  // overflows nor underflows for any stress.
+  const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
+  if (scale == 0.0) return 0.0;
+  const double x = mean_Pa / scale;
+  const double y = radius_Pa / scale;
+  double f = 0.0;
+  for (const Term& term : terms_) {
+    const double u = term.coefficient_s * x + term.coefficient_r * y;
+    f += term.weight * power_a_minus_two(u, even_power_half_, exponent_) * u * u;
+  }
+  return scale * root_a(f * inverse_normaliser_, root_halvings_, exponent_);
+}
+
+LocusDerivatives NonQuadraticLocus::derivatives(const double mean_Pa,
+                                                const double radius_Pa) const noexcept {
+  const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
+  if (scale == 0.0) return {};
+  const double x = mean_Pa / scale;
+  const double y = radius_Pa / scale;
+  const double a = exponent_;
+  // F = sum w |u|^a, u = cS x + cR y: F_x = a sum w |u|^(a-2) u cS, F_xy = a(a-1) sum w
+  // |u|^(a-2) cS cR (one power per term).
+  TermSums sum;
+  for (const Term& term : terms_) {
+    const double u = term.coefficient_s * x + term.coefficient_r * y;
+    const double wp = term.weight * power_a_minus_two(u, even_power_half_, a);
+    sum.f += wp * u * u;
+    sum.f_s += wp * u * term.coefficient_s;
+    sum.f_r += wp * u * term.coefficient_r;
+    sum.f_ss += wp * term.coefficient_s * term.coefficient_s;
+    sum.f_sr += wp * term.coefficient_s * term.coefficient_r;
+    sum.f_rr += wp * term.coefficient_r * term.coefficient_r;
+  }
+  // phi = (F / W)^(1/a): phi_x = phi F_x / (a F) (F_x above lacks its factor a, so
+  // phi_x = phi f_x / f), phi_xy = phi / (a F) (F_xy + (1/a - 1) F_x F_y / F), which with the
+  // factors a and a(a-1) taken out reads phi / f ((a-1) f_xy + (1 - a) f_x f_y / f).
+  const double phi_unit = root_a(sum.f * inverse_normaliser_, root_halvings_, a);
+  const double g = phi_unit / sum.f;
+  LocusDerivatives d;
+  d.value = scale * phi_unit;
+  d.d_s = g * sum.f_s;
+  d.d_r = g * sum.f_r;
+  const double h = (a - 1.0) * g / scale;  // second derivatives scale as 1 / stress
+  d.d_ss = h * (sum.f_ss - sum.f_s * sum.f_s / sum.f);
+  d.d_sr = h * (sum.f_sr - sum.f_s * sum.f_r / sum.f);
+  d.d_rr = h * (sum.f_rr - sum.f_r * sum.f_r / sum.f);
+  return d;
+}
+
+double NonQuadraticLocus::equivalent_stress(const PlaneStress& s) const noexcept {
+  return value(0.5 * (s.s11_Pa + s.s22_Pa), std::hypot(0.5 * (s.s11_Pa - s.s22_Pa), s.s12_Pa));
+}
+
+PlaneStress NonQuadraticLocus::gradient(const PlaneStress& s) const noexcept {
+  const double half_difference = 0.5 * (s.s11_Pa - s.s22_Pa);
+  const double radius = std::hypot(half_difference, s.s12_Pa);
+  const LocusDerivatives d = derivatives(0.5 * (s.s11_Pa + s.s22_Pa), radius);
+  // dS/ds11 = dS/ds22 = 1/2; dR/d(s11, s22, s12) = (b/2, -b/2, s12) / R, b the half
+  // difference.  At R = 0, b = s12 = 0 and d_r = 0 (phi is even in R): no radial part.
+  const double k = radius > 0.0 ? d.d_r / radius : 0.0;
+  return {0.5 * d.d_s + 0.5 * k * half_difference, 0.5 * d.d_s - 0.5 * k * half_difference,
+          k * s.s12_Pa};
+}
+
+double NonQuadraticLocus::normal_point(const double mean, const double radius) const noexcept {
+  // The gradient is homogeneous of degree 0, so the point may move on the segment
+  // (S, R) = (1 - t, t) from the equibiaxial point (t = 0) to pure shear (t = 1).  There
+  // f(t) = phi_S radius - phi_R mean falls from phi_S radius >= 0 to -phi_R mean <= 0 (the
+  // normal turns monotonically on a convex locus): Newton safeguarded by bisection, started
+  // where a quadratic locus with the same equibiaxial and shear yield stresses has its
+  // normal.
+  if (!(radius > 0.0)) return 0.0;
+  if (!(mean > 0.0)) return 1.0;
+  const double s_quadratic = mean / equibiaxial_square_;
+  const double r_quadratic = radius / shear_square_;
+  double t = r_quadratic / (s_quadratic + r_quadratic);
+  double low = 0.0;
+  double high = 1.0;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const LocusDerivatives d = derivatives(1.0 - t, t);
+    const double f = d.d_s * radius - d.d_r * mean;
+    if (f == 0.0) return t;
+    if (f > 0.0) {
+      low = t;
+    } else {
+      high = t;
+    }
+    const double slope = (d.d_sr - d.d_ss) * radius - (d.d_rr - d.d_sr) * mean;
+    double next = slope < 0.0 ? t - f / slope : 0.5 * (low + high);
+    if (!(next > low && next < high)) next = 0.5 * (low + high);
+    if (std::abs(next - t) <= 1e-16 || high - low <= 1e-16) return next;
+    t = next;
+  }
+  return t;
+}
+
+double NonQuadraticLocus::equivalent_strain(const StrainIncrement& d) const noexcept {
+  const double mean = 0.5 * (d.e11 + d.e22);
+  const double radius = std::hypot(0.5 * (d.e11 - d.e22), 0.5 * d.g12);
+  if (!(std::abs(mean) > 0.0 || radius > 0.0)) return 0.0;
+  const double t = normal_point(std::abs(mean), radius);
+  // Plastic work: s : d eps = 2 (S mean + R radius) with (S, R) on the unit locus.
+  return 2.0 * ((1.0 - t) * std::abs(mean) + t * radius) / value(1.0 - t, t);
+}
+
+PlaneStress NonQuadraticLocus::stress_direction(const StrainIncrement& d) const noexcept {
+  const double mean = 0.5 * (d.e11 + d.e22);
+  const double half_difference = 0.5 * (d.e11 - d.e22);
+  const double radius = std::hypot(half_difference, 0.5 * d.g12);
+  if (!(std::abs(mean) > 0.0 || radius > 0.0)) return {};
+  const double t = normal_point(std::abs(mean), radius);
+  const double phi = value(1.0 - t, t);
+  const double s_mean = std::copysign((1.0 - t) / phi, mean);
+  const double s_radius = t / phi;
+  // Stress and strain increment share their principal axes (planar isotropy).
+  const double cos_part = radius > 0.0 ? half_difference / radius : 0.0;
+  const double sin_part = radius > 0.0 ? 0.5 * d.g12 / radius : 0.0;
+  return {s_mean + s_radius * cos_part, s_mean - s_radius * cos_part, s_radius * sin_part};
+}
+
+bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double radius_trial_Pa,
+                                       const double eq_plastic_strain,
+                                       const PlaneStressElasticity& elasticity,
+                                       const FlowCurveSlice& flow, double& mean_Pa,
+                                       double& radius_Pa, double& multiplier) const noexcept {
+  // Backward Euler with d eps_p = d lambda (phi is homogeneous of degree 1): the mean and
+  // the radius of the plastic strain increment are d lambda phi_S / 2 and d lambda phi_R / 2,
+  // and isotropic elasticity maps them onto S and R with E/(1-nu) and E/(1+nu):
+  //   r1 = S - S_trial + kS dl phi_S = 0,  kS = E / (2 (1 - nu)),
+  //   r2 = R - R_trial + kR dl phi_R = 0,  kR = E / (2 (1 + nu)),
+  //   r3 = phi(S, R) - sigma_y(eps_p + dl) = 0.
+  const double youngs_modulus = elasticity.youngs_modulus_Pa;
+  const double nu = elasticity.poisson_ratio;
+  const double k_s = 0.5 * youngs_modulus / (1.0 - nu);
+  const double k_r = 0.5 * youngs_modulus / (1.0 + nu);
+  struct Residual {
+    LocusDerivatives d;
+    FlowValue yield;
+    double r1, r2, r3;
+    [[nodiscard]] double merit() const noexcept { return r1 * r1 + r2 * r2 + r3 * r3; }
+  };
+  const auto residual = [&](const double s, const double r, const double dl) {
+    Residual out;
+    out.d = derivatives(s, r);
+    out.yield = flow.evaluate(eq_plastic_strain + dl);
+    out.r1 = s - mean_trial_Pa + k_s * dl * out.d.d_s;
+    out.r2 = r - radius_trial_Pa + k_r * dl * out.d.d_r;
+    out.r3 = out.d.value - out.yield.stress_Pa;
+    return out;
+  };
+  double s = mean_trial_Pa;
+  double r = radius_trial_Pa;
+  double dl = 0.0;
+  Residual now = residual(s, r, dl);
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    const double tolerance = 1e-12 * now.yield.stress_Pa;
+    if (std::abs(now.r1) <= tolerance && std::abs(now.r2) <= tolerance &&
+        std::abs(now.r3) <= tolerance) {
+      mean_Pa = s;
+      radius_Pa = r;
+      multiplier = dl;
+      return true;
+    }
+    // Newton: [A b; n^T -H] (dS, dR, d dl) = -(r12, r3), A = I + dl K Hess(phi),
+    // b = K grad(phi), n = grad(phi), H the hardening slope; eliminated through A^-1.
+    const LocusDerivatives& d = now.d;
+    const double a11 = 1.0 + k_s * dl * d.d_ss;
+    const double a12 = k_s * dl * d.d_sr;
+    const double a21 = k_r * dl * d.d_sr;
+    const double a22 = 1.0 + k_r * dl * d.d_rr;
+    const double det = a11 * a22 - a12 * a21;
+    const auto solve = [&](const double v1, const double v2, double& x1, double& x2) {
+      x1 = (a22 * v1 - a12 * v2) / det;
+      x2 = (a11 * v2 - a21 * v1) / det;
+    };
+    double ar1 = 0.0, ar2 = 0.0, ab1 = 0.0, ab2 = 0.0;
+    solve(now.r1, now.r2, ar1, ar2);
+    solve(k_s * d.d_s, k_r * d.d_r, ab1, ab2);
+    const double denominator = d.d_s * ab1 + d.d_r * ab2 + now.yield.slope_Pa;
+    const double step_dl = (now.r3 - d.d_s * ar1 - d.d_r * ar2) / denominator;
+    const double step_s = -(ar1 + ab1 * step_dl);
+    const double step_r = -(ar2 + ab2 * step_dl);
+    if (!std::isfinite(step_dl) || !std::isfinite(step_s) || !std::isfinite(step_r)) break;
+    // Backtracking on the squared residual, keeping R >= 0 and dl >= 0.
+    const double merit = now.merit();
+    double alpha = 1.0;
+    bool accepted = false;
+    for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
+      const double s_new = s + alpha * step_s;
+      const double r_new = std::max(r + alpha * step_r, 0.0);
+      const double dl_new = std::max(dl + alpha * step_dl, 0.0);
+      const Residual trial = residual(s_new, r_new, dl_new);
+      if (trial.merit() <= (1.0 - 1e-4 * alpha) * merit) {
+        s = s_new;
+        r = r_new;
+        dl = dl_new;
+        now = trial;
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) break;
+  }
+  mean_Pa = s;
+  radius_Pa = r;
+  multiplier = dl;
+  return false;
+}
+
+StressUpdate NonQuadraticLocus::update_once(const PlaneStressElasticity& elasticity,
+                                            const FlowCurveSlice& flow,
+                                            const MaterialPointState& before,
+                                            const StrainIncrement& increment,
+                                            bool& converged) const noexcept {
+  const double youngs_modulus = elasticity.youngs_modulus_Pa;
+  const double nu = elasticity.poisson_ratio;
+  // Elastic predictor: the mean stress S and the deviator (b, s12) separately.
+  const double mean_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
+  const double mean_trial =
+      mean_before + youngs_modulus / (1.0 - nu) * 0.5 * (increment.e11 + increment.e22);
+  const double b_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
+                         youngs_modulus / (1.0 + nu) * 0.5 * (increment.e11 - increment.e22);
+  const double s12_trial = before.stress.s12_Pa + 0.5 * youngs_modulus / (1.0 + nu) * increment.g12;
+  const double radius_trial = std::hypot(b_trial, s12_trial);
+  const double eps_p = before.eq_plastic_strain;
+  const FlowValue yield = flow.evaluate(eps_p);
+  StressUpdate update;
+  converged = true;
+  if (!(value(mean_trial, radius_trial) > yield.stress_Pa * (1.0 + 1e-13))) {
+    update.state.stress = {mean_trial + b_trial, mean_trial - b_trial, s12_trial};
+    update.state.eq_plastic_strain = eps_p;
+    update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (mean_trial - mean_before);
+    return update;
+  }
+  double mean = mean_trial;
+  double radius = radius_trial;
+  double multiplier = 0.0;
+  converged =
+      plastic_return(mean_trial, radius_trial, eps_p, elasticity, flow, mean, radius, multiplier);
+  // The deviator keeps the trial's direction; only its length changes.
+  const double shrink = radius_trial > 0.0 ? radius / radius_trial : 0.0;
+  const double b = b_trial * shrink;
+  update.state.stress = {mean + b, mean - b, s12_trial * shrink};
+  update.state.eq_plastic_strain = eps_p + multiplier;
+  // Plastic thickness strain -(d e11p + d e22p) = -dl phi_S (incompressibility).
+  update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (mean - mean_before) -
+                                      multiplier * derivatives(mean, radius).d_s;
+  update.eq_plastic_strain_increment = multiplier;
+  update.plastic = true;
+  return update;
+}
+
+StressUpdate NonQuadraticLocus::update(const PlaneStressElasticity& elasticity,
+                                       const FlowCurveSlice& flow, const MaterialPointState& before,
+                                       const StrainIncrement& increment) const noexcept {
+  bool converged = true;
+  const StressUpdate once = update_once(elasticity, flow, before, increment, converged);
+  if (converged) return once;
+  // Last resort for an increment too large for Newton near a sharp corner of the locus:
+  // 2, 4, ..., 64 equal sub-steps.
+  for (int n_parts = 2; n_parts <= 64; n_parts *= 2) {
+    const double part = 1.0 / n_parts;
+    const StrainIncrement step{increment.e11 * part, increment.e22 * part, increment.g12 * part};
+    StressUpdate total;
+    total.state = before;
+    bool all_converged = true;
+    for (int k = 0; k < n_parts && all_converged; ++k) {
+      const StressUpdate u = update_once(elasticity, flow, total.state, step, all_converged);
+      total.state = u.state;
+      total.thickness_strain_increment += u.thickness_strain_increment;
+      total.eq_plastic_strain_increment += u.eq_plastic_strain_increment;
+      total.plastic = total.plastic || u.plastic;
+    }
+    if (all_converged) return total;
+  }
+  return once;
+}
+
+}  // namespace hgmf::material

@@ -1,0 +1,109 @@
+#pragma once
+// A non-quadratic yield function of a sheet with normal anisotropy (planar isotropy), in
+// plane stress, with associated flow and its return mapping.  Planar isotropy makes the
+// function depend on the principal stresses only; in the variables
+//
+//     S = (s11 + s22) / 2            (mean in-plane stress)
+//     R = sqrt(((s11 - s22) / 2)^2 + s12^2)   (radius of Mohr's circle, >= 0)
+//
+// (principal stresses S + R and S - R) it reads
+//
+//     phi(S, R) = ( sum_i w_i |cS_i S + cR_i R|^a / W )^(1/a),   i = 1, 2, 3,
+//
+// which holds Hosford's 1979 function with normal anisotropy (material/hosford.hpp) and
+// Barlat et al.'s Yld2000-2d with its alphas reduced to planar isotropy
+// (material/yld2000.hpp); a = 2 gives Hill-48 (material/hill48.hpp).  phi is homogeneous of
+// degree 1, even in S and in R, and convex for w_i >= 0 and a >= 1.
+//
+// Because elasticity is isotropic and the flow is normal to phi, a trial stress and its
+// returned stress share their principal axes (the deviator only shrinks), so the return
+// mapping is a problem in (S, R, d lambda): Newton on three equations with a line search,
+// started by a cutting-plane step, with sub-stepping as the last resort (section 9.4 of de
+// Souza Neto, Peric & Owen 2008 for the closest-point projection; Yoon, Yang & Chung 1999,
+// Comput. Methods Appl. Mech. Engrg. 174, 23-56, for non-quadratic plane-stress loci).
+// The inverse of the flow rule (strain direction -> stress on the locus), needed by the
+// Marciniak-Kuczynski code, is a one-dimensional root search along the locus.
+// See docs/material.md.
+#include <array>
+
+#include "material/flow_law.hpp"
+#include "material/plane_stress.hpp"
+
+namespace hgmf::material {
+
+/// phi and its derivatives in (S, R) at one point.
+struct LocusDerivatives {
+  double value = 0;  ///< phi [Pa]
+  double d_s = 0;    ///< d phi / d S
+  double d_r = 0;    ///< d phi / d R
+  double d_ss = 0;   ///< second derivatives [1/Pa]
+  double d_sr = 0;
+  double d_rr = 0;
+};
+
+class NonQuadraticLocus {
+ public:
+  /// One term w |cS S + cR R|^a of the sum.
+  struct Term {
+    double weight;  ///< w >= 0
+    double coefficient_s;
+    double coefficient_r;
+  };
+  /// The function (sum_i w_i |cS_i S + cR_i R|^a / normaliser)^(1/a); exponent a in
+  /// [min_yield_exponent, max_yield_exponent] (material/yield_function.hpp) and weights
+  /// >= 0 are the caller's to ensure (hosford_locus() and yld2000_locus() do).
+  NonQuadraticLocus(const std::array<Term, 3>& terms, double normaliser, double exponent) noexcept;
+
+  [[nodiscard]] double exponent() const noexcept { return exponent_; }
+  [[nodiscard]] const std::array<Term, 3>& terms() const noexcept { return terms_; }
+
+  /// phi(S, R) [Pa], R >= 0.
+  [[nodiscard]] double value(double mean_Pa, double radius_Pa) const noexcept;
+  /// phi, its gradient and its Hessian in (S, R); all zero at S = R = 0.
+  [[nodiscard]] LocusDerivatives derivatives(double mean_Pa, double radius_Pa) const noexcept;
+
+  /// Equivalent stress phi(s) [Pa].
+  [[nodiscard]] double equivalent_stress(const PlaneStress& stress) const noexcept;
+  /// d phi / d(s11, s22, s12): the plastic strain increment (d e11p, d e22p, d g12p) per unit
+  /// equivalent plastic strain.  Zero at zero stress.
+  [[nodiscard]] PlaneStress gradient(const PlaneStress& stress) const noexcept;
+  /// The equivalent plastic strain of a plastic strain increment (the dual norm of phi:
+  /// s : d eps = phi(s) d eps_p for the stress s that the flow rule maps onto d eps).
+  [[nodiscard]] double equivalent_strain(const StrainIncrement& plastic_increment) const noexcept;
+  /// The stress s / phi(s) whose flow direction is that of the increment (the inverse of
+  /// gradient()); zero for a zero increment.
+  [[nodiscard]] PlaneStress stress_direction(
+      const StrainIncrement& plastic_increment) const noexcept;
+
+  /// Return-mapping stress update: elastic predictor, and if the trial stress lies outside
+  /// phi = sigma_y(eps_p) of the frozen flow curve, the backward-Euler plastic corrector
+  /// (plane stress exact).  No allocation, no exceptions; non-finite input gives non-finite
+  /// output.
+  [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
+                                    const FlowCurveSlice& flow, const MaterialPointState& before,
+                                    const StrainIncrement& increment) const noexcept;
+
+ private:
+  /// The point t in [0, 1] of the segment (S, R) = (1 - t, t) where phi's gradient is
+  /// parallel to (mean, radius) >= 0 (the strain increment's mean and Mohr radius).
+  [[nodiscard]] double normal_point(double mean, double radius) const noexcept;
+  /// One backward-Euler return from the trial (S, R); false if Newton did not converge.
+  bool plastic_return(double mean_trial_Pa, double radius_trial_Pa, double eq_plastic_strain,
+                      const PlaneStressElasticity& elasticity, const FlowCurveSlice& flow,
+                      double& mean_Pa, double& radius_Pa, double& multiplier) const noexcept;
+  [[nodiscard]] StressUpdate update_once(const PlaneStressElasticity& elasticity,
+                                         const FlowCurveSlice& flow,
+                                         const MaterialPointState& before,
+                                         const StrainIncrement& increment,
+                                         bool& converged) const noexcept;
+
+  std::array<Term, 3> terms_;
+  double inverse_normaliser_;
+  double exponent_;
+  int even_power_half_ = -1;   ///< (a - 2) / 2 when a is an even integer, else -1
+  int root_halvings_ = -1;     ///< k when a = 2^k (the root is k square roots), else -1
+  double equibiaxial_square_;  ///< phi(1, 0)^2 and phi(0, 1)^2: a quadratic locus with
+  double shear_square_;        ///< the same axes starts normal_point()'s search
+};
+
+}  // namespace hgmf::material
