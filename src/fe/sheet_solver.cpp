@@ -4,13 +4,14 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <variant>
 
 #include "core/check.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fe/shell_kinematics.hpp"
 #include "fe/tool_contact.hpp"
-#include "material/hill48.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::fe {
 
@@ -33,7 +34,8 @@ SheetSolver::SheetSolver(const SheetMesh& mesh, const material::SheetMaterial& m
       settings_(settings),
       rule_(simpson_rule(settings.n_thickness_points)),
       time_scale_(settings.time_scale),
-      damping_per_s_(settings.damping_per_s) {
+      damping_per_s_(settings.damping_per_s),
+      yield_locus_(material::yield_locus_at(material, settings.temperature_C)) {
   require(mesh.r_m.size() == mesh.z_m.size(), "sheet.mesh", "r and z differ in length");
   require(mesh.n_nodes() >= 2, "sheet.mesh", "need at least two nodes");
   require(settings.initial_thickness_m > 0.0, "sheet.thickness", "must be positive");
@@ -447,20 +449,25 @@ void SheetSolver::build_rate_slices() {
 }
 
 void SheetSolver::update_elements(const double dt_s) {
+  // The yield function is chosen once per step, outside the element loop.
+  std::visit([&](const auto& locus) { update_elements_with(dt_s, locus); }, yield_locus_);
+}
+
+template <class Locus>
+void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
   const double temperature_C = settings_.temperature_C;
   const double youngs_Pa = material_->youngs_modulus_Pa(temperature_C);
   const double shear_modulus_Pa = youngs_Pa / (2.0 * (1.0 + material_->poisson_ratio));
   const double shear_stiffness_per_thickness = settings_.shear_correction * shear_modulus_Pa;
   const double rate_factor = 1.0 / (dt_s * time_scale_);
-  // The rate of eq. 1 is the equivalent strain rate in Hill-48's own measure (the norm
-  // work-conjugate to its equivalent stress, hill48.hpp), of the point's total in-plane
-  // increment: at r = 1 the von Mises one, at the sheet's r = 0.72 up to 8 % apart.
-  const double r_value = material_->r_value(temperature_C);
+  const material::PlaneStressElasticity elasticity{youngs_Pa, material_->poisson_ratio};
+  // The rate of eq. 1 is the equivalent strain rate in the yield function's own measure (the
+  // norm work-conjugate to its equivalent stress, yield_locus.hpp), of the point's total
+  // in-plane increment: for Hill-48 at r = 1 the von Mises one, at r = 0.72 up to 8 % apart.
   const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
-  const material::SheetMaterial& sheet = *material_;
   const long n_elements = n_elements_;
   // Elements are independent; each writes its own slots of the element force arrays, which
   // are gathered to the nodes in a fixed order below, so the result does not depend on the
@@ -486,8 +493,7 @@ void SheetSolver::update_elements(const double dt_s) {
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
       // The physical strain rate (spec section 5): simulated rate over the time scale.
       const double strain_rate_per_s =
-          fixed_rate ? fixed_strain_rate_per_s_
-                     : material::hill48_equivalent_strain(strain, r_value) * rate_factor;
+          fixed_rate ? fixed_strain_rate_per_s_ : locus.equivalent_strain(strain) * rate_factor;
       // The point's bucket of the last step is the likely one: check its bounds before
       // taking the logarithm (a cache only; the bucket found is the same either way).
       int& bucket = point_rate_bucket_[first + k];
@@ -502,8 +508,7 @@ void SheetSolver::update_elements(const double dt_s) {
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
       before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
       before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
-      const material::StressUpdate updated =
-          material::hill48_update(sheet, slice, before_point, strain, temperature_C);
+      const material::StressUpdate updated = locus.update(elasticity, slice, before_point, strain);
       state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
       state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
       state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;

@@ -24,6 +24,7 @@
 #include "fe/through_thickness.hpp"
 #include "material/flow_law.hpp"
 #include "material/sheet_material.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::fe {
 
@@ -183,6 +184,9 @@ class SheetSolver {
   void compute_external_forces();
   void compute_contact_forces();
   void update_elements(double dt_s);
+  /// The element loop for one yield function (update_elements() visits yield_locus_ once).
+  template <class Locus>
+  void update_elements_with(double dt_s, const Locus& locus);
   void shrink_contact_clearances(double dt_s) noexcept;
   void gather_internal_forces() noexcept;
   [[nodiscard]] double node_thickness_m(int node) const noexcept;
@@ -207,6 +211,7 @@ class SheetSolver {
   double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law
   double inverse_log_rate_ratio_ = 0.0;
   std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
+  material::YieldLocus yield_locus_;       ///< the sheet's yield function at the temperature
   std::vector<double> bucket_lower_rate_;  ///< [1/s] bucket k holds [lower[k], lower[k+1])
   std::vector<int> point_rate_bucket_;     ///< per point: its bucket of the last step (a cache)
 

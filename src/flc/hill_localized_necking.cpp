@@ -3,9 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <variant>
 
 #include "core/errors.hpp"
-#include "material/hill48.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::flc {
 
@@ -13,13 +14,19 @@ FlcPoint hill_localized_necking_point(const material::SheetMaterial& material,
                                       const double temperature_C, const double path_ratio,
                                       const double strain_rate_per_s, const double max_eq_strain) {
   const double rho = path_ratio;
-  if (!(rho > -1.0 && rho <= 0.0)) {
+  if (!(rho >= -1.0 && rho <= 0.0)) {
     throw InputError(
         {}, 0, "path_ratios",
-        fmt::format("Hill's localized necking needs a path ratio in (-1, 0], got {}", rho));
+        fmt::format("Hill's localized necking needs a path ratio in [-1, 0], got {}", rho));
   }
-  const double r = material.r_value(temperature_C);
-  const double kappa = material::hill48_equivalent_strain({1.0, rho, 0.0}, r);
+  // kappa: the equivalent plastic strain of the path (1, rho) in the sheet's own yield
+  // function (work-conjugate to its equivalent stress).  At rho = -1 the sheet does not thin
+  // (target 0) and no neck forms: localized = false at max_eq_strain.
+  const double kappa = std::visit(
+      [&](const auto& locus) {
+        return locus.equivalent_strain({1.0, rho, 0.0});
+      },
+      material::yield_locus_at(material, temperature_C));
   const double target = (1.0 + rho) / kappa;
   const material::FlowCurveSlice flow = material.flow_at(strain_rate_per_s, temperature_C);
   // h(eps) = slope/stress - target: positive while the neck force still rises.
@@ -52,7 +59,7 @@ std::vector<FlcPoint> hill_localized_necking(const material::SheetMaterial& mate
                                              const double strain_rate_per_s) {
   std::vector<FlcPoint> points;
   for (const double rho : path_ratios) {
-    if (rho > -1.0 && rho <= 0.0) {
+    if (rho >= -1.0 && rho <= 0.0) {
       points.push_back(
           hill_localized_necking_point(material, temperature_C, rho, strain_rate_per_s));
     }

@@ -6,17 +6,18 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <variant>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/golden_section.hpp"
-#include "material/hill48.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::flc {
 
 std::vector<double> default_path_ratios() {
   std::vector<double> ratios;
-  for (int i = -5; i <= 10; ++i) ratios.push_back(0.1 * i);
+  for (int i = -10; i <= 10; ++i) ratios.push_back(0.1 * i);
   return ratios;
 }
 
@@ -52,7 +53,7 @@ void validate(const MkOptions& options) {
     throw InputError({}, 0, "path_ratios", "at least one path ratio is needed");
   }
   for (const double rho : options.path_ratios) {
-    require(rho > -1.0 && rho <= 1.0, "path_ratios", "path ratios must be in (-1, 1]", rho);
+    require(rho >= -1.0 && rho <= 1.0, "path_ratios", "path ratios must be in [-1, 1]", rho);
   }
 }
 
@@ -64,16 +65,20 @@ struct GrooveIncrement {
   double g_nt = 0.0;  ///< engineering shear increment
 };
 
-/// What one M-K run needs at every increment, fixed for the run.
+/// What one M-K run needs at every increment, fixed for the run: the material, and its
+/// yield function at the run's temperature (Hill-48 or a non-quadratic one, a template
+/// parameter: chosen once per run, not per increment).
+template <class Locus>
 struct Run {
   const material::SheetMaterial* material;
+  const Locus* locus;
   double temperature_C;
   double youngs_modulus_Pa;
-  double r;
   double rate_a;  ///< homogeneous equivalent strain rate [1/s]
 };
 
-double flow_stress(const Run& run, const double eq_strain, const double rate) {
+template <class Locus>
+double flow_stress(const Run<Locus>& run, const double eq_strain, const double rate) {
   return run.material->flow.flow_stress_Pa(eq_strain, rate, run.temperature_C,
                                            run.youngs_modulus_Pa);
 }
@@ -87,14 +92,16 @@ struct GrooveResidual {
   double log_thickness_after = 0.0;
 };
 
-bool groove_residual(const Run& run, const GrooveIncrement& x, const double e_tt,
+template <class Locus>
+bool groove_residual(const Run<Locus>& run, const GrooveIncrement& x, const double e_tt,
                      const double eq_strain_b, const double log_thickness_b, const double dt,
                      const double force_nn, const double force_nt, const double force_scale,
                      GrooveResidual& out) {
   const material::StrainIncrement d{x.e_nn, e_tt, x.g_nt};
-  const double d_eq = material::hill48_equivalent_strain(d, run.r);
+  const material::InverseFlow flow = run.locus->inverse_flow(d);
+  const double d_eq = flow.equivalent_strain;
   if (!(d_eq > 0.0) || !std::isfinite(d_eq)) return false;
-  const material::PlaneStress direction = material::hill48_stress_direction(d, run.r);
+  const material::PlaneStress& direction = flow.stress_direction;
   const double sigma = flow_stress(run, eq_strain_b + d_eq, d_eq / dt);
   const double log_thickness = log_thickness_b - (x.e_nn + e_tt);
   const double thickness = std::exp(log_thickness);
@@ -107,10 +114,11 @@ bool groove_residual(const Run& run, const GrooveIncrement& x, const double e_tt
 
 /// Newton on the groove increment with a finite-difference Jacobian and step halving.
 /// Returns false when no equilibrium is found (the groove cannot carry the load).
-bool solve_groove(const Run& run, GrooveIncrement& x, const double e_tt, const double eq_strain_b,
-                  const double log_thickness_b, const double dt, const double force_nn,
-                  const double force_nt, const double force_scale, const double strain_scale,
-                  GrooveResidual& result) {
+template <class Locus>
+bool solve_groove(const Run<Locus>& run, GrooveIncrement& x, const double e_tt,
+                  const double eq_strain_b, const double log_thickness_b, const double dt,
+                  const double force_nn, const double force_nt, const double force_scale,
+                  const double strain_scale, GrooveResidual& result) {
   GrooveResidual r0;
   if (!groove_residual(run, x, e_tt, eq_strain_b, log_thickness_b, dt, force_nn, force_nt,
                        force_scale, r0)) {
@@ -165,18 +173,17 @@ bool solve_groove(const Run& run, GrooveIncrement& x, const double e_tt, const d
   return false;
 }
 
-}  // namespace
-
-FlcPoint marciniak_kuczynski_point(const material::SheetMaterial& material,
-                                   const double temperature_C, const double path_ratio,
-                                   const double groove_angle_rad, const MkOptions& options) {
-  const Run run{&material, temperature_C, material.youngs_modulus_Pa(temperature_C),
-                material.r_value(temperature_C), options.strain_rate_per_s};
+template <class Locus>
+FlcPoint mk_point(const material::SheetMaterial& material, const Locus& locus,
+                  const double temperature_C, const double path_ratio,
+                  const double groove_angle_rad, const MkOptions& options) {
+  const Run<Locus> run{&material, &locus, temperature_C, material.youngs_modulus_Pa(temperature_C),
+                       options.strain_rate_per_s};
   const double rho = path_ratio;
   // Homogeneous zone: principal strain increments (1, rho) * d_eq / kappa and the stress
-  // direction of Hill-48's flow rule for that strain path.
-  const double kappa = material::hill48_equivalent_strain({1.0, rho, 0.0}, run.r);
-  const material::PlaneStress u_a = material::hill48_stress_direction({1.0, rho, 0.0}, run.r);
+  // direction of the yield function's flow rule for that strain path.
+  const double kappa = locus.equivalent_strain({1.0, rho, 0.0});
+  const material::PlaneStress u_a = locus.stress_direction({1.0, rho, 0.0});
 
   double eq_a = 0.0;     // homogeneous equivalent plastic strain
   double eq_b = 0.0;     // groove equivalent plastic strain
@@ -257,12 +264,12 @@ FlcPoint marciniak_kuczynski_point(const material::SheetMaterial& material,
   return point;
 }
 
-namespace {
-
-FlcPoint search_groove_angle(const material::SheetMaterial& material, const double temperature_C,
-                             const double rho, const MkOptions& options) {
+template <class Locus>
+FlcPoint search_groove_angle(const material::SheetMaterial& material, const Locus& locus,
+                             const double temperature_C, const double rho,
+                             const MkOptions& options) {
   const auto run = [&](const double psi) {
-    return marciniak_kuczynski_point(material, temperature_C, rho, psi, options);
+    return mk_point(material, locus, temperature_C, rho, psi, options);
   };
   // Coarse scan.
   const auto n_steps = static_cast<int>(
@@ -289,14 +296,36 @@ FlcPoint search_groove_angle(const material::SheetMaterial& material, const doub
   return best;
 }
 
+template <class Locus>
+FlcPoint mk_limit(const material::SheetMaterial& material, const Locus& locus,
+                  const double temperature_C, const double path_ratio, const MkOptions& options) {
+  const bool search = path_ratio < 0.0 || options.search_right_side;
+  return search ? search_groove_angle(material, locus, temperature_C, path_ratio, options)
+                : mk_point(material, locus, temperature_C, path_ratio, 0.0, options);
+}
+
 }  // namespace
+
+// The public entry points resolve the yield function once (std::visit) and run the
+// templated code for it: no dispatch inside the increments.
+FlcPoint marciniak_kuczynski_point(const material::SheetMaterial& material,
+                                   const double temperature_C, const double path_ratio,
+                                   const double groove_angle_rad, const MkOptions& options) {
+  return std::visit(
+      [&](const auto& locus) {
+        return mk_point(material, locus, temperature_C, path_ratio, groove_angle_rad, options);
+      },
+      material::yield_locus_at(material, temperature_C));
+}
 
 FlcPoint marciniak_kuczynski_limit(const material::SheetMaterial& material,
                                    const double temperature_C, const double path_ratio,
                                    const MkOptions& options) {
-  const bool search = path_ratio < 0.0 || options.search_right_side;
-  return search ? search_groove_angle(material, temperature_C, path_ratio, options)
-                : marciniak_kuczynski_point(material, temperature_C, path_ratio, 0.0, options);
+  return std::visit(
+      [&](const auto& locus) {
+        return mk_limit(material, locus, temperature_C, path_ratio, options);
+      },
+      material::yield_locus_at(material, temperature_C));
 }
 
 std::vector<FlcPoint> marciniak_kuczynski_flc(const material::SheetMaterial& material,
@@ -307,12 +336,17 @@ std::vector<FlcPoint> marciniak_kuczynski_flc(const material::SheetMaterial& mat
   material::check_at_temperature(material, temperature_C);
   const auto n_ratios = static_cast<std::ptrdiff_t>(options.path_ratios.size());
   std::vector<FlcPoint> points(options.path_ratios.size());
+  const material::YieldLocus yield_locus = material::yield_locus_at(material, temperature_C);
+  std::visit(
+      [&](const auto& locus) {
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t i = 0; i < n_ratios; ++i) {
-    const auto index = static_cast<std::size_t>(i);
-    points[index] =
-        marciniak_kuczynski_limit(material, temperature_C, options.path_ratios[index], options);
-  }
+        for (std::ptrdiff_t i = 0; i < n_ratios; ++i) {
+          const auto index = static_cast<std::size_t>(i);
+          points[index] =
+              mk_limit(material, locus, temperature_C, options.path_ratios[index], options);
+        }
+      },
+      yield_locus);
   return points;
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-// Forming limits by the Marciniak-Kuczynski (M-K) imperfection method with Hill-48 (normal
-// anisotropy r(t)) and the sheet's flow curve including its rate sensitivity (spec eq. 1 or
-// tables).  Rigid-plastic, proportional loading of the homogeneous zone a at a constant
-// equivalent strain rate; a groove b of initial thickness ratio f0 at an initial angle psi0;
-// compatibility along the groove and force equilibrium across it; localisation when the
-// groove's equivalent strain increment exceeds `localization_ratio` times the homogeneous
-// one.  On the left side (path ratio < 0) the initial groove angle is searched for the
-// lowest limit.  See docs/flc.md for the equations and references.
+// Forming limits by the Marciniak-Kuczynski (M-K) imperfection method with the sheet's yield
+// function (Hill-48, Hosford or Yld2000-2d with normal anisotropy r(t)) and its flow curve
+// including its rate sensitivity (spec eq. 1 or tables).  Rigid-plastic, proportional loading of
+// the homogeneous zone a at a constant equivalent strain rate; a groove b of initial thickness
+// ratio f0 at an initial angle psi0; compatibility along the groove and force equilibrium across
+// it; localisation when the groove's equivalent strain increment exceeds `localization_ratio` times
+// the homogeneous one.  On the left side (path ratio < 0) the initial groove angle is searched for
+// the lowest limit.  See docs/flc.md for the equations and references.
 #include <vector>
 
 #include "core/constants.hpp"
@@ -14,7 +14,8 @@
 
 namespace hgmf::flc {
 
-/// The default path ratios rho = d eps2 / d eps1: -0.5, -0.4, ..., 1.0 (16 values).
+/// The default path ratios rho = d eps2 / d eps1: -1.0, -0.9, ..., 1.0 (21 values; drawn
+/// flange material reaches about -1).
 [[nodiscard]] std::vector<double> default_path_ratios();
 
 /// Bounds of the options that keep a run finite in time (validate() checks them): the
@@ -27,7 +28,7 @@ struct MkOptions {
   double imperfection_f0 = 0.99;
   /// (assumed) equivalent plastic strain rate of the homogeneous zone [1/s].
   double strain_rate_per_s = 0.01;
-  /// rho = d eps2 / d eps1 of the homogeneous zone, each in [-1, 1] (exclusive of -1).
+  /// rho = d eps2 / d eps1 of the homogeneous zone, each in [-1, 1].
   std::vector<double> path_ratios = default_path_ratios();
   /// Coarse scan step of the initial groove angle psi0 (groove normal to major axis) [rad].
   double groove_angle_step_rad = 5.0 * pi / 180.0;

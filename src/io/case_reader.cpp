@@ -13,6 +13,7 @@
 #include "core/units.hpp"
 #include "io/case_schema.hpp"
 #include "material/sheet_material.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::io {
 namespace {
@@ -412,11 +413,24 @@ void check_sheet_material(const CaseSpec& spec, const Fail& fail_at) {
                         "{} degC; it must be > 0",
                         youngs_modulus, t));
   const double r = material.r_value(t);
-  if (!(r > -0.5) || !std::isfinite(r))
-    fail_at({"sheet.r_intercept", "sheet.r_slope", "process.temperature"},
-            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; Hill-48 needs "
-                        "r > -0.5 (measured values are > 0)",
-                        r, t));
+  material.yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
+                        : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
+                                                            : material::YieldFunctionKind::hosford;
+  material.yield.exponent = sheet.yield_exponent;
+  material.yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
+  try {
+    (void)material::make_yield_locus(material.yield, r);
+  } catch (const InputError& error) {
+    // The yield function must exist at the process temperature's r: convex (Hill-48),
+    // positive weights (Hosford, Yld2000-2d), and for Yld2000-2d constants it can meet.
+    if (error.key() == "biaxial_yield_ratio")
+      fail_at({"sheet.biaxial_yield_ratio", "sheet.yield_exponent", "sheet.yield_function",
+               "sheet.r_intercept", "sheet.r_slope", "process.temperature"},
+              error.detail());
+    fail_at({"sheet.r_intercept", "sheet.r_slope", "process.temperature", "sheet.yield_function"},
+            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC: {}", r, t,
+                        error.detail()));
+  }
   if (sheet.flow_model != "power_law") return;
   material::PowerFlowLaw law;
   law.strength_coefficient_Pa = sheet.strength_coefficient_Pa;

@@ -170,19 +170,27 @@ std::vector<KeyDeclaration> declare_all() {
       path("sheet.flow_table", &S::flow_table_file, sheet,
            "CSV of flow curves (temperature_C,strain_rate_per_s,plastic_strain,stress_MPa), "
            "used when sheet.flow_model = \"table\""),
+      choice("sheet.yield_function", &S::yield_function, sheet, {"hosford", "yld2000", "hill48"},
+             "yield function, normal anisotropy r(t) of eq. 2: Hosford 1979, Yld2000-2d or "
+             "Hill-48 (docs/material.md)"),
+      number("sheet.yield_exponent", &S::yield_exponent, sheet, "8", between(2.0, 16.0),
+             "exponent a of Hosford and Yld2000-2d (8 for FCC metals such as aluminium)"),
+      number("sheet.biaxial_yield_ratio", &S::biaxial_yield_ratio, sheet, "1.0", between(0.5, 2.0),
+             "equibiaxial over uniaxial yield stress of Yld2000-2d (assumed; not measured)"),
 
       // --- forming-limit curve ---
       choice("flc.method", &F::method, flc, {"marciniak_kuczynski", "table"},
-             "Marciniak-Kuczynski with Hill-48 and the flow law, or the table of flc.table"),
+             "Marciniak-Kuczynski with sheet.yield_function and the flow law, or the table of "
+             "flc.table"),
       number("flc.imperfection", &F::imperfection, flc, "0.99", above_below(0.0, 1.0),
              "M-K thickness imperfection f0 = groove / nominal thickness"),
       quantity("flc.strain_rate", &F::strain_rate_per_s, flc, "1/s", "0.01 1/s", positive(),
                "equivalent strain rate of the homogeneous zone in M-K (assumed)"),
-      number("flc.path_ratio_min", &F::path_ratio_min, flc, "-0.5", between(-0.5, 1.0),
-             "smallest strain path ratio eps2/eps1"),
-      number("flc.path_ratio_max", &F::path_ratio_max, flc, "1.0", between(-0.5, 1.0),
+      number("flc.path_ratio_min", &F::path_ratio_min, flc, "-1.0", between(-1.0, 1.0),
+             "smallest strain path ratio eps2/eps1 (drawn flange material reaches -1)"),
+      number("flc.path_ratio_max", &F::path_ratio_max, flc, "1.0", between(-1.0, 1.0),
              "largest strain path ratio eps2/eps1"),
-      integer("flc.path_ratios", &F::n_path_ratios, flc, "16", between(2, 201),
+      integer("flc.path_ratios", &F::n_path_ratios, flc, "21", between(2, 201),
               "number of path ratios from min to max"),
       number("flc.strain_increment", &F::strain_increment, flc, "0.001", between(1e-5, 0.05),
              "M-K increment of the homogeneous zone's equivalent plastic strain"),

@@ -27,7 +27,10 @@ struct SheetSpec {
   double thermal_softening_per_C{};
   double strain_rate_floor_per_s{};
   std::string
-      flow_table_file{};  ///< CSV: temperature_C,strain_rate_per_s,plastic_strain,stress_MPa
+      flow_table_file{};         ///< CSV: temperature_C,strain_rate_per_s,plastic_strain,stress_MPa
+  std::string yield_function{};  ///< "hosford", "yld2000" or "hill48"
+  double yield_exponent{};       ///< a of Hosford and Yld2000-2d
+  double biaxial_yield_ratio{};  ///< sigma_b / sigma_0 of Yld2000-2d
 };
 
 /// Forming-limit curve: Marciniak-Kuczynski or a user table.

@@ -42,6 +42,11 @@ material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
   material.density_kg_per_m3 = sheet.density_kg_per_m3;
   material.r_slope_per_C = sheet.r_slope_per_C;
   material.r_intercept = sheet.r_intercept;
+  material.yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
+                        : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
+                                                            : material::YieldFunctionKind::hosford;
+  material.yield.exponent = sheet.yield_exponent;
+  material.yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
   material::validate(material);
   return material;
 }

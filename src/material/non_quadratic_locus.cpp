@@ -30,6 +30,11 @@ NonQuadraticLocus::NonQuadraticLocus(const std::array<Term, 3>& terms, const dou
   const double shear = value(0.0, 1.0);
   equibiaxial_square_ = equibiaxial * equibiaxial;
   shear_square_ = shear * shear;
+  for (int i = 0; i < n_start_points; ++i) {
+    const double q = static_cast<double>(i) / (n_start_points - 1);
+    start_points_[static_cast<std::size_t>(i)] = normal_point(1.0 - q, q);
+  }
+  start_points_ready_ = true;
 }
 
 namespace {
@@ -133,9 +138,18 @@ double NonQuadraticLocus::normal_point(const double mean, const double radius) c
   // normal.
   if (!(radius > 0.0)) return 0.0;
   if (!(mean > 0.0)) return 1.0;
-  const double s_quadratic = mean / equibiaxial_square_;
-  const double r_quadratic = radius / shear_square_;
-  double t = r_quadratic / (s_quadratic + r_quadratic);
+  double t = 0.0;
+  if (start_points_ready_) {
+    const double position = radius / (mean + radius) * (n_start_points - 1);
+    const int i = std::min(static_cast<int>(position), n_start_points - 2);
+    const double w = position - i;
+    const auto index = static_cast<std::size_t>(i);
+    t = (1.0 - w) * start_points_[index] + w * start_points_[index + 1];
+  } else {
+    const double s_quadratic = mean / equibiaxial_square_;
+    const double r_quadratic = radius / shear_square_;
+    t = r_quadratic / (s_quadratic + r_quadratic);
+  }
   double low = 0.0;
   double high = 1.0;
   for (int iteration = 0; iteration < 200; ++iteration) {
@@ -148,36 +162,44 @@ double NonQuadraticLocus::normal_point(const double mean, const double radius) c
       high = t;
     }
     const double slope = (d.d_sr - d.d_ss) * radius - (d.d_rr - d.d_sr) * mean;
-    double next = slope < 0.0 ? t - f / slope : 0.5 * (low + high);
+    const double step = -f / slope;
+    // Newton converges quadratically: a step of 1e-10 leaves an error of order 1e-20.
+    if (slope < 0.0 && std::abs(step) <= 1e-10) return t + step;
+    double next = slope < 0.0 ? t + step : 0.5 * (low + high);
     if (!(next > low && next < high)) next = 0.5 * (low + high);
-    if (std::abs(next - t) <= 1e-16 || high - low <= 1e-16) return next;
+    if (high - low <= 1e-16) return next;
     t = next;
   }
   return t;
 }
 
-double NonQuadraticLocus::equivalent_strain(const StrainIncrement& d) const noexcept {
-  const double mean = 0.5 * (d.e11 + d.e22);
-  const double radius = std::hypot(0.5 * (d.e11 - d.e22), 0.5 * d.g12);
-  if (!(std::abs(mean) > 0.0 || radius > 0.0)) return 0.0;
-  const double t = normal_point(std::abs(mean), radius);
-  // Plastic work: s : d eps = 2 (S mean + R radius) with (S, R) on the unit locus.
-  return 2.0 * ((1.0 - t) * std::abs(mean) + t * radius) / value(1.0 - t, t);
-}
-
-PlaneStress NonQuadraticLocus::stress_direction(const StrainIncrement& d) const noexcept {
+InverseFlow NonQuadraticLocus::inverse_flow(const StrainIncrement& d) const noexcept {
   const double mean = 0.5 * (d.e11 + d.e22);
   const double half_difference = 0.5 * (d.e11 - d.e22);
   const double radius = std::hypot(half_difference, 0.5 * d.g12);
   if (!(std::abs(mean) > 0.0 || radius > 0.0)) return {};
   const double t = normal_point(std::abs(mean), radius);
   const double phi = value(1.0 - t, t);
+  // The stress on the unit locus, (S, R) = (1 - t, t) / phi, with S of the sign of the mean.
   const double s_mean = std::copysign((1.0 - t) / phi, mean);
   const double s_radius = t / phi;
+  InverseFlow out;
+  // Plastic work: s : d eps = 2 (S mean + R radius) = phi(s) d eps_p with phi(s) = 1.
+  out.equivalent_strain = 2.0 * ((1.0 - t) * std::abs(mean) + t * radius) / phi;
   // Stress and strain increment share their principal axes (planar isotropy).
   const double cos_part = radius > 0.0 ? half_difference / radius : 0.0;
   const double sin_part = radius > 0.0 ? 0.5 * d.g12 / radius : 0.0;
-  return {s_mean + s_radius * cos_part, s_mean - s_radius * cos_part, s_radius * sin_part};
+  out.stress_direction = {s_mean + s_radius * cos_part, s_mean - s_radius * cos_part,
+                          s_radius * sin_part};
+  return out;
+}
+
+double NonQuadraticLocus::equivalent_strain(const StrainIncrement& d) const noexcept {
+  return inverse_flow(d).equivalent_strain;
+}
+
+PlaneStress NonQuadraticLocus::stress_direction(const StrainIncrement& d) const noexcept {
+  return inverse_flow(d).stress_direction;
 }
 
 bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double radius_trial_Pa,

@@ -74,6 +74,8 @@ class NonQuadraticLocus {
   /// gradient()); zero for a zero increment.
   [[nodiscard]] PlaneStress stress_direction(
       const StrainIncrement& plastic_increment) const noexcept;
+  /// Both at once (one search along the locus).
+  [[nodiscard]] InverseFlow inverse_flow(const StrainIncrement& plastic_increment) const noexcept;
 
   /// Return-mapping stress update: elastic predictor, and if the trial stress lies outside
   /// phi = sigma_y(eps_p) of the frozen flow curve, the backward-Euler plastic corrector
@@ -103,7 +105,12 @@ class NonQuadraticLocus {
   int even_power_half_ = -1;   ///< (a - 2) / 2 when a is an even integer, else -1
   int root_halvings_ = -1;     ///< k when a = 2^k (the root is k square roots), else -1
   double equibiaxial_square_;  ///< phi(1, 0)^2 and phi(0, 1)^2: a quadratic locus with
-  double shear_square_;        ///< the same axes starts normal_point()'s search
+  double shear_square_;        ///< the same axes starts normal_point()'s first searches
+  /// normal_point() at radius / (mean + radius) = 0, 1/32, ..., 1: its later searches start
+  /// from this table (4 Newton steps on average at a = 8, against 6.6 from the quadratic).
+  static constexpr int n_start_points = 33;
+  std::array<double, n_start_points> start_points_{};
+  bool start_points_ready_ = false;
 };
 
 }  // namespace hgmf::material

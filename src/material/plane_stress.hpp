@@ -26,6 +26,13 @@ struct StressUpdate {
   bool plastic = false;                    ///< whether the point yielded in this increment
 };
 
+/// The flow rule inverted for a plastic strain increment d: its equivalent plastic strain
+/// (the dual norm) and the stress s / phi(s) whose flow direction it is.
+struct InverseFlow {
+  double equivalent_strain = 0;
+  PlaneStress stress_direction;
+};
+
 /// Isotropic linear elasticity in plane stress at one temperature.
 struct PlaneStressElasticity {
   double youngs_modulus_Pa = 0;  ///< E > 0

@@ -8,6 +8,7 @@
 //     gradient(PlaneStress)                   d phi / d s (the flow direction)
 //     equivalent_strain(StrainIncrement)      the dual norm (work-conjugate to phi)
 //     stress_direction(StrainIncrement)       s / phi(s) of the flow rule's inverse
+//     inverse_flow(StrainIncrement)           both of the above at once
 //     update(elasticity, flow, before, d)     the plane-stress return mapping
 #include <concepts>
 #include <variant>
@@ -34,6 +35,9 @@ struct Hill48Locus {
   }
   [[nodiscard]] PlaneStress stress_direction(const StrainIncrement& d) const noexcept {
     return hill48_stress_direction(d, r_value);
+  }
+  [[nodiscard]] InverseFlow inverse_flow(const StrainIncrement& d) const noexcept {
+    return {hill48_equivalent_strain(d, r_value), hill48_stress_direction(d, r_value)};
   }
   [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
                                     const FlowCurveSlice& flow, const MaterialPointState& before,

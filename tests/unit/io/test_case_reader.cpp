@@ -176,10 +176,26 @@ TEST_F(CaseFile, YoungsModulusExtrapolatedBelowZeroIsAnError) {
 
 TEST_F(CaseFile, NonConvexHillIsAnError) {
   // r(250 degC) = -0.001 * 250 - 0.3 = -0.55 <= -0.5.
-  const InputError error = error_for("[sheet]\nr_slope = \"-0.001 1/degC\"\nr_intercept = -0.3\n");
+  const InputError error = error_for(
+      "[sheet]\nyield_function = \"hill48\"\nr_slope = \"-0.001 1/degC\"\nr_intercept = -0.3\n");
   EXPECT_EQ(error.key(), "sheet.r_intercept");
   EXPECT_NE(error.detail().find("r > -0.5"), std::string::npos) << error.what();
-  EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.r_intercept=-0.2"}));  // r = 0.075
+  // r = 0.075
+  EXPECT_NO_THROW(
+      (void)load_case(std::nullopt, {"sheet.r_intercept=-0.2", "sheet.yield_function=hill48"}));
+}
+
+TEST_F(CaseFile, NonQuadraticYieldNeedsPositiveRAndReachableConstants) {
+  // r(250 degC) = 0.0011 * 250 - 0.4 = -0.125: Hill-48 is convex, Hosford's weights are not.
+  const InputError hosford = error_for("[sheet]\nr_intercept = -0.4\n");
+  EXPECT_EQ(hosford.key(), "sheet.r_intercept");
+  EXPECT_NE(hosford.detail().find("r > 0"), std::string::npos) << hosford.what();
+  // sigma_b / sigma_0 = 0.5 is below what any uniaxial yield allows at a = 8.
+  const InputError yld =
+      error_for("[sheet]\nyield_function = \"yld2000\"\nbiaxial_yield_ratio = 0.5\n");
+  EXPECT_EQ(yld.key(), "sheet.biaxial_yield_ratio");
+  EXPECT_NE(yld.detail().find("Yld2000-2d"), std::string::npos) << yld.what();
+  EXPECT_NO_THROW((void)load_case(std::nullopt, {"sheet.yield_function=yld2000"}));
 }
 
 TEST_F(CaseFile, FlowLawWithoutInitialYieldIsAnError) {

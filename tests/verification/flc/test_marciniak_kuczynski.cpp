@@ -15,10 +15,13 @@
 // 4. Results converge (first order) as the strain increment is halved.
 // 5. The result does not depend on the number of threads.
 // 6. On the right side (groove at 0 degrees) an independent implementation in principal
-//    axes (one unknown, the groove's major strain increment, by bisection; the Hill-48
-//    stress ratio alpha = (rho + a)/(1 + a rho) of the groove's own strain ratio) gives
-//    the same limits as the two-unknown Newton solver in groove axes, eq. 1 with its eps0
-//    and rate sensitivity included.
+//    axes (one unknown, the groove's major strain increment, by bisection; the stress
+//    ratio alpha of the groove's own strain ratio from the yield function in principal
+//    stresses, written out in this file: Hill-48's alpha = (rho + a)/(1 + a rho), and for
+//    Hosford (a = 8) the root of its flow rule d e2 / d e1 = rho by bisection) gives the
+//    same limits as the two-unknown Newton solver in groove axes, eq. 1 with its eps0 and
+//    rate sensitivity included.  The library reaches Hosford through its generic
+//    non-quadratic locus and the inverse of its flow rule; the test never calls them.
 // 7. The equibiaxial limit falls as r rises: Hill-48's locus is the ellipse
 //    2/(1+r) sa^2 + 2(1+2r)/(1+r) sb^2 = sigma^2, whose axis ratio sb/sa = 1/sqrt(1+2r)
 //    makes it more pointed at balanced biaxial tension for larger r, so the groove turns
@@ -35,6 +38,7 @@
 #include "core/errors.hpp"
 #include "flc/fld.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "material/yield_function.hpp"
 
 namespace hgmf::flc {
 namespace {
@@ -91,8 +95,14 @@ double hutchinson_neale_plane_strain(const double r, const double f0, const doub
   return eps_a / c;
 }
 
-material::SheetMaterial rigid_plastic_power_law(const double rate_sensitivity) {
+material::SheetMaterial hill48_sheet() {
   material::SheetMaterial material;
+  material.yield.kind = material::YieldFunctionKind::hill48;
+  return material;
+}
+
+material::SheetMaterial rigid_plastic_power_law(const double rate_sensitivity) {
+  material::SheetMaterial material = hill48_sheet();
   material.youngs_modulus_20C_Pa = material.youngs_modulus_300C_Pa = 1e30;  // eps0 -> 0
   material::PowerFlowLaw law;
   law.rate_sensitivity = rate_sensitivity;
@@ -123,19 +133,43 @@ TEST(MarciniakKuczynski, PlaneStrainMatchesHutchinsonNeale) {
   EXPECT_NEAR(mk / exact, 1.0, 1.2e-3) << mk << " vs " << exact;
 }
 
+/// A yield function in principal stresses (1, alpha), written apart from the library: its
+/// value phi(1, alpha) and the stress ratio alpha whose flow rule gives d e2 / d e1 = rho.
+struct PrincipalYield {
+  double r;
+  double exponent;  ///< 2: Hill-48 in closed form; otherwise Hosford 1979
+  [[nodiscard]] double phi(const double alpha) const {
+    if (exponent == 2.0) return std::sqrt(1 + alpha * alpha - 2 * r / (1 + r) * alpha);
+    const double a = exponent;
+    return std::pow(
+        (r * std::pow(std::abs(1 - alpha), a) + 1 + std::pow(std::abs(alpha), a)) / (1 + r), 1 / a);
+  }
+  [[nodiscard]] double stress_ratio(const double rho) const {
+    const double h = r / (1 + r);
+    if (exponent == 2.0) return (rho + h) / (1 + h * rho);
+    // Hosford: d phi^a / d s2 over d phi^a / d s1 at (1, alpha), alpha in [0, 1] for rho in
+    // [0, 1]: (-r (1-alpha)^(a-1) + alpha^(a-1)) / (r (1-alpha)^(a-1) + 1) rises with alpha.
+    const double a = exponent;
+    const auto flow_ratio = [&](const double alpha) {
+      const double u = std::pow(1 - alpha, a - 1);
+      return (-r * u + std::pow(alpha, a - 1)) / (r * u + 1);
+    };
+    return bisect(0.0, 1.0, [&](const double alpha) { return flow_ratio(alpha) - rho; });
+  }
+};
+
 /// Right-side M-K in principal axes, psi = 0, written apart from the library: zone a on the
 /// path rho at rate_a; the groove's minor increment equals zone a's (compatibility), its
 /// major increment solves sigma_1 t equal across the groove (bisection; the residual rises
-/// with it through the rate term).  Backward Euler with the same increment rule as the
-/// library (the increment divided by the last groove/zone ratio) and the same linear
-/// interpolation of the crossing of the localisation ratio.
-double principal_axes_mk(const material::SheetMaterial& material, const double t_C,
-                         const double rho, const MkOptions& options) {
-  const double r = material.r_value(t_C);
-  const double a = r / (1 + r);
+/// with it through the rate term).  sigma_1 = sigma_bar / phi(1, alpha) and, by plastic
+/// work, d eps_bar = d e1 (1 + alpha rho) / phi(1, alpha).  Backward Euler with the same
+/// increment rule as the library (the increment divided by the last groove/zone ratio) and
+/// the same linear interpolation of the crossing of the localisation ratio.
+double principal_axes_mk(const material::SheetMaterial& material, const PrincipalYield& yield,
+                         const double t_C, const double rho, const MkOptions& options) {
   const double e = material.youngs_modulus_Pa(t_C);
-  const auto alpha = [&](const double p) { return (p + a) / (1 + a * p); };
-  const auto g = [&](const double al) { return std::sqrt(1 + al * al - 2 * a * al); };
+  const auto alpha = [&](const double p) { return yield.stress_ratio(p); };
+  const auto g = [&](const double al) { return yield.phi(al); };
   const auto eq_per_major = [&](const double p) { return (1 + alpha(p) * p) / g(alpha(p)); };
   const auto sigma = [&](const double eps_p, const double rate) {
     return material.flow.flow_stress_Pa(eps_p, rate, t_C, e);
@@ -186,15 +220,25 @@ double principal_axes_mk(const material::SheetMaterial& material, const double t
 
 TEST(MarciniakKuczynski, RightSideMatchesAnIndependentPrincipalAxesSolution) {
   // The default material at 250 degC (eq. 1, eps0, m = 0.0208, r = 0.7207) and default
-  // options.  Both solve the same backward-Euler equations, the library to 1e-11 of the
-  // force, the bisection to round-off, and take the same increments, so they agree to
-  // about 1e-10 (measured: within 1e-9), far below the discretisation error (0.25 %).
-  const material::SheetMaterial material;
-  const MkOptions options;
-  for (const double rho : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const double library = marciniak_kuczynski_point(material, kT, rho, 0.0, options).major_strain;
-    const double independent = principal_axes_mk(material, kT, rho, options);
-    EXPECT_NEAR(library / independent, 1.0, 1e-7) << "rho = " << rho;
+  // options, with Hill-48 and with Hosford (a = 8).  Both codes solve the same
+  // backward-Euler equations, the library to 1e-11 of the force, the bisection to
+  // round-off, and take the same increments, so they agree to about 1e-10 (measured: within
+  // 1e-9 for Hill-48, 2e-9 for Hosford), far below the discretisation error (0.25 %).
+  for (const auto kind :
+       {material::YieldFunctionKind::hill48, material::YieldFunctionKind::hosford}) {
+    material::SheetMaterial material;
+    material.yield.kind = kind;
+    material.yield.exponent = 8.0;
+    const PrincipalYield yield{material.r_value(kT),
+                               kind == material::YieldFunctionKind::hill48 ? 2.0 : 8.0};
+    const MkOptions options;
+    for (const double rho : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double library =
+          marciniak_kuczynski_point(material, kT, rho, 0.0, options).major_strain;
+      const double independent = principal_axes_mk(material, yield, kT, rho, options);
+      EXPECT_NEAR(library / independent, 1.0, 1e-7)
+          << material::yield_function_name(kind) << " rho = " << rho;
+    }
   }
 }
 
@@ -216,7 +260,7 @@ TEST(MarciniakKuczynski, EquibiaxialLimitFallsAsRRises) {
   double previous_biaxial = 1e9;
   double plane_strain_first = 0.0;
   for (const double r : {0.5, 0.7207, 1.0, 2.0}) {
-    material::SheetMaterial material;
+    material::SheetMaterial material = hill48_sheet();
     material.r_slope_per_C = 0.0;
     material.r_intercept = r;
     const double biaxial = marciniak_kuczynski_point(material, kT, 1.0, 0.0, options).major_strain;
@@ -322,7 +366,9 @@ TEST(MarciniakKuczynski, BadOptionsAreInputErrors) {
   options.imperfection_f0 = 1.0;
   EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
   options = {};
-  options.path_ratios = {-1.0};
+  options.path_ratios = {-1.01};
+  EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
+  options.path_ratios = {1.01};
   EXPECT_THROW((void)marciniak_kuczynski_flc(material, kT, options), InputError);
   options = {};
   options.strain_increment = 0.0;
