@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -57,8 +58,18 @@ FormingLimitCurve FormingLimitCurve::from_flc_points(const double temperature_C,
   return FormingLimitCurve(temperature_C, std::move(strains));
 }
 
+namespace {
+
+/// eps1 + eps2 (= -eps3) of a point: the thinning that the left-side extension keeps.
+double thinning(const StrainPoint& p) noexcept { return p.major_strain + p.minor_strain; }
+
+}  // namespace
+
 double FormingLimitCurve::major_limit(const double minor_strain) const noexcept {
-  if (!(minor_strain > points_.front().minor_strain)) return points_.front().major_strain;
+  // Left of the curve: the line of constant thinning eps1 + eps2 through the first point.
+  if (!(minor_strain > points_.front().minor_strain)) {
+    return std::max(thinning(points_.front()) - minor_strain, points_.front().major_strain);
+  }
   if (minor_strain >= points_.back().minor_strain) return points_.back().major_strain;
   const auto upper = std::upper_bound(
       points_.begin(), points_.end(), minor_strain,
@@ -70,7 +81,15 @@ double FormingLimitCurve::major_limit(const double minor_strain) const noexcept 
 }
 
 double FormingLimitCurve::major_limit_at_path_ratio(const double path_ratio) const noexcept {
-  if (!(path_ratio > path_ratios_.front())) return points_.front().major_strain;
+  if (!(path_ratio > path_ratios_.front())) {
+    // Left of the first point (a curve that stops short of rho = -1): the neck needs the
+    // same thinning eps1 + eps2 = (1 + rho) eps1 as at that point (Hill's 1952 left branch
+    // is such a line), so eps1 = c / (1 + rho); no limit where the path does not thin.
+    if (path_ratio == path_ratios_.front()) return points_.front().major_strain;
+    const double c = thinning(points_.front());
+    return 1.0 + path_ratio > 0.0 && c > 0.0 ? c / (1.0 + path_ratio)
+                                             : std::numeric_limits<double>::infinity();
+  }
   if (path_ratio >= path_ratios_.back()) return points_.back().major_strain;
   const auto upper = std::upper_bound(path_ratios_.begin(), path_ratios_.end(), path_ratio);
   const auto i = static_cast<std::size_t>(upper - path_ratios_.begin());
@@ -135,7 +154,9 @@ FormingLimitCurve FormingLimitCurveSet::at_temperature(const double temperature_
   for (const double rho : ratios) {
     const double major =
         (1.0 - w) * low.major_limit_at_path_ratio(rho) + w * high.major_limit_at_path_ratio(rho);
-    points.push_back({rho * major, major});
+    // A ratio where one curve has no limit (rho = -1 of one curve, beyond the other's end)
+    // is left out; the blended curve extends there by the same rule.
+    if (std::isfinite(major)) points.push_back({rho * major, major});
   }
   return FormingLimitCurve(temperature_C, std::move(points));
 }

@@ -18,8 +18,11 @@ struct StrainPoint {
 
 /// The FLC at one temperature.  Its points are sorted by minor strain; the path ratio
 /// minor/major must increase along the curve (every strain path from the origin crosses it
-/// once).  Beyond its ends the curve is extended horizontally (the end point's major strain:
-/// conservative on the left, where measured FLCs rise).
+/// once).  Beyond its ends: on the left (path ratios below the first point's, which the M-K
+/// curve reaches only if it stops short of -1) along the line of constant thinning
+/// eps1 + eps2 through the first point, the shape of Hill's 1952 left branch, rising without
+/// bound towards rho = -1 (a path that does not thin does not neck); on the right
+/// horizontally (the last point's major strain: conservative, the right branch rises).
 class FormingLimitCurve {
  public:
   /// Throws hgmf::InputError if there is no point, a value is not finite, a major strain is
@@ -32,10 +35,12 @@ class FormingLimitCurve {
   [[nodiscard]] double temperature_C() const noexcept { return temperature_C_; }
   [[nodiscard]] const std::vector<StrainPoint>& points() const noexcept { return points_; }
 
-  /// The limit major strain at a minor strain (linear between points, constant beyond).
+  /// The limit major strain at a minor strain (linear between points; left of the first
+  /// point eps1 + eps2 constant, right of the last constant).
   [[nodiscard]] double major_limit(double minor_strain) const noexcept;
   /// The limit major strain along the proportional path minor = rho * major: where that ray
-  /// from the origin meets the curve.
+  /// from the origin meets the curve or its extensions (+infinity for rho <= -1 left of the
+  /// curve: no thinning, no neck).
   [[nodiscard]] double major_limit_at_path_ratio(double path_ratio) const noexcept;
   /// major / (FLC major at the same path ratio minor/major): 1 on the curve, 0 for
   /// major <= 0 (no stretching) and for a thickening path (major + minor < 0: no necking),

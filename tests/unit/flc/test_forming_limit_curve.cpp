@@ -21,12 +21,13 @@ FormingLimitCurve v_shaped(const double temperature, const double scale) {
                                          {0.1 * scale, 0.22 * scale}});
 }
 
-TEST(FormingLimitCurve, MajorLimitInterpolatesAndClamps) {
+TEST(FormingLimitCurve, MajorLimitInterpolatesAndExtends) {
   const FormingLimitCurve flc = v_shaped(250.0, 1.0);
   EXPECT_DOUBLE_EQ(flc.points().front().minor_strain, -0.2);  // sorted
   EXPECT_NEAR(flc.major_limit(-0.1), 0.3, 1e-15);
   EXPECT_NEAR(flc.major_limit(0.05), 0.21, 1e-15);
-  EXPECT_NEAR(flc.major_limit(-0.5), 0.4, 1e-15);
+  // Left of the first point (-0.2, 0.4): eps1 + eps2 = 0.2 kept; right: horizontal.
+  EXPECT_NEAR(flc.major_limit(-0.5), 0.7, 1e-15);
   EXPECT_NEAR(flc.major_limit(0.5), 0.3, 1e-15);
 }
 
@@ -42,8 +43,29 @@ TEST(FormingLimitCurve, PathRatioQueryIsTheRayIntersection) {
     const double major = flc.major_limit_at_path_ratio(rho);
     EXPECT_NEAR(flc.major_limit(rho * major), major, 1e-14) << rho;
   }
-  // Beyond the ends: the end point's major strain (horizontal extension).
-  EXPECT_NEAR(flc.major_limit_at_path_ratio(-0.9), 0.4, 1e-15);
+  // Left of the first point (rho = -0.5): constant thinning eps1 (1 + rho) = 0.2, up to
+  // no limit at all where the path stops thinning (rho <= -1).
+  EXPECT_NEAR(flc.major_limit_at_path_ratio(-0.9), 2.0, 1e-14);
+  EXPECT_NEAR(flc.major_limit_at_path_ratio(-0.75), 0.8, 1e-14);
+  EXPECT_TRUE(std::isinf(flc.major_limit_at_path_ratio(-1.0)));
+  EXPECT_TRUE(std::isinf(flc.major_limit_at_path_ratio(-2.5)));
+  // Right of the last point (rho = 1 here; a table may stop short): horizontal.
+  const FormingLimitCurve short_right(250.0, {{-0.2, 0.4}, {0.0, 0.2}, {0.05, 0.25}});
+  EXPECT_NEAR(short_right.major_limit_at_path_ratio(0.8), 0.25, 1e-15);
+}
+
+TEST(FormingLimitCurve, CurveDownToMinusOneNeedsNoExtension) {
+  // An M-K curve from rho = -1 (where it found no neck up to its largest strain) to 1.
+  const FormingLimitCurve flc(250.0, {{-2.5, 2.5}, {-0.9, 1.0}, {-0.25, 0.5}, {0.0, 0.16},
+                                      {0.25, 0.25}});
+  EXPECT_NEAR(flc.major_limit_at_path_ratio(-1.0), 2.5, 1e-15);
+  // Between rho = -1 and -0.9 the ray meets the chord of the two points.
+  const double major = flc.major_limit_at_path_ratio(-0.95);
+  EXPECT_GT(major, 1.0);
+  EXPECT_LT(major, 2.5);
+  EXPECT_NEAR(flc.major_limit(-0.95 * major), major, 1e-12);
+  EXPECT_EQ(flc.flc_ratio(1.0, -1.0), 0.4);  // on the ray rho = -1, 1 / 2.5
+  EXPECT_EQ(flc.flc_ratio(1.0, -1.2), 0.0);  // thickening
 }
 
 TEST(FormingLimitCurve, FlcRatioIsOneOnTheCurve) {
@@ -54,9 +76,10 @@ TEST(FormingLimitCurve, FlcRatioIsOneOnTheCurve) {
   EXPECT_EQ(flc.flc_ratio(-0.01, -0.02), 0.0);
   EXPECT_EQ(flc.flc_ratio(0.0, 0.0), 0.0);
   // A thickening path (major + minor < 0, path ratio below -1) cannot neck: ratio 0, however
-  // large the strain; just on the thinning side the curve's left end holds.
+  // large the strain; just on the thinning side (rho = -0.9) the left extension holds,
+  // eps1 + eps2 = 0.2: the limit is 2.0.
   EXPECT_EQ(flc.flc_ratio(0.5, -0.6), 0.0);
-  EXPECT_GT(flc.flc_ratio(0.5, -0.45), 1.0);
+  EXPECT_NEAR(flc.flc_ratio(0.5, -0.45), 0.25, 1e-14);
 }
 
 TEST(FormingLimitCurve, FlcRatioOfANanStrainIsNan) {
@@ -86,6 +109,14 @@ TEST(FormingLimitCurveSet, InterpolatesInTemperatureAlongPathRatios) {
   }
   EXPECT_NEAR(set.at_temperature(100.0).major_limit(0.0), 0.2, 1e-15);
   EXPECT_NEAR(set.at_temperature(400.0).major_limit(0.0), 0.4, 1e-15);
+  // One curve down to rho = -1, the other stopping at -0.5: the blend leaves out -1 (no
+  // limit in the short one) and keeps the others.
+  const FormingLimitCurveSet mixed(
+      {FormingLimitCurve(200.0, {{-2.0, 2.0}, {-0.2, 0.4}, {0.0, 0.2}}), v_shaped(300.0, 1.0)});
+  const FormingLimitCurve blended = mixed.at_temperature(250.0);
+  EXPECT_NEAR(blended.major_limit_at_path_ratio(0.0), 0.2, 1e-15);
+  EXPECT_NEAR(blended.points().front().minor_strain / blended.points().front().major_strain, -0.5,
+              1e-14);
   EXPECT_THROW(FormingLimitCurveSet({v_shaped(200.0, 1.0), v_shaped(200.0, 2.0)}), InputError);
 }
 
