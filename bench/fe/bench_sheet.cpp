@@ -4,9 +4,10 @@
 // timed: an elastic start under a small pressure, and a forming phase in which the pressure
 // ramps up and pushes the free span into the die (the share of points that yield per step
 // is printed).  One step = external loads, contact with both tools, the central-difference
-// update and 250 x 7 Hill-48 updates.  Prints figures; asserts nothing.
+// update and 250 x 7 material updates (the default yield function, or --yield hill48 |
+// hosford | yld2000).  Prints figures; asserts nothing.
 //
-//   build/bench/bench_sheet [--steps N] [--threads T]
+//   build/bench/bench_sheet [--steps N] [--threads T] [--yield NAME]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,9 +32,18 @@ double seconds_for(SheetSolver& solver, const long n_steps, const double dt_s) {
 int main(int argc, char** argv) {
   long n_steps = 20000;
   int n_threads = 1;
+  hgmf::material::SheetMaterial material;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--steps") == 0) n_steps = std::atol(argv[i + 1]);
     if (std::strcmp(argv[i], "--threads") == 0) n_threads = std::atoi(argv[i + 1]);
+    for (const auto kind :
+         {hgmf::material::YieldFunctionKind::hill48, hgmf::material::YieldFunctionKind::hosford,
+          hgmf::material::YieldFunctionKind::yld2000}) {
+      if (std::strcmp(argv[i], "--yield") == 0 &&
+          std::strcmp(argv[i + 1], hgmf::material::yield_function_name(kind)) == 0) {
+        material.yield.kind = kind;
+      }
+    }
   }
   const hgmf::fe::ConicalToolingParameters tooling;
   const int n_elements = 250;
@@ -43,7 +53,7 @@ int main(int argc, char** argv) {
   settings.n_threads = n_threads;
   SheetSolver solver(hgmf::fe::flat_sheet_mesh(0.5 * tooling.blank_diameter_m, n_elements,
                                                0.5 * tooling.sheet_thickness_m),
-                     hgmf::material::SheetMaterial{}, settings);
+                     material, settings);
   solver.add_tool({hgmf::fe::die_profile(tooling), tooling.friction_coefficient});
   solver.add_tool({hgmf::fe::holder_profile(tooling), tooling.friction_coefficient});
   std::vector<double> pressures(static_cast<std::size_t>(n_elements), 0.0);
@@ -83,9 +93,10 @@ int main(int argc, char** argv) {
   }
   const double plastic_s = forming_s;
   std::printf(
-      "sheet: %d elements x %d points, %d thread(s), dt = %.3g s; forming phase: "
+      "sheet: %d elements x %d points, %d thread(s), %s, dt = %.3g s; forming phase: "
       "%.0f %% of the points yield per step, pole %.2f mm down\n",
-      n_elements, solver.n_thickness_points(), n_threads, dt_s,
+      n_elements, solver.n_thickness_points(), n_threads,
+      hgmf::material::yield_function_name(material.yield.kind), dt_s,
       100.0 * static_cast<double>(n_yielding) / (static_cast<double>(n_sampled_steps) * points),
       -1e3 * (solver.node_position_m(0).y - 0.5 * tooling.sheet_thickness_m));
   std::printf("elastic_steps_per_s %.0f\n", static_cast<double>(elastic_steps) / elastic_s);

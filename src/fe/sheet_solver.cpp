@@ -463,7 +463,9 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
   const material::PlaneStressElasticity elasticity{youngs_Pa, material_->poisson_ratio};
   // The rate of eq. 1 is the equivalent strain rate in the yield function's own measure (the
   // norm work-conjugate to its equivalent stress, yield_locus.hpp), of the point's total
-  // in-plane increment: for Hill-48 at r = 1 the von Mises one, at r = 0.72 up to 8 % apart.
+  // in-plane increment: for Hill-48 at r = 1 the von Mises one, at r = 0.72 up to 8 % apart
+  // (the non-quadratic functions' is taken without their search, to 1e-6: a rate bucket is
+  // 5 % wide).
   const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);
   const double* const positions = rule_.position.data();
@@ -493,7 +495,8 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
       // The physical strain rate (spec section 5): simulated rate over the time scale.
       const double strain_rate_per_s =
-          fixed_rate ? fixed_strain_rate_per_s_ : locus.equivalent_strain(strain) * rate_factor;
+          fixed_rate ? fixed_strain_rate_per_s_
+                     : locus.approximate_equivalent_strain(strain) * rate_factor;
       // The point's bucket of the last step is the likely one: check its bounds before
       // taking the logarithm (a cache only; the bucket found is the same either way).
       int& bucket = point_rate_bucket_[first + k];

@@ -18,7 +18,15 @@ FlowValue TableCurve::evaluate(const double eq_plastic_strain) const noexcept {
   if (n_points == 1 || !(eq_plastic_strain > plastic_strain.front())) {
     return {stress_Pa.front(), 0.0};
   }
-  if (eq_plastic_strain >= plastic_strain.back()) return {stress_Pa.back(), 0.0};
+  if (eq_plastic_strain >= plastic_strain.back()) {
+    if (tail_exponent > 0.0) {
+      const double stress =
+          stress_Pa.back() * std::pow(eq_plastic_strain / plastic_strain.back(), tail_exponent);
+      return {stress, tail_exponent * stress / eq_plastic_strain};
+    }
+    return {stress_Pa.back() + tail_slope_Pa * (eq_plastic_strain - plastic_strain.back()),
+            tail_slope_Pa};
+  }
   // First point strictly above eps_p; it exists and is not the first point.
   const auto upper =
       std::upper_bound(plastic_strain.begin(), plastic_strain.end(), eq_plastic_strain);
@@ -37,11 +45,21 @@ FlowValue FlowCurveSlice::evaluate(const double eq_plastic_strain) const noexcep
     return {stress, exponent_ * stress / strain};
   }
   FlowValue value{0.0, 0.0};
-  for (int k = 0; k < n_curves_; ++k) {
-    const auto index = static_cast<std::size_t>(k);
-    const FlowValue curve_value = curves_[index]->evaluate(eq_plastic_strain);
-    value.stress_Pa += weights_[index] * curve_value.stress_Pa;
-    value.slope_Pa += weights_[index] * curve_value.slope_Pa;
+  for (int k = 0; k < n_slots_; ++k) {
+    const IsothermSlot& slot = slots_[static_cast<std::size_t>(k)];
+    FlowValue at_rate = slot.low->evaluate(eq_plastic_strain);
+    if (slot.high != nullptr) {
+      const FlowValue high = slot.high->evaluate(eq_plastic_strain);
+      const double w = slot.rate_weight;
+      if (w > 1.0 && high.stress_Pa < at_rate.stress_Pa) {
+        at_rate = high;  // no extrapolation of a falling stress
+      } else {
+        at_rate.stress_Pa += w * (high.stress_Pa - at_rate.stress_Pa);
+        at_rate.slope_Pa += w * (high.slope_Pa - at_rate.slope_Pa);
+      }
+    }
+    value.stress_Pa += slot.temperature_weight * at_rate.stress_Pa;
+    value.slope_Pa += slot.temperature_weight * at_rate.slope_Pa;
   }
   return value;
 }
@@ -159,6 +177,23 @@ FlowCurve FlowCurve::tabulated(std::vector<FlowTablePoint> points) {
     table.plastic_strain.push_back(point.plastic_strain);
     table.stress_Pa.push_back(point.stress_Pa);
   }
+  // The tail beyond each curve's last point: its last segment's hardening.
+  for (detail::TableIsotherm& isotherm : curve.isotherms_) {
+    for (detail::TableCurve& table : isotherm.curves) {
+      const std::size_t n = table.plastic_strain.size();
+      if (n < 2) continue;
+      const double eps_a = table.plastic_strain[n - 2];
+      const double eps_b = table.plastic_strain[n - 1];
+      const double sigma_a = table.stress_Pa[n - 2];
+      const double sigma_b = table.stress_Pa[n - 1];
+      if (!(sigma_b > sigma_a)) continue;
+      if (eps_a > 0.0) {
+        table.tail_exponent = std::log(sigma_b / sigma_a) / std::log(eps_b / eps_a);
+      } else {
+        table.tail_slope_Pa = (sigma_b - sigma_a) / (eps_b - eps_a);
+      }
+    }
+  }
   return curve;
 }
 
@@ -190,21 +225,28 @@ FlowCurveSlice FlowCurve::at(const double strain_rate_per_s, const double temper
   const std::size_t n_temperatures = w_temperature > 0.0 ? 2 : 1;
   for (std::size_t t = 0; t < n_temperatures; ++t) {
     const auto& curves = isotherms_[i_temperature + t].curves;
-    const double weight_t = t == 0 ? 1.0 - w_temperature : w_temperature;
+    FlowCurveSlice::IsothermSlot& slot = slice.slots_[t];
+    slot.temperature_weight = t == 0 ? 1.0 - w_temperature : w_temperature;
     // Rates are positive; a non-positive or NaN rate takes the lowest tabulated one.
     const double log_rate =
         strain_rate_per_s > 0.0 ? std::log(strain_rate_per_s) : curves.front().log_strain_rate;
-    const auto [i_rate, w_rate] = bracket(
-        curves.size(), [&](std::size_t i) { return curves[i].log_strain_rate; }, log_rate);
-    const auto slot = static_cast<std::size_t>(slice.n_curves_);
-    slice.curves_[slot] = &curves[i_rate];
-    slice.weights_[slot] = weight_t * (1.0 - w_rate);
-    ++slice.n_curves_;
-    if (w_rate > 0.0) {
-      slice.curves_[slot + 1] = &curves[i_rate + 1];
-      slice.weights_[slot + 1] = weight_t * w_rate;
-      ++slice.n_curves_;
+    const std::size_t n_rates = curves.size();
+    if (n_rates >= 2 && log_rate > curves.back().log_strain_rate) {
+      // Above the highest rate: on along the line through the two highest (weight > 1).
+      const detail::TableCurve& below = curves[n_rates - 2];
+      const detail::TableCurve& top = curves[n_rates - 1];
+      const double span = top.log_strain_rate - below.log_strain_rate;
+      slot.low = &below;
+      slot.high = &top;
+      slot.rate_weight = span > 0.0 ? (log_rate - below.log_strain_rate) / span : 1.0;
+    } else {
+      const auto [i_rate, w_rate] = bracket(
+          n_rates, [&](std::size_t i) { return curves[i].log_strain_rate; }, log_rate);
+      slot.low = &curves[i_rate];
+      slot.high = w_rate > 0.0 ? &curves[i_rate + 1] : nullptr;
+      slot.rate_weight = w_rate;
     }
+    ++slice.n_slots_;
   }
   return slice;
 }

@@ -44,6 +44,12 @@ struct TableCurve {
   double log_strain_rate = 0.0;
   std::vector<double> plastic_strain;
   std::vector<double> stress_Pa;
+  /// Beyond the last point: sigma_last (eps / eps_last)^tail_exponent when the last segment
+  /// hardens and starts above zero strain (the Hollomon exponent of that segment), else
+  /// sigma_last + tail_slope (eps - eps_last) (a hardening segment from zero strain), else
+  /// flat (both 0: a softening or flat end, or a single point).
+  double tail_exponent = 0.0;
+  double tail_slope_Pa = 0.0;
   [[nodiscard]] FlowValue evaluate(double eq_plastic_strain) const noexcept;
 };
 /// The curves at one temperature, ordered by strain rate.
@@ -69,10 +75,16 @@ class FlowCurveSlice {
   double coefficient_Pa_ = 0.0;
   double exponent_ = 0.0;
   double initial_strain_ = 0.0;
-  // Tables: weighted sum of up to four curves (two temperatures x two rates).
-  std::array<const detail::TableCurve*, 4> curves_{};
-  std::array<double, 4> weights_{};
-  int n_curves_ = 0;
+  // Tables: up to two temperatures, each with one curve or two neighbouring rates combined
+  // linearly in log(rate) (weight above 1 extrapolates past the highest rate).
+  struct IsothermSlot {
+    const detail::TableCurve* low = nullptr;
+    const detail::TableCurve* high = nullptr;  ///< null: the low curve alone
+    double rate_weight = 0.0;                  ///< of the high curve
+    double temperature_weight = 0.0;
+  };
+  std::array<IsothermSlot, 2> slots_{};
+  int n_slots_ = 0;
 };
 
 /// The hardening law of the sheet, either equation 1 or tabulated curves.
@@ -85,10 +97,19 @@ class FlowCurveSlice {
 /// temperature.  Rates below the floor (and non-positive rates) are raised to the floor.
 ///
 /// Tables: linear in plastic strain, linear in temperature, linear in log(strain rate).
-/// Beyond the table's ends every variable is clamped: the stress stays at its first/last
-/// value (slope 0) below the first or above the last plastic strain, and the nearest
-/// temperature or rate is used outside the tabulated ranges.  A temperature with a single
-/// rate is rate-independent.  The Young's modulus plays no part for tables.
+/// Outside the table (docs/material.md says why each way):
+///  - plastic strain below the first point: the first stress (slope 0); beyond the last
+///    point the curve goes on with its last segment's hardening (a power law with that
+///    segment's exponent; flat if the segment does not harden), so that a table ending
+///    before the strains of necking does not make the sheet perfectly plastic there;
+///  - strain rate above the highest: extrapolated linearly in log(rate) from the two highest
+///    rates (the rate hardening goes on; where the extrapolation would lower the stress the
+///    highest rate's value is kept); below the lowest (and zero, negative or NaN rates): the
+///    lowest rate's curve, which acts as the table's rate floor;
+///  - temperature outside the tabulated range: the nearest temperature (no extrapolation of
+///    thermal softening).
+/// A temperature with a single rate is rate-independent.  The Young's modulus plays no part
+/// for tables.
 class FlowCurve {
  public:
   enum class Kind { power_law, tabulated };

@@ -5,15 +5,6 @@
 
 namespace hgmf::material {
 
-namespace {
-
-/// Sums of the terms and their first and second derivatives at a point of unit scale.
-struct TermSums {
-  double f = 0, f_s = 0, f_r = 0, f_ss = 0, f_sr = 0, f_rr = 0;
-};
-
-}  // namespace
-
 NonQuadraticLocus::NonQuadraticLocus(const std::array<Term, 3>& terms, const double normaliser,
                                      const double exponent) noexcept
     : terms_(terms), inverse_normaliser_(1.0 / normaliser), exponent_(exponent) {
@@ -51,6 +42,18 @@ inline double power_a_minus_two(const double u, const int even_power_half,
   return std::pow(std::abs(u), exponent - 2.0);
 }
 
+/// sqrt(x^2 + y^2) without std::hypot's overflow guard (stresses and strains are far from
+/// 1e154): std::hypot is several times slower, and an elastic step takes two.
+inline double mohr_radius(const double x, const double y) noexcept {
+  return std::sqrt(x * x + y * y);
+}
+
+/// x^a for x >= 0, with the even-integer fast path.
+inline double power_a(const double x, const int even_power_half, const double exponent) noexcept {
+  if (even_power_half >= 0) return power_a_minus_two(x, even_power_half, exponent) * x * x;
+  return std::pow(x, exponent);
+}
+
 /// z^(1/a), with square roots for a = 2^k.
 inline double root_a(const double z, const int root_halvings, const double exponent) noexcept {
   if (root_halvings > 0) {
@@ -62,6 +65,23 @@ inline double root_a(const double z, const int root_halvings, const double expon
 }
 
 }  // namespace
+
+TermSums NonQuadraticLocus::term_sums(const double x, const double y) const noexcept {
+  // F = sum w |u|^a, u = cS x + cR y: F_x = a sum w |u|^(a-2) u cS, F_xy = a(a-1) sum w
+  // |u|^(a-2) cS cR (one power per term); the sums here leave out the factors a, a(a-1).
+  TermSums sum;
+  for (const Term& term : terms_) {
+    const double u = term.coefficient_s * x + term.coefficient_r * y;
+    const double wp = term.weight * power_a_minus_two(u, even_power_half_, exponent_);
+    sum.f += wp * u * u;
+    sum.f_s += wp * u * term.coefficient_s;
+    sum.f_r += wp * u * term.coefficient_r;
+    sum.f_ss += wp * term.coefficient_s * term.coefficient_s;
+    sum.f_sr += wp * term.coefficient_s * term.coefficient_r;
+    sum.f_rr += wp * term.coefficient_r * term.coefficient_r;
+  }
+  return sum;
+}
 
 double NonQuadraticLocus::value(const double mean_Pa, const double radius_Pa) const noexcept {
   // Evaluated at unit scale (phi is homogeneous of degree 1), so that |u|^a neither
@@ -78,6 +98,22 @@ double NonQuadraticLocus::value(const double mean_Pa, const double radius_Pa) co
   return scale * root_a(f * inverse_normaliser_, root_halvings_, exponent_);
 }
 
+bool NonQuadraticLocus::is_outside(const double mean_Pa, const double radius_Pa,
+                                   const double stress_Pa) const noexcept {
+  // phi > sigma  <=>  F / W > (sigma / scale)^a at unit scale: no root to take.
+  const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
+  if (scale == 0.0) return false;
+  const double x = mean_Pa / scale;
+  const double y = radius_Pa / scale;
+  double f = 0.0;
+  for (const Term& term : terms_) {
+    const double u = term.coefficient_s * x + term.coefficient_r * y;
+    f += term.weight * power_a_minus_two(u, even_power_half_, exponent_) * u * u;
+  }
+  // NaN stays "not outside", so that the elastic branch passes it on.
+  return f * inverse_normaliser_ > power_a(stress_Pa / scale, even_power_half_, exponent_);
+}
+
 LocusDerivatives NonQuadraticLocus::derivatives(const double mean_Pa,
                                                 const double radius_Pa) const noexcept {
   const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
@@ -85,19 +121,7 @@ LocusDerivatives NonQuadraticLocus::derivatives(const double mean_Pa,
   const double x = mean_Pa / scale;
   const double y = radius_Pa / scale;
   const double a = exponent_;
-  // F = sum w |u|^a, u = cS x + cR y: F_x = a sum w |u|^(a-2) u cS, F_xy = a(a-1) sum w
-  // |u|^(a-2) cS cR (one power per term).
-  TermSums sum;
-  for (const Term& term : terms_) {
-    const double u = term.coefficient_s * x + term.coefficient_r * y;
-    const double wp = term.weight * power_a_minus_two(u, even_power_half_, a);
-    sum.f += wp * u * u;
-    sum.f_s += wp * u * term.coefficient_s;
-    sum.f_r += wp * u * term.coefficient_r;
-    sum.f_ss += wp * term.coefficient_s * term.coefficient_s;
-    sum.f_sr += wp * term.coefficient_s * term.coefficient_r;
-    sum.f_rr += wp * term.coefficient_r * term.coefficient_r;
-  }
+  const TermSums sum = term_sums(x, y);
   // phi = (F / W)^(1/a): phi_x = phi F_x / (a F) (F_x above lacks its factor a, so
   // phi_x = phi f_x / f), phi_xy = phi / (a F) (F_xy + (1/a - 1) F_x F_y / F), which with the
   // factors a and a(a-1) taken out reads phi / f ((a-1) f_xy + (1 - a) f_x f_y / f).
@@ -115,12 +139,12 @@ LocusDerivatives NonQuadraticLocus::derivatives(const double mean_Pa,
 }
 
 double NonQuadraticLocus::equivalent_stress(const PlaneStress& s) const noexcept {
-  return value(0.5 * (s.s11_Pa + s.s22_Pa), std::hypot(0.5 * (s.s11_Pa - s.s22_Pa), s.s12_Pa));
+  return value(0.5 * (s.s11_Pa + s.s22_Pa), mohr_radius(0.5 * (s.s11_Pa - s.s22_Pa), s.s12_Pa));
 }
 
 PlaneStress NonQuadraticLocus::gradient(const PlaneStress& s) const noexcept {
   const double half_difference = 0.5 * (s.s11_Pa - s.s22_Pa);
-  const double radius = std::hypot(half_difference, s.s12_Pa);
+  const double radius = mohr_radius(half_difference, s.s12_Pa);
   const LocusDerivatives d = derivatives(0.5 * (s.s11_Pa + s.s22_Pa), radius);
   // dS/ds11 = dS/ds22 = 1/2; dR/d(s11, s22, s12) = (b/2, -b/2, s12) / R, b the half
   // difference.  At R = 0, b = s12 = 0 and d_r = 0 (phi is even in R): no radial part.
@@ -132,10 +156,12 @@ PlaneStress NonQuadraticLocus::gradient(const PlaneStress& s) const noexcept {
 double NonQuadraticLocus::normal_point(const double mean, const double radius) const noexcept {
   // The gradient is homogeneous of degree 0, so the point may move on the segment
   // (S, R) = (1 - t, t) from the equibiaxial point (t = 0) to pure shear (t = 1).  There
-  // f(t) = phi_S radius - phi_R mean falls from phi_S radius >= 0 to -phi_R mean <= 0 (the
-  // normal turns monotonically on a convex locus): Newton safeguarded by bisection, started
-  // where a quadratic locus with the same equibiaxial and shear yield stresses has its
-  // normal.
+  // phi_S radius - phi_R mean falls from phi_S radius >= 0 to -phi_R mean <= 0 (the normal
+  // turns monotonically on a convex locus).  The gradient of phi is that of F = sum w |u|^a
+  // times the positive phi / (a F), so the root is that of f(t) = F_S radius - F_R mean,
+  // which needs no root of F: Newton safeguarded by bisection, started from a table of
+  // solutions (or, while that table is built, where a quadratic locus with the same
+  // equibiaxial and shear yield stresses has its normal).
   if (!(radius > 0.0)) return 0.0;
   if (!(mean > 0.0)) return 1.0;
   double t = 0.0;
@@ -153,15 +179,18 @@ double NonQuadraticLocus::normal_point(const double mean, const double radius) c
   double low = 0.0;
   double high = 1.0;
   for (int iteration = 0; iteration < 200; ++iteration) {
-    const LocusDerivatives d = derivatives(1.0 - t, t);
-    const double f = d.d_s * radius - d.d_r * mean;
+    const TermSums d = term_sums(1.0 - t, t);
+    const double f = d.f_s * radius - d.f_r * mean;
     if (f == 0.0) return t;
     if (f > 0.0) {
       low = t;
     } else {
       high = t;
     }
-    const double slope = (d.d_sr - d.d_ss) * radius - (d.d_rr - d.d_sr) * mean;
+    // d/dt along (-1, 1); the factor a - 1 of the second derivatives (the first ones' a is
+    // left out of both).
+    const double slope =
+        (exponent_ - 1.0) * ((d.f_sr - d.f_ss) * radius - (d.f_rr - d.f_sr) * mean);
     const double step = -f / slope;
     // Newton converges quadratically: a step of 1e-10 leaves an error of order 1e-20.
     if (slope < 0.0 && std::abs(step) <= 1e-10) return t + step;
@@ -176,7 +205,7 @@ double NonQuadraticLocus::normal_point(const double mean, const double radius) c
 InverseFlow NonQuadraticLocus::inverse_flow(const StrainIncrement& d) const noexcept {
   const double mean = 0.5 * (d.e11 + d.e22);
   const double half_difference = 0.5 * (d.e11 - d.e22);
-  const double radius = std::hypot(half_difference, 0.5 * d.g12);
+  const double radius = mohr_radius(half_difference, 0.5 * d.g12);
   if (!(std::abs(mean) > 0.0 || radius > 0.0)) return {};
   const double t = normal_point(std::abs(mean), radius);
   const double phi = value(1.0 - t, t);
@@ -198,15 +227,33 @@ double NonQuadraticLocus::equivalent_strain(const StrainIncrement& d) const noex
   return inverse_flow(d).equivalent_strain;
 }
 
+double NonQuadraticLocus::approximate_equivalent_strain(const StrainIncrement& d) const noexcept {
+  // The dual norm is the largest plastic work s : d eps over the unit locus, reached at the
+  // exact normal point; any other point on the locus gives less, short by the square of its
+  // distance (the work is stationary there).  The start table's point (linear in
+  // radius / (mean + radius), 33 nodes) is within about 1e-3 in t: about 1e-6 low.
+  const double mean = std::abs(0.5 * (d.e11 + d.e22));
+  const double radius = mohr_radius(0.5 * (d.e11 - d.e22), 0.5 * d.g12);
+  if (!(mean > 0.0 || radius > 0.0)) return 0.0;
+  const double position = radius / (mean + radius) * (n_start_points - 1);
+  const int i = std::min(static_cast<int>(position), n_start_points - 2);
+  const double w = position - i;
+  const auto index = static_cast<std::size_t>(i);
+  const double t = (1.0 - w) * start_points_[index] + w * start_points_[index + 1];
+  return 2.0 * ((1.0 - t) * mean + t * radius) / value(1.0 - t, t);
+}
+
 PlaneStress NonQuadraticLocus::stress_direction(const StrainIncrement& d) const noexcept {
   return inverse_flow(d).stress_direction;
 }
 
 bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double radius_trial_Pa,
                                        const double eq_plastic_strain,
+                                       const FlowValue& initial_yield,
                                        const PlaneStressElasticity& elasticity,
                                        const FlowCurveSlice& flow, double& mean_Pa,
-                                       double& radius_Pa, double& multiplier) const noexcept {
+                                       double& radius_Pa, double& multiplier,
+                                       double& mean_gradient) const noexcept {
   // Backward Euler with d eps_p = d lambda (phi is homogeneous of degree 1): the mean and
   // the radius of the plastic strain increment are d lambda phi_S / 2 and d lambda phi_R / 2,
   // and isotropic elasticity maps them onto S and R with E/(1-nu) and E/(1+nu):
@@ -235,7 +282,13 @@ bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double 
   double s = mean_trial_Pa;
   double r = radius_trial_Pa;
   double dl = 0.0;
-  Residual now = residual(s, r, dl);
+  // At the trial point (d lambda = 0) the yield stress is known already.
+  Residual now;
+  now.d = derivatives(s, r);
+  now.yield = initial_yield;
+  now.r1 = 0.0;
+  now.r2 = 0.0;
+  now.r3 = now.d.value - initial_yield.stress_Pa;
   for (int iteration = 0; iteration < 40; ++iteration) {
     const double tolerance = 1e-12 * now.yield.stress_Pa;
     if (std::abs(now.r1) <= tolerance && std::abs(now.r2) <= tolerance &&
@@ -243,6 +296,7 @@ bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double 
       mean_Pa = s;
       radius_Pa = r;
       multiplier = dl;
+      mean_gradient = now.d.d_s;
       return true;
     }
     // Newton: [A b; n^T -H] (dS, dR, d dl) = -(r12, r3), A = I + dl K Hess(phi),
@@ -288,6 +342,7 @@ bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double 
   mean_Pa = s;
   radius_Pa = r;
   multiplier = dl;
+  mean_gradient = now.d.d_s;
   return false;
 }
 
@@ -305,12 +360,12 @@ StressUpdate NonQuadraticLocus::update_once(const PlaneStressElasticity& elastic
   const double b_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
                          youngs_modulus / (1.0 + nu) * 0.5 * (increment.e11 - increment.e22);
   const double s12_trial = before.stress.s12_Pa + 0.5 * youngs_modulus / (1.0 + nu) * increment.g12;
-  const double radius_trial = std::hypot(b_trial, s12_trial);
+  const double radius_trial = mohr_radius(b_trial, s12_trial);
   const double eps_p = before.eq_plastic_strain;
   const FlowValue yield = flow.evaluate(eps_p);
   StressUpdate update;
   converged = true;
-  if (!(value(mean_trial, radius_trial) > yield.stress_Pa * (1.0 + 1e-13))) {
+  if (!is_outside(mean_trial, radius_trial, yield.stress_Pa * (1.0 + 1e-13))) {
     update.state.stress = {mean_trial + b_trial, mean_trial - b_trial, s12_trial};
     update.state.eq_plastic_strain = eps_p;
     update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (mean_trial - mean_before);
@@ -319,16 +374,17 @@ StressUpdate NonQuadraticLocus::update_once(const PlaneStressElasticity& elastic
   double mean = mean_trial;
   double radius = radius_trial;
   double multiplier = 0.0;
-  converged =
-      plastic_return(mean_trial, radius_trial, eps_p, elasticity, flow, mean, radius, multiplier);
+  double mean_gradient = 0.0;
+  converged = plastic_return(mean_trial, radius_trial, eps_p, yield, elasticity, flow, mean, radius,
+                             multiplier, mean_gradient);
   // The deviator keeps the trial's direction; only its length changes.
   const double shrink = radius_trial > 0.0 ? radius / radius_trial : 0.0;
   const double b = b_trial * shrink;
   update.state.stress = {mean + b, mean - b, s12_trial * shrink};
   update.state.eq_plastic_strain = eps_p + multiplier;
   // Plastic thickness strain -(d e11p + d e22p) = -dl phi_S (incompressibility).
-  update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (mean - mean_before) -
-                                      multiplier * derivatives(mean, radius).d_s;
+  update.thickness_strain_increment =
+      -nu / youngs_modulus * 2.0 * (mean - mean_before) - multiplier * mean_gradient;
   update.eq_plastic_strain_increment = multiplier;
   update.plastic = true;
   return update;

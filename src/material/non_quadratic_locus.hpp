@@ -41,6 +41,12 @@ struct LocusDerivatives {
   double d_rr = 0;
 };
 
+/// The sums over the terms of w |u|^a, w |u|^(a-2) u (cS, cR) and w |u|^(a-2) (cS, cR)^2 at
+/// one point: F and its derivatives without their factors a and a (a - 1).
+struct TermSums {
+  double f = 0, f_s = 0, f_r = 0, f_ss = 0, f_sr = 0, f_rr = 0;
+};
+
 class NonQuadraticLocus {
  public:
   /// One term w |cS S + cR R|^a of the sum.
@@ -76,6 +82,11 @@ class NonQuadraticLocus {
       const StrainIncrement& plastic_increment) const noexcept;
   /// Both at once (one search along the locus).
   [[nodiscard]] InverseFlow inverse_flow(const StrainIncrement& plastic_increment) const noexcept;
+  /// equivalent_strain() without the search: from a tabulated point near the normal, low by
+  /// a relative 1e-6 or less (the plastic work is stationary at the normal).  For a strain
+  /// rate that only has to be right to a per cent (the FE's flow-law rate).
+  [[nodiscard]] double approximate_equivalent_strain(
+      const StrainIncrement& plastic_increment) const noexcept;
 
   /// Return-mapping stress update: elastic predictor, and if the trial stress lies outside
   /// phi = sigma_y(eps_p) of the frozen flow curve, the backward-Euler plastic corrector
@@ -86,13 +97,19 @@ class NonQuadraticLocus {
                                     const StrainIncrement& increment) const noexcept;
 
  private:
+  [[nodiscard]] TermSums term_sums(double x, double y) const noexcept;
+  /// phi(S, R) > stress, decided without the root of phi.
+  [[nodiscard]] bool is_outside(double mean_Pa, double radius_Pa, double stress_Pa) const noexcept;
   /// The point t in [0, 1] of the segment (S, R) = (1 - t, t) where phi's gradient is
   /// parallel to (mean, radius) >= 0 (the strain increment's mean and Mohr radius).
   [[nodiscard]] double normal_point(double mean, double radius) const noexcept;
-  /// One backward-Euler return from the trial (S, R); false if Newton did not converge.
+  /// One backward-Euler return from the trial (S, R), whose yield stress before the step is
+  /// initial_yield: the returned (S, R), d lambda and phi_S there; false if Newton did not
+  /// converge.
   bool plastic_return(double mean_trial_Pa, double radius_trial_Pa, double eq_plastic_strain,
-                      const PlaneStressElasticity& elasticity, const FlowCurveSlice& flow,
-                      double& mean_Pa, double& radius_Pa, double& multiplier) const noexcept;
+                      const FlowValue& initial_yield, const PlaneStressElasticity& elasticity,
+                      const FlowCurveSlice& flow, double& mean_Pa, double& radius_Pa,
+                      double& multiplier, double& mean_gradient) const noexcept;
   [[nodiscard]] StressUpdate update_once(const PlaneStressElasticity& elasticity,
                                          const FlowCurveSlice& flow,
                                          const MaterialPointState& before,

@@ -9,6 +9,7 @@
 //     equivalent_strain(StrainIncrement)      the dual norm (work-conjugate to phi)
 //     stress_direction(StrainIncrement)       s / phi(s) of the flow rule's inverse
 //     inverse_flow(StrainIncrement)           both of the above at once
+//     approximate_equivalent_strain(...)      the dual norm to 1e-6, cheaply (strain rates)
 //     update(elasticity, flow, before, d)     the plane-stress return mapping
 #include <concepts>
 #include <variant>
@@ -38,6 +39,9 @@ struct Hill48Locus {
   }
   [[nodiscard]] InverseFlow inverse_flow(const StrainIncrement& d) const noexcept {
     return {hill48_equivalent_strain(d, r_value), hill48_stress_direction(d, r_value)};
+  }
+  [[nodiscard]] double approximate_equivalent_strain(const StrainIncrement& d) const noexcept {
+    return hill48_equivalent_strain(d, r_value);  // closed form: exact at no extra cost
   }
   [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
                                     const FlowCurveSlice& flow, const MaterialPointState& before,

@@ -1,7 +1,7 @@
 #pragma once
 // Test materials for the FE tests: an isotropic sheet (r = 1 at every temperature, spec
 // section 3 formula with slope 0) that stays elastic (flow stress coefficient 1e15 Pa) or
-// that yields by a given power law.
+// that yields by a given power law, with Hill-48 unless a test asks for another function.
 #include "material/flow_law.hpp"
 #include "material/sheet_material.hpp"
 
@@ -9,6 +9,7 @@ namespace hgmf::fe::testing {
 
 inline material::SheetMaterial elastic_isotropic_material() {
   material::SheetMaterial sheet;
+  sheet.yield.kind = material::YieldFunctionKind::hill48;
   material::PowerFlowLaw law;
   law.strength_coefficient_Pa = 1e15;  // yield strain ~ 1e15 / 7e10: never reached
   sheet.flow = material::FlowCurve::power_law(law);
@@ -17,11 +18,15 @@ inline material::SheetMaterial elastic_isotropic_material() {
   return sheet;
 }
 
-/// AA7075 flow law of spec equation 1 with a constant r.
-inline material::SheetMaterial plastic_material(const double r_value) {
+/// AA7075 flow law of spec equation 1 with a constant r and Hill-48 (the FE tests compare
+/// with closed forms of Hill's quadratic function unless they choose another).
+inline material::SheetMaterial plastic_material(
+    const double r_value,
+    const material::YieldFunctionKind kind = material::YieldFunctionKind::hill48) {
   material::SheetMaterial sheet;
   sheet.r_slope_per_C = 0.0;
   sheet.r_intercept = r_value;
+  sheet.yield.kind = kind;
   return sheet;
 }
 

@@ -56,8 +56,8 @@ TEST(FormingLimitCurve, PathRatioQueryIsTheRayIntersection) {
 
 TEST(FormingLimitCurve, CurveDownToMinusOneNeedsNoExtension) {
   // An M-K curve from rho = -1 (where it found no neck up to its largest strain) to 1.
-  const FormingLimitCurve flc(250.0, {{-2.5, 2.5}, {-0.9, 1.0}, {-0.25, 0.5}, {0.0, 0.16},
-                                      {0.25, 0.25}});
+  const FormingLimitCurve flc(250.0,
+                              {{-2.5, 2.5}, {-0.9, 1.0}, {-0.25, 0.5}, {0.0, 0.16}, {0.25, 0.25}});
   EXPECT_NEAR(flc.major_limit_at_path_ratio(-1.0), 2.5, 1e-15);
   // Between rho = -1 and -0.9 the ray meets the chord of the two points.
   const double major = flc.major_limit_at_path_ratio(-0.95);

@@ -126,22 +126,74 @@ TEST(FlowTable, InterpolatesLinearlyInStrainTemperatureAndLogRate) {
   EXPECT_NEAR(curve.hardening_modulus_Pa(0.05, 0.01, 250.0, kE), 0.5 * (1e9 + 4e8), 1e-3);
 }
 
-TEST(FlowTable, ClampsBeyondItsEnds) {
+TEST(FlowTable, BeyondItsEndsExtrapolatesHardeningAndClampsTheRest) {
   const FlowCurve curve = FlowCurve::tabulated({{250.0, 0.01, 0.02, 100e6},
                                                 {250.0, 0.01, 0.2, 200e6},
                                                 {250.0, 1.0, 0.02, 110e6},
                                                 {250.0, 1.0, 0.2, 220e6}});
-  // Below the first strain and beyond the last: the end stress, slope zero.
+  // Below the first strain: the first stress, slope zero.
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.0, 0.01, 250.0, kE), 100e6);
   EXPECT_DOUBLE_EQ(curve.hardening_modulus_Pa(0.0, 0.01, 250.0, kE), 0.0);
-  EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.5, 0.01, 250.0, kE), 200e6);
-  EXPECT_DOUBLE_EQ(curve.hardening_modulus_Pa(0.5, 0.01, 250.0, kE), 0.0);
-  // Temperatures and rates outside the table take the nearest.
+  // Beyond the last strain: the last segment's power law, n = ln 2 / ln 10 (continuous in
+  // stress, and its slope is n sigma / eps).
+  const double n = std::log(2.0) / std::log(10.0);
+  EXPECT_NEAR(curve.flow_stress_Pa(0.5, 0.01, 250.0, kE), 200e6 * std::pow(2.5, n), 1e-3);
+  EXPECT_NEAR(curve.hardening_modulus_Pa(0.5, 0.01, 250.0, kE), n * 200e6 * std::pow(2.5, n) / 0.5,
+              1e-3);
+  EXPECT_NEAR(curve.flow_stress_Pa(0.2 + 1e-12, 0.01, 250.0, kE), 200e6, 1e-2);
+  // Temperatures outside the table take the nearest; rates below the lowest too.
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.2, 0.01, 20.0, kE), 200e6);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.2, 1e-6, 400.0, kE), 200e6);
   EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.2, 0.0, 250.0, kE), 200e6);
-  EXPECT_DOUBLE_EQ(curve.flow_stress_Pa(0.2, 100.0, 250.0, kE), 220e6);
+  // Rates above the highest: linear in log(rate) through the two highest, 100 1/s is one
+  // more interval of two decades: 220 + (220 - 200) = 240 MPa.
+  EXPECT_NEAR(curve.flow_stress_Pa(0.2, 100.0, 250.0, kE), 240e6, 1e-3);
+  EXPECT_NEAR(curve.flow_stress_Pa(0.2, 10.0, 250.0, kE), 230e6, 1e-3);
   EXPECT_DOUBLE_EQ(curve.initial_yield_strain(0.01, 250.0, kE), 0.0);
+}
+
+TEST(FlowTable, ExtrapolationIsMonotoneAndKeepsAFallingOrFlatEnd) {
+  // A curve whose last segment softens stays flat beyond it; a perfectly plastic one too.
+  const FlowCurve softening = FlowCurve::tabulated(
+      {{250.0, 0.01, 0.0, 100e6}, {250.0, 0.01, 0.1, 150e6}, {250.0, 0.01, 0.2, 140e6}});
+  EXPECT_DOUBLE_EQ(softening.flow_stress_Pa(1.0, 0.01, 250.0, kE), 140e6);
+  EXPECT_DOUBLE_EQ(softening.hardening_modulus_Pa(1.0, 0.01, 250.0, kE), 0.0);
+  // A two-point curve from zero strain goes on linearly.
+  const FlowCurve two_points =
+      FlowCurve::tabulated({{250.0, 0.01, 0.0, 100e6}, {250.0, 0.01, 0.1, 120e6}});
+  EXPECT_NEAR(two_points.flow_stress_Pa(0.3, 0.01, 250.0, kE), 160e6, 1e-3);
+  // Negative rate sensitivity at some strain: above the highest rate the stress keeps the
+  // highest rate's value there (never falls with rate), and rises elsewhere.
+  const FlowCurve mixed = FlowCurve::tabulated({{250.0, 0.01, 0.0, 100e6},
+                                                {250.0, 0.01, 0.5, 200e6},
+                                                {250.0, 1.0, 0.0, 120e6},
+                                                {250.0, 1.0, 0.5, 190e6}});
+  EXPECT_DOUBLE_EQ(mixed.flow_stress_Pa(0.5, 100.0, 250.0, kE), 190e6);
+  EXPECT_NEAR(mixed.flow_stress_Pa(0.0, 100.0, 250.0, kE), 140e6, 1e-3);
+  // Monotone in strain, rate and temperature over and beyond a table of rising curves.
+  const FlowCurve table = FlowCurve::tabulated({{200.0, 1e-3, 0.0, 150e6},
+                                                {200.0, 1e-3, 0.1, 180e6},
+                                                {200.0, 1e-1, 0.0, 170e6},
+                                                {200.0, 1e-1, 0.1, 205e6},
+                                                {300.0, 1e-3, 0.0, 60e6},
+                                                {300.0, 1e-3, 0.1, 65e6},
+                                                {300.0, 1e-1, 0.0, 80e6},
+                                                {300.0, 1e-1, 0.1, 90e6}});
+  for (const double t : {150.0, 200.0, 260.0, 300.0, 350.0}) {
+    double previous_rate_stress = 0.0;
+    for (const double rate : {1e-6, 1e-3, 1e-2, 1e-1, 1.0, 1e2}) {
+      double previous = 0.0;
+      for (const double eps : {0.0, 0.05, 0.1, 0.2, 0.5, 1.0}) {
+        const double stress = table.flow_stress_Pa(eps, rate, t, kE);
+        EXPECT_GE(stress, previous) << t << " " << rate << " " << eps;
+        EXPECT_GE(table.hardening_modulus_Pa(eps, rate, t, kE), 0.0);
+        previous = stress;
+      }
+      EXPECT_GE(previous, previous_rate_stress) << t << " " << rate;
+      previous_rate_stress = previous;
+    }
+  }
+  EXPECT_GT(table.flow_stress_Pa(0.3, 0.01, 250.0, kE), table.flow_stress_Pa(0.3, 0.01, 260.0, kE));
 }
 
 TEST(FlowTable, UnsortedInputIsSorted) {

@@ -41,9 +41,10 @@ namespace {
 constexpr double clamp_radius_m = 0.040;
 constexpr double stop_height_m = 0.016;  // h/a = 0.4: a moderate dome, before instability
 
-BulgeResult bulge_run(const double r_value) {
+BulgeResult bulge_run(const double r_value, const material::YieldFunctionKind kind =
+                                                material::YieldFunctionKind::hill48) {
   BulgeParameters parameters;
-  parameters.material = testing::plastic_material(r_value);
+  parameters.material = testing::plastic_material(r_value, kind);
   parameters.clamp_radius_m = clamp_radius_m;
   // 2 mm elements: the pole thickness differs from a 1 mm mesh by < 0.2 % (checked), and
   // the run stays well under a second.
@@ -137,6 +138,27 @@ TEST(HydraulicBulge, Hill48PoleStressIsReducedForRBelowOne) {
   const double flow_Pa = sheet.flow_stress_Pa(run.sheet.front().eq_plastic_strain,
                                               pole_strain_rate_per_s(run, k), 250.0);
   EXPECT_NEAR(pole_stress_Pa / (k * flow_Pa), 1.0, 0.02);  // tolerance as for r = 1
+}
+
+TEST(HydraulicBulge, HosfordPoleStressIsItsEquibiaxialYieldStress) {
+  // The pole is in equibiaxial tension, where Hosford's function yields at
+  // sigma_b = sigma ((1 + r)/2)^(1/a) (a = 8: 0.965 sigma at r = 0.5, Hill-48's 0.866): the
+  // non-quadratic return mapping in the FE.  Its equivalent strain rate at the pole is
+  // k |d ln t / dt| (plastic work: sigma_b (d e1 + d e2) = sigma d eps_p, d e1 + d e2 = -d e3).
+  const double r_value = 0.5;
+  const BulgeResult run = bulge_run(r_value, material::YieldFunctionKind::hosford);
+  ASSERT_EQ(run.stop_reason, "pole height reached");
+  const double k = std::pow((1.0 + r_value) / 2.0, 1.0 / 8.0);
+  const double pressure_Pa = run.history.back().pressure_Pa;
+  const double thickness_m = run.sheet.front().thickness_m;
+  const double pole_stress_Pa = pressure_Pa * pole_radius_of_curvature_m(run) / (2.0 * thickness_m);
+  const material::SheetMaterial sheet =
+      testing::plastic_material(r_value, material::YieldFunctionKind::hosford);
+  const double flow_Pa = sheet.flow_stress_Pa(run.sheet.front().eq_plastic_strain,
+                                              pole_strain_rate_per_s(run, k), 250.0);
+  EXPECT_NEAR(pole_stress_Pa / (k * flow_Pa), 1.0, 0.02);  // tolerance as for Hill-48
+  // Hill-48's pole stress is lower by its smaller equibiaxial factor (k = 0.866).
+  EXPECT_GT(pole_stress_Pa / (std::sqrt((1.0 + r_value) / 2.0) * flow_Pa), 1.08);
 }
 
 TEST(HydraulicBulge, Hill48LowersTheBulgePressureByPlaneStressRatio) {
