@@ -428,7 +428,7 @@ void check_sheet_material(const CaseSpec& spec, const Fail& fail_at) {
                "sheet.r_intercept", "sheet.r_slope", "process.temperature"},
               error.detail());
     fail_at({"sheet.r_intercept", "sheet.r_slope", "process.temperature", "sheet.yield_function"},
-            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC: {}", r, t,
+            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; {}", r, t,
                         error.detail()));
   }
   if (sheet.flow_model != "power_law") return;

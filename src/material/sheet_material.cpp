@@ -78,7 +78,7 @@ void check_at_temperature(const SheetMaterial& material, const double temperatur
     (void)make_yield_locus(material.yield, r);
   } catch (const InputError& error) {
     throw InputError(
-        fmt::format("sheet material: r = r_slope * t + r_intercept = {} at {} degC: {}", r,
+        fmt::format("sheet material: r = r_slope * t + r_intercept = {} at {} degC; {}", r,
                     temperature_C, error.detail()));
   }
   const double youngs_modulus = material.youngs_modulus_Pa(temperature_C);

@@ -23,7 +23,9 @@ const char* yield_function_name(const YieldFunctionKind kind) noexcept {
 }
 
 YieldLocus make_yield_locus(const YieldFunction& choice, const double r_value) {
-  const char* name = yield_function_name(choice.kind);
+  const char* name = choice.kind == YieldFunctionKind::hill48    ? "Hill-48"
+                     : choice.kind == YieldFunctionKind::hosford ? "Hosford"
+                                                                 : "Yld2000-2d";
   if (!std::isfinite(r_value)) {
     throw InputError({}, 0, "yield_function", fmt::format("{}: r is not finite", name));
   }
@@ -31,7 +33,7 @@ YieldLocus make_yield_locus(const YieldFunction& choice, const double r_value) {
     if (!(r_value > -0.5)) {
       throw InputError(
           {}, 0, "yield_function",
-          fmt::format("r = {:.4g}; Hill-48 needs r > -0.5 (it is not convex below)", r_value));
+          fmt::format("Hill-48 needs r > -0.5 (it is not convex below), got {:.4g}", r_value));
     }
     return Hill48Locus{r_value};
   }
@@ -41,9 +43,10 @@ YieldLocus make_yield_locus(const YieldFunction& choice, const double r_value) {
                                  min_yield_exponent, max_yield_exponent, choice.exponent));
   }
   if (!(r_value > 0.0)) {
-    throw InputError(
-        {}, 0, "yield_function",
-        fmt::format("r = {:.4g}; {} needs r > 0 (measured values are)", r_value, name));
+    throw InputError({}, 0, "yield_function",
+                     fmt::format("{} needs r > 0 (its weights are r and 1; measured values are "
+                                 "> 0), got {:.4g}",
+                                 name, r_value));
   }
   if (choice.kind == YieldFunctionKind::hosford) return hosford_locus(r_value, choice.exponent);
   return yld2000_locus(r_value, choice.exponent, choice.biaxial_yield_ratio);

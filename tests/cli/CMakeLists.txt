@@ -30,7 +30,17 @@ hgmf_cli_test(small_blank 2 "key 'sheet.blank_diameter': a blank of 70 mm does n
 hgmf_cli_test(thin_gap 2 "key 'tools.holder_gap_ratio'" check --set tools.holder_gap_ratio=0.95)
 # Values that parse but make no sense at the process temperature are named when read.
 hgmf_cli_test(youngs_modulus_extrapolated 2 "--set: key 'sheet.youngs_modulus_300C': E is linear .* must be > 0" check --set "sheet.youngs_modulus_300C=10 GPa" --set "process.temperature=400 degC")
-hgmf_cli_test(non_convex_hill 2 "key 'sheet.r_intercept': r = .*r > -0.5" check --set "sheet.r_intercept=-0.9")
+hgmf_cli_test(non_convex_hill 2 "key 'sheet.r_intercept': r = .*Hill-48 needs r > -0.5" check --set "sheet.r_intercept=-0.9" --set sheet.yield_function=hill48)
+# The yield function: its keys go through the schema (choice, range) and must describe a
+# function that exists at the process temperature's r.
+hgmf_cli_test(hosford_needs_positive_r 2 "key 'sheet.r_intercept': r = .*Hosford needs r > 0" check --set "sheet.r_intercept=-0.4")
+hgmf_cli_test(yield_function_unknown 2 "key 'sheet.yield_function': .vonmises. is not a choice. expected one of .hosford., .yld2000., .hill48." check --set sheet.yield_function=vonmises)
+hgmf_cli_test(yield_exponent_out_of_range 2 "key 'sheet.yield_exponent': 1.5 is out of range. expected a plain number in .2, 16." check --set sheet.yield_exponent=1.5)
+hgmf_cli_test(biaxial_yield_ratio_out_of_range 2 "key 'sheet.biaxial_yield_ratio': 3 is out of range" check --set sheet.biaxial_yield_ratio=3)
+hgmf_cli_test(yld2000_unreachable 2 "key 'sheet.biaxial_yield_ratio': no Yld2000-2d function" check --set sheet.yield_function=yld2000 --set sheet.biaxial_yield_ratio=0.5)
+hgmf_cli_test(yield_function_set 0 "yield_function = .yld2000." check --set sheet.yield_function=yld2000 --set sheet.yield_exponent=6)
+hgmf_cli_test(path_ratio_below_minus_one 2 "key 'flc.path_ratio_min': -1.5 is out of range. expected a plain number in .-1, 1." check --set flc.path_ratio_min=-1.5)
+hgmf_cli_test(fld_hill48_from_minus_one 0 "-1.000 .*no necking" fld --set sheet.yield_function=hill48 --set flc.path_ratios=5 --out ${CMAKE_CURRENT_BINARY_DIR}/fld_hill48 --force)
 hgmf_cli_test(flow_law_without_yield 2 "key 'sheet.strength_coefficient': the flow law's initial yield strain eps0" check --set "sheet.strength_coefficient=1e-300 Pa")
 hgmf_cli_test(quantity_out_of_range 2 "key 'sheet.youngs_modulus_20C': .*out of range" check --set "sheet.youngs_modulus_20C=1e308 GPa")
 hgmf_cli_test(number_out_of_range 2 "key 'flc.imperfection': .*out of range" check --set "flc.imperfection=1e400")
