@@ -464,7 +464,7 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
   // The rate of eq. 1 is the equivalent strain rate in the yield function's own measure (the
   // norm work-conjugate to its equivalent stress, yield_locus.hpp), of the point's total
   // in-plane increment: for Hill-48 at r = 1 the von Mises one, at r = 0.72 up to 8 % apart
-  // (the non-quadratic functions' is taken without their search, to 1e-6: a rate bucket is
+  // (the non-quadratic functions' is taken without their search, to 0.2 %: a rate bucket is
   // 5 % wide).
   const bool fixed_rate = fixed_strain_rate_per_s_ > 0.0;
   const std::size_t n_points = index(n_points_);

@@ -23,7 +23,11 @@ NonQuadraticLocus::NonQuadraticLocus(const std::array<Term, 3>& terms, const dou
   shear_square_ = shear * shear;
   for (int i = 0; i < n_start_points; ++i) {
     const double q = static_cast<double>(i) / (n_start_points - 1);
-    start_points_[static_cast<std::size_t>(i)] = normal_point(1.0 - q, q);
+    const auto index = static_cast<std::size_t>(i);
+    const double t = normal_point(1.0 - q, q);
+    const double phi = value(1.0 - t, t);
+    start_points_[index] = t;
+    unit_points_[index] = {(1.0 - t) / phi, t / phi};
   }
   start_points_ready_ = true;
 }
@@ -229,18 +233,21 @@ double NonQuadraticLocus::equivalent_strain(const StrainIncrement& d) const noex
 
 double NonQuadraticLocus::approximate_equivalent_strain(const StrainIncrement& d) const noexcept {
   // The dual norm is the largest plastic work s : d eps over the unit locus, reached at the
-  // exact normal point; any other point on the locus gives less, short by the square of its
-  // distance (the work is stationary there).  The start table's point (linear in
-  // radius / (mean + radius), 33 nodes) is within about 1e-3 in t: about 1e-6 low.
+  // exact normal point.  Here s is taken on the chord between the two tabulated unit-locus
+  // points whose normals bracket the increment's direction (radius / (mean + radius) in
+  // 32 steps): inside the convex locus, so the work is a little low, by the chord's sagitta
+  // and the square of the point's offset from the normal (the work is stationary there):
+  // measured at most 0.17 % at a = 8 (unit test), against a rate bucket of 5 %.
   const double mean = std::abs(0.5 * (d.e11 + d.e22));
-  const double radius = mohr_radius(0.5 * (d.e11 - d.e22), 0.5 * d.g12);
+  const double radius = std::sqrt(0.25 * (d.e11 - d.e22) * (d.e11 - d.e22) + 0.25 * d.g12 * d.g12);
   if (!(mean > 0.0 || radius > 0.0)) return 0.0;
   const double position = radius / (mean + radius) * (n_start_points - 1);
   const int i = std::min(static_cast<int>(position), n_start_points - 2);
   const double w = position - i;
   const auto index = static_cast<std::size_t>(i);
-  const double t = (1.0 - w) * start_points_[index] + w * start_points_[index + 1];
-  return 2.0 * ((1.0 - t) * mean + t * radius) / value(1.0 - t, t);
+  const double s_mean = (1.0 - w) * unit_points_[index][0] + w * unit_points_[index + 1][0];
+  const double s_radius = (1.0 - w) * unit_points_[index][1] + w * unit_points_[index + 1][1];
+  return 2.0 * (s_mean * mean + s_radius * radius);
 }
 
 PlaneStress NonQuadraticLocus::stress_direction(const StrainIncrement& d) const noexcept {

@@ -82,9 +82,10 @@ class NonQuadraticLocus {
       const StrainIncrement& plastic_increment) const noexcept;
   /// Both at once (one search along the locus).
   [[nodiscard]] InverseFlow inverse_flow(const StrainIncrement& plastic_increment) const noexcept;
-  /// equivalent_strain() without the search: from a tabulated point near the normal, low by
-  /// a relative 1e-6 or less (the plastic work is stationary at the normal).  For a strain
-  /// rate that only has to be right to a per cent (the FE's flow-law rate).
+  /// equivalent_strain() without the search: the plastic work with a stress interpolated
+  /// between tabulated points of the locus, low by at most 0.17 % at a = 8 (0.43 % at 16).
+  /// For a strain rate that only has to be right to a per cent (the FE's flow-law rate: 5 %
+  /// rate buckets; eq. 1's stress moves by m times the error, 4e-5).
   [[nodiscard]] double approximate_equivalent_strain(
       const StrainIncrement& plastic_increment) const noexcept;
 
@@ -127,6 +128,8 @@ class NonQuadraticLocus {
   /// from this table (4 Newton steps on average at a = 8, against 6.6 from the quadratic).
   static constexpr int n_start_points = 33;
   std::array<double, n_start_points> start_points_{};
+  /// The unit-locus points (S, R) of those normals (approximate_equivalent_strain()).
+  std::array<std::array<double, 2>, n_start_points> unit_points_{};
   bool start_points_ready_ = false;
 };
 

@@ -200,3 +200,30 @@ TEST(Hosford, ExponentTwoIsHill48) {
 
 }  // namespace
 }  // namespace hgmf::material
+
+namespace hgmf::material {
+namespace {
+
+TEST(Hosford, ApproximateDualNormIsALowerBoundWithinHalfAPerCent) {
+  // The FE's strain-rate measure: the plastic work with a stress on a chord between
+  // tabulated locus points, never above the dual norm and close to it (measured: 6e-4 at
+  // a = 2, 1.7e-3 at 8, 4.3e-3 at 16; eq. 1's stress moves by m times that, 4e-5 at a = 8).
+  for (const double a : {2.0, 8.0, 16.0}) {
+    const NonQuadraticLocus locus = hosford_locus(0.7207, a);
+    double worst = 0.0;
+    for (int i = 0; i <= 2000; ++i) {
+      const double angle = 3.14159265358979323846 * i / 2000.0;
+      for (const double shear : {0.0, 0.3}) {
+        const StrainIncrement d{std::cos(angle), std::sin(angle), shear};
+        const double exact = locus.equivalent_strain(d);
+        const double approximate = locus.approximate_equivalent_strain(d);
+        EXPECT_LE(approximate, exact * (1 + 1e-14));
+        worst = std::max(worst, 1.0 - approximate / exact);
+      }
+    }
+    EXPECT_LT(worst, 5e-3) << "a " << a;
+  }
+}
+
+}  // namespace
+}  // namespace hgmf::material
