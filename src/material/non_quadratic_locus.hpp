@@ -18,9 +18,9 @@
 // Because elasticity is isotropic and the flow is normal to phi, a trial stress and its
 // returned stress share their principal axes (the deviator only shrinks), so the return
 // mapping is a problem in (S, R, d lambda): Newton on three equations with a line search,
-// started by a cutting-plane step, with sub-stepping as the last resort (section 9.4 of de
-// Souza Neto, Peric & Owen 2008 for the closest-point projection; Yoon, Yang & Chung 1999,
-// Comput. Methods Appl. Mech. Engrg. 174, 23-56, for non-quadratic plane-stress loci).
+// started by a cutting-plane step, with sub-stepping as the last resort (the closest-point
+// projection of de Souza Neto, Peric & Owen 2008, sections 7.2 and 8.1; Simo & Hughes 1998,
+// section 3.6).
 // The inverse of the flow rule (strain direction -> stress on the locus), needed by the
 // Marciniak-Kuczynski code, is a one-dimensional root search along the locus.
 // See docs/material.md.
