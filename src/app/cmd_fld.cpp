@@ -1,5 +1,6 @@
-// `hgmf fld [CASE] [--temperature T ...]`: the sheet's forming-limit curves (M-K with
-// Hill-48 and the flow law, or the case's measured table) and Hill's localized-necking line,
+// `hgmf fld [CASE] [--temperature T ...]`: the sheet's forming-limit curves (M-K with the
+// sheet's yield function and flow law, or the case's measured table) and Hill's
+// localized-necking line,
 // into fld.csv, fld_hill.csv and fld.png.
 #include <chrono>
 #include <memory>
@@ -86,6 +87,12 @@ int run_fld(const FldOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!options.common.quiet) {
+    if (loaded.spec.flc.method != "table") {
+      fmt::print("yield function {} (exponent {}), flow {}\n", loaded.spec.sheet.yield_function,
+                 loaded.spec.sheet.yield_exponent,
+                 loaded.spec.sheet.flow_model == "table" ? loaded.spec.sheet.flow_table_file
+                                                         : "equation 1");
+    }
     for (const auto& curve : curves) {
       if (curve.method == "hill") continue;
       fmt::print("FLC ({}) at {} degC, f0 = {}:\n  path_ratio  minor_strain  major_strain\n",

@@ -1,8 +1,8 @@
 #pragma once
 // The explicit solver of the axisymmetric sheet: 2-node shell elements
-// (fe/shell_kinematics.hpp), the sheet material per through-thickness point
-// (material/hill48.hpp, a pure update), central-difference time integration with lumped
-// mass and rotary inertia, rigid tools with penalty Coulomb contact on both faces, follower
+// (fe/shell_kinematics.hpp), the sheet material per through-thickness point (the yield
+// function's pure update, material/yield_locus.hpp), central-difference time integration with
+// lumped mass and rotary inertia, rigid tools with penalty Coulomb contact on both faces, follower
 // pressure and nodal forces set from outside.  See docs/fe.md.
 //
 // Units: SI.  Forces and moments are those on the whole ring (2 pi r around), in N and

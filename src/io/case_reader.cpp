@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/case_schema.hpp"
+#include "io/sheet_from_case.hpp"
 #include "material/sheet_material.hpp"
 #include "material/yield_locus.hpp"
 
@@ -413,11 +414,7 @@ void check_sheet_material(const CaseSpec& spec, const Fail& fail_at) {
                         "{} degC; it must be > 0",
                         youngs_modulus, t));
   const double r = material.r_value(t);
-  material.yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
-                        : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
-                                                            : material::YieldFunctionKind::hosford;
-  material.yield.exponent = sheet.yield_exponent;
-  material.yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
+  material.yield = make_yield_function(sheet);
   try {
     (void)material::make_yield_locus(material.yield, r);
   } catch (const InputError& error) {

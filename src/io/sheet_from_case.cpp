@@ -22,6 +22,17 @@ material::FlowCurve read_flow_table(const std::string& file) {
   }
 }
 
+material::YieldFunction make_yield_function(const SheetSpec& sheet) noexcept {
+  material::YieldFunction yield;
+  // The schema allows only these three names.
+  yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
+               : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
+                                                   : material::YieldFunctionKind::hosford;
+  yield.exponent = sheet.yield_exponent;
+  yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
+  return yield;
+}
+
 material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
   const SheetSpec& sheet = spec.sheet;
   material::SheetMaterial material;
@@ -42,11 +53,7 @@ material::SheetMaterial make_sheet_material(const CaseSpec& spec) {
   material.density_kg_per_m3 = sheet.density_kg_per_m3;
   material.r_slope_per_C = sheet.r_slope_per_C;
   material.r_intercept = sheet.r_intercept;
-  material.yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
-                        : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
-                                                            : material::YieldFunctionKind::hosford;
-  material.yield.exponent = sheet.yield_exponent;
-  material.yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
+  material.yield = make_yield_function(sheet);
   material::validate(material);
   return material;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The sheet's material model as the case describes it (spec section 3): equation 1 or the
-// user's tabulated flow curves, E(T), nu, density, r(t).
+// user's tabulated flow curves, E(T), nu, density, r(t), the yield function.
 #include "io/case_spec.hpp"
 #include "material/sheet_material.hpp"
 
@@ -9,6 +9,9 @@ namespace hgmf::io {
 /// Builds and validates the material; a flow table is read from sheet.flow_table.  Throws
 /// hgmf::InputError naming the key or the table's file and line.
 [[nodiscard]] material::SheetMaterial make_sheet_material(const CaseSpec& spec);
+
+/// The yield function of sheet.yield_function, sheet.yield_exponent, sheet.biaxial_yield_ratio.
+[[nodiscard]] material::YieldFunction make_yield_function(const SheetSpec& sheet) noexcept;
 
 /// Reads a flow-curve table: CSV with columns temperature_C, strain_rate_per_s,
 /// plastic_strain, stress_MPa (one row per point).
