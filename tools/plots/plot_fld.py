@@ -62,7 +62,18 @@ def main(argv):
     axes.set_xlabel("minor true strain \u03b5\u2082")
     axes.set_ylabel("major true strain \u03b5\u2081")
     axes.set_title("Forming limit diagram")
-    axes.set_ylim(bottom=0.0)
+    # Towards path ratio -1 the limits grow without bound (no thinning, no neck; M-K reports
+    # rho = -1 at its largest strain): frame the curves where the sheet thins noticeably,
+    # rho > -0.85, and let the left branch run out of the frame.
+    shown = [major[i] for minor, major in curves.values() for i in range(len(major))
+             if major[i] > 0 and minor[i] / major[i] > -0.85]
+    if shown:
+        top = 1.15 * max(shown)
+        right = max(max(minor) for minor, _ in curves.values())
+        axes.set_xlim(-0.8 * top, max(right, 0.0) + 0.1 * top)
+        axes.set_ylim(0.0, top)
+    else:
+        axes.set_ylim(bottom=0.0)
     axes.grid(True, alpha=0.4)
     axes.legend(fontsize="small")
     figure.tight_layout()

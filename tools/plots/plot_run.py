@@ -128,7 +128,14 @@ def fracture_point(sheet, summary):
 def draw_flc(ax, flc):
     if flc is not None:
         temperature, minor, major = flc
-        ax.plot(minor, major, "k-", lw=2.0, label=f"FLC at {temperature:g} °C")
+        # Towards path ratio -1 the limit grows without bound (M-K reports rho = -1 at its
+        # largest strain): that end is drawn but only the part with rho > -0.85 sets the axes.
+        ax.plot(minor, major, "k-", lw=2.0, label=f"FLC at {temperature:g} °C", scalex=False,
+                scaley=False)
+        framed = minor > -0.85 * major
+        if np.any(framed):
+            ax.update_datalim(np.column_stack([minor[framed], major[framed]]))
+            ax.autoscale_view()
 
 
 def fld_axes(ax):
