@@ -32,6 +32,12 @@ std::vector<std::string> case_keys(const material::SheetMaterialField field) {
       return {"sheet.strain_rate_floor"};
     case F::flow_table:
       return {"sheet.flow_table"};
+    case F::yield_function:
+      return {"sheet.yield_function"};
+    case F::yield_exponent:
+      return {"sheet.yield_exponent"};
+    case F::biaxial_yield_ratio:
+      return {"sheet.biaxial_yield_ratio"};
     case F::temperature:
       return {"process.temperature"};
     case F::strain_rate:

@@ -23,6 +23,17 @@ material::FlowCurve read_flow_table(const std::string& file) {
   }
 }
 
+material::YieldFunction make_yield_function(const SheetSpec& sheet) noexcept {
+  material::YieldFunction yield;
+  // The schema allows only these three names.
+  yield.kind = sheet.yield_function == "hill48"    ? material::YieldFunctionKind::hill48
+               : sheet.yield_function == "yld2000" ? material::YieldFunctionKind::yld2000
+                                                   : material::YieldFunctionKind::hosford;
+  yield.exponent = sheet.yield_exponent;
+  yield.biaxial_yield_ratio = sheet.biaxial_yield_ratio;
+  return yield;
+}
+
 material::SheetMaterial make_sheet_material(const LoadedCase& loaded,
                                             const std::span<const double> temperatures_C) {
   const SheetSpec& sheet = loaded.spec.sheet;
@@ -44,6 +55,7 @@ material::SheetMaterial make_sheet_material(const LoadedCase& loaded,
   material.density_kg_per_m3 = sheet.density_kg_per_m3;
   material.r_slope_per_C = sheet.r_slope_per_C;
   material.r_intercept = sheet.r_intercept;
+  material.yield = make_yield_function(sheet);
   with_case_keys<material::SheetMaterialField>(loaded, [&] {
     material::validate(material, temperatures_C, loaded.spec.flc.strain_rate_per_s);
   });

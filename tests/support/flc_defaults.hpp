@@ -5,7 +5,7 @@
 
 namespace hgmf::testing {
 
-/// The M-K options of the default case (16 path ratios from -0.5 to 1).
+/// The M-K options of the default case (21 path ratios from -1 to 1).
 [[nodiscard]] flc::MkOptions mk_options();
 
 }  // namespace hgmf::testing
