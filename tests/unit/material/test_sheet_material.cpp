@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include "core/errors.hpp"
+#include "material/yield_function.hpp"
 #include "support/material_defaults.hpp"
 
 namespace hgmf::material {
@@ -79,6 +82,53 @@ TEST(SheetMaterial, BadValuesNameTheirField) {
   EXPECT_THROW(validate_at(material, 250.0), InputError);  // exit status 2 if unmapped
   // A zero-initialised material (no defaults of its own) is refused, not used.
   EXPECT_EQ(field_at_fault(SheetMaterial{}, 250.0), SheetMaterialField::youngs_modulus_20C);
+}
+
+// The yield function must exist at r(t) of each temperature it is used at: Hill-48 is
+// convex for r > -0.5, Hosford and Yld2000-2d need r > 0 (their weights are r and 1).
+// With r = -0.3 at 0 degC and a slope of 0.002 1/degC, r(100) = -0.1 and r(250) = 0.2.
+TEST(SheetMaterial, YieldFunctionMustExistAtEachTemperature) {
+  SheetMaterial material = hgmf::testing::sheet_material();
+  material.r_intercept = -0.3;
+  material.r_slope_per_C = 0.002;
+  material.yield.kind = YieldFunctionKind::hill48;
+  EXPECT_NO_THROW(validate_at(material, 100.0));
+  for (const auto kind : {YieldFunctionKind::hosford, YieldFunctionKind::yld2000}) {
+    material.yield.kind = kind;
+    EXPECT_NO_THROW(validate_at(material, 250.0)) << yield_function_name(kind);
+    try {
+      validate_at(material, 100.0);
+      ADD_FAILURE() << yield_function_name(kind) << ": r(100) = -0.1 accepted";
+    } catch (const ParameterError<SheetMaterialField>& error) {
+      // r at fault, then what it was checked against: the function and the temperature.
+      const std::vector<SheetMaterialField>& fields = error.fields();
+      EXPECT_EQ(fields.front(), SheetMaterialField::r_intercept);
+      EXPECT_NE(std::find(fields.begin(), fields.end(), SheetMaterialField::yield_function),
+                fields.end());
+      EXPECT_EQ(fields.back(), SheetMaterialField::temperature);
+    }
+  }
+}
+
+TEST(SheetMaterial, YieldExponentAndBiaxialRatioNameTheirFields) {
+  SheetMaterial material = hgmf::testing::sheet_material();
+  material.yield.kind = YieldFunctionKind::hosford;
+  material.yield.exponent = 1.5;
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::yield_exponent);
+  material.yield.exponent = 17.0;
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::yield_exponent);
+  // Hill-48 has no exponent: whatever is stored is not used, so not checked.
+  material.yield.kind = YieldFunctionKind::hill48;
+  EXPECT_NO_THROW(validate_at(material, 250.0));
+  material = hgmf::testing::sheet_material();
+  material.yield.kind = YieldFunctionKind::yld2000;
+  material.yield.biaxial_yield_ratio = 0.0;
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::biaxial_yield_ratio);
+  // Positive but too small for any uniaxial yield at a = 8 (no Yld2000-2d function).
+  material.yield.biaxial_yield_ratio = 0.5;
+  EXPECT_EQ(field_at_fault(material, 250.0), SheetMaterialField::biaxial_yield_ratio);
+  material.yield.biaxial_yield_ratio = 1.0;
+  EXPECT_NO_THROW(validate_at(material, 250.0));
 }
 
 TEST(SheetMaterial, FlowLawWithoutAFirstYieldIsAnInputError) {
