@@ -1,7 +1,6 @@
 // `hgmf fld [CASE] [--temperature T ...]`: the sheet's forming-limit curves (M-K with the
 // sheet's yield function and flow law, or the case's measured table) and Hill's
-// localized-necking line,
-// into fld.csv, fld_hill.csv and fld.png.
+// localized-necking line, into fld.csv, fld_hill.csv and fld.png.
 #include <chrono>
 #include <memory>
 
