@@ -1,8 +1,8 @@
 #pragma once
 // The explicit solver of the axisymmetric sheet: 2-node shell elements
-// (fe/shell_kinematics.hpp), the sheet material per through-thickness point
-// (material/hill48.hpp, a pure update), central-difference time integration with lumped
-// mass and rotary inertia, rigid tools with penalty Coulomb contact on both faces, follower
+// (fe/shell_kinematics.hpp), the sheet material per through-thickness point (the yield
+// function's pure update, material/yield_locus.hpp), central-difference time integration with
+// lumped mass and rotary inertia, rigid tools with penalty Coulomb contact on both faces, follower
 // pressure and nodal forces set from outside.  See docs/fe.md.
 //
 // Units: SI.  Forces and moments are those on the whole ring (2 pi r around), in N and
@@ -24,6 +24,7 @@
 #include "fe/through_thickness.hpp"
 #include "material/flow_law.hpp"
 #include "material/sheet_material.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::fe {
 
@@ -209,6 +210,9 @@ class SheetSolver {
   void compute_external_forces();
   void compute_contact_forces();
   void update_elements(double dt_s);
+  /// The element loop for one yield function (update_elements() visits yield_locus_ once).
+  template <class Locus>
+  void update_elements_with(double dt_s, const Locus& locus);
   void shrink_contact_clearances(double dt_s) noexcept;
   void add_restraint_forces() noexcept;
   void gather_internal_forces() noexcept;
@@ -234,6 +238,7 @@ class SheetSolver {
   double rate_floor_per_s_ = 0.0;          ///< strain rates below it are the same to the flow law
   double inverse_log_rate_ratio_ = 0.0;
   std::vector<material::FlowCurveSlice> rate_slices_;  ///< flow curve frozen per rate bucket
+  material::YieldLocus yield_locus_;       ///< the sheet's yield function at the temperature
   std::vector<double> bucket_lower_rate_;  ///< [1/s] bucket k holds [lower[k], lower[k+1])
   std::vector<int> point_rate_bucket_;     ///< per point: its bucket of the last step (a cache)
 

@@ -1,6 +1,6 @@
 #pragma once
 // The sheet's material model as the case describes it (spec section 3): equation 1 or the
-// user's tabulated flow curves, E(T), nu, density, r(t).
+// user's tabulated flow curves, E(T), nu, density, r(t), the yield function.
 #include <span>
 #include <string>
 
@@ -16,6 +16,9 @@ namespace hgmf::io {
                                                           std::span<const double> temperatures_C);
 /// The same at process.temperature.
 [[nodiscard]] material::SheetMaterial make_sheet_material(const LoadedCase& loaded);
+
+/// The yield function of sheet.yield_function, sheet.yield_exponent, sheet.biaxial_yield_ratio.
+[[nodiscard]] material::YieldFunction make_yield_function(const SheetSpec& sheet) noexcept;
 
 /// Reads a flow-curve table: CSV with columns temperature_C, strain_rate_per_s,
 /// plastic_strain, stress_MPa (one row per point).

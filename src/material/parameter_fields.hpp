@@ -17,6 +17,9 @@ enum class SheetMaterialField {
   thermal_softening,
   strain_rate_floor,
   flow_table,
+  yield_function,
+  yield_exponent,
+  biaxial_yield_ratio,
   temperature,  ///< the temperature the material is checked at (not a member)
   strain_rate,  ///< the strain rate it is checked at (not a member)
   count

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::material {
 
@@ -71,6 +72,19 @@ void validate(const SheetMaterial& material, const std::span<const double> tempe
           fmt::format("the r slope must be finite, got {}", material.r_slope_per_C));
   require(std::isfinite(material.r_intercept), {Field::r_intercept},
           fmt::format("the r intercept must be finite, got {}", material.r_intercept));
+  if (material.yield.kind != YieldFunctionKind::hill48) {
+    require(material.yield.exponent >= min_yield_exponent &&
+                material.yield.exponent <= max_yield_exponent,
+            {Field::yield_exponent, Field::yield_function},
+            fmt::format("the yield function's exponent must be in [{}, {}], got {}",
+                        min_yield_exponent, max_yield_exponent, material.yield.exponent));
+  }
+  if (material.yield.kind == YieldFunctionKind::yld2000) {
+    require(positive(material.yield.biaxial_yield_ratio),
+            {Field::biaxial_yield_ratio, Field::yield_function},
+            fmt::format("the biaxial yield ratio must be > 0, got {}",
+                        material.yield.biaxial_yield_ratio));
+  }
   const bool power_law = material.flow.kind() == FlowCurve::Kind::power_law;
   const double floor =
       power_law ? material.flow.power_law_parameters().strain_rate_floor_per_s : 0.0;
@@ -83,10 +97,19 @@ void validate(const SheetMaterial& material, const std::span<const double> tempe
                         "degC; it must be > 0",
                         youngs_modulus, t));
     const double r = material.r_value(t);
-    require(r > -0.5 && std::isfinite(r), {Field::r_intercept, Field::r_slope, Field::temperature},
-            fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; Hill-48 needs "
-                        "r > -0.5 (measured values are > 0)",
-                        r, t));
+    try {
+      // The yield function must exist at this temperature's r: convex (Hill-48), positive
+      // weights (Hosford, Yld2000-2d), and for Yld2000-2d constants it can meet.
+      (void)make_yield_locus(material.yield, r);
+    } catch (const ParameterError<Field>& error) {
+      std::vector<Field> fields = error.fields();
+      fields.push_back(Field::temperature);
+      const bool r_at_fault = fields.front() == Field::r_intercept;
+      require(false, std::move(fields),
+              r_at_fault ? fmt::format("r = r_slope * t + r_intercept is {:.4g} at {} degC; {}", r,
+                                       t, error.detail())
+                         : fmt::format("at {} degC: {}", t, error.detail()));
+    }
     if (!power_law) continue;
     // eps0 grows with the rate (m >= 0): the floor gives the smallest, the given rate (or
     // the floor, if higher) a typical one.

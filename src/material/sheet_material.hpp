@@ -1,11 +1,13 @@
 #pragma once
 // The AA7075-T6 sheet: elasticity E(T), nu, density, the normal anisotropy r(t) of spec
-// equation 2 and the flow curve of spec equation 1 (or tables).  Parameters only, with the
-// derived quantities the FE solver and the FLC code need; the stress update is hill48.hpp.
+// equation 2, the flow curve of spec equation 1 (or tables) and the choice of yield
+// function.  Parameters only, with the derived quantities the FE solver and the FLC code
+// need; the yield function at a temperature and its stress update are yield_locus.hpp.
 #include <span>
 
 #include "material/flow_law.hpp"
 #include "material/parameter_fields.hpp"
+#include "material/yield_function.hpp"
 
 namespace hgmf::material {
 
@@ -18,6 +20,7 @@ struct SheetMaterial {
   double density_kg_per_m3{};
   double r_slope_per_C{};  ///< spec equation 2: r = r_slope t + r_intercept
   double r_intercept{};
+  YieldFunction yield{};  ///< Hill-48, Hosford or Yld2000-2d (docs/material.md)
 
   /// E [Pa] at temperature [degC]: the straight line through the 20 and 300 degC values.
   [[nodiscard]] double youngs_modulus_Pa(double temperature_C) const noexcept;
@@ -35,10 +38,12 @@ struct SheetMaterial {
 };
 
 /// Throws ParameterError<SheetMaterialField> when the material cannot be used: E <= 0 at 20
-/// or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values; and at each of the
-/// temperatures it will be used at: r(t) <= -0.5 (Hill-48 is then not convex), E(t) <= 0,
-/// or no usable first yield (initial_yield_is_usable) at the strain-rate floor or at
-/// `strain_rate_per_s` (0: the floor only).  The one check of a SheetMaterial; the solvers
+/// or 300 degC, nu outside (-1, 0.5), density <= 0, non-finite values, a yield exponent
+/// outside [min_yield_exponent, max_yield_exponent], a biaxial yield ratio <= 0; and at each
+/// of the temperatures it will be used at: no yield function at r(t) (make_yield_locus():
+/// r <= -0.5 for Hill-48, r <= 0 for the others, no Yld2000-2d with these constants),
+/// E(t) <= 0, or no usable first yield (initial_yield_is_usable) at the strain-rate floor or
+/// at `strain_rate_per_s` (0: the floor only).  The one check of a SheetMaterial; the solvers
 /// expect a validated one.
 void validate(const SheetMaterial& material, std::span<const double> temperatures_C,
               double strain_rate_per_s = 0.0);

@@ -32,9 +32,9 @@ TEST(FlcFromCase, DefaultsAreTheDocumentedOnes) {
   EXPECT_DOUBLE_EQ(options.strain_increment, 1e-3);
   EXPECT_DOUBLE_EQ(options.localization_ratio, 10.0);
   EXPECT_DOUBLE_EQ(options.max_eq_strain, 3.0);
-  ASSERT_EQ(options.path_ratios.size(), 16u);  // -0.5, -0.4, ..., 1.0
+  ASSERT_EQ(options.path_ratios.size(), 21u);  // -1.0, -0.9, ..., 1.0
   for (std::size_t i = 0; i < options.path_ratios.size(); ++i)
-    EXPECT_NEAR(options.path_ratios[i], -0.5 + 0.1 * static_cast<double>(i), 1e-12);
+    EXPECT_NEAR(options.path_ratios[i], -1.0 + 0.1 * static_cast<double>(i), 1e-12);
   // The module's struct has no defaults: zero-initialised options are refused, not run.
   EXPECT_THROW(flc::validate(flc::MkOptions{}), InputError);
 }
