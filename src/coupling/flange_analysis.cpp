@@ -1,9 +1,11 @@
 #include "coupling/flange_analysis.hpp"
 
 #include <cmath>
+#include <variant>
 
 #include "core/constants.hpp"
 #include "fe/wrinkle_restraint.hpp"
+#include "material/yield_locus.hpp"
 
 namespace hgmf::coupling {
 namespace {
@@ -45,10 +47,15 @@ FlangeAnalysis analyse_flange(const FlangeAnalysisInput& input) {
 
   const double youngs_Pa = material.youngs_modulus_Pa(input.temperature_C);
   const double nu = material.poisson_ratio;
-  const double r_value = material.r_value(input.temperature_C);
-  // Bending of the wave is plane strain along the radius: the Hill-48 plane-strain flow stress
-  // is (1 + r) / sqrt(1 + 2 r) times the uniaxial one.
-  const double plane_strain_factor = (1.0 + r_value) / std::sqrt(1.0 + 2.0 * r_value);
+  // Bending of the wave is plane strain along the radius: the radial stress of the sheet's
+  // yield locus in plane strain (d e_hoop = 0) over its equivalent stress, (1 + r) /
+  // sqrt(1 + 2 r) for Hill-48.
+  const material::YieldLocus locus = material::yield_locus_at(material, input.temperature_C);
+  const double plane_strain_factor = std::visit(
+      [](const auto& yield) {
+        return yield.stress_direction(material::StrainIncrement{1.0, 0.0, 0.0}).s11_Pa;
+      },
+      locus);
   std::vector<fe::FlangeElement> flange;
   std::vector<double> yield_Pa;
   for (std::size_t e = first; e < n_elements; ++e) {
