@@ -6,7 +6,9 @@
 // ratio 0.2, gravity, the top wall moving down at 0.01 m/s, dt = 1.6e-7 s.  Prints the
 // bed's figures, the particle-steps per second and the peak memory per particle; the last
 // line is `particle_steps_per_s <value>`.  Without --threads it measures 1 and 2 threads.
-// --lammps-data writes the initial state as a LAMMPS data file (bench/lammps/run.sh).
+// --lammps-data writes the initial state as a LAMMPS data file (bench/lammps/run.sh);
+// --final-state writes every disk's final position, velocity and spin (by id, exact
+// hexadecimal floats), so that two builds can be compared bit for bit.
 #include <fmt/core.h>
 #include <sys/resource.h>
 
@@ -160,6 +162,21 @@ void write_cached_bed(const std::string& path, const bench::ReferenceBedParams& 
   std::fclose(file);
 }
 
+void write_final_state(const std::string& path, const ParticleStore& particles) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) {
+    fmt::print(stderr, "cannot write {}\n", path);
+    std::exit(2);
+  }
+  for (std::size_t id = 0; id < particles.size(); ++id) {
+    const std::size_t k = particles.index_of_id[id];
+    std::fprintf(file, "%a %a %a %a %a\n", particles.position_m[k].x, particles.position_m[k].y,
+                 particles.velocity_m_per_s[k].x, particles.velocity_m_per_s[k].y,
+                 particles.spin_rad_per_s[k]);
+  }
+  std::fclose(file);
+}
+
 double process_cpu_seconds() {
   timespec now{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
@@ -188,6 +205,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::size_t steps = 2000;
   std::string lammps_data;
+  std::string final_state;
   for (int k = 1; k < argc; ++k) {
     const std::string argument = argv[k];
     if (argument == "--threads" && k + 1 < argc) {
@@ -196,8 +214,12 @@ int main(int argc, char** argv) {
       steps = static_cast<std::size_t>(std::atol(argv[++k]));
     } else if (argument == "--lammps-data" && k + 1 < argc) {
       lammps_data = argv[++k];
+    } else if (argument == "--final-state" && k + 1 < argc) {
+      final_state = argv[++k];
     } else {
-      fmt::print(stderr, "usage: dem_bench [--threads N] [--steps K] [--lammps-data FILE]\n");
+      fmt::print(stderr,
+                 "usage: dem_bench [--threads N] [--steps K] [--lammps-data FILE] "
+                 "[--final-state FILE]\n");
       return 2;
     }
   }
@@ -240,8 +262,11 @@ int main(int argc, char** argv) {
                     : fmt::format("bed packed and relaxed ({} steps) in {:.1f} s", relax_steps,
                                   build_time.count()));
   fmt::print(
-      "porosity {:.4f}, contacts per particle {:.2f}, mean vertical stress on top {:.2f} MPa\n",
+      "porosity {:.4f}, contacts per particle {:.2f} ({:.2f} listed pairs per particle, at most "
+      "{} per particle), mean vertical stress on top {:.2f} MPa\n",
       1.0 - solid_area / (w * h), 2.0 * static_cast<double>(contacts) / n,
+      static_cast<double>(system.pair_contacts().n_entries()) / n,
+      system.pair_contacts().slots_per_particle,
       1e-6 * system.wall(top_id).pushing_force_N_per_m({0.0, -1.0}) / w);
   fmt::print(
       "kn {:.3g} N/m, ks {:.3g} N/m per contact, mu {}, damping ratio {}, dt {:.3g} s, "
@@ -272,6 +297,7 @@ int main(int argc, char** argv) {
       "peak memory {:.0f} kB = {:.0f} bytes per particle ({:.0f} bytes above the "
       "start-up footprint)\n",
       peak, 1024.0 * peak / n, 1024.0 * (peak - rss_at_start) / n);
+  if (!final_state.empty()) write_final_state(final_state, system.particles());
   fmt::print("particle_steps_per_s {:.6g}\n", last);
   return 0;
 }

@@ -235,26 +235,33 @@ void DemSystem::step(const std::size_t n_steps) {
     // A list stays valid while no pair can have closed its gap by a skin: two particles
     // approach by at most twice the largest displacement, a particle and a wall by the
     // sum of the two largest displacements.
-    if (lists_stale_ || wall_vertices_at_build_.size() != walls_.size()) rebuild_lists();
-    const double wall_displacement = wall_displacement_since_build_m();
-    if (2.0 * max_displacement_m_ >= skin || max_displacement_m_ + wall_displacement >= skin) {
+    bool rebuild = lists_stale_ || wall_vertices_at_build_.size() != walls_.size();
+    if (!rebuild) {
+      rebuild = 2.0 * max_displacement_m_ >= skin ||
+                max_displacement_m_ + wall_displacement_since_build_m() >= skin;
+    }
+    if (rebuild) {
+      // The steps since the call began kept the state in the bodies; the rebuild reads the
+      // store.
+      if (s > 0) publish_particle_state(pairs_, particles_);
       rebuild_lists();
     }
     for (Wall& w : walls_) {
       if (w.active) update_wall_velocity(w);
     }
-    compute_wall_forces(settings_.contact_model, table_, particles_, dt, threads, walls_,
-                        wall_contacts_);
+    compute_wall_forces(settings_.contact_model, table_, particles_, pairs_.bodies, dt, threads,
+                        walls_, wall_contacts_);
     const double max_displacement2 = compute_pair_forces_and_integrate(
         settings_.contact_model, table_,
-        {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads, particles_,
-        pairs_, wall_contacts_);
+        {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads,
+        s + 1 == n_steps, particles_, pairs_, wall_contacts_);
     max_displacement_m_ = std::sqrt(max_displacement2);
     for (Wall& w : walls_) {
       if (w.active) advance_rigid_wall(w, dt);
     }
     time_s_ += dt;
     if (!std::isfinite(max_displacement_m_)) {
+      publish_particle_state(pairs_, particles_);
       throw RunError(
           "DEM diverged (non-finite particle position) at t = " + std::to_string(time_s_) + " s");
     }

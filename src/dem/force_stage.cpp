@@ -69,26 +69,31 @@ struct PairArrays {
   double* spin;
   Vec2* net_force;
   double* net_torque;
-  const double* radius;
   const double* mass;
-  const double* inv_mass;
-  const double* inv_inertia;
   const Vec2* at_build;
   const std::uint32_t* offset;
   const std::uint32_t* owner;
   const std::uint32_t* partner;
-  const std::uint32_t* reverse_offset;
-  const std::uint32_t* reverse_entry;
   const double* sqrt_mass;
   double* shear;
   Vec2* force;
-  double* normal_force;
-  double* torque_i;
-  double* torque_j;
+  double* normal;
+  const std::uint32_t* own_slot;
+  const std::uint32_t* partner_slot;
+  std::size_t slots;
+  std::uint32_t ring_mask;
+  BodyState* bodies;
   const std::uint32_t* wall_offset;
   const Vec2* wall_force;
   const double* wall_torque;
+  /// Whether this step writes what callers read (particles' state and net forces, the
+  /// entries' forces); otherwise only the bodies and the springs are kept.
+  bool publish;
 };
+
+// BodyState's lanes.
+constexpr int body_x = 0, body_y = 1, body_vx = 2, body_vy = 3, body_spin = 4, body_radius = 5,
+              body_inv_mass = 6, body_inv_inertia = 7;
 
 // What one pair entry needs, gathered from the particles and the entry.
 template <class Real>
@@ -109,10 +114,14 @@ struct PairOutputs {
 
 // One entry, or a pack of them: geometry, kinematics, the law, the new history, the force
 // and both torques.  Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
+// Always inlined: a pack's inputs and outputs are sixteen SIMD registers, too many to pass
+// through memory.
 template <class Real, class PairLaw>
-inline PairOutputs<Real> pair_contact(const PairLaw& law, const std::uint32_t i,
-                                      const std::uint32_t j, const PairInputs<Real>& in,
-                                      const double time_step_s) {
+[[gnu::always_inline]] inline PairOutputs<Real> pair_contact(const PairLaw& law,
+                                                             const std::uint32_t i,
+                                                             const std::uint32_t j,
+                                                             const PairInputs<Real>& in,
+                                                             const double time_step_s) {
   const Real reach = in.radius_i + in.radius_j;
   const Real distance2 = in.dx * in.dx + in.dy * in.dy;
   const auto touching = distance2 < reach * reach;
@@ -142,154 +151,357 @@ inline PairOutputs<Real> pair_contact(const PairLaw& law, const std::uint32_t i,
           select(touching, Real(arm_j * fs), zero)};
 }
 
-template <class PairLaw>
-inline void evaluate_one_entry(const PairLaw& law, const PairArrays& a, const double time_step_s,
-                               const std::uint32_t e) {
+// Where an evaluated entry's two contributions go.  The owner's is (F, torque on i), the
+// partner's (-F, torque on j); the fourth lane is not summed.
+//  - RingSink: into the slots of the owner and the partner in the thread's ring;
+//  - EarlySink: into the thread's list of early records (two per entry, own then partner),
+//    for entries evaluated before the sweep reaches them.
+struct RingSink {
+  double* ring;
+  void store(const PairArrays& a, const std::uint32_t e, const PairOutputs<double>& out) const {
+    double* const own = ring + 4 * std::size_t{a.own_slot[e]};
+    double* const other = ring + 4 * std::size_t{a.partner_slot[e]};
+    own[0] = out.force_x;
+    own[1] = out.force_y;
+    own[2] = out.torque_i;
+    other[0] = -out.force_x;
+    other[1] = -out.force_y;
+    other[2] = out.torque_j;
+  }
+  void store(const PairArrays& a, const std::uint32_t e, const PairOutputs<SimdDouble>& out) const {
+    scatter_records(out.force_x, out.force_y, out.torque_i, out.normal, ring, a.own_slot + e);
+    scatter_records(-out.force_x, -out.force_y, out.torque_j, out.normal, ring, a.partner_slot + e);
+  }
+};
+
+struct EarlySink {
+  PairForce* records;
+  std::uint32_t first;
+  void store(const PairArrays& /*a*/, const std::uint32_t e, const PairOutputs<double>& out) const {
+    PairForce* const pair = records + 2 * std::size_t{e - first};
+    pair[0] = {{out.force_x, out.force_y, out.torque_i, out.normal}};
+    pair[1] = {{-out.force_x, -out.force_y, out.torque_j, out.normal}};
+  }
+  void store(const PairArrays& a, const std::uint32_t e, const PairOutputs<SimdDouble>& out) const {
+    for (std::size_t k = 0; k < SimdDouble::size(); ++k) {
+      const auto lane = static_cast<std::uint32_t>(k);
+      store(a, e + lane,
+            PairOutputs<double>{out.shear[k], out.force_x[k], out.force_y[k], out.normal[k],
+                                out.torque_i[k], out.torque_j[k]});
+    }
+  }
+};
+
+template <class PairLaw, class Sink>
+inline void evaluate_one_entry(const PairLaw& law, const PairArrays& a, const Sink& sink,
+                               const double time_step_s, const std::uint32_t e) {
   const std::uint32_t i = a.owner[e];
   const std::uint32_t j = a.partner[e];
-  const PairInputs<double> in{a.radius[i],
-                              a.radius[j],
-                              a.position[j].x - a.position[i].x,
-                              a.position[j].y - a.position[i].y,
-                              a.velocity[i].x - a.velocity[j].x,
-                              a.velocity[i].y - a.velocity[j].y,
-                              a.spin[i],
-                              a.spin[j],
+  const double* const bi = a.bodies[i].lane;
+  const double* const bj = a.bodies[j].lane;
+  const PairInputs<double> in{bi[body_radius],
+                              bj[body_radius],
+                              bj[body_x] - bi[body_x],
+                              bj[body_y] - bi[body_y],
+                              bi[body_vx] - bj[body_vx],
+                              bi[body_vy] - bj[body_vy],
+                              bi[body_spin],
+                              bj[body_spin],
                               a.sqrt_mass[e],
                               a.shear[e]};
   const PairOutputs<double> out = pair_contact(law, i, j, in, time_step_s);
   a.shear[e] = out.shear;
-  a.force[e] = {out.force_x, out.force_y};
-  a.normal_force[e] = out.normal;
-  a.torque_i[e] = out.torque_i;
-  a.torque_j[e] = out.torque_j;
+  if (a.publish) {
+    a.force[e] = {out.force_x, out.force_y};
+    a.normal[e] = out.normal;
+  }
+  sink.store(a, e, out);
 }
 
-// Pass 1: every pair entry in [first, last), from the positions and velocities at the start
-// of the step.  The entries are independent: packs of SimdDouble::size() entries at a time
-// where the law allows, the rest one by one, with the same bits either way (simd.hpp).
-template <class PairLaw>
-void evaluate_pair_entries(const PairLaw& law, const PairArrays& a, const double time_step_s,
-                           const std::uint32_t first, const std::uint32_t last) {
+// Evaluation: every pair entry in [first, last), from the positions and velocities at the
+// start of the step.  The entries are independent: packs of SimdDouble::size() entries at a
+// time where the law allows, the rest one by one, with the same bits either way (simd.hpp).
+// Each entry keeps its new spring, force and normal force, and hands its two contributions
+// to the sink.
+template <class PairLaw, class Sink>
+void evaluate_pair_entries(const PairLaw& law, const PairArrays& a, const Sink& sink,
+                           const double time_step_s, const std::uint32_t first,
+                           const std::uint32_t last) {
   std::uint32_t e = first;
   if constexpr (PairLaw::simd_capable) {
     constexpr std::uint32_t width = SimdDouble::size();
-    for (; e + width <= last; e += width) {
-      const std::uint32_t* const owner = a.owner + e;
-      const std::uint32_t* const partner = a.partner + e;
-      const auto of_i = [&](const auto& field) {
-        return SimdDouble([&](const auto k) { return field(owner[k]); });
-      };
-      const auto of_j = [&](const auto& field) {
-        return SimdDouble([&](const auto k) { return field(partner[k]); });
-      };
-      const auto radius = [&](const std::uint32_t p) { return a.radius[p]; };
-      const auto x = [&](const std::uint32_t p) { return a.position[p].x; };
-      const auto y = [&](const std::uint32_t p) { return a.position[p].y; };
-      const auto vx = [&](const std::uint32_t p) { return a.velocity[p].x; };
-      const auto vy = [&](const std::uint32_t p) { return a.velocity[p].y; };
-      const auto spin = [&](const std::uint32_t p) { return a.spin[p]; };
-      const PairInputs<SimdDouble> in{of_i(radius),
-                                      of_j(radius),
-                                      of_j(x) - of_i(x),
-                                      of_j(y) - of_i(y),
-                                      of_i(vx) - of_j(vx),
-                                      of_i(vy) - of_j(vy),
-                                      of_i(spin),
-                                      of_j(spin),
-                                      SimdDouble(a.sqrt_mass + e, stdx::element_aligned),
-                                      SimdDouble(a.shear + e, stdx::element_aligned)};
-      const PairOutputs<SimdDouble> out = pair_contact(law, 0U, 0U, in, time_step_s);
-      out.shear.copy_to(a.shear + e, stdx::element_aligned);
-      out.normal.copy_to(a.normal_force + e, stdx::element_aligned);
-      out.torque_i.copy_to(a.torque_i + e, stdx::element_aligned);
-      out.torque_j.copy_to(a.torque_j + e, stdx::element_aligned);
-      for (std::uint32_t k = 0; k < width; ++k) a.force[e + k] = {out.force_x[k], out.force_y[k]};
+    const double* const bodies = a.bodies[0].lane;
+    // In two stages of up to `batch` packs: gather the packs' kinematics (loads and
+    // register transposes), then evaluate them.  Each stage's packs are independent of each
+    // other, so the core overlaps them instead of waiting on one pack's chain of gathers,
+    // square root, division and law.
+    constexpr std::uint32_t batch = 16;
+    alignas(64) double staged[batch][8][width];
+    while (e + width <= last) {
+      const std::uint32_t n_packs = std::min(batch, (last - e) / width);
+      for (std::uint32_t k = 0; k < n_packs; ++k) {
+        SimdDouble bi[6];
+        SimdDouble bj[6];
+        gather_six_fields(bodies, a.owner + e + k * width, bi);
+        gather_six_fields(bodies, a.partner + e + k * width, bj);
+        bi[body_radius].copy_to(staged[k][0], stdx::vector_aligned);
+        bj[body_radius].copy_to(staged[k][1], stdx::vector_aligned);
+        SimdDouble(bj[body_x] - bi[body_x]).copy_to(staged[k][2], stdx::vector_aligned);
+        SimdDouble(bj[body_y] - bi[body_y]).copy_to(staged[k][3], stdx::vector_aligned);
+        SimdDouble(bi[body_vx] - bj[body_vx]).copy_to(staged[k][4], stdx::vector_aligned);
+        SimdDouble(bi[body_vy] - bj[body_vy]).copy_to(staged[k][5], stdx::vector_aligned);
+        bi[body_spin].copy_to(staged[k][6], stdx::vector_aligned);
+        bj[body_spin].copy_to(staged[k][7], stdx::vector_aligned);
+      }
+      for (std::uint32_t k = 0; k < n_packs; ++k, e += width) {
+        const auto field = [&](const int f) {
+          return SimdDouble(staged[k][f], stdx::vector_aligned);
+        };
+        const PairInputs<SimdDouble> in{field(0),
+                                        field(1),
+                                        field(2),
+                                        field(3),
+                                        field(4),
+                                        field(5),
+                                        field(6),
+                                        field(7),
+                                        SimdDouble(a.sqrt_mass + e, stdx::element_aligned),
+                                        SimdDouble(a.shear + e, stdx::element_aligned)};
+        const PairOutputs<SimdDouble> out = pair_contact(law, 0U, 0U, in, time_step_s);
+        out.shear.copy_to(a.shear + e, stdx::element_aligned);
+        if (a.publish) {
+          store_pairs(out.force_x, out.force_y, &a.force[e].x);
+          out.normal.copy_to(a.normal + e, stdx::element_aligned);
+        }
+        sink.store(a, e, out);
+      }
     }
   }
-  for (; e < last; ++e) evaluate_one_entry(law, a, time_step_s, e);
+  for (; e < last; ++e) evaluate_one_entry(law, a, sink, time_step_s, e);
 }
 
-// Pass 2: each particle of [begin, end) sums its force in the fixed order of
-// force_stage.hpp (gravity, the entries where it is the partner, its own entries, its wall
-// entries) and is integrated.  Returns the largest squared displacement since the build.
-double gather_and_integrate(const IntegrationParams& integration, const PairArrays& a,
-                            const std::size_t begin, const std::size_t end) {
-  double max_displacement2 = 0.0;
-  for (std::size_t p = begin; p < end; ++p) {
-    Vec2 force = a.mass[p] * integration.gravity_m_per_s2;
-    double torque = 0.0;
-    for (std::uint32_t k = a.reverse_offset[p]; k < a.reverse_offset[p + 1]; ++k) {
-      const std::uint32_t e = a.reverse_entry[k];
-      force -= a.force[e];
-      torque += a.torque_j[e];
-    }
-    for (std::uint32_t e = a.offset[p]; e < a.offset[p + 1]; ++e) {
-      force += a.force[e];
-      torque += a.torque_i[e];
-    }
-    for (std::uint32_t e = a.wall_offset[p]; e < a.wall_offset[p + 1]; ++e) {
-      force += a.wall_force[e];
-      torque += a.wall_torque[e];
-    }
+// A particle's sums (force x, y, torque, and a lane that is not used) as one 4-wide vector:
+// each lane is its own sum, added in a fixed order, so the bits are those of three scalar
+// sums.
+using Sums = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
+
+// Particle p's force and torque in the fixed order of force_stage.hpp: gravity, the entries
+// where it is the partner, its own entries (its slots in order, the padding adding
+// nothing), then its wall entries.  Frees its slots (back to -0.0) for the ring's next
+// particle.
+// `Slots`: the slot count as a compile-time constant (0: the run-time a.slots).
+template <std::size_t Slots>
+inline PairForce particle_sums(const IntegrationParams& integration, const PairArrays& a,
+                               PairForce* const ring, const std::size_t p) noexcept {
+  const std::size_t slots = Slots > 0 ? Slots : a.slots;
+  const Vec2 weight = a.mass[p] * integration.gravity_m_per_s2;
+  Sums sums([&](const auto k) { return k == 0 ? weight.x : (k == 1 ? weight.y : 0.0); });
+  PairForce* const slot = ring + (p & a.ring_mask) * slots;
+  const Sums padding(-0.0);
+  for (std::size_t k = 0; k < slots; ++k) {
+    sums += Sums(slot[k].lane, stdx::vector_aligned);
+    padding.copy_to(slot[k].lane, stdx::vector_aligned);
+  }
+  for (std::uint32_t e = a.wall_offset[p]; e < a.wall_offset[p + 1]; ++e) {
+    sums += Sums([&](const auto k) {
+      return k == 0 ? a.wall_force[e].x
+                    : (k == 1 ? a.wall_force[e].y : (k == 2 ? a.wall_torque[e] : 0.0));
+    });
+  }
+  PairForce result;
+  sums.copy_to(result.lane, stdx::vector_aligned);
+  return result;
+}
+
+// Sums and integrates one particle.  Returns its squared displacement since the build.
+template <std::size_t Slots>
+inline double sum_and_integrate_one(const IntegrationParams& integration, const PairArrays& a,
+                                    PairForce* const ring, const std::size_t p) noexcept {
+  const PairForce sums = particle_sums<Slots>(integration, a, ring, p);
+  double* const body = a.bodies[p].lane;
+  const Vec2 force{sums.lane[0], sums.lane[1]};
+  const double torque = sums.lane[2];
+  const ParticleMotion moved = advance_particle(
+      integration, {{body[body_x], body[body_y]}, {body[body_vx], body[body_vy]}, body[body_spin]},
+      force, torque, body[body_inv_mass], body[body_inv_inertia]);
+  if (a.publish) {
     a.net_force[p] = force;
     a.net_torque[p] = torque;
-    const ParticleMotion moved =
-        advance_particle(integration, {a.position[p], a.velocity[p], a.spin[p]}, force, torque,
-                         a.inv_mass[p], a.inv_inertia[p]);
     a.position[p] = moved.position_m;
     a.velocity[p] = moved.velocity_m_per_s;
     a.spin[p] = moved.spin_rad_per_s;
-    max_displacement2 = std::max(max_displacement2, norm2(moved.position_m - a.at_build[p]));
+  }
+  body[body_x] = moved.position_m.x;
+  body[body_y] = moved.position_m.y;
+  body[body_vx] = moved.velocity_m_per_s.x;
+  body[body_vy] = moved.velocity_m_per_s.y;
+  body[body_spin] = moved.spin_rad_per_s;
+  return norm2(moved.position_m - a.at_build[p]);
+}
+
+// Sums and integrates the particles [begin, end).  Returns the largest squared
+// displacement since the build.
+template <std::size_t Slots>
+double sum_and_integrate_slots(const IntegrationParams& integration, const PairArrays& a,
+                               PairForce* const ring, const std::size_t begin,
+                               const std::size_t end) {
+  double max_displacement2 = 0.0;
+  std::size_t p = begin;
+  for (; p < end; ++p) {
+    max_displacement2 =
+        std::max(max_displacement2, sum_and_integrate_one<Slots>(integration, a, ring, p));
+  }
+  return max_displacement2;
+}
+
+// The slot count of dense beds in 2D lies between 4 and 12 (6 to 8 in the reference bench);
+// those get an unrolled loop.
+double sum_and_integrate(const IntegrationParams& integration, const PairArrays& a,
+                         PairForce* const ring, const std::size_t begin, const std::size_t end) {
+  switch (a.slots) {
+    case 4:
+      return sum_and_integrate_slots<4>(integration, a, ring, begin, end);
+    case 5:
+      return sum_and_integrate_slots<5>(integration, a, ring, begin, end);
+    case 6:
+      return sum_and_integrate_slots<6>(integration, a, ring, begin, end);
+    case 7:
+      return sum_and_integrate_slots<7>(integration, a, ring, begin, end);
+    case 8:
+      return sum_and_integrate_slots<8>(integration, a, ring, begin, end);
+    case 9:
+      return sum_and_integrate_slots<9>(integration, a, ring, begin, end);
+    case 10:
+      return sum_and_integrate_slots<10>(integration, a, ring, begin, end);
+    case 11:
+      return sum_and_integrate_slots<11>(integration, a, ring, begin, end);
+    case 12:
+      return sum_and_integrate_slots<12>(integration, a, ring, begin, end);
+    default:
+      return sum_and_integrate_slots<0>(integration, a, ring, begin, end);
+  }
+}
+
+// One block of particles [begin, end) and the thread that integrates it.  Entries from
+// first_early on were evaluated before the sweep (they reach into the next block) into
+// `early` (EarlySink).
+struct Block {
+  std::size_t begin, end;
+  std::uint32_t first_early;
+  PairForce* ring;
+  const PairForce* early;
+};
+
+// Hands the early entries [first, last) of a block their slots: the owner's, and the
+// partner's where the partner is in the block (the others got theirs before the sweep).
+void place_early_records(const PairArrays& a, const Block& block, const std::uint32_t first,
+                         const std::uint32_t last) {
+  double* const ring = block.ring[0].lane;
+  for (std::uint32_t e = first; e < last; ++e) {
+    const PairForce* const pair = block.early + 2 * std::size_t{e - block.first_early};
+    std::copy(pair[0].lane, pair[0].lane + 4, ring + 4 * std::size_t{a.own_slot[e]});
+    if (a.partner[e] < block.end) {
+      std::copy(pair[1].lane, pair[1].lane + 4, ring + 4 * std::size_t{a.partner_slot[e]});
+    }
+  }
+}
+
+// The sweep over a block, a few dozen particles at a time: evaluate the entries they own,
+// then sum and integrate them, while the particles and their contributions are still in the
+// core's cache.  Valid in this order because an entry (i, j) has j > i: when i's entries
+// are evaluated neither i nor j has moved yet, and every entry where p is the partner
+// belongs to an owner before p, so its contribution is in p's slot before p is integrated.
+// Returns the largest squared displacement since the build.
+template <class PairLaw>
+double sweep_block(const PairLaw& law, const IntegrationParams& integration, const PairArrays& a,
+                   const Block& block) {
+  constexpr std::size_t chunk_particles = 64;  // the ring's size assumes at most this
+  const double dt = integration.time_step_s;
+  const RingSink sink{block.ring[0].lane};
+  double max_displacement2 = 0.0;
+  for (std::size_t p = block.begin; p < block.end; p += chunk_particles) {
+    const std::size_t stop = std::min(p + chunk_particles, block.end);
+    const std::uint32_t first = a.offset[p];
+    const std::uint32_t last = a.offset[stop];
+    const std::uint32_t split = std::clamp(block.first_early, first, last);
+    evaluate_pair_entries(law, a, sink, dt, first, split);
+    if (split < last) place_early_records(a, block, split, last);
+    max_displacement2 =
+        std::max(max_displacement2, sum_and_integrate(integration, a, block.ring, p, stop));
   }
   return max_displacement2;
 }
 
 template <class PairLaw>
 double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& integration,
-                               const int n_threads, ParticleStore& particles, PairList& list,
-                               const WallContactList& wall_contacts) {
+                               const int n_threads, const bool publish, ParticleStore& particles,
+                               PairList& list, const WallContactList& wall_contacts) {
   const std::size_t n = particles.size();
   const PairArrays a{particles.position_m.data(),
                      particles.velocity_m_per_s.data(),
                      particles.spin_rad_per_s.data(),
                      particles.force_N_per_m.data(),
                      particles.torque_N.data(),
-                     particles.radius_m.data(),
                      particles.mass_kg_per_m.data(),
-                     particles.inv_mass_m_per_kg.data(),
-                     particles.inv_inertia.data(),
                      particles.position_at_build_m.data(),
                      list.offset.data(),
                      list.owner.data(),
                      list.partner.data(),
-                     list.reverse_offset.data(),
-                     list.reverse_entry.data(),
                      list.sqrt_effective_mass.data(),
                      list.shear_N_per_m.data(),
                      list.force_N_per_m.data(),
                      list.normal_force_N_per_m.data(),
-                     list.torque_i_N.data(),
-                     list.torque_j_N.data(),
+                     list.own_slot.data(),
+                     list.partner_slot.data(),
+                     list.slots_per_particle,
+                     list.ring_particles - 1,
+                     list.bodies.data(),
                      wall_contacts.offset.data(),
                      wall_contacts.force_N_per_m.data(),
-                     wall_contacts.torque_N.data()};
+                     wall_contacts.torque_N.data(),
+                     publish};
+  // The rings start (and every step leaves them) all padding.
+  const std::size_t ring_size = std::size_t{list.ring_particles} * list.slots_per_particle;
+  const auto n_rings = static_cast<std::size_t>(std::max(n_threads, 1));
+  if (list.rings.size() < n_rings) list.rings.resize(n_rings);
+  for (std::vector<PairForce>& ring : list.rings) {
+    if (ring.size() != ring_size) ring.assign(ring_size, PairForce{{-0.0, -0.0, -0.0, -0.0}});
+  }
+  if (list.early_records.size() < n_rings) list.early_records.resize(n_rings);
   const double dt = integration.time_step_s;
+  const std::size_t reach = list.max_index_reach;
   double max_displacement2 = 0.0;
 #pragma omp parallel num_threads(n_threads) reduction(max : max_displacement2)
   {
     const auto n_blocks = static_cast<std::size_t>(omp_get_num_threads());
-    const auto block = static_cast<std::size_t>(omp_get_thread_num());
-    // Pass 1 shares out the entries evenly, pass 2 the particles: the work of each pass is
-    // proportional to what it cuts.
-    const std::size_t m = list.n_entries();
-    evaluate_pair_entries(law, a, dt, static_cast<std::uint32_t>(block * m / n_blocks),
-                          static_cast<std::uint32_t>((block + 1) * m / n_blocks));
+    const auto b = static_cast<std::size_t>(omp_get_thread_num());
+    const auto block_begin = [&](const std::size_t k) { return k * n / n_blocks; };
+    Block block{block_begin(b), block_begin(b + 1), 0, list.rings[b].data(), nullptr};
+    // The entries whose partner lies beyond this block (another thread integrates it) are
+    // all among those of the block's last `reach` owners: evaluate these first, from the
+    // start-of-step state, before any thread integrates a particle, and give the partners
+    // beyond the block their contributions now.
+    block.first_early =
+        block.end < n ? a.offset[std::max(block.begin, block.end - std::min(reach, block.end))]
+                      : a.offset[block.end];
     if (n_blocks > 1) {
+      std::vector<PairForce>& early = list.early_records[b];
+      const std::uint32_t last = a.offset[block.end];
+      early.resize(2 * std::size_t{last - block.first_early});
+      block.early = early.data();
+      evaluate_pair_entries(law, a, EarlySink{early.data(), block.first_early}, dt,
+                            block.first_early, last);
+      for (std::uint32_t e = block.first_early; e < last; ++e) {
+        const std::uint32_t j = a.partner[e];
+        if (j < block.end) continue;
+        std::size_t other = b + 1;
+        while (j >= block_begin(other + 1)) ++other;
+        const PairForce& record = early[2 * std::size_t{e - block.first_early} + 1];
+        list.rings[other][a.partner_slot[e]] = record;
+      }
 #pragma omp barrier
     }
-    max_displacement2 =
-        gather_and_integrate(integration, a, block * n / n_blocks, (block + 1) * n / n_blocks);
+    max_displacement2 = sweep_block(law, integration, a, block);
   }
   return max_displacement2;
 }
@@ -317,7 +529,8 @@ struct HertzWallKernel {
 };
 
 template <class Kernel>
-void wall_loop(const Kernel kernel, const ParticleStore& particles, const double time_step_s,
+void wall_loop(const Kernel kernel, const ParticleStore& particles,
+               const std::span<const BodyState> bodies, const double time_step_s,
                const int n_threads, const std::span<const Wall> walls, WallContactList& list) {
   const std::size_t m = list.n_entries();
   // Wall contacts are few (the boundary layer): threads only pay off for many of them.
@@ -325,7 +538,8 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles, const double
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t p = list.particle[e];
     const Wall& wall = walls[list.wall[e]];
-    const Vec2 centre = particles.position_m[p];
+    const double* const body = bodies[p].lane;
+    const Vec2 centre{body[body_x], body[body_y]};
     const double radius = particles.radius_m[p];
     const WallPoint closest = wall_closest_point(wall, list.segment[e], centre);
     const ContactGeometry geometry = disk_point_geometry(centre, radius, closest.point_m);
@@ -341,9 +555,8 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles, const double
     }
     const Vec2 normal = geometry.normal;
     const double arm = radius - 0.5 * geometry.overlap_m;
-    const Vec2 relative = particles.velocity_m_per_s[p] +
-                          particles.spin_rad_per_s[p] * arm * perp(normal) -
-                          closest.velocity_m_per_s;
+    const Vec2 relative = Vec2{body[body_vx], body[body_vy]} +
+                          body[body_spin] * arm * perp(normal) - closest.velocity_m_per_s;
     const double approach = dot(relative, normal);
     const ContactKinematics state{geometry.overlap_m,
                                   normal,
@@ -387,10 +600,11 @@ void accumulate_wall_results(const WallContactList& list, const std::span<Wall> 
 double compute_pair_forces_and_integrate(const ContactModel& model,
                                          const ContactParameterTable& table,
                                          const IntegrationParams& integration, const int n_threads,
-                                         ParticleStore& particles, PairList& pairs,
-                                         const WallContactList& wall_contacts) {
+                                         const bool publish, ParticleStore& particles,
+                                         PairList& pairs, const WallContactList& wall_contacts) {
   const auto run = [&](const auto& law) {
-    return pair_loop_and_integrate(law, integration, n_threads, particles, pairs, wall_contacts);
+    return pair_loop_and_integrate(law, integration, n_threads, publish, particles, pairs,
+                                   wall_contacts);
   };
   const bool uniform = table.n_materials == 1;
   const MaterialIndex* const material = particles.material.data();
@@ -402,13 +616,23 @@ double compute_pair_forces_and_integrate(const ContactModel& model,
                  : run(TabulatedLinearPairs{table.linear.data(), table.n_materials, material});
 }
 
+void publish_particle_state(const PairList& pairs, ParticleStore& particles) noexcept {
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const double* const body = pairs.bodies[p].lane;
+    particles.position_m[p] = {body[body_x], body[body_y]};
+    particles.velocity_m_per_s[p] = {body[body_vx], body[body_vy]};
+    particles.spin_rad_per_s[p] = body[body_spin];
+  }
+}
+
 void compute_wall_forces(const ContactModel& model, const ContactParameterTable& table,
-                         const ParticleStore& particles, const double time_step_s,
-                         const int n_threads, const std::span<Wall> walls, WallContactList& list) {
+                         const ParticleStore& particles, const std::span<const BodyState> bodies,
+                         const double time_step_s, const int n_threads, const std::span<Wall> walls,
+                         WallContactList& list) {
   if (std::holds_alternative<HertzMindlinModel>(model)) {
-    wall_loop(HertzWallKernel{table}, particles, time_step_s, n_threads, walls, list);
+    wall_loop(HertzWallKernel{table}, particles, bodies, time_step_s, n_threads, walls, list);
   } else {
-    wall_loop(LinearWallKernel{table}, particles, time_step_s, n_threads, walls, list);
+    wall_loop(LinearWallKernel{table}, particles, bodies, time_step_s, n_threads, walls, list);
   }
   accumulate_wall_results(list, walls);
 }

@@ -3,12 +3,16 @@
 // and integration.  The contact model (and whether the parameters are one material's) is
 // resolved once per call, so each law runs its own loop (style R4).
 //
-// Two passes over the pair list per step.  Pass 1 evaluates every entry (contact pair)
-// from the state at the start of the step and stores in the entry its new shear spring,
-// its force and the torques on both particles; the entries are independent, so they are
-// evaluated SIMD-wide (simd.hpp, planar_contact_law.hpp) and the threads share them out
-// evenly.  Pass 2 gives each particle its force and integrates it; the threads share out
-// the particles.
+// One sweep over the particles per step, a chunk of a few dozen at a time: evaluate the
+// entries (contact pairs) the chunk's particles own, from the state at the start of the
+// step, SIMD-wide (simd.hpp, planar_contact_law.hpp); each entry writes its contribution
+// to the owner and to the partner into their slots (PairList); then sum each particle's
+// slots and integrate it.  This order is valid because an entry (i, j) has j > i: neither
+// has moved when i's entries are evaluated, and all entries where p is the partner belong
+// to owners before p.  The chunk's data stays in the core's cache between the two halves,
+// and the slots live in a small ring that stays there too.  With T threads the particles
+// are cut into T blocks; the entries that reach into the next block are evaluated first,
+// before a barrier, and each thread then sweeps its own block.
 //
 // Determinism for any number of threads (style R6): particle p's force is always summed in
 // one order, gravity, then the entries where p is the partner (in entry order), then its
@@ -25,20 +29,29 @@
 
 namespace hgmf::dem {
 
-/// Evaluates every wall contact at the current positions (stored per entry) and fills each
+// The particles' kinematic state during a step is that of PairList::bodies; a step that
+// publishes also writes it to the particle store, with each particle's net force and each
+// entry's force (what callers read).  A run of steps publishes at its last step only, and
+// before a list rebuild (publish_particle_state), so the steps between write less.
+
+/// Evaluates every wall contact at the bodies' positions (stored per entry) and fills each
 /// wall's force, per-segment and per-vertex results.  Call before the pair stage.
 void compute_wall_forces(const ContactModel& model, const ContactParameterTable& table,
-                         const ParticleStore& particles, double time_step_s, int n_threads,
-                         std::span<Wall> walls, WallContactList& list);
+                         const ParticleStore& particles, std::span<const BodyState> bodies,
+                         double time_step_s, int n_threads, std::span<Wall> walls,
+                         WallContactList& list);
 
 /// Evaluates every pair contact, sums each particle's force (pairs + the wall forces of
-/// `wall_contacts` + gravity) into particles.force_N_per_m / torque_N and integrates the
-/// particles over one step.  Returns the largest squared displacement since the lists were
-/// built [m^2].
+/// `wall_contacts` + gravity) and integrates the particles over one step; with `publish`,
+/// also writes the state, particles.force_N_per_m / torque_N and the entries' forces.
+/// Returns the largest squared displacement since the lists were built [m^2].
 double compute_pair_forces_and_integrate(const ContactModel& model,
                                          const ContactParameterTable& table,
                                          const IntegrationParams& integration, int n_threads,
-                                         ParticleStore& particles, PairList& pairs,
+                                         bool publish, ParticleStore& particles, PairList& pairs,
                                          const WallContactList& wall_contacts);
+
+/// Writes the bodies' positions, velocities and spins to the particle store.
+void publish_particle_state(const PairList& pairs, ParticleStore& particles) noexcept;
 
 }  // namespace hgmf::dem

@@ -1,33 +1,42 @@
 #include "dem/neighbour_lists.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace hgmf::dem {
 
 namespace {
 
-void resize_pair_payload(PairList& list) {
-  const std::size_t n = list.partner.size();
-  list.shear_N_per_m.assign(n, 0.0);
-  list.force_N_per_m.assign(n, Vec2{});
-  list.normal_force_N_per_m.assign(n, 0.0);
-  list.torque_i_N.assign(n, 0.0);
-  list.torque_j_N.assign(n, 0.0);
-}
-
-void build_reverse_index(const std::size_t n_particles, PairList& list) {
-  list.reverse_offset.assign(n_particles + 1, 0);
-  for (const std::uint32_t j : list.partner) ++list.reverse_offset[j + 1];
+// Gives every entry its two contribution slots (see PairList).
+void assign_contribution_slots(const std::size_t n_particles, PairList& list) {
+  const std::size_t m = list.partner.size();
+  std::vector<std::uint32_t> count(n_particles, 0);
+  for (std::size_t e = 0; e < m; ++e) ++count[list.partner[e]];
+  std::uint32_t slots = 1;
   for (std::size_t p = 0; p < n_particles; ++p) {
-    list.reverse_offset[p + 1] += list.reverse_offset[p];
+    slots = std::max(slots, count[p] + (list.offset[p + 1] - list.offset[p]));
   }
-  list.reverse_entry.resize(list.partner.size());
-  std::vector<std::uint32_t> fill(list.reverse_offset.begin(), list.reverse_offset.end() - 1);
-  // Entries visited in increasing order, so each particle's reverse entries increase.
-  for (std::size_t e = 0; e < list.partner.size(); ++e) {
-    list.reverse_entry[fill[list.partner[e]]++] = static_cast<std::uint32_t>(e);
+  list.slots_per_particle = slots;
+  // The sweep (force_stage.cpp) holds at most 64 + reach + 1 particles' slots at a time.
+  list.ring_particles = std::bit_ceil(list.max_index_reach + 128U);
+  const std::uint32_t ring_mask = list.ring_particles - 1;
+  list.own_slot.resize(m);
+  list.partner_slot.resize(m);
+  std::fill(count.begin(), count.end(), 0);
+  // Entries visited in increasing order, so each particle's partner slots follow entry order.
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::uint32_t j = list.partner[e];
+    list.partner_slot[e] = (j & ring_mask) * slots + count[j]++;
   }
+  for (std::size_t i = 0; i < n_particles; ++i) {
+    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
+      list.own_slot[e] =
+          (static_cast<std::uint32_t>(i) & ring_mask) * slots + count[i] + (e - list.offset[i]);
+    }
+  }
+  list.rings.clear();
+  list.early_records.clear();
 }
 
 std::uint64_t pair_key(const ParticleId a, const ParticleId b) noexcept {
@@ -35,6 +44,13 @@ std::uint64_t pair_key(const ParticleId a, const ParticleId b) noexcept {
 }
 
 }  // namespace
+
+void copy_body_state(const ParticleStore& particles, const std::size_t p,
+                     BodyState& body) noexcept {
+  body = {{particles.position_m[p].x, particles.position_m[p].y, particles.velocity_m_per_s[p].x,
+           particles.velocity_m_per_s[p].y, particles.spin_rad_per_s[p], particles.radius_m[p],
+           particles.inv_mass_m_per_kg[p], particles.inv_inertia[p]}};
+}
 
 void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const double skin_m,
                      PairList& list) {
@@ -63,21 +79,28 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
     list.partner.insert(list.partner.end(), candidates.begin(), candidates.end());
     list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
   }
-  resize_pair_payload(list);
+  list.shear_N_per_m.assign(list.partner.size(), 0.0);
+  list.force_N_per_m.assign(list.partner.size(), Vec2{});
+  list.normal_force_N_per_m.assign(list.partner.size(), 0.0);
   list.owner.resize(list.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
     std::fill(list.owner.begin() + list.offset[i], list.owner.begin() + list.offset[i + 1],
               static_cast<std::uint32_t>(i));
   }
   list.sqrt_effective_mass.resize(list.partner.size());
+  list.max_index_reach = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double mi = particles.mass_kg_per_m[i];
     for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
       const double mj = particles.mass_kg_per_m[list.partner[e]];
       list.sqrt_effective_mass[e] = std::sqrt(mi * mj / (mi + mj));
+      list.max_index_reach =
+          std::max(list.max_index_reach, list.partner[e] - static_cast<std::uint32_t>(i));
     }
   }
-  build_reverse_index(n, list);
+  assign_contribution_slots(n, list);
+  list.bodies.resize(n);
+  for (std::size_t p = 0; p < n; ++p) copy_body_state(particles, p, list.bodies[p]);
 }
 
 void build_wall_list(const ParticleStore& particles, const CellGrid& grid,

@@ -19,7 +19,21 @@
 
 namespace hgmf::dem {
 
-/// Half Verlet list of particle pairs in compressed rows (CSR).
+/// A contribution to a particle's force as the force stage writes and sums it: one 32-byte
+/// record (force x, force y [N/m], torque [N m/m], and a lane not summed).
+struct alignas(32) PairForce {
+  double lane[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+/// The kinematic state of a particle as the force stage gathers it for a pair, in one cache
+/// line: x, y [m], vx, vy [m/s], spin [rad/s], radius [m], 1/m, 1/I.  A copy of the particle
+/// store's, made at each list build and kept up to date by the integration.
+struct alignas(64) BodyState {
+  double lane[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+};
+
+/// Half Verlet list of particle pairs in compressed rows (CSR), with what the force stage
+/// needs to sum each particle's force in a fixed order (force_stage.hpp).
 struct PairList {
   std::vector<std::uint32_t> offset;   ///< n_particles + 1; entries of i: offset[i]..offset[i+1]
   std::vector<std::uint32_t> owner;    ///< i of each entry (the row it sits in)
@@ -30,15 +44,36 @@ struct PairList {
   /// exactly (in 2D this is Luding's rotation, with no rounding drift), and it is the same
   /// number seen from either particle (swapping i and j flips both the force and t).
   std::vector<double> shear_N_per_m;
-  std::vector<Vec2> force_N_per_m;            ///< last total contact force on i (j gets minus this)
-  std::vector<double> normal_force_N_per_m;   ///< last normal force (0: not touching)
-  std::vector<double> torque_i_N;             ///< last torque on i [N m/m]
-  std::vector<double> torque_j_N;             ///< last torque on j
-  std::vector<std::uint32_t> reverse_offset;  ///< n_particles + 1; entries where p is the partner
-  std::vector<std::uint32_t> reverse_entry;   ///< entry indices, increasing
+  std::vector<Vec2> force_N_per_m;           ///< last total contact force on i (j gets minus this)
+  std::vector<double> normal_force_N_per_m;  ///< last normal force (0: not touching)
+
+  // The force stage's layout (neighbour_lists.cpp builds it, force_stage.cpp uses it).
+  /// The largest partner - owner index difference (0 when empty): how far a particle's
+  /// entries reach in index space, which bounds the entries that cross a block boundary.
+  std::uint32_t max_index_reach = 0;
+  /// Every particle sums its contributions from slots_per_particle slots (the largest
+  /// number of entries of one particle): first one per entry where it is the partner (in
+  /// entry order), then one per entry it owns (in entry order), then padding that adds
+  /// nothing (-0.0, the exact identity of floating-point addition).  Summing the slots in
+  /// order is then the order of force_stage.hpp, in a loop of fixed length.  The slots live
+  /// in a ring of ring_particles particles (a power of two, more than max_index_reach plus
+  /// a sweep chunk): particle p uses the ring's row p mod ring_particles, which it frees when
+  /// it is integrated, so the records stay in the core's cache.
+  std::uint32_t slots_per_particle = 1;
+  std::uint32_t ring_particles = 1;
+  std::vector<std::uint32_t> own_slot;      ///< per entry: its owner's slot of it in the ring
+  std::vector<std::uint32_t> partner_slot;  ///< per entry: its partner's slot of it
+  std::vector<BodyState> bodies;            ///< per particle, see BodyState
+  /// Workspace of the force stage: a ring per thread, and per thread the records of the
+  /// entries it evaluates before the others (kept until its sweep reaches them).
+  std::vector<std::vector<PairForce>> rings;
+  std::vector<std::vector<PairForce>> early_records;
 
   [[nodiscard]] std::size_t n_entries() const noexcept { return partner.size(); }
 };
+
+/// Copies a particle's state into its BodyState.
+void copy_body_state(const ParticleStore& particles, std::size_t p, BodyState& body) noexcept;
 
 /// Particle-wall candidates, one entry per (particle, wall, segment), sorted by particle.
 struct WallContactList {

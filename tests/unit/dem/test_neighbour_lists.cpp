@@ -44,8 +44,16 @@ TEST(NeighbourLists, PairListMatchesBruteForce) {
   }
   EXPECT_EQ(listed, expected);
   EXPECT_FALSE(expected.empty());
-  // The reverse index lists every entry once under its partner.
-  EXPECT_EQ(list.reverse_entry.size(), list.partner.size());
+  // Each entry knows its row, and max_index_reach is the largest partner - owner (the force
+  // stage's threads rely on it to find the entries that reach into another block).
+  std::uint32_t reach = 0;
+  for (std::uint32_t i = 0; i + 1 < list.offset.size(); ++i) {
+    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
+      EXPECT_EQ(list.owner[e], i);
+      reach = std::max(reach, list.partner[e] - i);
+    }
+  }
+  EXPECT_EQ(list.max_index_reach, reach);
 }
 
 TEST(NeighbourLists, HistorySurvivesReordering) {
