@@ -326,6 +326,7 @@ void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
   params.n_particles = estimate_bed(spec).n_particles;
   const dem::BedReport report = dem::generate_bed(model.dem, model.bed_material, params);
   model.settling_steps += static_cast<long>(report.n_steps);
+  model.bed_report = report;
   model.dem.set_time_step(model.dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
 }
 

@@ -198,6 +198,8 @@ struct ProcessModel {
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
   long settling_steps = 0;
   bool bed_settled = true;            ///< the bed generation reached its settling criteria
+  /// The under-compaction generation's report (its stages, their steps and times).
+  std::optional<dem::BedReport> bed_report;
   fe::FacePolyline face;              ///< scratch: the sheet's face
   fe::FacePolyline face_across_axis;  ///< scratch: the face over the slice's width
 };

@@ -7,7 +7,9 @@
 //  - Viscous contact dashpots given as a fraction of critical damping:
 //    c = 2 zeta sqrt(m_eff k) (a linear oscillator of mass m_eff and stiffness k is
 //    critically damped at zeta = 1).
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace hgmf::dem {
 
@@ -23,12 +25,18 @@ struct DampingParams {
   bool dashpot_tension_cutoff = true;
 };
 
-/// PFC local damping force on one degree of freedom: -alpha |F| sign(v).
-/// force: unbalanced force (or torque) on that degree of freedom; velocity: its velocity.
+/// PFC local damping force on one degree of freedom: -alpha |F| sign(v) (0 for v = 0 or
+/// NaN).  force: unbalanced force (or torque) on that degree of freedom; velocity: its
+/// velocity.  Written with bit masks rather than branches: the sign of v is as good as
+/// random from one particle to the next, and a mispredicted branch per degree of freedom
+/// costs more than the whole update.
 [[nodiscard]] inline double local_damping_force(const double local_damping, const double force,
                                                 const double velocity) noexcept {
-  const double magnitude = local_damping * std::abs(force);
-  return velocity > 0.0 ? -magnitude : (velocity < 0.0 ? magnitude : 0.0);
+  const auto magnitude = std::bit_cast<std::uint64_t>(local_damping * std::abs(force));
+  const std::uint64_t moving_up = 0 - static_cast<std::uint64_t>(velocity > 0.0);
+  const std::uint64_t moving_down = 0 - static_cast<std::uint64_t>(velocity < 0.0);
+  constexpr std::uint64_t sign_bit = std::uint64_t{1} << 63U;
+  return std::bit_cast<double>((moving_up & (magnitude ^ sign_bit)) | (moving_down & magnitude));
 }
 
 /// Dashpot coefficient for a damping ratio: c = 2 zeta sqrt(m k)  [N s/m^2 per metre depth].

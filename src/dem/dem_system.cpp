@@ -170,10 +170,10 @@ void DemSystem::rebuild_lists() {
       grid_.particles[k] = static_cast<std::uint32_t>(k);
     }
   }
-  PairList new_pairs;
-  build_pair_list(particles_, grid_, skin, new_pairs);
-  transfer_pair_history(pairs_, old_ids, particles_, new_pairs);
-  pairs_ = std::move(new_pairs);
+  // Built into the spare list, whose arrays keep their capacity from an earlier build.
+  build_pair_list(particles_, grid_, skin, spare_pairs_);
+  transfer_pair_history(pairs_, old_ids, particles_, spare_pairs_);
+  std::swap(pairs_, spare_pairs_);
   WallContactList new_walls;
   build_wall_list(particles_, grid_, walls_, skin, new_walls);
   transfer_wall_history(wall_contacts_, old_ids, particles_, new_walls);

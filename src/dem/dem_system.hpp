@@ -156,6 +156,7 @@ class DemSystem {
   std::vector<Vec2> arc_centre_at_build_;
   CellGrid grid_;
   PairList pairs_;
+  PairList spare_pairs_;  ///< the previous build's list, reused by the next build
   WallContactList wall_contacts_;
   bool lists_stale_ = true;
   double max_displacement_m_ = 0.0;

@@ -35,12 +35,6 @@ void assign_contribution_slots(const std::size_t n_particles, PairList& list) {
           (static_cast<std::uint32_t>(i) & ring_mask) * slots + count[i] + (e - list.offset[i]);
     }
   }
-  list.rings.clear();
-  list.early_records.clear();
-}
-
-std::uint64_t pair_key(const ParticleId a, const ParticleId b) noexcept {
-  return (static_cast<std::uint64_t>(a) << 32U) | b;
 }
 
 }  // namespace
@@ -57,25 +51,47 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
   const std::size_t n = particles.size();
   list.offset.assign(n + 1, 0);
   list.partner.clear();
+  // When the indices follow the grid (cells are runs of increasing indices, cell by cell in
+  // row-major order, as DemSystem's reordering leaves them), the partners j > i of i are in
+  // its own cell after it and in the four neighbour cells that come later: (x + 1, y) and
+  // the three of row y + 1.  Visited in that order they come out sorted.  Otherwise all nine
+  // neighbour cells are searched and the candidates sorted.
+  bool grid_ordered = grid.particles.size() == n;
+  for (std::size_t k = 0; grid_ordered && k < n; ++k) grid_ordered = grid.particles[k] == k;
   std::vector<std::uint32_t> candidates;
+  const auto consider = [&](const std::size_t i, const Vec2 xi, const double reach_i,
+                            const std::size_t cell, const std::uint32_t from) {
+    for (std::uint32_t k = std::max(grid.cell_start[cell], from); k < grid.cell_start[cell + 1];
+         ++k) {
+      const std::uint32_t j = grid.particles[k];
+      if (j <= i) continue;
+      const double reach = reach_i + particles.radius_m[j];
+      if (norm2(particles.position_m[j] - xi) < reach * reach) candidates.push_back(j);
+    }
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 xi = particles.position_m[i];
     const double reach_i = particles.radius_m[i] + skin_m;
     const std::size_t cx = grid.cell_x(xi.x);
     const std::size_t cy = grid.cell_y(xi.y);
     candidates.clear();
-    for (std::size_t y = (cy > 0 ? cy - 1 : 0); y <= std::min(cy + 1, grid.n_y - 1); ++y) {
-      for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
-        const std::size_t cell = y * grid.n_x + x;
-        for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-          const std::uint32_t j = grid.particles[k];
-          if (j <= i) continue;
-          const double reach = reach_i + particles.radius_m[j];
-          if (norm2(particles.position_m[j] - xi) < reach * reach) candidates.push_back(j);
+    if (grid_ordered) {
+      const std::size_t own = cy * grid.n_x + cx;
+      consider(i, xi, reach_i, own, static_cast<std::uint32_t>(i) + 1);
+      if (cx + 1 < grid.n_x) consider(i, xi, reach_i, own + 1, 0);
+      if (cy + 1 < grid.n_y) {
+        for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
+          consider(i, xi, reach_i, (cy + 1) * grid.n_x + x, 0);
         }
       }
+    } else {
+      for (std::size_t y = (cy > 0 ? cy - 1 : 0); y <= std::min(cy + 1, grid.n_y - 1); ++y) {
+        for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
+          consider(i, xi, reach_i, y * grid.n_x + x, 0);
+        }
+      }
+      std::sort(candidates.begin(), candidates.end());
     }
-    std::sort(candidates.begin(), candidates.end());
     list.partner.insert(list.partner.end(), candidates.begin(), candidates.end());
     list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
   }
@@ -166,36 +182,31 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
 
 void transfer_pair_history(const PairList& old_list, const std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, PairList& new_list) {
-  // Old springs keyed by (smaller id, larger id); the tangent component needs no
-  // re-orientation (PairList::shear_N_per_m).
-  struct Spring {
-    std::uint64_t key;
-    double shear;
-  };
-  std::vector<Spring> springs;
+  // The old list's row of a pair is that of its lower old index, among whose (few, sorted)
+  // partners the higher one is; the tangent component needs no re-orientation
+  // (PairList::shear_N_per_m).
   const std::size_t n_old = old_list.offset.empty() ? 0 : old_list.offset.size() - 1;
-  for (std::size_t i = 0; i < n_old; ++i) {
-    for (std::uint32_t e = old_list.offset[i]; e < old_list.offset[i + 1]; ++e) {
-      const double shear = old_list.shear_N_per_m[e];
-      if (shear == 0.0) continue;
-      const ParticleId a = old_ids[i];
-      const ParticleId b = old_ids[old_list.partner[e]];
-      springs.push_back({a < b ? pair_key(a, b) : pair_key(b, a), shear});
-    }
+  if (n_old == 0 || old_list.n_entries() == 0) return;
+  constexpr std::uint32_t absent = 0xffffffffU;
+  std::vector<std::uint32_t> old_index(particles.size(), absent);
+  for (std::size_t k = 0; k < n_old; ++k) {
+    if (old_ids[k] < old_index.size()) old_index[old_ids[k]] = static_cast<std::uint32_t>(k);
   }
-  if (springs.empty()) return;
-  std::sort(springs.begin(), springs.end(),
-            [](const Spring& x, const Spring& y) { return x.key < y.key; });
   for (std::size_t i = 0; i + 1 < new_list.offset.size(); ++i) {
+    const std::uint32_t oi = old_index[particles.id[i]];
+    if (oi == absent) continue;  // added since the last build
     for (std::uint32_t e = new_list.offset[i]; e < new_list.offset[i + 1]; ++e) {
-      const ParticleId a = particles.id[i];
-      const ParticleId b = particles.id[new_list.partner[e]];
-      const std::uint64_t key = a < b ? pair_key(a, b) : pair_key(b, a);
-      const auto found = std::lower_bound(
-          springs.begin(), springs.end(), key,
-          [](const Spring& spring, const std::uint64_t value) { return spring.key < value; });
-      if (found == springs.end() || found->key != key) continue;
-      new_list.shear_N_per_m[e] = found->shear;
+      const std::uint32_t oj = old_index[particles.id[new_list.partner[e]]];
+      if (oj == absent) continue;
+      const std::uint32_t low = std::min(oi, oj);
+      const std::uint32_t high = std::max(oi, oj);
+      for (std::uint32_t k = old_list.offset[low]; k < old_list.offset[low + 1]; ++k) {
+        if (old_list.partner[k] == high) {
+          // A spring of (either signed) zero is no history: the new entry keeps its +0.
+          if (old_list.shear_N_per_m[k] != 0.0) new_list.shear_N_per_m[e] = old_list.shear_N_per_m[k];
+          break;
+        }
+      }
     }
   }
 }

@@ -1,0 +1,4 @@
+# The bed generation of the default case (bench/README.md): build/bench/bed_bench.
+add_executable(bed_bench bed_bench.cpp)
+target_link_libraries(bed_bench PRIVATE hgmf_io fmt::fmt)
+hgmf_set_warnings(bed_bench)
