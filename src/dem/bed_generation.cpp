@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <span>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -32,6 +35,78 @@ bool overlaps_walls(const DemSystem& system, const Vec2 centre, const double rad
     }
   }
   return false;
+}
+
+/// Random sequential addition of one layer's disks in a zone above the bed: each disk at a
+/// uniformly random spot where it overlaps neither the walls nor the disks placed before
+/// it, tried 2000 times, then the zone grows by a fifth.  Returns the centres in the order
+/// of `diameters`.  The disks are found through a grid of cells a little wider than the
+/// largest disk (the margin covers the rounding of the cell index): every disk that can
+/// overlap a new one is in its cell or a neighbouring one, so the placements, and the
+/// random draws, are those of checking every disk.
+std::vector<Vec2> place_layer(const DemSystem& system, Random& random,
+                              const std::span<const double> diameters, const double x_min,
+                              const double x_max, const double zone_bottom, double zone_height,
+                              const double max_diameter) {
+  std::vector<Vec2> centres;
+  centres.reserve(diameters.size());
+  const double cell = max_diameter * (1.0 + 1e-6);
+  const auto n_x = static_cast<std::size_t>(std::ceil((x_max - x_min) / cell)) + 1;
+  std::size_t n_y = 0;
+  std::vector<std::int64_t> head;  // the last disk put in each cell, -1 for none
+  std::vector<std::int64_t> next;  // per disk: the one put before it in its cell
+  const auto cell_of = [&](const Vec2 point) {
+    const auto cx = static_cast<std::size_t>(
+        std::clamp((point.x - x_min) / cell, 0.0, static_cast<double>(n_x - 1)));
+    const auto cy = static_cast<std::size_t>(
+        std::clamp((point.y - zone_bottom) / cell, 0.0, static_cast<double>(n_y - 1)));
+    return std::pair{cx, cy};
+  };
+  const auto insert = [&](const std::size_t q) {
+    const auto [cx, cy] = cell_of(centres[q]);
+    next[q] = head[cy * n_x + cx];
+    head[cy * n_x + cx] = static_cast<std::int64_t>(q);
+  };
+  const auto make_grid = [&]() {
+    n_y = static_cast<std::size_t>(std::ceil(zone_height / cell)) + 1;
+    head.assign(n_x * n_y, -1);
+    next.assign(diameters.size(), -1);
+    for (std::size_t q = 0; q < centres.size(); ++q) insert(q);
+  };
+  const auto free_of_disks = [&](const Vec2 centre, const double radius) {
+    const auto [cx, cy] = cell_of(centre);
+    for (std::size_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, n_y - 1); ++y) {
+      for (std::size_t x = cx > 0 ? cx - 1 : 0; x <= std::min(cx + 1, n_x - 1); ++x) {
+        for (std::int64_t q = head[y * n_x + x]; q >= 0; q = next[static_cast<std::size_t>(q)]) {
+          const auto other = static_cast<std::size_t>(q);
+          const double reach = radius + 0.5 * diameters[other];
+          if (norm2(centres[other] - centre) < reach * reach) return false;
+        }
+      }
+    }
+    return true;
+  };
+  make_grid();
+  for (std::size_t k = 0; k < diameters.size(); ++k) {
+    const double radius = 0.5 * diameters[k];
+    bool done = false;
+    while (!done) {
+      for (int attempt = 0; attempt < 2000 && !done; ++attempt) {
+        const Vec2 centre{random.uniform(x_min + radius, x_max - radius),
+                          random.uniform(zone_bottom + radius, zone_bottom + zone_height - radius)};
+        if (!overlaps_walls(system, centre, radius) && free_of_disks(centre, radius)) {
+          centres.push_back(centre);
+          insert(k);
+          done = true;
+        }
+      }
+      if (!done) {
+        zone_height *= 1.2;  // crowded: give the layer more room
+        make_grid();
+      }
+    }
+  }
+  return centres;
 }
 
 /// The generator's settling: run_until_settled in chunks of 100 steps.
@@ -256,29 +331,10 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
     // Random sequential placement at a loose solid fraction (0.35) above the bed.
     const double zone_bottom =
         system.particles().size() > 0 ? bed_top(system, params.floor_y_m) : params.floor_y_m;
-    double zone_height = solid_area / (0.35 * width) + max_diameter;
-    std::vector<Vec2> layer_centres;
-    for (std::size_t k = placed; k < end; ++k) {
-      const double radius = 0.5 * diameters[k];
-      bool done = false;
-      while (!done) {
-        for (int attempt = 0; attempt < 2000 && !done; ++attempt) {
-          const Vec2 centre{
-              random.uniform(params.x_min_m + radius, params.x_max_m - radius),
-              random.uniform(zone_bottom + radius, zone_bottom + zone_height - radius)};
-          bool free = !overlaps_walls(system, centre, radius);
-          for (std::size_t q = 0; free && q < layer_centres.size(); ++q) {
-            const double reach = radius + 0.5 * diameters[placed + q];
-            free = norm2(layer_centres[q] - centre) >= reach * reach;
-          }
-          if (free) {
-            layer_centres.push_back(centre);
-            done = true;
-          }
-        }
-        if (!done) zone_height *= 1.2;  // crowded: give the layer more room
-      }
-    }
+    const double zone_height = solid_area / (0.35 * width) + max_diameter;
+    const std::vector<Vec2> layer_centres =
+        place_layer(system, random, std::span(diameters).subspan(placed, end - placed),
+                    params.x_min_m, params.x_max_m, zone_bottom, zone_height, max_diameter);
     for (std::size_t q = 0; q < layer_centres.size(); ++q) {
       system.add_particle(layer_centres[q], 0.5 * diameters[placed + q], material);
     }
