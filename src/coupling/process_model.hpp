@@ -197,7 +197,7 @@ struct ProcessModel {
   double porosity = 0.0;         ///< of the generated bed
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
   long settling_steps = 0;
-  bool bed_settled = true;            ///< the bed generation reached its settling criteria
+  bool bed_settled = true;  ///< the bed generation reached its settling criteria
   /// The under-compaction generation's report (its stages, their steps and times).
   std::optional<dem::BedReport> bed_report;
   fe::FacePolyline face;              ///< scratch: the sheet's face

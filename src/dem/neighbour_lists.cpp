@@ -203,7 +203,8 @@ void transfer_pair_history(const PairList& old_list, const std::span<const Parti
       for (std::uint32_t k = old_list.offset[low]; k < old_list.offset[low + 1]; ++k) {
         if (old_list.partner[k] == high) {
           // A spring of (either signed) zero is no history: the new entry keeps its +0.
-          if (old_list.shear_N_per_m[k] != 0.0) new_list.shear_N_per_m[e] = old_list.shear_N_per_m[k];
+          if (old_list.shear_N_per_m[k] != 0.0)
+            new_list.shear_N_per_m[e] = old_list.shear_N_per_m[k];
           break;
         }
       }
