@@ -1,83 +1,122 @@
 #include "dem/neighbour_lists.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace hgmf::dem {
 
 namespace {
 
-void resize_pair_payload(PairList& list) {
-  const std::size_t n = list.partner.size();
-  list.shear_N_per_m.assign(n, 0.0);
-  list.force_N_per_m.assign(n, Vec2{});
-  list.normal_force_N_per_m.assign(n, 0.0);
-  list.torque_i_N.assign(n, 0.0);
-  list.torque_j_N.assign(n, 0.0);
-}
-
-void build_reverse_index(const std::size_t n_particles, PairList& list) {
-  list.reverse_offset.assign(n_particles + 1, 0);
-  for (const std::uint32_t j : list.partner) ++list.reverse_offset[j + 1];
+// Gives every entry its two contribution slots (see PairList).
+void assign_contribution_slots(const std::size_t n_particles, PairList& list) {
+  const std::size_t m = list.partner.size();
+  std::vector<std::uint32_t> count(n_particles, 0);
+  for (std::size_t e = 0; e < m; ++e) ++count[list.partner[e]];
+  std::uint32_t slots = 1;
   for (std::size_t p = 0; p < n_particles; ++p) {
-    list.reverse_offset[p + 1] += list.reverse_offset[p];
+    slots = std::max(slots, count[p] + (list.offset[p + 1] - list.offset[p]));
   }
-  list.reverse_entry.resize(list.partner.size());
-  std::vector<std::uint32_t> fill(list.reverse_offset.begin(), list.reverse_offset.end() - 1);
-  // Entries visited in increasing order, so each particle's reverse entries increase.
-  for (std::size_t e = 0; e < list.partner.size(); ++e) {
-    list.reverse_entry[fill[list.partner[e]]++] = static_cast<std::uint32_t>(e);
+  list.slots_per_particle = slots;
+  // The sweep (force_stage.cpp) holds at most 64 + reach + 1 particles' slots at a time.
+  list.ring_particles = std::bit_ceil(list.max_index_reach + 128U);
+  const std::uint32_t ring_mask = list.ring_particles - 1;
+  list.own_slot.resize(m);
+  list.partner_slot.resize(m);
+  std::fill(count.begin(), count.end(), 0);
+  // Entries visited in increasing order, so each particle's partner slots follow entry order.
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::uint32_t j = list.partner[e];
+    list.partner_slot[e] = (j & ring_mask) * slots + count[j]++;
   }
-}
-
-std::uint64_t pair_key(const ParticleId a, const ParticleId b) noexcept {
-  return (static_cast<std::uint64_t>(a) << 32U) | b;
+  for (std::size_t i = 0; i < n_particles; ++i) {
+    for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
+      list.own_slot[e] =
+          (static_cast<std::uint32_t>(i) & ring_mask) * slots + count[i] + (e - list.offset[i]);
+    }
+  }
 }
 
 }  // namespace
+
+void copy_body_state(const ParticleStore& particles, const std::size_t p,
+                     BodyState& body) noexcept {
+  body = {{particles.position_m[p].x, particles.position_m[p].y, particles.velocity_m_per_s[p].x,
+           particles.velocity_m_per_s[p].y, particles.spin_rad_per_s[p], particles.radius_m[p],
+           particles.inv_mass_m_per_kg[p], particles.inv_inertia[p]}};
+}
 
 void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const double skin_m,
                      PairList& list) {
   const std::size_t n = particles.size();
   list.offset.assign(n + 1, 0);
   list.partner.clear();
+  // When the indices follow the grid (cells are runs of increasing indices, cell by cell in
+  // row-major order, as DemSystem's reordering leaves them), the partners j > i of i are in
+  // its own cell after it and in the four neighbour cells that come later: (x + 1, y) and
+  // the three of row y + 1.  Visited in that order they come out sorted.  Otherwise all nine
+  // neighbour cells are searched and the candidates sorted.
+  bool grid_ordered = grid.particles.size() == n;
+  for (std::size_t k = 0; grid_ordered && k < n; ++k) grid_ordered = grid.particles[k] == k;
   std::vector<std::uint32_t> candidates;
+  const auto consider = [&](const std::size_t i, const Vec2 xi, const double reach_i,
+                            const std::size_t cell, const std::uint32_t from) {
+    for (std::uint32_t k = std::max(grid.cell_start[cell], from); k < grid.cell_start[cell + 1];
+         ++k) {
+      const std::uint32_t j = grid.particles[k];
+      if (j <= i) continue;
+      const double reach = reach_i + particles.radius_m[j];
+      if (norm2(particles.position_m[j] - xi) < reach * reach) candidates.push_back(j);
+    }
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 xi = particles.position_m[i];
     const double reach_i = particles.radius_m[i] + skin_m;
     const std::size_t cx = grid.cell_x(xi.x);
     const std::size_t cy = grid.cell_y(xi.y);
     candidates.clear();
-    for (std::size_t y = (cy > 0 ? cy - 1 : 0); y <= std::min(cy + 1, grid.n_y - 1); ++y) {
-      for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
-        const std::size_t cell = y * grid.n_x + x;
-        for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-          const std::uint32_t j = grid.particles[k];
-          if (j <= i) continue;
-          const double reach = reach_i + particles.radius_m[j];
-          if (norm2(particles.position_m[j] - xi) < reach * reach) candidates.push_back(j);
+    if (grid_ordered) {
+      const std::size_t own = cy * grid.n_x + cx;
+      consider(i, xi, reach_i, own, static_cast<std::uint32_t>(i) + 1);
+      if (cx + 1 < grid.n_x) consider(i, xi, reach_i, own + 1, 0);
+      if (cy + 1 < grid.n_y) {
+        for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
+          consider(i, xi, reach_i, (cy + 1) * grid.n_x + x, 0);
         }
       }
+    } else {
+      for (std::size_t y = (cy > 0 ? cy - 1 : 0); y <= std::min(cy + 1, grid.n_y - 1); ++y) {
+        for (std::size_t x = (cx > 0 ? cx - 1 : 0); x <= std::min(cx + 1, grid.n_x - 1); ++x) {
+          consider(i, xi, reach_i, y * grid.n_x + x, 0);
+        }
+      }
+      std::sort(candidates.begin(), candidates.end());
     }
-    std::sort(candidates.begin(), candidates.end());
     list.partner.insert(list.partner.end(), candidates.begin(), candidates.end());
     list.offset[i + 1] = static_cast<std::uint32_t>(list.partner.size());
   }
-  resize_pair_payload(list);
+  list.shear_N_per_m.assign(list.partner.size(), 0.0);
+  list.force_N_per_m.assign(list.partner.size(), Vec2{});
+  list.normal_force_N_per_m.assign(list.partner.size(), 0.0);
   list.owner.resize(list.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
     std::fill(list.owner.begin() + list.offset[i], list.owner.begin() + list.offset[i + 1],
               static_cast<std::uint32_t>(i));
   }
   list.sqrt_effective_mass.resize(list.partner.size());
+  list.max_index_reach = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double mi = particles.mass_kg_per_m[i];
     for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
       const double mj = particles.mass_kg_per_m[list.partner[e]];
       list.sqrt_effective_mass[e] = std::sqrt(mi * mj / (mi + mj));
+      list.max_index_reach =
+          std::max(list.max_index_reach, list.partner[e] - static_cast<std::uint32_t>(i));
     }
   }
-  build_reverse_index(n, list);
+  assign_contribution_slots(n, list);
+  list.bodies.resize(n);
+  for (std::size_t p = 0; p < n; ++p) copy_body_state(particles, p, list.bodies[p]);
 }
 
 void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
@@ -143,36 +182,32 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
 
 void transfer_pair_history(const PairList& old_list, const std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, PairList& new_list) {
-  // Old springs keyed by (smaller id, larger id); the tangent component needs no
-  // re-orientation (PairList::shear_N_per_m).
-  struct Spring {
-    std::uint64_t key;
-    double shear;
-  };
-  std::vector<Spring> springs;
+  // The old list's row of a pair is that of its lower old index, among whose (few, sorted)
+  // partners the higher one is; the tangent component needs no re-orientation
+  // (PairList::shear_N_per_m).
   const std::size_t n_old = old_list.offset.empty() ? 0 : old_list.offset.size() - 1;
-  for (std::size_t i = 0; i < n_old; ++i) {
-    for (std::uint32_t e = old_list.offset[i]; e < old_list.offset[i + 1]; ++e) {
-      const double shear = old_list.shear_N_per_m[e];
-      if (shear == 0.0) continue;
-      const ParticleId a = old_ids[i];
-      const ParticleId b = old_ids[old_list.partner[e]];
-      springs.push_back({a < b ? pair_key(a, b) : pair_key(b, a), shear});
-    }
+  if (n_old == 0 || old_list.n_entries() == 0) return;
+  constexpr std::uint32_t absent = 0xffffffffU;
+  std::vector<std::uint32_t> old_index(particles.size(), absent);
+  for (std::size_t k = 0; k < n_old; ++k) {
+    if (old_ids[k] < old_index.size()) old_index[old_ids[k]] = static_cast<std::uint32_t>(k);
   }
-  if (springs.empty()) return;
-  std::sort(springs.begin(), springs.end(),
-            [](const Spring& x, const Spring& y) { return x.key < y.key; });
   for (std::size_t i = 0; i + 1 < new_list.offset.size(); ++i) {
+    const std::uint32_t oi = old_index[particles.id[i]];
+    if (oi == absent) continue;  // added since the last build
     for (std::uint32_t e = new_list.offset[i]; e < new_list.offset[i + 1]; ++e) {
-      const ParticleId a = particles.id[i];
-      const ParticleId b = particles.id[new_list.partner[e]];
-      const std::uint64_t key = a < b ? pair_key(a, b) : pair_key(b, a);
-      const auto found = std::lower_bound(
-          springs.begin(), springs.end(), key,
-          [](const Spring& spring, const std::uint64_t value) { return spring.key < value; });
-      if (found == springs.end() || found->key != key) continue;
-      new_list.shear_N_per_m[e] = found->shear;
+      const std::uint32_t oj = old_index[particles.id[new_list.partner[e]]];
+      if (oj == absent) continue;
+      const std::uint32_t low = std::min(oi, oj);
+      const std::uint32_t high = std::max(oi, oj);
+      for (std::uint32_t k = old_list.offset[low]; k < old_list.offset[low + 1]; ++k) {
+        if (old_list.partner[k] == high) {
+          // A spring of (either signed) zero is no history: the new entry keeps its +0.
+          if (old_list.shear_N_per_m[k] != 0.0)
+            new_list.shear_N_per_m[e] = old_list.shear_N_per_m[k];
+          break;
+        }
+      }
     }
   }
 }
