@@ -500,11 +500,12 @@ Vec2 bed_load_on_node(const ProcessModel& model, const int node) {
   // The full section: the mean of the two mirror points (ring_loads.hpp).  At the pole
   // (node 0) both are the axis vertex, which carries both sides' shares; its ring load
   // is zero (r = 0) either way.
-  const Vec2 force = model.section == SliceSection::full
-                         ? mirror_mean(wall.vertex_force_N_per_m[plus],
-                                       wall.vertex_force_N_per_m[model.sheet_axis_vertex -
-                                                                 static_cast<std::size_t>(node)])
-                         : wall.vertex_force_N_per_m[plus];
+  const Vec2 force =
+      model.section == SliceSection::full
+          ? mirror_mean(
+                wall.vertex_force_N_per_m[plus],
+                wall.vertex_force_N_per_m[model.sheet_axis_vertex - static_cast<std::size_t>(node)])
+          : wall.vertex_force_N_per_m[plus];
   return ring_force_N(force, wall.vertices_m[plus].x);
 }
 
