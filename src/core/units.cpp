@@ -249,10 +249,17 @@ Quantity parse_quantity(const std::string_view raw) {
   if (!std::isfinite(value))
     throw std::invalid_argument(fmt::format("'{}' is not a finite number", text));
   const auto unit_text = std::string_view(end, static_cast<std::size_t>(last - end));
-  if (!unit_text.empty() && !std::isspace(static_cast<unsigned char>(unit_text.front())) &&
-      unit_text.front() != '%')
-    throw std::invalid_argument(
-        fmt::format("'{}': put a space between the number and its unit", text));
+  // The unit may follow the number directly ("1.0mm", "250degC", "0.5e-3m": from_chars
+  // stops where the number ends, so "1em" is the number 1 and the unknown unit "em").  A
+  // unit that begins with '1' ("1/s") or '/' cannot: it would be read into the number, or
+  // its numerator would be missing, so such a text is refused by the unit parser.
+  if (!unit_text.empty()) {
+    const auto lead = static_cast<unsigned char>(unit_text.front());
+    if (std::isdigit(lead) || lead == '.' || lead == '/' || lead == '*' || lead == '^')
+      throw std::invalid_argument(
+          fmt::format("'{}': the number ends at '{}', which does not begin a unit", text,
+                      unit_text.substr(0, 1)));
+  }
   const Unit unit = parse_unit(unit_text);
   // A power-of-ten factor is applied by shifting the decimal exponent and reading the
   // number again, so "0.117 mm" gives the double nearest to 0.000117 (multiplying by 1e-3

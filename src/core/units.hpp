@@ -43,7 +43,8 @@ struct Quantity {
 /// names the offending symbol.
 [[nodiscard]] Unit parse_unit(std::string_view text);
 
-/// Parse "<number> [unit]" ("80 mm", "0.08", "1e-5 1/s").  A bare number is dimensionless.
+/// Parse "<number> [unit]" ("80 mm", "80mm", "0.08", "1e-5 1/s").  A bare number is
+/// dimensionless.  The space is optional unless the unit begins with "1" ("1e-5 1/s").
 /// Throws std::invalid_argument on a malformed number or unit.
 [[nodiscard]] Quantity parse_quantity(std::string_view text);
 

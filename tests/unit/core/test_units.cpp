@@ -22,6 +22,17 @@ TEST(Units, DecimalInputsGiveTheNearestDouble) {
   EXPECT_EQ(parse_as("791.59 MPa", "Pa"), 791.59e6);
 }
 
+TEST(Units, TheUnitMayFollowTheNumberWithoutASpace) {
+  EXPECT_EQ(parse_as("1.0mm", "m"), parse_as("1.0 mm", "m"));
+  EXPECT_EQ(parse_as("250degC", "degC"), 250.0);
+  EXPECT_EQ(parse_as("0.5e-3m", "m"), 0.5e-3);
+  EXPECT_EQ(parse_as("2.5e8N/m^2", "Pa"), 2.5e8);
+  EXPECT_EQ(parse_as("0.117mm", "m"), 0.000117);  // the same nearest double as with a space
+  EXPECT_DOUBLE_EQ(parse_as("523.15K", "degC"), 250.0);
+  EXPECT_DOUBLE_EQ(parse_as("5%", ""), 0.05);
+  EXPECT_THROW((void)parse_as("1em", "m"), std::invalid_argument);  // 1 and the unknown "em"
+}
+
 TEST(Units, CompoundUnits) {
   EXPECT_DOUBLE_EQ(parse_as("2.5e8 N/m^2", "Pa"), 2.5e8);
   EXPECT_DOUBLE_EQ(parse_as("250 MPa", "N/m^2"), 2.5e8);
@@ -56,7 +67,8 @@ TEST(Units, ErrorsSayWhatWasExpected) {
   EXPECT_THROW((void)parse_as("80 s", "m"), std::invalid_argument);        // wrong unit
   EXPECT_THROW((void)parse_as("80 furlong", "m"), std::invalid_argument);  // unknown unit
   EXPECT_THROW((void)parse_as("eighty mm", "m"), std::invalid_argument);   // not a number
-  EXPECT_THROW((void)parse_as("80mm", "m"), std::invalid_argument);        // no space
+  EXPECT_THROW((void)parse_as("0.51/s", "1/s"), std::invalid_argument);    // "1/s" needs a space
+  EXPECT_THROW((void)parse_as("1.2.3 mm", "m"), std::invalid_argument);
   EXPECT_THROW((void)parse_as("1 m^x", "m"), std::invalid_argument);
   EXPECT_THROW((void)parse_as("1 (m", "m"), std::invalid_argument);
   EXPECT_THROW((void)parse_as("", "m"), std::invalid_argument);
