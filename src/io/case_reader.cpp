@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "core/errors.hpp"
+#include "core/nearest_name.hpp"
 #include "core/units.hpp"
 #include "io/case_schema.hpp"
 #include "io/toml_prescan.hpp"
@@ -19,36 +20,35 @@ namespace {
 
 constexpr std::uintmax_t max_case_file_bytes = 4u << 20;
 
-/// Levenshtein distance, for "did you mean" hints on unknown keys.
-std::size_t edit_distance(const std::string_view a, const std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
+std::string unknown_key_message(const std::string_view key) {
+  std::vector<std::string_view> keys;
+  for (const auto& declaration : case_schema()) keys.push_back(declaration.key);
+  if (const auto nearest = nearest_name(key, keys))
+    return fmt::format("unknown key; did you mean '{}'?", *nearest);
+  return "unknown key (`hgmf show-default` lists every key)";
 }
 
-std::string unknown_key_message(const std::string_view key) {
-  // Suggestions only for key-sized names: the distance costs key length x schema key length.
-  if (key.size() > 100) return "unknown key (`hgmf show-default` lists every key)";
-  const KeyDeclaration* nearest = nullptr;
-  std::size_t best = 4;  // suggest only close matches
-  for (const auto& declaration : case_schema()) {
-    const std::size_t distance = edit_distance(key, declaration.key);
-    if (distance < best) {
-      best = distance;
-      nearest = &declaration;
+/// The sections of the schema: every dotted prefix of a key ("sheet" of "sheet.thickness").
+std::vector<std::string> schema_sections() {
+  std::vector<std::string> sections;
+  for (const auto& declaration : case_schema())
+    for (auto dot = declaration.key.find('.'); dot != std::string::npos;
+         dot = declaration.key.find('.', dot + 1)) {
+      std::string section = declaration.key.substr(0, dot);
+      if (std::find(sections.begin(), sections.end(), section) == sections.end())
+        sections.push_back(std::move(section));
     }
-  }
-  if (nearest) return fmt::format("unknown key; did you mean '{}'?", nearest->key);
-  return "unknown key (`hgmf show-default` lists every key)";
+  return sections;
+}
+
+/// A table that is no section of the schema ("[shet]"), with the nearest section.  (Its
+/// keys' full names would be no nearer to a key than its name is to a section.)
+std::string unknown_section_message(const std::string& name) {
+  const std::vector<std::string> sections = schema_sections();
+  const std::vector<std::string_view> candidates(sections.begin(), sections.end());
+  if (const auto nearest = nearest_name(name, candidates))
+    return fmt::format("unknown section [{}]; did you mean '[{}]'?", name, *nearest);
+  return fmt::format("unknown section [{}] (`hgmf show-default` lists every section)", name);
 }
 
 struct ValueSource {
@@ -95,12 +95,22 @@ double parse_quantity_node(const ValueSource& source, const KeyDeclaration& decl
       fail(source, declaration, fmt::format("{} has no unit", shown_value(node)));
     fail(source, declaration, fmt::format("{} is not a quantity", shown_value(node)));
   }
-  double value = 0.0;
+  // Not units::parse_as: its message says what was expected, and fail() says that
+  // (with an example and the range) once already.
+  units::Quantity quantity;
   try {
-    value = units::parse_as(text->get(), declaration.unit);
+    quantity = units::parse_quantity(text->get());
   } catch (const std::invalid_argument& error) {
     fail(source, declaration, error.what());
   }
+  if (quantity.dimension != units::parse_unit(declaration.unit).dimension) {
+    if (quantity.dimension.is_dimensionless())
+      fail(source, declaration, fmt::format("\"{}\" has no unit", text->get()));
+    fail(source, declaration,
+         fmt::format("\"{}\" has the wrong unit (its dimension is {})", text->get(),
+                     units::describe(quantity.dimension)));
+  }
+  const double value = quantity.value;
   check_range(source, declaration, value, fmt::format("\"{}\"", text->get()));
   return value;
 }
@@ -211,6 +221,7 @@ void read_table(LoadedCase& loaded, const toml::table& table, const std::string&
                 : fmt::format("{} is not a table; expected the section [{}]", shown_value(node),
                               key));
       }
+      if (node.is_table()) throw InputError(file, line, key, unknown_section_message(key));
       throw InputError(file, line, key, unknown_key_message(key));
     }
     assign_from_node(loaded, *declaration, node, ValueSource{file, line, base_directory});

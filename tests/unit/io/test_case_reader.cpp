@@ -94,6 +94,39 @@ TEST_F(CaseFile, UnknownKeyIsNamedWithItsLineAndASuggestion) {
   EXPECT_EQ(error_for("[sheets]\nthickness = \"1 mm\"\n").key(), "sheets");
 }
 
+TEST_F(CaseFile, MisspeltSectionGetsTheNearestSection) {
+  const InputError section = error_for("[shet]\nthickness = \"1 mm\"\n");
+  EXPECT_EQ(section.key(), "shet");
+  EXPECT_EQ(section.line(), 1);
+  EXPECT_NE(section.detail().find("did you mean '[sheet]'"), std::string::npos);
+  EXPECT_NE(error_for("[process]\ntemperature = \"250 degC\"\n[xyzzy]\na = 1\n")
+                .detail()
+                .find("unknown section [xyzzy] ("),
+            std::string::npos);
+}
+
+TEST_F(CaseFile, UnitsWithoutASpaceAreRead) {
+  const auto path = write("[sheet]\nthickness = \"1.2mm\"\n[process]\ntemperature = \"250degC\"\n");
+  LoadedCase loaded = load_case(path, {"sheet.blank_diameter=0.13m"});
+  EXPECT_DOUBLE_EQ(loaded.spec.sheet.thickness_m, 1.2e-3);
+  EXPECT_DOUBLE_EQ(loaded.spec.process.temperature_C, 250.0);
+  EXPECT_DOUBLE_EQ(loaded.spec.sheet.blank_diameter_m, 0.13);
+  apply_override(loaded, "sheet.thickness=0.5e-3m");
+  EXPECT_DOUBLE_EQ(loaded.spec.sheet.thickness_m, 0.5e-3);
+}
+
+TEST_F(CaseFile, WrongUnitMessageSaysEachThingOnce) {
+  const std::string detail = error_for("[sheet]\nthickness = \"1 kg\"\n").detail();
+  const auto count = [&](const std::string& part) {
+    std::size_t n = 0;
+    for (auto at = detail.find(part); at != std::string::npos; at = detail.find(part, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("expected"), 1u) << detail;
+  EXPECT_EQ(count("1 kg"), 1u) << detail;
+  EXPECT_EQ(count("wrong unit"), 1u) << detail;
+}
+
 TEST_F(CaseFile, MissingUnitWrongUnitAndRange) {
   InputError missing = error_for("[sheet]\nthickness = 1.0\n");
   EXPECT_EQ(missing.key(), "sheet.thickness");
