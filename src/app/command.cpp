@@ -2,12 +2,15 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <string_view>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "app/python_tools.hpp"
 #include "core/errors.hpp"
+#include "core/nearest_name.hpp"
 
 namespace hgmf::app {
 
@@ -136,6 +139,25 @@ io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::
                              "them{}",
                              manifest->command,
                              resumable ? " or --resume to continue the interrupted run" : ""));
+}
+
+std::optional<std::string> unknown_subcommand_message(const CLI::App& app, const int argc,
+                                                      const char* const* argv) {
+  // The top level has only flags (--help, --version), so the first word that is not an
+  // option is where a subcommand must stand.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word.empty() || word.front() == '-') continue;
+    std::vector<std::string> names;
+    for (const CLI::App* subcommand : app.get_subcommands({}))
+      names.push_back(subcommand->get_name());
+    if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+    const std::vector<std::string_view> candidates(names.begin(), names.end());
+    if (const auto nearest = nearest_name(word, candidates))
+      return fmt::format("unknown subcommand '{}'; did you mean '{}'?", word, *nearest);
+    return fmt::format("unknown subcommand '{}' (`hgmf --help` lists them)", word);
+  }
+  return std::nullopt;
 }
 
 bool run_python_tool_into(io::OutputFolder& folder, const std::string& script,

@@ -60,6 +60,11 @@ io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::
 bool run_python_tool_into(io::OutputFolder& folder, const std::string& script,
                           const std::vector<std::string>& arguments);
 
+/// When the first word of the command line that is not an option names no subcommand of
+/// `app`: the message saying so, with the nearest subcommand ("did you mean 'check'?").
+[[nodiscard]] std::optional<std::string> unknown_subcommand_message(const CLI::App& app, int argc,
+                                                                    const char* const* argv);
+
 /// One subcommand: registers itself on the top-level app and returns the action to run
 /// when it was chosen (the action returns the exit status).
 struct Command {
