@@ -40,9 +40,13 @@ Command register_check(CLI::App& parent) {
       "validate a case file (every check of every command) and print it fully resolved, "
       "defaults filled in, SI units, with the particle count and memory of its beds");
   add_common_options(*command, *options, false);
+  command->get_option("--quiet")->description(
+      "print nothing but errors (the exit status says whether the case is valid)");
   return {command, [options]() {
             // load_case resolves the case: every check of every command has passed here.
             const io::LoadedCase loaded = load_case(*options);
+            // --quiet: only the exit status says that the case is valid (errors still print).
+            if (options->quiet) return 0;
             fmt::print("# case: {}\n{}{}", loaded.label, bed_estimates(loaded),
                        io::resolved_case_toml(loaded.spec));
             return 0;
