@@ -189,7 +189,7 @@ int run_sweep(const SweepOptions& options) {
   for (const auto& key : varied)
     for (const auto& value : key.values) {
       io::LoadedCase probe = load_case(options.common);
-      io::apply_override(probe, fmt::format("{}={}", key.key, value));
+      io::apply_override(probe, fmt::format("{}={}", key.key, value), "--vary");
     }
   std::vector<CaseOutcome> outcomes(cases.size());
   std::vector<std::string> invalid_messages(cases.size());

@@ -359,24 +359,25 @@ CaseSpec default_case() {
   return defaults;
 }
 
-void apply_override(LoadedCase& loaded, const std::string_view assignment) {
+void apply_override(LoadedCase& loaded, const std::string_view assignment,
+                    const std::string& option) {
   const auto equals = assignment.find('=');
   if (equals == std::string_view::npos)
-    throw InputError("--set", 0, std::string(assignment), "expected KEY=VALUE");
+    throw InputError(option, 0, std::string(assignment), "expected KEY=VALUE");
   const std::string key = strip_quotes(assignment.substr(0, equals));
   const KeyDeclaration* declaration = find_key(key);
-  if (!declaration) throw InputError("--set", 0, key, unknown_key_message(key));
+  if (!declaration) throw InputError(option, 0, key, unknown_key_message(key));
   const std::string_view value_text = assignment.substr(equals + 1);
   if (!is_valid_utf8(value_text))
     throw InputError(
-        "--set", 0, key,
+        option, 0, key,
         fmt::format("the value is not valid UTF-8; expected {}", describe_expected(*declaration)));
   const toml::table holder = override_node(*declaration, value_text);
   if (!holder.get("value"))
-    throw InputError("--set", 0, key,
+    throw InputError(option, 0, key,
                      fmt::format("no value given; expected {}", describe_expected(*declaration)));
   assign_from_node(loaded, *declaration, *holder.get("value"),
-                   ValueSource{"--set", 0, std::filesystem::current_path()});
+                   ValueSource{option, 0, std::filesystem::current_path()});
 }
 
 LoadedCase load_case_text(const std::string_view text, const std::filesystem::path& file,

@@ -46,8 +46,10 @@ struct LoadedCase {
                                         const std::vector<std::string>& overrides);
 
 /// Apply one "KEY=VALUE" override (the value as on the command line: "250 degC", "0.98",
-/// "full", "[1, 2, 1]" or "0.1 mm,0.2 mm" for lists).
-void apply_override(LoadedCase& loaded, std::string_view assignment);
+/// "full", "[1, 2, 1]" or "0.1 mm,0.2 mm" for lists).  `option` names where it came from in
+/// messages and origins ("--vary" for a value of a sweep).
+void apply_override(LoadedCase& loaded, std::string_view assignment,
+                    const std::string& option = "--set");
 
 /// The checks across keys that belong to the case itself, not to a module: a table method
 /// without its file, a reversed path-ratio range.  Throws InputError.  (The modules' checks
