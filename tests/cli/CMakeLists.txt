@@ -13,6 +13,13 @@ endfunction()
 hgmf_cli_test(help 0 "Subcommands:" --help)
 hgmf_cli_test(check_help 0 "--set" check --help)
 hgmf_cli_test(no_command 2 "subcommand" )
+hgmf_cli_test(misspelt_command 2 "unknown subcommand 'chek'. did you mean 'check'" chek)
+hgmf_cli_test(misspelt_command_after_flag 2 "did you mean 'sweep'" --version swep)
+hgmf_cli_test(unknown_command 2 "unknown subcommand 'xyzzy' .`hgmf --help` lists them" xyzzy)
+# check --quiet: nothing on standard output or error for a valid case, the error for a bad one.
+add_test(NAME cli.check_quiet COMMAND sh -c "output=$($<TARGET_FILE:hgmf> check --quiet 2>&1) && test -z \"$output\"")
+set_tests_properties(cli.check_quiet PROPERTIES LABELS cli)
+hgmf_cli_test(check_quiet_error 2 "wrong_unit.toml:2: key 'sheet.thickness'" check --quiet ${cases}/wrong_unit.toml)
 hgmf_cli_test(unknown_option 2 "--bogus" check --bogus)
 hgmf_cli_test(show_default 0 "blank_diameter = \"125 mm\"" show-default)
 hgmf_cli_test(check_default 0 "temperature = \"250 degC\"" check)
@@ -128,6 +135,8 @@ hgmf_cli_test(sweep_small 1 "sweep: 2 of 4 cases ran to the end" sweep ${small_r
               --vary tools.holder_gap_ratio=1.10,1.20 --vary "sheet.blank_diameter=125 mm,85 mm"
               --out ${out}/sweep --force)
 hgmf_cli_test(sweep_bad_value 2 "process.temperature" sweep --vary "process.temperature=200 degC,hot" --out ${out}/sweep_bad)
+# A bad value of --vary is named as one (not as the --set that carries it inside hgmf).
+hgmf_cli_test(sweep_bad_value_names_vary 2 "^hgmf: error: --vary: key 'process.temperature': 'hot' does not start with a number" sweep --vary "process.temperature=200 degC,hot" --out ${out}/sweep_bad)
 hgmf_cli_test(run_small 0 "forming height" run ${small_run} --out ${out}/run_small --force)
 # The full section (wall to wall, no symmetry wall) runs the same case and writes the
 # same files; pressure.csv then carries both mirror sides.
