@@ -52,7 +52,7 @@ test-sanitize: deps-test
 # checkpoints, the report) under AddressSanitizer and UBSan, each for FUZZ_SECONDS of wall
 # time (make test gives them 1 s each).  The default: the 14 of them about an hour in all.
 FUZZ_SECONDS ?= 260
-fuzz: deps
+fuzz: deps-test
 	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHGMF_SANITIZE=ON \
 	  -DHGMF_BUILD_BENCH=OFF -DHGMF_WARNINGS_AS_ERRORS=$(WERROR)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
