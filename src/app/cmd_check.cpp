@@ -51,7 +51,7 @@ Command register_check(CLI::App& parent) {
 
 Command register_show_default(CLI::App& parent) {
   CLI::App* command = parent.add_subcommand(
-      "show-default", "print the built-in default case (the conical part of spec section 4)");
+      "show-default", "print the built-in default case (the conical part of the source study)");
   return {command, []() {
             fmt::print("{}", io::default_case_toml());
             return 0;

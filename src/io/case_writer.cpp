@@ -113,8 +113,8 @@ std::string resolved_case_toml(const CaseSpec& spec) {
 
 std::string default_case_toml() {
   return write_tables(
-      "# hgmf built-in default case: the conical part of spec section 4 (250 degC, D0 = 125 mm,\n"
-      "# blank-holder gap 1.15 t0).  Every quantity carries its unit.\n",
+      "# hgmf built-in default case: the conical part of the source study (250 degC,\n"
+      "# D0 = 125 mm, blank-holder gap 1.15 t0).  Every quantity carries its unit.\n",
       [](const KeyDeclaration& declaration) { return declaration.default_toml; });
 }
 
