@@ -121,6 +121,9 @@ io::OutputFolder prepare_output_folder(const CommonOptions& options, const std::
     if (manifest->command != command)
       refuse(folder, fmt::format("holds the results of hgmf {}, not of an interrupted hgmf {}",
                                  manifest->command, command));
+    // A run killed in the middle of a write left its temporary: the resumed run writes the
+    // file anew.
+    io::remove_stale_temporaries(folder, *manifest);
     return io::OutputFolder(folder, *manifest, false);
   }
   if (options.force) {

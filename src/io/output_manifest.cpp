@@ -1,6 +1,10 @@
 #include "io/output_manifest.hpp"
 
+#include <signal.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -126,6 +130,35 @@ void remove_in(const fs::path& folder, const std::string& prefix, const OutputMa
   }
 }
 
+/// The writer's pid of an atomic-write temporary ".NAME.tmp.<pid>.<n>", or 0.
+long temporary_writer_pid(const std::string& name) {
+  const std::size_t tmp = name.rfind(".tmp.");
+  if (tmp == std::string::npos) return 0;
+  const std::string_view rest = std::string_view(name).substr(tmp + 5);
+  long pid = 0;
+  const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
+  return error == std::errc{} && end != rest.data() + rest.size() && *end == '.' ? pid : 0;
+}
+
+bool process_is_gone(const long pid) {
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+void remove_stale_in(const fs::path& folder, const std::string& prefix,
+                     const OutputManifest& manifest) {
+  for (const auto& entry : sorted_entries(folder)) {
+    const std::string name = entry.path().filename().string();
+    const std::string relative = join(prefix, name);
+    if (is_plain_file(entry) && is_temporary_of_listed(prefix, name, manifest)) {
+      const long pid = temporary_writer_pid(name);
+      if (pid > 0 && process_is_gone(pid)) remove_file(entry.path());
+    } else if (manifest.folders.count(relative) && is_plain_folder(entry) &&
+               !read_manifest(entry.path())) {
+      remove_stale_in(entry.path(), relative, manifest);
+    }
+  }
+}
+
 void add_parent_folders(OutputManifest& manifest, const std::string& relative) {
   for (std::size_t slash = relative.find('/'); slash != std::string::npos;
        slash = relative.find('/', slash + 1))
@@ -189,6 +222,10 @@ std::optional<OutputManifest> read_manifest(const fs::path& folder) {
   if (manifest.command.empty())
     throw InputError(file.string(), 0, {}, "names no command; the folder's manifest is damaged");
   return manifest;
+}
+
+void remove_stale_temporaries(const fs::path& folder, const OutputManifest& manifest) {
+  remove_stale_in(folder, {}, manifest);
 }
 
 void write_manifest(const fs::path& folder, const OutputManifest& manifest) {

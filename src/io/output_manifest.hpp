@@ -57,6 +57,12 @@ void write_manifest(const std::filesystem::path& folder, const OutputManifest& m
 /// entry that cannot be removed.
 void remove_listed_entries(const std::filesystem::path& folder, const OutputManifest& manifest);
 
+/// Removes the atomic-write temporaries of listed files (".NAME.tmp.<pid>.<n>", also in
+/// listed sub-folders) whose writing process is gone: what a run killed in the middle of a
+/// write leaves behind.  A resume calls it, so that the resumed folder holds what an
+/// uninterrupted run's does.  Temporaries of a process still alive are left alone.
+void remove_stale_temporaries(const std::filesystem::path& folder, const OutputManifest& manifest);
+
 /// An output folder in use: what a command writes is recorded in the manifest before it is
 /// written.
 class OutputFolder {

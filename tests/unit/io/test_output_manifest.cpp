@@ -1,6 +1,7 @@
 // The manifest of an output folder (io/output_manifest.hpp): what hgmf may delete.  --force
 // used to remove every entry of --out, whoever wrote it.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -68,6 +69,31 @@ TEST_F(OutputManifestTest, AtomicWriteTemporariesOfListedFilesAreHgmfs) {
   EXPECT_FALSE(fs::exists(folder_ / ".history.csv.a1b2_c3d"));
   EXPECT_FALSE(fs::exists(folder_ / ".history.csv.tmp.1234.0"));
   EXPECT_FALSE(fs::exists(folder_ / "..hgmf-manifest.tmp.99.1"));
+}
+
+// A run killed in the middle of an atomic write leaves ".NAME.tmp.<pid>.<n>": a resume
+// used to keep it, so the resumed folder held a file the uninterrupted run's does not.
+TEST_F(OutputManifestTest, AResumeRemovesTheTemporariesOfGoneWritersOnly) {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // gone
+  OutputFolder out(folder_, {"run", {}, {}});
+  out.track("run.log");
+  out.track("sheet/stage_1.vtp");
+  const std::string gone = std::to_string(child);
+  const std::string alive = std::to_string(::getpid());
+  write(".run.log.tmp." + gone + ".29");
+  write("sheet/.stage_1.vtp.tmp." + gone + ".3");
+  write(".run.log.tmp." + alive + ".1");   // a writer still at work
+  write(".run.log.a1b2_c3d");              // Python's tempfile: no pid to tell
+  write(".notes.txt.tmp." + gone + ".0");  // not of a listed file
+  remove_stale_temporaries(folder_, out.manifest());
+  EXPECT_FALSE(fs::exists(folder_ / (".run.log.tmp." + gone + ".29")));
+  EXPECT_FALSE(fs::exists(folder_ / "sheet" / (".stage_1.vtp.tmp." + gone + ".3")));
+  EXPECT_TRUE(fs::exists(folder_ / (".run.log.tmp." + alive + ".1")));
+  EXPECT_TRUE(fs::exists(folder_ / ".run.log.a1b2_c3d"));
+  EXPECT_TRUE(fs::exists(folder_ / (".notes.txt.tmp." + gone + ".0")));
 }
 
 TEST_F(OutputManifestTest, RemovesOnlyListedEntries) {
