@@ -91,31 +91,36 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+/// The sheet state's arrays in the checkpoint's order: written, read and checked from this
+/// one list, so that a new field cannot be saved without being checked, or the reverse.
+template <class State>
+auto sheet_arrays(State& s) {
+  return std::array{&s.r_m,
+                    &s.z_m,
+                    &s.rotation_rad,
+                    &s.velocity_r_m_per_s,
+                    &s.velocity_z_m_per_s,
+                    &s.angular_velocity_rad_per_s,
+                    &s.internal_force_r_N,
+                    &s.internal_force_z_N,
+                    &s.internal_moment_N_m,
+                    &s.thickness_m,
+                    &s.transverse_shear_N_per_m,
+                    &s.length_m,
+                    &s.mid_radius_m,
+                    &s.angle_rad,
+                    &s.stress_meridional_Pa,
+                    &s.stress_hoop_Pa,
+                    &s.stress_shear_Pa,
+                    &s.eq_plastic_strain,
+                    &s.friction_force_N,
+                    &s.restraint_force_N};
+}
+
 void write_sheet(Writer& out, const fe::SheetState& s) {
   out.pod(s.time_s);
   out.pod(s.previous_step_s);
-  for (const auto* v : {&s.r_m,
-                        &s.z_m,
-                        &s.rotation_rad,
-                        &s.velocity_r_m_per_s,
-                        &s.velocity_z_m_per_s,
-                        &s.angular_velocity_rad_per_s,
-                        &s.internal_force_r_N,
-                        &s.internal_force_z_N,
-                        &s.internal_moment_N_m,
-                        &s.thickness_m,
-                        &s.transverse_shear_N_per_m,
-                        &s.length_m,
-                        &s.mid_radius_m,
-                        &s.angle_rad,
-                        &s.stress_meridional_Pa,
-                        &s.stress_hoop_Pa,
-                        &s.stress_shear_Pa,
-                        &s.eq_plastic_strain,
-                        &s.friction_force_N,
-                        &s.restraint_force_N}) {
-    out.vec(*v);
-  }
+  for (const auto* v : sheet_arrays(s)) out.vec(*v);
   out.pod(s.energy);
 }
 
@@ -123,28 +128,7 @@ fe::SheetState read_sheet(Reader& in) {
   fe::SheetState s;
   s.time_s = in.pod<double>();
   s.previous_step_s = in.pod<double>();
-  for (auto* v : {&s.r_m,
-                  &s.z_m,
-                  &s.rotation_rad,
-                  &s.velocity_r_m_per_s,
-                  &s.velocity_z_m_per_s,
-                  &s.angular_velocity_rad_per_s,
-                  &s.internal_force_r_N,
-                  &s.internal_force_z_N,
-                  &s.internal_moment_N_m,
-                  &s.thickness_m,
-                  &s.transverse_shear_N_per_m,
-                  &s.length_m,
-                  &s.mid_radius_m,
-                  &s.angle_rad,
-                  &s.stress_meridional_Pa,
-                  &s.stress_hoop_Pa,
-                  &s.stress_shear_Pa,
-                  &s.eq_plastic_strain,
-                  &s.friction_force_N,
-                  &s.restraint_force_N}) {
-    *v = in.vec<double>();
-  }
+  for (auto* v : sheet_arrays(s)) *v = in.vec<double>();
   s.energy = in.pod<fe::EnergyAccount>();
   return s;
 }
@@ -344,30 +328,8 @@ void check_particles(const std::vector<ParticleRecord>& particles, const BedPara
 }
 
 void check_sheet(const fe::SheetState& saved, const fe::SheetState& model) {
-  const auto fields = [](const fe::SheetState& s) {
-    return std::array<const std::vector<double>*, 20>{&s.r_m,
-                                                      &s.z_m,
-                                                      &s.rotation_rad,
-                                                      &s.velocity_r_m_per_s,
-                                                      &s.velocity_z_m_per_s,
-                                                      &s.angular_velocity_rad_per_s,
-                                                      &s.internal_force_r_N,
-                                                      &s.internal_force_z_N,
-                                                      &s.internal_moment_N_m,
-                                                      &s.thickness_m,
-                                                      &s.transverse_shear_N_per_m,
-                                                      &s.length_m,
-                                                      &s.mid_radius_m,
-                                                      &s.angle_rad,
-                                                      &s.stress_meridional_Pa,
-                                                      &s.stress_hoop_Pa,
-                                                      &s.stress_shear_Pa,
-                                                      &s.eq_plastic_strain,
-                                                      &s.friction_force_N,
-                                                      &s.restraint_force_N};
-  };
-  const auto saved_fields = fields(saved);
-  const auto model_fields = fields(model);
+  const auto saved_fields = sheet_arrays(saved);
+  const auto model_fields = sheet_arrays(model);
   for (std::size_t k = 0; k < saved_fields.size(); ++k) {
     require_checkpoint(saved_fields[k]->size() == model_fields[k]->size(),
                        "the sheet's state has other sizes than its mesh");
