@@ -260,6 +260,8 @@ struct ForceAccumulator {
     sum.bed_weight_N += sample.bed_weight_N;
     sum.die_N += sample.die_N;
     sum.holder_N += sample.holder_N;
+    sum.bed_on_free_sheet_N += sample.bed_on_free_sheet_N;
+    sum.bed_on_backed_sheet_N += sample.bed_on_backed_sheet_N;
     sum.slice_punch_N_per_m += sample.slice_punch_N_per_m;
     sum.slice_sheet_N_per_m += sample.slice_sheet_N_per_m;
     sum.slice_chamber_N_per_m += sample.slice_chamber_N_per_m;
@@ -276,6 +278,8 @@ struct ForceAccumulator {
     mean.bed_weight_N *= w;
     mean.die_N *= w;
     mean.holder_N *= w;
+    mean.bed_on_free_sheet_N *= w;
+    mean.bed_on_backed_sheet_N *= w;
     mean.slice_punch_N_per_m *= w;
     mean.slice_sheet_N_per_m *= w;
     mean.slice_chamber_N_per_m *= w;

@@ -114,6 +114,12 @@ set_tests_properties(cli.run_to_fracture PROPERTIES FIXTURES_SETUP to_fracture)
 add_test(NAME cli.run_to_fracture_outputs COMMAND ${expect} 0 "limit ok" -- bash -c
          "grep -q '\"limited_by\": \"fracture\"' ${out}/to_fracture/summary.json && grep -q '\"lower_bound\": false' ${out}/to_fracture/summary.json && grep -q 'stop_at_fracture = true' ${out}/to_fracture/case.toml && grep -q 'target_forming_height = \"0.07 m\"' ${out}/to_fracture/case.toml && grep -q 'max_stroke = \"0.02 m\"' ${out}/to_fracture/case.toml && echo limit ok")
 set_tests_properties(cli.run_to_fracture_outputs PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
+# The punch-force budget of history.csv closes: free + backed sheet = the sheet's load.
+find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HGMF_PYTHON3_CLI NAMES python3)
+add_test(NAME cli.run_force_budget COMMAND ${expect} 0 "budget ok" -- ${HGMF_PYTHON3_CLI}
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_force_budget.py ${out}/to_fracture)
+set_tests_properties(cli.run_force_budget PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
 # Without a fracture the height reached is a lower bound, and the answer says what stopped
 # the run; a --set of a limit wins over --to-fracture's.
 hgmf_cli_test(run_to_fracture_lower_bound 0 "limit: no fracture up to H = [0-9.]+ mm, where the punch reached process.max_stroke: H_max is at least that"

@@ -2,11 +2,15 @@
 // (coupling/force_balance.hpp).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "coupling/force_balance.hpp"
 #include "coupling/inertial_number.hpp"
+#include "coupling/process_model.hpp"
 
 using namespace hgmf::coupling;
 
@@ -33,4 +37,27 @@ TEST(ForceBalance, Errors) {
   balance.slice_chamber_N_per_m = 1.0;
   EXPECT_DOUBLE_EQ(balance.slice_error(), 0.1);
   EXPECT_EQ(ForceBalance{}.total_error(), 0.0);
+}
+
+// The accumulator's mean covers every figure of the balance: a field it forgot stayed zero
+// in history.csv (the budget's free and backed shares did).  ForceBalance is all doubles,
+// so each gets its own value through the bytes.
+TEST(ForceAccumulator, MeansEveryFieldOfTheBalance) {
+  static_assert(std::is_trivially_copyable_v<ForceBalance> &&
+                sizeof(ForceBalance) % sizeof(double) == 0);
+  constexpr std::size_t n = sizeof(ForceBalance) / sizeof(double);
+  const auto filled = [](const double scale) {
+    std::array<double, n> values{};
+    for (std::size_t k = 0; k < n; ++k) values[k] = scale * static_cast<double>(k + 1);
+    ForceBalance balance;
+    std::memcpy(static_cast<void*>(&balance), values.data(), sizeof balance);
+    return balance;
+  };
+  ForceAccumulator accumulator;
+  accumulator.add(filled(1.0));
+  accumulator.add(filled(3.0));
+  const ForceBalance mean = accumulator.mean();
+  std::array<double, n> values{};
+  std::memcpy(values.data(), &mean, sizeof mean);
+  for (std::size_t k = 0; k < n; ++k) EXPECT_DOUBLE_EQ(values[k], 2.0 * double(k + 1)) << k;
 }
