@@ -1,4 +1,4 @@
-"""Shared pieces of the hgmf plot scripts: reading the result files of interface.md, one
+"""Shared pieces of the hgmf plot scripts: reading the result files of docs/outputs.md, one
 figure style, saving PNGs.  Only numpy and matplotlib (Agg backend, no display needed)."""
 import csv
 import json

@@ -5,7 +5,7 @@ the simulated curve with the measured and the fitted ones, and the porosity.
     python3 tools/plots/plot_compression.py compression.csv [--fitted FILE] [--measured FILE]
                                             [--out DIR]
 
-compression.csv (interface.md): axial_strain,axial_stress_MPa,porosity.  --fitted (the curve
+compression.csv (docs/outputs.md): axial_strain,axial_stress_MPa,porosity.  --fitted (the curve
 of the calibrated kn, ks) and --measured (the user's test) need axial_strain,axial_stress_MPa.
 Writes compression.png into --out (default: the CSV's folder).
 """

@@ -4,7 +4,7 @@ height and punch force, bead pressure, part contour and force chains.
 
     python3 tools/plots/plot_run.py RESULT_DIR [--out DIR] [--temperature DEGC]
 
-Reads from RESULT_DIR (interface.md): history.csv, sheet.csv, pressure.csv, summary.json,
+Reads from RESULT_DIR (docs/outputs.md): history.csv, sheet.csv, pressure.csv, summary.json,
 case.toml (the process temperature, and the die outline drawn on the contour),
 and when present fld.csv (the FLC; the curve at the process temperature of case.toml or
 --temperature is drawn) and contacts_stage<N>.csv (x1_mm,y1_mm,x2_mm,y2_mm,force_N_per_m).
@@ -65,7 +65,7 @@ def case_value(case, section, key):
 
 
 def die_profile_mm(case):
-    """(r, z) of the die surface in mm (spec 4): the flat face at z = 0, the entrance fillet
+    """(r, z) of the die surface in mm (the conical part): the flat face at z = 0, the entrance fillet
     R_D tangent to it and to the cone wall, which meets it at r = d0/2 and narrows at the
     half-cone angle down to the cone depth.  None without the tool keys."""
     d0 = case_value(case, "tools", "die_opening_diameter")

@@ -4,7 +4,7 @@ per load, with Janssen's exponential fitted to the wall pressures.
 
     python3 tools/plots/plot_sensors.py sensors.csv [--out DIR] [--diameter-mm D]
 
-sensors.csv (interface.md): load_MPa,sensor,kind,position_mm,pressure_MPa; kind `radial` =
+sensors.csv (docs/outputs.md): load_MPa,sensor,kind,position_mm,pressure_MPa; kind `radial` =
 wall sensor at height position_mm above the bottom, `axial` = bottom sensor at distance
 position_mm from the axis.  Janssen: p(z) = p0 exp(-4 mu K z / D) at depth z below the
 loaded top; with height h = H - z above the bottom, ln p is linear in h with slope
