@@ -217,7 +217,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
   const double total_s =
       checkpoint ? r.bed_seconds + r.dem_seconds + r.fe_seconds + r.other_seconds : this_run_s;
   io::write_file_atomically(folder.track("summary.json"), io::summary_json(outcome, spec, total_s));
-  std::filesystem::remove(out / "checkpoint.bin");
+  folder.remove_tracked("checkpoint.bin");  // the run is complete: nothing to resume
   if (!options.quiet) {
     const coupling::HistoryRow last = r.history.empty() ? coupling::HistoryRow{} : r.history.back();
     fmt::print("stopped: {}\n", r.stop_reason);

@@ -304,6 +304,16 @@ void OutputFolder::track_new_entries(const std::set<std::string>& before) {
   if (changed) save();
 }
 
+void OutputFolder::remove_tracked(const std::string_view relative) {
+  const std::string name = normalised(relative);
+  if (!manifest_.files.count(name)) return;
+  std::error_code error;
+  if (fs::symlink_status(folder_ / name, error).type() == fs::file_type::regular)
+    remove_file(folder_ / name);
+  manifest_.files.erase(name);
+  save();
+}
+
 void OutputFolder::save() { write_manifest(folder_, manifest_); }
 
 }  // namespace hgmf::io

@@ -83,6 +83,9 @@ class OutputFolder {
   /// Records every entry directly in the folder that is not in `before` (a plot script's
   /// figures): files as files, folders as folders (their content is not looked into).
   void track_new_entries(const std::set<std::string>& before);
+  /// Removes the file `relative` if this folder's manifest lists it (a plain file, not a
+  /// link or folder), and drops it from the manifest; anything else is left alone.
+  void remove_tracked(std::string_view relative);
 
  private:
   void save();

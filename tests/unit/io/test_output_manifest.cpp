@@ -96,6 +96,19 @@ TEST_F(OutputManifestTest, AResumeRemovesTheTemporariesOfGoneWritersOnly) {
   EXPECT_TRUE(fs::exists(folder_ / (".notes.txt.tmp." + gone + ".0")));
 }
 
+// A finished run removes its checkpoint through the manifest: only a file hgmf listed, and
+// the manifest no longer names it.
+TEST_F(OutputManifestTest, RemoveTrackedTouchesOnlyListedFiles) {
+  OutputFolder out(folder_, {"run", {}, {}});
+  write(out.track("checkpoint.bin").lexically_relative(folder_).string());
+  write("notes.bin");
+  out.remove_tracked("checkpoint.bin");
+  out.remove_tracked("notes.bin");  // not hgmf's
+  EXPECT_FALSE(fs::exists(folder_ / "checkpoint.bin"));
+  EXPECT_TRUE(fs::exists(folder_ / "notes.bin"));
+  EXPECT_FALSE(read_manifest(folder_)->files.count("checkpoint.bin"));
+}
+
 TEST_F(OutputManifestTest, RemovesOnlyListedEntries) {
   OutputFolder out(folder_, {"run", {}, {}});
   write(out.track("summary.json").lexically_relative(folder_).string());
