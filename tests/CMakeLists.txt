@@ -18,13 +18,17 @@ function(hgmf_add_test_tier tier module)
   add_executable(${exe} ${sources})
   target_link_libraries(${exe} PRIVATE hgmf_${module} hgmf_test_support GTest::gtest
                                        GTest::gtest_main)
-  target_compile_definitions(${exe} PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # fuzz_budget.hpp
   hgmf_set_warnings(${exe})
   # Tests are named "<module>.<Suite>.<Test>" (select a module with ctest -R '^dem\.') and
   # labelled with their tier (ctest -L unit); gtest_discover_tests cannot pass a list of labels.
   gtest_discover_tests(${exe} TEST_PREFIX "${module}." PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# The checkout's path only in the file that needs it: on every test file it would make each
+# clone's build miss the compiler cache (ccache hashes the definition).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/io/test_vtk_writer.cpp PROPERTIES
+  COMPILE_DEFINITIONS HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(module IN LISTS HGMF_MODULES)
   hgmf_add_test_tier(unit ${module})

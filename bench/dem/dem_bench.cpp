@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/constants.hpp"
+#include "core/openmp_wait_policy.hpp"
 #include "dem/dem_system.hpp"
 #include "reference_bed.hpp"
 
@@ -202,6 +203,7 @@ double time_steps(DemSystem& system, const int n_threads, const std::size_t n_st
 }  // namespace
 
 int main(int argc, char** argv) {
+  hgmf::restart_with_passive_openmp_wait(argv);  // as hgmf does (core/openmp_wait_policy.hpp)
   int threads = 0;
   std::size_t steps = 2000;
   std::string lammps_data;
@@ -223,6 +225,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const char* const wait_policy = std::getenv("OMP_WAIT_POLICY");
+  const char* const spin_count = std::getenv("GOMP_SPINCOUNT");
+  fmt::print("OpenMP wait policy: OMP_WAIT_POLICY={} GOMP_SPINCOUNT={}\n",
+             wait_policy ? wait_policy : "(unset)", spin_count ? spin_count : "(unset)");
   const double rss_at_start = peak_rss_kB();
   const bench::ReferenceBedParams params;
   const std::string executable = argv[0];

@@ -6,7 +6,10 @@ add_library(hgmf_app STATIC command.cpp python_tools.cpp progress_display.cpp sw
 target_include_directories(hgmf_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hgmf_app PUBLIC hgmf_io CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt
   nlohmann_json::nlohmann_json)
-target_compile_definitions(hgmf_app PRIVATE HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The checkout's path only where it is used: on every file it would make each clone's build
+# miss the compiler cache (ccache hashes the definition).
+set_source_files_properties(python_tools.cpp PROPERTIES
+  COMPILE_DEFINITIONS HGMF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hgmf_set_warnings(hgmf_app)
 if(HGMF_MPI_ENABLED)
   target_link_libraries(hgmf_app PUBLIC MPI::MPI_CXX)

@@ -1,5 +1,5 @@
 hgmf_add_module(core
-  SOURCES units.cpp errors.cpp nearest_name.cpp build_info.cpp
+  SOURCES units.cpp errors.cpp nearest_name.cpp build_info.cpp openmp_wait_policy.cpp
   DEPENDS fmt::fmt)
 target_compile_definitions(hgmf_core PUBLIC HGMF_VERSION="${PROJECT_VERSION}")
 # The git commit baked into the binary (core/build_info.hpp), looked up at every build.

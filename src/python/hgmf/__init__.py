@@ -20,6 +20,13 @@ import os
 import pathlib
 import tempfile
 
+# The OpenMP threads wait passively unless the user chose otherwise: spinning threads stall
+# each other on a machine where anything else runs (docs/dem.md, "Threads on a busy
+# machine").  The runtime reads this when it is loaded, so it must be set before the
+# extension module is imported; in a process that loaded OpenMP already it has no effect.
+if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
+    os.environ["OMP_WAIT_POLICY"] = "passive"
+
 from ._hgmf import (Case, InputError, Interrupted, RunError, default_case_toml, executable,
                     run_command, version)
 from . import results
