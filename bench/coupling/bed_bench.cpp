@@ -13,11 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "core/openmp_wait_policy.hpp"
 #include "coupling/process_model.hpp"
 #include "io/case_reader.hpp"
 
 int main(int argc, char** argv) {
+  hgmf::restart_with_passive_openmp_wait(argv);  // as hgmf does (core/openmp_wait_policy.hpp)
   std::vector<std::string> overrides;
+  std::vector<std::string> knobs;  // NAME=VALUE: the generation's numerical knobs
   int threads = 2;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string argument = argv[k];
@@ -27,14 +30,37 @@ int main(int argc, char** argv) {
       threads = std::atoi(argv[k + 1]);
     } else if (argument == "--set") {
       overrides.emplace_back(argv[k + 1]);
+    } else if (argument == "--knob") {
+      knobs.emplace_back(argv[k + 1]);
     } else {
-      fmt::print(stderr, "usage: bed_bench [--seed S] [--threads N] [--set KEY=VALUE ...]\n");
+      fmt::print(stderr,
+                 "usage: bed_bench [--seed S] [--threads N] [--set KEY=VALUE ...] [--knob "
+                 "NAME=VALUE ...]\n");
       return 2;
     }
   }
   const hgmf::io::LoadedCase loaded = hgmf::io::load_case(std::nullopt, overrides);
   hgmf::coupling::CoupledSpec spec = loaded.resolved.coupled;
   spec.n_threads = threads;
+  hgmf::dem::BedGenerationParams& g = spec.bed.bed_generation;
+  for (const std::string& knob : knobs) {
+    const auto equals = knob.find('=');
+    const std::string name = knob.substr(0, equals);
+    const double value = equals == std::string::npos ? 0.0 : std::atof(knob.c_str() + equals + 1);
+    if (name == "platen_speed") {
+      g.platen_speed_m_per_s = value;
+    } else if (name == "max_hold_periods") {
+      g.max_hold_periods = value;
+    } else if (name == "max_final_settle_periods") {
+      g.max_final_settle_periods = value;
+    } else if (name == "placement_solid_fraction") {
+      g.placement_solid_fraction = value;
+    } else {
+      fmt::print(stderr, "bed_bench: unknown knob {}\n", name);
+      return 2;
+    }
+    fmt::print("knob {} = {}\n", name, value);
+  }
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<hgmf::coupling::ProcessModel> model =
       hgmf::coupling::build_process_model(spec);
@@ -47,6 +73,12 @@ int main(int argc, char** argv) {
     const hgmf::dem::BedReport& report = *model->bed_report;
     fmt::print("porosity {:.4f}, spread {:.4f} over {} bands (the generation's measure)\n",
                report.porosity, report.porosity_spread, report.band_porosity.size());
+    double particle_steps = 0.0;  // the generation's work, whatever the machine's load
+    for (const hgmf::dem::BedStageRecord& stage : report.stages)
+      particle_steps += static_cast<double>(stage.n_particles) * static_cast<double>(stage.n_steps);
+    fmt::print(
+        "particle-steps {:.4g}, final settling ratio {:.3g}, weight carried by the walls {:.3f}\n",
+        particle_steps, report.final_settling_ratio, report.weight_carried_fraction);
     for (const hgmf::dem::BedStageRecord& stage : report.stages) {
       fmt::print(
           "  layer {} {:<14} {:>6} particles {:>7} steps {:>5} builds {:>7.2f} s  ratio "

@@ -107,6 +107,7 @@ std::string bed_inputs(const CoupledSpec& spec) {
     lines.add("generation.platen_release_speed", g.platen_release_speed_m_per_s);
     lines.add("generation.hold_settled_ratio", g.hold_settled_ratio);
     lines.add("generation.max_hold_periods", g.max_hold_periods);
+    lines.add("generation.placement_solid_fraction", g.placement_solid_fraction);
     lines.add("generation.settled_ratio", g.settled_ratio);
     lines.add("generation.max_final_settle_periods", g.max_final_settle_periods);
     lines.add("generation.max_steps_per_stage", integer(g.max_steps_per_stage));

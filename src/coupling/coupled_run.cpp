@@ -246,6 +246,13 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                     model->section == SliceSection::full ? "full" : "half", model->porosity,
                     model->porosity_spread, model->bed_settled ? "settled" : "NOT settled",
                     model->settling_steps, record.bed_seconds));
+    if (model->bed_report) {
+      say(callbacks.log,
+          fmt::format("bed generation: at its end the container carries {:.0f} % of the bed's "
+                      "weight; the local damping holds the rest while the bed creeps (docs/dem.md, "
+                      "\"What holds the generated bed\")",
+                      100.0 * model->bed_report->weight_carried_fraction));
+    }
     if (callbacks.on_settled) {
       Stage settled;
       settled.index = 0;

@@ -387,12 +387,13 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
                                                  : 0.0;
     const double layer_porosity = params.target_porosity * (1.0 + under_compaction);
     target_top += solid_area / ((1.0 - layer_porosity) * width);
-    // Random sequential placement at a loose solid fraction (0.35) above the bed.
+    // Random sequential placement at a loose solid fraction above the bed.
     const double zone_bottom =
         system.particles().size() > 0 ? bed_top(system, params.floor_y_m) : params.floor_y_m;
     // The placement takes well under a second per layer (the cell grid): one poll suffices.
     stop_if_interrupted(interrupted, "during the bed generation");
-    const double zone_height = solid_area / (0.35 * width) + max_diameter;
+    const double zone_height =
+        solid_area / (params.placement_solid_fraction * width) + max_diameter;
     const std::vector<Vec2> layer_centres =
         place_layer(system, random, std::span(diameters).subspan(placed, end - placed),
                     params.x_min_m, params.x_max_m, zone_bottom, zone_height, max_diameter);
@@ -492,6 +493,14 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
                                  params.n_porosity_bands);
   report.n_steps = steps;
   report.final_settling_ratio = system.settling_ratio();
+  double weight_N_per_m = 0.0;
+  for (const double m : system.particles().mass_kg_per_m) weight_N_per_m -= m;
+  weight_N_per_m *= system.settings().gravity_m_per_s2.y;
+  double carried_N_per_m = 0.0;
+  for (const Wall& wall : system.walls()) {
+    if (wall.active) carried_N_per_m -= wall.force_N_per_m.y;
+  }
+  report.weight_carried_fraction = weight_N_per_m > 0.0 ? carried_N_per_m / weight_N_per_m : 0.0;
   report.stages = std::move(stages);
   system.set_damping(caller_damping);
   system.set_time_step(caller_time_step_s);

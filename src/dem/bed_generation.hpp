@@ -55,6 +55,11 @@ struct BedGenerationParams {
   double settled_ratio = 2e-3;
   double max_final_settle_periods = 10.0;
   std::size_t max_steps_per_stage = 400000;  ///< bound on a compaction or a release
+  /// Solid fraction of the zone where each layer's disks are placed at random before its
+  /// compaction (random sequential addition jams near 0.55 in 2D).  A denser placement
+  /// shortens the platen's travel, but 0.5 left the default bed less homogeneous and a
+  /// small bed looser (measured, docs/dem.md): 0.35 stays.
+  double placement_solid_fraction = 0.35;
   /// The generation's time step (safety x critical step, DemSystem: the case's
   /// bed.time_step_safety) and local damping (bed.generation_local_damping, PFC's standard
   /// 0.7 for generation, apart from the run's bed.local_damping); no dashpots.  The
@@ -109,7 +114,10 @@ struct BedReport {
   std::vector<double> band_porosity;  ///< from the bottom up
   double porosity_spread = 0.0;       ///< standard deviation of band_porosity
   std::size_t n_steps = 0;
-  double final_settling_ratio = 0.0;   ///< DemSystem::settling_ratio() at the end
+  double final_settling_ratio = 0.0;  ///< DemSystem::settling_ratio() at the end
+  /// The container's upward reaction over the bed's weight at the end (1 for a bed at
+  /// rest on its walls; what is missing is held by the local damping, docs/dem.md).
+  double weight_carried_fraction = 0.0;
   std::vector<BedStageRecord> stages;  ///< in the order run
 };
 
