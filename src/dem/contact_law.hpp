@@ -5,41 +5,60 @@
 // below, resolved around the whole loop; style R4).
 //
 // Sign convention: the normal n points from body i towards body j (or the wall).  The
-// relative velocity is that of i's contact point with respect to j's.  All forces are 2D,
-// per metre of depth [N/m].
+// relative velocity is that of i's contact point with respect to j's.
+//
+// One text of each law serves the 2D slice and the 3D sphere engine: the laws are templates
+// on the vector type (Vec2 or Vec3), and the 2D names (ContactKinematics, ContactResult,
+// CappedShear) are aliases of the Vec2 forms.  The units differ with the dimension, not the
+// arithmetic:
+//  - Vec2 (disks, the slice): forces per metre of depth [N/m], stiffnesses [N/m^2],
+//    the effective mass per metre of depth [kg/m].
+//  - Vec3 (spheres): forces [N], stiffnesses [N/m], the effective mass [kg].  The field
+//    names below carry the 2D units; read N for N/m and N/m for N/m^2 with Vec3
+//    (SphereContactKinematics, SphereContactResult).
 #include <algorithm>
 #include <cmath>
 #include <variant>
 
 #include "core/vec2.hpp"
+#include "core/vec3.hpp"
 #include "dem/damping.hpp"
 
 namespace hgmf::dem {
 
-/// What a contact law needs to know about one contact at one time step.
-struct ContactKinematics {
+/// What a contact law needs to know about one contact at one time step.  Vec: Vec2 or Vec3
+/// (units above).
+template <class Vec>
+struct ContactKinematicsOf {
   double overlap_m = 0.0;               ///< [m], > 0 while touching
-  Vec2 normal{};                        ///< unit vector from i towards j
+  Vec normal{};                         ///< unit vector from i towards j
   double approach_speed_m_per_s = 0.0;  ///< [m/s] (v_i - v_j) . n at the contact, > 0 closing
-  Vec2 tangential_velocity_m_per_s{};   ///< [m/s] tangential part of v_i - v_j at the contact
+  Vec tangential_velocity_m_per_s{};    ///< [m/s] tangential part of v_i - v_j at the contact
   /// sqrt of the effective mass m_i m_j / (m_i + m_j) (m_i against a wall) [sqrt(kg/m)]:
   /// the dashpots need only its root, c = 2 zeta sqrt(k) sqrt(m), and it is fixed per pair,
   /// so the neighbour list keeps it per entry.
   double sqrt_effective_mass = 0.0;
   /// [N/m] stored shear spring force on i, already turned into the current tangent line
   /// (contact_history.hpp does that turn, before the law is called).
-  Vec2 shear_force_N_per_m{};
+  Vec shear_force_N_per_m{};
   double time_step_s = 0.0;  ///< [s]
 };
 
-struct ContactResult {
-  Vec2 force_on_i_N_per_m{};          ///< [N/m] total force on i (j gets the opposite)
-  Vec2 shear_force_N_per_m{};         ///< [N/m] new stored shear spring force on i
+template <class Vec>
+struct ContactResultOf {
+  Vec force_on_i_N_per_m{};           ///< [N/m] total force on i (j gets the opposite)
+  Vec shear_force_N_per_m{};          ///< [N/m] new stored shear spring force on i
   double normal_force_N_per_m = 0.0;  ///< [N/m] compressive normal force, >= 0
   bool sliding = false;               ///< the Coulomb limit was reached this step
 };
 
+using ContactKinematics = ContactKinematicsOf<Vec2>;        ///< disks: N/m, N/m^2, kg/m
+using ContactResult = ContactResultOf<Vec2>;                ///< disks: N/m
+using SphereContactKinematics = ContactKinematicsOf<Vec3>;  ///< spheres: N, N/m, kg
+using SphereContactResult = ContactResultOf<Vec3>;          ///< spheres: N
+
 /// Parameters of the PFC linear model for one contact (already mixed from the two bodies).
+/// The stiffnesses are [N/m^2] for disks and [N/m] for spheres (the top of this file).
 struct LinearContactParams {
   double normal_stiffness_N_per_m2 = 0.0;  ///< contact kn (series value)
   double shear_stiffness_N_per_m2 = 0.0;   ///< contact ks (series value)
@@ -50,12 +69,15 @@ struct LinearContactParams {
 };
 
 /// Applies the Coulomb cap |Fs| <= mu Fn to a trial shear force; shared by both laws.
-struct CappedShear {
-  Vec2 force_N_per_m;
+template <class Vec>
+struct CappedShearOf {
+  Vec force_N_per_m;
   bool sliding;
 };
-[[nodiscard]] inline CappedShear coulomb_cap(const Vec2 trial_shear_N_per_m,
-                                             const double limit_N_per_m) noexcept {
+using CappedShear = CappedShearOf<Vec2>;
+template <class Vec>
+[[nodiscard]] inline CappedShearOf<Vec> coulomb_cap(const Vec trial_shear_N_per_m,
+                                                    const double limit_N_per_m) noexcept {
   const double magnitude2 = norm2(trial_shear_N_per_m);
   if (magnitude2 <= limit_N_per_m * limit_N_per_m) return {trial_shear_N_per_m, false};
   const double scale = magnitude2 > 0.0 ? limit_N_per_m / std::sqrt(magnitude2) : 0.0;
@@ -87,8 +109,9 @@ struct PreparedLinearContact {
 ///   Fn = kn delta (never tensile) + normal dashpot c_n v_n,  c_n = 2 zeta_n sqrt(m_eff kn),
 ///   Fs <- Fs - ks (v_t dt)   (incremental shear spring),  |Fs| <= mu kn delta (sliding),
 ///   shear dashpot -c_s v_t only while not sliding (PFC dashpot mode).
-[[nodiscard]] inline ContactResult linear_pfc_contact(const PreparedLinearContact& params,
-                                                      const ContactKinematics& state) noexcept {
+template <class Vec>
+[[nodiscard]] inline ContactResultOf<Vec> linear_pfc_contact(
+    const PreparedLinearContact& params, const ContactKinematicsOf<Vec>& state) noexcept {
   const double spring_normal = params.normal_stiffness_N_per_m2 * state.overlap_m;
   double normal = spring_normal;
   if (params.normal_dashpot_factor > 0.0) {
@@ -96,11 +119,11 @@ struct PreparedLinearContact {
         params.normal_dashpot_factor * state.sqrt_effective_mass * state.approach_speed_m_per_s;
     if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
   }
-  const Vec2 trial = state.shear_force_N_per_m - params.shear_stiffness_N_per_m2 *
-                                                     state.time_step_s *
-                                                     state.tangential_velocity_m_per_s;
-  const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
-  Vec2 shear_total = shear.force_N_per_m;
+  const Vec trial = state.shear_force_N_per_m - params.shear_stiffness_N_per_m2 *
+                                                    state.time_step_s *
+                                                    state.tangential_velocity_m_per_s;
+  const CappedShearOf<Vec> shear = coulomb_cap(trial, params.friction * spring_normal);
+  Vec shear_total = shear.force_N_per_m;
   if (params.shear_dashpot_factor > 0.0 && !shear.sliding) {
     shear_total -= (params.shear_dashpot_factor * state.sqrt_effective_mass) *
                    state.tangential_velocity_m_per_s;
@@ -110,14 +133,17 @@ struct PreparedLinearContact {
 }
 
 /// The same law from the plain parameters (tests, one-off uses).
-[[nodiscard]] inline ContactResult linear_pfc_contact(const LinearContactParams& params,
-                                                      const ContactKinematics& state) noexcept {
+template <class Vec>
+[[nodiscard]] inline ContactResultOf<Vec> linear_pfc_contact(
+    const LinearContactParams& params, const ContactKinematicsOf<Vec>& state) noexcept {
   return linear_pfc_contact(prepare_linear_contact(params), state);
 }
 
-/// Parameters of the Hertz-Mindlin option for one contact.  2D convention of PFC2D: a disk
-/// is treated as a sphere for the contact formulas and the force is taken per metre of
-/// depth (a disk of unit thickness).
+/// Parameters of the Hertz-Mindlin option for one contact.  The formulas are the sphere's
+/// (Hertz 1882; Johnson 1985, sec. 4.2).  Spheres (Vec3): they hold as written, the force in
+/// [N].  Disks (Vec2), the 2D convention of PFC2D: a disk is treated as a sphere for the
+/// contact formulas and the force is read per metre of depth [N/m] (a disk of unit
+/// thickness).
 struct HertzMindlinParams {
   double effective_modulus_Pa = 0.0;        ///< E* (material.hpp)
   double effective_shear_modulus_Pa = 0.0;  ///< G* (material.hpp)
@@ -131,8 +157,9 @@ struct HertzMindlinParams {
 /// Hertz normal force Fn = 4/3 E* sqrt(R*) delta^1.5 with the Mindlin no-slip tangential
 /// stiffness kt = 8 G* sqrt(R* delta) used incrementally (Mindlin 1949; Di Renzo & Di Maio
 /// 2004), Coulomb capped; dashpots from the tangent stiffnesses dFn/d delta = 2 E* sqrt(R* delta).
-[[nodiscard]] inline ContactResult hertz_mindlin_contact(const HertzMindlinParams& params,
-                                                         const ContactKinematics& state) noexcept {
+template <class Vec>
+[[nodiscard]] inline ContactResultOf<Vec> hertz_mindlin_contact(
+    const HertzMindlinParams& params, const ContactKinematicsOf<Vec>& state) noexcept {
   const double contact_half_width = std::sqrt(params.effective_radius_m * state.overlap_m);
   const double spring_normal =
       4.0 / 3.0 * params.effective_modulus_Pa * contact_half_width * state.overlap_m;
@@ -144,10 +171,10 @@ struct HertzMindlinParams {
               state.sqrt_effective_mass * state.approach_speed_m_per_s;
     if (params.dashpot_tension_cutoff) normal = std::max(normal, 0.0);
   }
-  const Vec2 trial = state.shear_force_N_per_m -
-                     shear_stiffness * state.time_step_s * state.tangential_velocity_m_per_s;
-  const CappedShear shear = coulomb_cap(trial, params.friction * spring_normal);
-  Vec2 shear_total = shear.force_N_per_m;
+  const Vec trial = state.shear_force_N_per_m -
+                    shear_stiffness * state.time_step_s * state.tangential_velocity_m_per_s;
+  const CappedShearOf<Vec> shear = coulomb_cap(trial, params.friction * spring_normal);
+  Vec shear_total = shear.force_N_per_m;
   if (params.shear_damping_ratio > 0.0 && !shear.sliding) {
     shear_total -= (2.0 * params.shear_damping_ratio * std::sqrt(shear_stiffness) *
                     state.sqrt_effective_mass) *
