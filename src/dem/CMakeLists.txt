@@ -14,6 +14,14 @@ hgmf_add_module(dem
     scenarios/confined_compression.cpp
     scenarios/calibration.cpp
     scenarios/pressure_transfer.cpp
+    spheres/sphere_store.cpp
+    spheres/sphere_material.cpp
+    spheres/sphere_contact_parameters.cpp
+    spheres/plane_wall.cpp
+    spheres/sphere_cell_grid.cpp
+    spheres/sphere_contact_lists.cpp
+    spheres/sphere_force_stage.cpp
+    spheres/sphere_system.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated
 # alone must round identically, whichever entries a thread's range puts in which form

@@ -1,0 +1,220 @@
+#include "dem/spheres/sphere_force_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <variant>
+
+#include "dem/contact_history.hpp"
+
+namespace hgmf::dem {
+
+namespace {
+
+// The laws, one per model, as the loops call them: parameters looked up per contact.
+struct LinearSphereLaw {
+  const SphereContactTable& table;
+  [[nodiscard]] SphereContactResult pair(const MaterialIndex a, const MaterialIndex b,
+                                         double /*ri*/, double /*rj*/,
+                                         const SphereContactKinematics& state) const noexcept {
+    return linear_pfc_contact(table.linear_pairs[a * table.n_materials + b], state);
+  }
+  [[nodiscard]] SphereContactResult wall(const MaterialIndex a, const std::size_t w,
+                                         double /*radius*/,
+                                         const SphereContactKinematics& state) const noexcept {
+    return linear_pfc_contact(table.linear_walls[a * table.n_walls + w], state);
+  }
+};
+
+struct HertzSphereLaw {
+  const SphereContactTable& table;
+  [[nodiscard]] SphereContactResult pair(const MaterialIndex a, const MaterialIndex b,
+                                         const double ri, const double rj,
+                                         const SphereContactKinematics& state) const noexcept {
+    HertzMindlinParams params = table.hertz_pairs[a * table.n_materials + b];
+    params.effective_radius_m = ri * rj / (ri + rj);
+    return hertz_mindlin_contact(params, state);
+  }
+  [[nodiscard]] SphereContactResult wall(const MaterialIndex a, const std::size_t w,
+                                         const double radius,
+                                         const SphereContactKinematics& state) const noexcept {
+    HertzMindlinParams params = table.hertz_walls[a * table.n_walls + w];
+    params.effective_radius_m = radius;  // a sphere against a plane: R* = r
+    return hertz_mindlin_contact(params, state);
+  }
+};
+
+template <class Law>
+void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const int n_threads,
+                    SpherePairList& list) {
+  const auto m = static_cast<std::int64_t>(list.n_entries());
+#pragma omp parallel for schedule(static) num_threads(n_threads)
+  for (std::int64_t k = 0; k < m; ++k) {
+    const auto e = static_cast<std::size_t>(k);
+    const std::uint32_t i = list.owner[e];
+    const std::uint32_t j = list.partner[e];
+    const double ri = s.radius_m[i];
+    const double rj = s.radius_m[j];
+    const Vec3 centre_to_centre = s.position_m[j] - s.position_m[i];
+    const double distance2 = norm2(centre_to_centre);
+    const double reach = ri + rj;
+    if (!(distance2 < reach * reach) || distance2 == 0.0) {
+      // Apart (a lost contact's history ends), or coincident centres (no normal).
+      list.shear_N[e] = Vec3{};
+      list.force_N[e] = Vec3{};
+      list.normal_force_N[e] = 0.0;
+      list.owner_torque_N_m[e] = Vec3{};
+      list.partner_torque_N_m[e] = Vec3{};
+      continue;
+    }
+    const double distance = std::sqrt(distance2);
+    const Vec3 normal = centre_to_centre / distance;
+    const double overlap = reach - distance;
+    // Contact point in the middle of the overlap (PFC): lever arms r - delta/2.
+    const double arm_i = ri - 0.5 * overlap;
+    const double arm_j = rj - 0.5 * overlap;
+    // Contact-point velocity of i minus j's: v_i + w_i x (a_i n) - (v_j + w_j x (-a_j n)).
+    const Vec3 relative =
+        (s.velocity_m_per_s[i] - s.velocity_m_per_s[j]) +
+        cross(arm_i * s.angular_velocity_rad_per_s[i] + arm_j * s.angular_velocity_rad_per_s[j],
+              normal);
+    const double approach = dot(relative, normal);
+    const SphereContactKinematics state{overlap,
+                                        normal,
+                                        approach,
+                                        relative - approach * normal,
+                                        list.sqrt_effective_mass[e],
+                                        rotate_shear_into_tangent_plane(list.shear_N[e], normal),
+                                        dt};
+    const SphereContactResult result = law.pair(s.material[i], s.material[j], ri, rj, state);
+    list.shear_N[e] = result.shear_force_N_per_m;
+    list.force_N[e] = result.force_on_i_N_per_m;
+    list.normal_force_N[e] = result.normal_force_N_per_m;
+    // i's lever arm is a_i n, j's is -a_j n and j takes -F: both torques are a n x F.
+    const Vec3 moment = cross(normal, result.force_on_i_N_per_m);
+    list.owner_torque_N_m[e] = arm_i * moment;
+    list.partner_torque_N_m[e] = arm_j * moment;
+  }
+}
+
+template <class Law>
+void evaluate_walls(const Law& law, const SphereStore& s, const std::span<const PlaneWall> walls,
+                    const double dt, const int n_threads, SphereWallList& list) {
+  const auto m = static_cast<std::int64_t>(list.n_entries());
+  // Wall contacts are few (the boundary layer): threads pay off only for many of them.
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 4096)
+  for (std::int64_t k = 0; k < m; ++k) {
+    const auto e = static_cast<std::size_t>(k);
+    const std::uint32_t p = list.sphere[e];
+    const PlaneWall& wall = walls[list.wall[e]];
+    const double radius = s.radius_m[p];
+    const double overlap = radius - plane_distance_m(wall, s.position_m[p]);
+    if (!(overlap > 0.0)) {
+      list.shear_N[e] = Vec3{};
+      list.force_N[e] = Vec3{};
+      list.normal_force_N[e] = 0.0;
+      list.torque_N_m[e] = Vec3{};
+      continue;
+    }
+    const Vec3 normal = -wall.unit_normal;  // from the sphere towards the wall
+    const double arm = radius - 0.5 * overlap;
+    const Vec3 relative = s.velocity_m_per_s[p] +
+                          cross(arm * s.angular_velocity_rad_per_s[p], normal) -
+                          wall.velocity_m_per_s;
+    const double approach = dot(relative, normal);
+    const SphereContactKinematics state{overlap,
+                                        normal,
+                                        approach,
+                                        relative - approach * normal,
+                                        std::sqrt(s.mass_kg[p]),
+                                        rotate_shear_into_tangent_plane(list.shear_N[e], normal),
+                                        dt};
+    const SphereContactResult result = law.wall(s.material[p], list.wall[e], radius, state);
+    list.shear_N[e] = result.shear_force_N_per_m;
+    list.force_N[e] = result.force_on_i_N_per_m;
+    list.normal_force_N[e] = result.normal_force_N_per_m;
+    list.torque_N_m[e] = arm * cross(normal, result.force_on_i_N_per_m);
+  }
+}
+
+// Gathers each sphere's force in the fixed order and integrates it.
+double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const int n_threads,
+                            const SpherePairList& pairs, const SphereWallList& wall_contacts,
+                            SphereStore& s) {
+  const auto n = static_cast<std::int64_t>(s.size());
+  double max_displacement2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(n_threads) reduction(max : max_displacement2)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const auto p = static_cast<std::size_t>(k);
+    Vec3 force = s.mass_kg[p] * integration.gravity_m_per_s2;
+    Vec3 torque{};
+    for (std::uint32_t t = pairs.partner_offset[p]; t < pairs.partner_offset[p + 1]; ++t) {
+      const std::uint32_t e = pairs.partner_entries[t];
+      force -= pairs.force_N[e];
+      torque += pairs.partner_torque_N_m[e];
+    }
+    for (std::uint32_t e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
+      force += pairs.force_N[e];
+      torque += pairs.owner_torque_N_m[e];
+    }
+    for (std::uint32_t e = wall_contacts.offset[p]; e < wall_contacts.offset[p + 1]; ++e) {
+      force += wall_contacts.force_N[e];
+      torque += wall_contacts.torque_N_m[e];
+    }
+    const ParticleMotionOf<Vec3, Vec3> moved =
+        advance_particle(integration,
+                         ParticleMotionOf<Vec3, Vec3>{s.position_m[p], s.velocity_m_per_s[p],
+                                                      s.angular_velocity_rad_per_s[p]},
+                         force, torque, s.inv_mass_per_kg[p], s.inv_inertia_per_kg_m2[p]);
+    s.force_N[p] = force;
+    s.torque_N_m[p] = torque;
+    s.position_m[p] = moved.position_m;
+    s.velocity_m_per_s[p] = moved.velocity_m_per_s;
+    s.angular_velocity_rad_per_s[p] = moved.spin_rad_per_s;
+    max_displacement2 =
+        std::max(max_displacement2, norm2(moved.position_m - s.position_at_build_m[p]));
+  }
+  return max_displacement2;
+}
+
+void sum_wall_forces(const SphereWallList& list, const std::span<PlaneWall> walls) {
+  for (PlaneWall& wall : walls) {
+    wall.force_N = {};
+    wall.n_contacts = 0;
+  }
+  for (std::size_t e = 0; e < list.n_entries(); ++e) {
+    if (list.normal_force_N[e] <= 0.0 && list.force_N[e] == Vec3{}) continue;
+    PlaneWall& wall = walls[list.wall[e]];
+    wall.force_N -= list.force_N[e];
+    ++wall.n_contacts;
+  }
+}
+
+}  // namespace
+
+double step_sphere_forces_and_motion(const ContactModel& model, const SphereContactTable& table,
+                                     const IntegrationParamsOf<Vec3>& integration,
+                                     const int n_threads, const std::span<PlaneWall> walls,
+                                     SphereStore& spheres, SpherePairList& pairs,
+                                     SphereWallList& wall_contacts) {
+  const double dt = integration.time_step_s;
+  std::visit(
+      [&](const auto& chosen) {
+        using Chosen = std::decay_t<decltype(chosen)>;
+        if constexpr (std::is_same_v<Chosen, HertzMindlinModel>) {
+          const HertzSphereLaw law{table};
+          evaluate_pairs(law, spheres, dt, n_threads, pairs);
+          evaluate_walls(law, spheres, walls, dt, n_threads, wall_contacts);
+        } else {
+          const LinearSphereLaw law{table};
+          evaluate_pairs(law, spheres, dt, n_threads, pairs);
+          evaluate_walls(law, spheres, walls, dt, n_threads, wall_contacts);
+        }
+      },
+      model);
+  sum_wall_forces(wall_contacts, walls);
+  return gather_and_integrate(integration, n_threads, pairs, wall_contacts, spheres);
+}
+
+}  // namespace hgmf::dem

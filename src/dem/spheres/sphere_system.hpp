@@ -1,0 +1,109 @@
+#pragma once
+// The 3D DEM of spheres: the composition of its stages into one step(), as DemSystem is for
+// the 2D slice:
+//   cell grid -> Verlet lists with a skin (when stale, history carried by id) -> pair and
+//   wall contacts -> gather and integrate (leapfrog, local damping) -> wall motion.
+// The contact laws, the damping and the integrator are the 2D engine's own text, templated
+// on the vector type (contact_law.hpp, contact_history.hpp, damping.hpp, integrator.hpp).
+// Units are 3D: N, N/m, kg (docs/dem.md, "Sphere engine").  Walls are infinite planes for
+// now (plane_wall.hpp).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/damping.hpp"
+#include "dem/spheres/plane_wall.hpp"
+#include "dem/spheres/sphere_cell_grid.hpp"
+#include "dem/spheres/sphere_contact_lists.hpp"
+#include "dem/spheres/sphere_contact_parameters.hpp"
+#include "dem/spheres/sphere_material.hpp"
+#include "dem/spheres/sphere_store.hpp"
+
+namespace hgmf::dem {
+
+/// The sphere system's settings.  No case key reads them yet; the physical ones have no
+/// default (the caller sets them), the numerical knobs keep theirs.
+struct SphereSettings {
+  ContactModel contact_model = LinearModel{};
+  DampingParams damping{};
+  Vec3 gravity_m_per_s2{};
+  /// [s]; 0 chooses recommended_time_step_s(time_step_safety) at the first step.
+  double time_step_s = 0.0;
+  double time_step_safety{};  ///< time step over sqrt(m_min / k_max), in (0, 1]
+  /// Verlet skin [m]: pairs with a gap below it are listed.  0 picks 0.4 x the smallest
+  /// radius at the first list build (as in 2D).
+  double neighbour_skin_m = 0.0;
+  /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
+  int n_threads = 0;
+};
+
+class SphereSystem {
+ public:
+  explicit SphereSystem(const SphereSettings& settings);
+
+  /// Throws ParameterError<MaterialField> for an invalid material.
+  MaterialIndex add_material(const SphereMaterial& material);
+  [[nodiscard]] const std::vector<SphereMaterial>& materials() const noexcept { return materials_; }
+
+  /// Throws InputError for an unknown material, a radius <= 0 or a non-finite state.
+  ParticleId add_sphere(Vec3 position_m, double radius_m, MaterialIndex material,
+                        Vec3 velocity_m_per_s = {}, Vec3 angular_velocity_rad_per_s = {});
+  /// Throws ParameterError<MaterialField> for an invalid wall material.
+  std::size_t add_wall(const PlaneWall& wall);
+  [[nodiscard]] std::span<const PlaneWall> walls() const noexcept { return walls_; }
+
+  /// Advances n_steps time steps.  Throws InputError without spheres, RunError when a
+  /// position becomes non-finite (the state of that step is kept).
+  void step(std::size_t n_steps = 1);
+
+  [[nodiscard]] const SphereStore& spheres() const noexcept { return spheres_; }
+  /// Write access to the spheres' state.  Marks the lists stale: the next step rebuilds
+  /// them (the springs are carried over by id).
+  [[nodiscard]] SphereStore& edit_spheres() noexcept {
+    lists_stale_ = true;
+    return spheres_;
+  }
+  [[nodiscard]] const SpherePairList& pair_contacts() const noexcept { return pairs_; }
+  [[nodiscard]] const SphereWallList& wall_contacts() const noexcept { return wall_contacts_; }
+
+  [[nodiscard]] double time_s() const noexcept { return time_s_; }
+  [[nodiscard]] double time_step_s() const noexcept { return settings_.time_step_s; }
+  void set_time_step(double time_step_s) noexcept { settings_.time_step_s = time_step_s; }
+  void set_n_threads(int n_threads) noexcept { settings_.n_threads = n_threads; }
+  [[nodiscard]] const SphereSettings& settings() const noexcept { return settings_; }
+  [[nodiscard]] double neighbour_skin_m() const noexcept { return settings_.neighbour_skin_m; }
+  [[nodiscard]] std::size_t n_list_builds() const noexcept { return n_list_builds_; }
+
+  /// safety x sqrt(m_min / k_max): the stiffest contact stiffness (pairs and walls, normal
+  /// or shear) against the lightest sphere; a Hertz contact counts its tangent stiffness at
+  /// an overlap of 1 % of the smallest radius (as in 2D).  [s]
+  [[nodiscard]] double recommended_time_step_s(double safety) const;
+
+  /// Kinetic energy (translation + rotation) with the leapfrog's half-step velocities [J].
+  [[nodiscard]] double kinetic_energy_J() const;
+
+  /// Rebuilds the lists now, keeping the contacts' springs.
+  void rebuild_lists();
+
+ private:
+  void prepare_first_step();
+
+  SphereSettings settings_;
+  std::vector<SphereMaterial> materials_;
+  SphereContactTable table_;
+  bool table_stale_ = true;
+  SphereStore spheres_;
+  std::vector<PlaneWall> walls_;
+  std::vector<Vec3> wall_point_at_build_m_;
+  SphereCellGrid grid_;
+  SpherePairList pairs_;
+  SphereWallList wall_contacts_;
+  bool lists_stale_ = true;
+  double max_displacement_m_ = 0.0;
+  double time_s_ = 0.0;
+  std::size_t n_list_builds_ = 0;
+};
+
+}  // namespace hgmf::dem
