@@ -1,7 +1,7 @@
 #pragma once
 // The shear spring of a contact is history: it lives as long as the contact and must turn
 // with it.  This header holds the one rule that turns it (Luding 2008, "Cohesive, frictional
-// powders", eq. 17 and the text around it; also LAMMPS gran/hooke/history and PFC):
+// powders", eq. 17 and the text around it; PFC likewise):
 // project the stored shear force onto the current tangent plane and rescale it to its old
 // length, so a contact that rolls rigidly keeps its force.  In 2D the tangent plane is a
 // line; the same formula holds in 3D.  The storage (per pair of particle ids and per

@@ -106,6 +106,7 @@ void SphereSystem::prepare_first_step() {
 }
 
 void SphereSystem::rebuild_lists() {
+  if (spheres_.size() == 0) throw InputError("SphereSystem::rebuild_lists: no spheres");
   prepare_first_step();
   const double skin = settings_.neighbour_skin_m;
   const double max_radius = *std::max_element(spheres_.radius_m.begin(), spheres_.radius_m.end());
@@ -131,7 +132,9 @@ void SphereSystem::rebuild_lists() {
 void SphereSystem::step(const std::size_t n_steps) {
   if (spheres_.size() == 0) throw InputError("SphereSystem::step: no spheres");
   prepare_first_step();
-  const int threads = settings_.n_threads > 0 ? settings_.n_threads : omp_get_max_threads();
+  const int threads = spheres_.size() < settings_.min_spheres_for_threads ? 1
+                      : settings_.n_threads > 0                           ? settings_.n_threads
+                                                                          : omp_get_max_threads();
   for (std::size_t s = 0; s < n_steps; ++s) {
     if (table_stale_) prepare_first_step();
     const double dt = settings_.time_step_s;

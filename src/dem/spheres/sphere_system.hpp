@@ -37,6 +37,11 @@ struct SphereSettings {
   double neighbour_skin_m = 0.0;
   /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
   int n_threads = 0;
+  /// Below this many spheres a step runs on one thread: a step synchronises the threads
+  /// three times, which a small system does not repay (on a loaded machine a descheduled
+  /// thread stalls every barrier).  The 2D engine's threshold (DemSettings); results are the
+  /// same either way.
+  std::size_t min_spheres_for_threads = 8000;
 };
 
 class SphereSystem {

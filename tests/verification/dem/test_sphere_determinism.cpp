@@ -21,7 +21,8 @@ struct State {
 SphereSystem poured_box() {
   SphereSettings settings = sphere_testing::quiet_settings();
   settings.n_threads = 1;
-  settings.neighbour_skin_m = 1.5e-5;  // a thin skin: many list rebuilds
+  settings.min_spheres_for_threads = 0;  // really use the threads on this small bed
+  settings.neighbour_skin_m = 1.5e-5;    // a thin skin: many list rebuilds
   settings.damping = {0.3, 0.2, 0.2, true};
   settings.gravity_m_per_s2 = {0.0, -2e4, 0.0};  // strong gravity: a dense bed quickly
   SphereSystem system(settings);
