@@ -1,5 +1,7 @@
 #include "dem/spheres/sphere_store.hpp"
 
+#include "core/check.hpp"
+
 namespace hgmf::dem {
 
 ParticleId SphereStore::add(const Vec3 position, const double radius, const double density,
@@ -21,6 +23,32 @@ ParticleId SphereStore::add(const Vec3 position, const double radius, const doub
   position_at_build_m.push_back(position);
   index_of_id.push_back(new_id);
   return new_id;
+}
+
+namespace {
+template <class T>
+void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old) {
+  std::vector<T> reordered(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) reordered[k] = values[new_to_old[k]];
+  values.swap(reordered);
+}
+}  // namespace
+
+void SphereStore::permute(const std::span<const std::uint32_t> new_to_old) {
+  HGMF_ASSERT(new_to_old.size() == size());
+  apply_permutation(position_m, new_to_old);
+  apply_permutation(velocity_m_per_s, new_to_old);
+  apply_permutation(angular_velocity_rad_per_s, new_to_old);
+  apply_permutation(force_N, new_to_old);
+  apply_permutation(torque_N_m, new_to_old);
+  apply_permutation(radius_m, new_to_old);
+  apply_permutation(mass_kg, new_to_old);
+  apply_permutation(inv_mass_per_kg, new_to_old);
+  apply_permutation(inv_inertia_per_kg_m2, new_to_old);
+  apply_permutation(material, new_to_old);
+  apply_permutation(id, new_to_old);
+  apply_permutation(position_at_build_m, new_to_old);
+  for (std::size_t k = 0; k < size(); ++k) index_of_id[id[k]] = static_cast<std::uint32_t>(k);
 }
 
 }  // namespace hgmf::dem

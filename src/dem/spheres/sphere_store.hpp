@@ -3,10 +3,12 @@
 // particle_store.hpp).  The hot arrays (positions, velocities, angular velocities, forces,
 // torques, radii, inverse mass and inertia) are what the force stage and the integrator
 // stream through; ids, materials and the positions at the last list build are cold.
-// Particles are addressed by index; ids never change (contact history is keyed by id).
+// Spheres are addressed by index, which changes when the store is reordered for locality
+// (at list rebuilds); ids never change (contact history is keyed by id).
 // Units: m, m/s, rad/s, N, N m, kg, kg m^2 (real 3D values, not per metre of depth).
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -48,6 +50,10 @@ struct SphereStore {
   /// Appends a sphere; returns its id (= the number of spheres added before it).
   ParticleId add(Vec3 position_m, double radius_m, double density_kg_per_m3, MaterialIndex material,
                  Vec3 velocity_m_per_s, Vec3 angular_velocity_rad_per_s);
+
+  /// Reorders every per-sphere array: new index k holds the sphere at old index
+  /// new_to_old[k] (a permutation of 0..size()-1).  Ids move with their spheres.
+  void permute(std::span<const std::uint32_t> new_to_old);
 };
 
 }  // namespace hgmf::dem

@@ -110,9 +110,17 @@ void SphereSystem::rebuild_lists() {
   prepare_first_step();
   const double skin = settings_.neighbour_skin_m;
   const double max_radius = *std::max_element(spheres_.radius_m.begin(), spheres_.radius_m.end());
-  // No reordering for locality yet: indices stay ids, and the history goes by id anyway.
   const std::vector<ParticleId> old_ids = spheres_.id;
   build_sphere_cell_grid(spheres_.position_m, 2.0 * max_radius + skin, grid_);
+  if (settings_.reorder_for_locality) {
+    // New index k holds the sphere listed k-th by the grid: a cell's spheres become a
+    // contiguous run of indices, so neighbours are near each other in memory.
+    const std::vector<std::uint32_t> new_to_old = grid_.spheres;
+    spheres_.permute(new_to_old);
+    for (std::size_t k = 0; k < grid_.spheres.size(); ++k) {
+      grid_.spheres[k] = static_cast<std::uint32_t>(k);
+    }
+  }
   SpherePairList new_pairs;
   build_sphere_pair_list(spheres_, grid_, skin, new_pairs);
   transfer_sphere_pair_history(pairs_, old_ids, spheres_, new_pairs);

@@ -35,6 +35,9 @@ struct SphereSettings {
   /// Verlet skin [m]: pairs with a gap below it are listed.  0 picks 0.4 x the smallest
   /// radius at the first list build (as in 2D).
   double neighbour_skin_m = 0.0;
+  /// Sort the spheres along the cell grid at each list build (memory locality): sphere
+  /// indices change then, ids do not (SphereStore::index_of_id).
+  bool reorder_for_locality = true;
   /// OpenMP threads; 0 = the OpenMP default.  Results do not depend on it.
   int n_threads = 0;
   /// Below this many spheres a step runs on one thread: a step synchronises the threads

@@ -36,12 +36,15 @@ Collision collide(SphereSystem& system, const double radius, const double speed,
   system.set_time_step(time_step_s);
   int steps_in_contact = 0;
   for (int s = 0; s < n_steps; ++s) {
-    const SphereStore& p = system.spheres();
-    if (norm(p.position_m[1] - p.position_m[0]) < 2.0 * radius) ++steps_in_contact;
+    const SphereStore& p = system.spheres();  // indices may change at a rebuild, ids do not
+    if (norm(p.position_m[p.index_of_id[1]] - p.position_m[p.index_of_id[0]]) < 2.0 * radius) {
+      ++steps_in_contact;
+    }
     system.step();
   }
   const SphereStore& p = system.spheres();
-  const double separating = dot(p.velocity_m_per_s[1] - p.velocity_m_per_s[0], line_of_centres);
+  const double separating = dot(
+      p.velocity_m_per_s[p.index_of_id[1]] - p.velocity_m_per_s[p.index_of_id[0]], line_of_centres);
   return {separating / (2.0 * speed), steps_in_contact * time_step_s};
 }
 

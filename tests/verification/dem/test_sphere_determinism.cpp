@@ -2,9 +2,11 @@
 // thousand spheres poured into a box with friction, dashpots, local damping and walls are
 // continued from one state with 1 and with 2 threads through several list rebuilds; every
 // sphere's position, velocity and spin must end bit-identical.  The pour before (one
-// thread, the same for both) makes the state contact-rich.
+// thread, the same for both) makes the state contact-rich; the spheres are reordered for
+// locality at every rebuild.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "dem/random.hpp"
@@ -59,7 +61,14 @@ State run(SphereSystem system, const int n_threads) {
   for (const double f : system.pair_contacts().normal_force_N) touching += f > 0.0;
   EXPECT_GT(touching, 1000U);  // a frictional, contact-rich state, not a dilute gas
   const SphereStore& s = system.spheres();
-  return {s.position_m, s.velocity_m_per_s, s.angular_velocity_rad_per_s};
+  State state;  // by id
+  for (std::size_t id = 0; id < s.size(); ++id) {
+    const std::uint32_t k = s.index_of_id[id];
+    state.position.push_back(s.position_m[k]);
+    state.velocity.push_back(s.velocity_m_per_s[k]);
+    state.spin.push_back(s.angular_velocity_rad_per_s[k]);
+  }
+  return state;
 }
 
 TEST(SphereDeterminism, OneAndTwoThreadsGiveTheSameBits) {

@@ -77,13 +77,17 @@ TEST(SphereEnergyConservation, UndampedFrictionlessBoxKeepsItsEnergy) {
   double worst = 0.0;
   std::size_t contact_steps = 0;
   for (int s = 0; s < 30000; ++s) {
-    const std::vector<Vec3> v_before = system.spheres().velocity_m_per_s;
+    // By id: a step's list rebuild may reorder the spheres.
+    std::vector<Vec3> v_before(system.spheres().size());
+    for (std::size_t i = 0; i < v_before.size(); ++i) {
+      v_before[system.spheres().id[i]] = system.spheres().velocity_m_per_s[i];
+    }
     const double potential = potential_energy(system, k_pair, k_wall, gravity);
     system.step();
     const SphereStore& p = system.spheres();
     double kinetic = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      kinetic += 0.5 * p.mass_kg[i] * norm2(0.5 * (v_before[i] + p.velocity_m_per_s[i]));
+      kinetic += 0.5 * p.mass_kg[i] * norm2(0.5 * (v_before[p.id[i]] + p.velocity_m_per_s[i]));
     }
     const double energy = kinetic + potential;
     if (s == 0) initial = energy;

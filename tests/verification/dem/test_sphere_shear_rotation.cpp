@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/constants.hpp"
 #include "dem/spheres/sphere_system.hpp"
@@ -48,10 +49,21 @@ Turned load_then_turn(const Vec3 axis, const double total_angle) {
   system.set_time_step(dt);
   const auto prescribe = [&](const Vec3 position_0, const Vec3 velocity_0, const Vec3 velocity_1,
                              const Vec3 spin) {
-    SphereStore& s = system.edit_spheres();
-    s.position_m = {position_0, -position_0};
-    s.velocity_m_per_s = {velocity_0, velocity_1};
-    s.angular_velocity_rad_per_s = {spin, spin};
+    SphereStore& s = system.edit_spheres();  // by id: a rebuild may reorder the spheres
+    const std::uint32_t a = s.index_of_id[0];
+    const std::uint32_t b = s.index_of_id[1];
+    s.position_m[a] = position_0;
+    s.position_m[b] = -position_0;
+    s.velocity_m_per_s[a] = velocity_0;
+    s.velocity_m_per_s[b] = velocity_1;
+    s.angular_velocity_rad_per_s[a] = spin;
+    s.angular_velocity_rad_per_s[b] = spin;
+  };
+  // The spring's force on sphere 0 (the list keeps it on the entry's owner).
+  const auto shear_on_0 = [&] {
+    const SpherePairList& pairs = system.pair_contacts();
+    const Vec3 on_owner = pairs.shear_N.at(0);
+    return pairs.owner.at(0) == system.spheres().index_of_id[0] ? on_owner : -on_owner;
   };
   // Load: sphere 1 slides along z past sphere 0 by 5e-7 m in 100 steps (spring 2e4 N/m x
   // 5e-7 m = 0.01 N, below the cap).
@@ -60,7 +72,7 @@ Turned load_then_turn(const Vec3 axis, const double total_angle) {
     prescribe(x0, {}, {0.0, 0.0, slide_speed}, {});
     system.step();
   }
-  const Vec3 before = system.pair_contacts().shear_N.at(0);
+  const Vec3 before = shear_on_0();
   // Turn: a rigid rotation by total_angle in 1000 steps.
   const int n_steps = 1000;
   const double rate = total_angle / (n_steps * dt);
@@ -71,7 +83,7 @@ Turned load_then_turn(const Vec3 axis, const double total_angle) {
     system.step();
   }
   const Vec3 last_0 = rotate(x0, axis, total_angle);
-  return {before, system.pair_contacts().shear_N.at(0), -last_0 / norm(last_0)};
+  return {before, shear_on_0(), -last_0 / norm(last_0)};
 }
 
 TEST(SphereShearRotation, SpringTurnsWithATiltedContact) {
