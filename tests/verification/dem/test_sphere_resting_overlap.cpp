@@ -19,9 +19,14 @@ constexpr double g = 9.81;
 constexpr double radius = 5e-4;
 const Vec3 up = Vec3{1.0, 4.0, 8.0} / 9.0;
 
-/// Settles a sphere on the plane through the origin with normal `up`, gravity -g up;
-/// returns its overlap.
-double resting_overlap(const ContactModel& model, const SphereWallMaterial& wall) {
+struct Rest {
+  double overlap_m;
+  Vec3 wall_force_N;  ///< what the sphere exerts on the plane
+  double weight_N;
+};
+
+/// Settles a sphere on the plane through the origin with normal `up`, gravity -g up.
+Rest resting_overlap(const ContactModel& model, const SphereWallMaterial& wall) {
   SphereSettings settings = sphere_testing::quiet_settings();
   settings.contact_model = model;
   settings.gravity_m_per_s2 = -g * up;
@@ -31,7 +36,8 @@ double resting_overlap(const ContactModel& model, const SphereWallMaterial& wall
   (void)system.add_wall(make_plane_wall({}, up, wall));
   system.add_sphere(radius * up, radius, m);
   system.step(40000);
-  return radius - plane_distance_m(system.walls()[0], system.spheres().position_m[0]);
+  return {radius - plane_distance_m(system.walls()[0], system.spheres().position_m[0]),
+          system.walls()[0].force_N, system.spheres().mass_kg[0] * g};
 }
 
 TEST(SphereRestingOverlap, LinearIsWeightOverSeriesStiffness) {
@@ -41,7 +47,10 @@ TEST(SphereRestingOverlap, LinearIsWeightOverSeriesStiffness) {
   const double expected = mass * g / 7.5e4;
   // Settled: the oscillation has decayed by local damping and the dashpot to far below
   // 1e-6 of the overlap.
-  EXPECT_NEAR(resting_overlap(LinearModel{}, wall), expected, 1e-6 * expected);
+  const Rest rest = resting_overlap(LinearModel{}, wall);
+  EXPECT_NEAR(rest.overlap_m, expected, 1e-6 * expected);
+  // The plane reports the sphere's weight pressing on it, along -up.
+  EXPECT_NEAR(norm(rest.wall_force_N + rest.weight_N * up), 0.0, 1e-6 * rest.weight_N);
 }
 
 TEST(SphereRestingOverlap, HertzFollowsHertzsLaw) {
@@ -54,7 +63,7 @@ TEST(SphereRestingOverlap, HertzFollowsHertzsLaw) {
       hertz_effective_modulus(material.youngs_modulus_Pa, material.poisson_ratio, 200e9, 0.3);
   const double expected = std::pow(3.0 * mass * g / (4.0 * modulus * std::sqrt(radius)), 2.0 / 3.0);
   // Settled as above; 1e-4 covers the slower decay of the soft Hertz start (as in 2D).
-  EXPECT_NEAR(resting_overlap(HertzMindlinModel{}, wall), expected, 1e-4 * expected);
+  EXPECT_NEAR(resting_overlap(HertzMindlinModel{}, wall).overlap_m, expected, 1e-4 * expected);
 }
 
 }  // namespace
