@@ -140,10 +140,10 @@ template <class Vec>
 }
 
 /// Parameters of the Hertz-Mindlin option for one contact.  The formulas are the sphere's
-/// (Hertz 1882; Johnson 1985, sec. 4.2).  Spheres (Vec3): they hold as written, the force in
-/// [N].  Disks (Vec2), the 2D convention of PFC2D: a disk is treated as a sphere for the
-/// contact formulas and the force is read per metre of depth [N/m] (a disk of unit
-/// thickness).
+/// (Hertz 1882; Johnson, Contact Mechanics, 1985, ch. 4).  Spheres (Vec3): they hold as
+/// written, the force in [N].  Disks (Vec2), the 2D convention of PFC2D: a disk is treated
+/// as a sphere for the contact formulas and the force is read per metre of depth [N/m] (a
+/// disk of unit thickness).
 struct HertzMindlinParams {
   double effective_modulus_Pa = 0.0;        ///< E* (material.hpp)
   double effective_shear_modulus_Pa = 0.0;  ///< G* (material.hpp)

@@ -4,7 +4,7 @@
 // omega_n = sqrt(k / m_eff), omega_d = omega_n sqrt(1 - zeta^2); the contact lasts
 // t_c = pi / omega_d and the relative speed comes back times e = exp(-pi zeta / sqrt(1 - zeta^2))
 // (with the dashpot allowed to pull while the contact opens).
-// Hertz's impact (Johnson, Contact Mechanics, 1985, sec. 11.4, eq. 11.24): two elastic
+// Hertz's impact (Johnson, Contact Mechanics, 1985, sec. 11.4): two elastic
 // spheres meeting at relative speed v stay in contact t = 2.87 (m_eff^2 / (R* E*^2 v))^(1/5),
 // 1/m_eff = 1/m_1 + 1/m_2, 1/R* = 1/R_1 + 1/R_2, and part at speed v (no dissipation).
 // The collision runs along an oblique line (not an axis), so that all three components

@@ -1,8 +1,8 @@
 // A sphere resting on a plane under gravity (the 3D twin of test_resting_overlap.cpp): it
 // settles where the contact carries its weight,
 //   linear:  m g = k_c delta,  k_c = k_sphere k_wall / (k_sphere + k_wall);
-//   Hertz:   m g = 4/3 E* sqrt(r) delta^(3/2)  (R* = r against a plane; Johnson 1985,
-//            eq. 4.23), so delta = (3 m g / (4 E* sqrt(r)))^(2/3), in newtons and metres.
+//   Hertz:   m g = 4/3 E* sqrt(r) delta^(3/2)  (R* = r against a plane; Johnson, Contact
+//            Mechanics, 1985, ch. 4), so delta = (3 m g / (4 E* sqrt(r)))^(2/3), in N and m.
 // Local damping (PFC's 0.7) and a normal dashpot settle it.  The plane is tilted (its normal
 // is not an axis) so that all three components of the wall path take part.
 #include <gtest/gtest.h>
