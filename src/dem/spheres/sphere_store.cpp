@@ -1,0 +1,54 @@
+#include "dem/spheres/sphere_store.hpp"
+
+#include "core/check.hpp"
+
+namespace hgmf::dem {
+
+ParticleId SphereStore::add(const Vec3 position, const double radius, const double density,
+                            const MaterialIndex material_index, const Vec3 velocity,
+                            const Vec3 angular_velocity) {
+  const auto new_id = static_cast<ParticleId>(size());
+  const double mass = sphere_mass_kg(density, radius);
+  position_m.push_back(position);
+  velocity_m_per_s.push_back(velocity);
+  angular_velocity_rad_per_s.push_back(angular_velocity);
+  force_N.push_back({});
+  torque_N_m.push_back({});
+  radius_m.push_back(radius);
+  mass_kg.push_back(mass);
+  inv_mass_per_kg.push_back(1.0 / mass);
+  inv_inertia_per_kg_m2.push_back(1.0 / sphere_inertia_kg_m2(mass, radius));
+  material.push_back(material_index);
+  id.push_back(new_id);
+  position_at_build_m.push_back(position);
+  index_of_id.push_back(new_id);
+  return new_id;
+}
+
+namespace {
+template <class T>
+void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old) {
+  std::vector<T> reordered(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) reordered[k] = values[new_to_old[k]];
+  values.swap(reordered);
+}
+}  // namespace
+
+void SphereStore::permute(const std::span<const std::uint32_t> new_to_old) {
+  HGMF_ASSERT(new_to_old.size() == size());
+  apply_permutation(position_m, new_to_old);
+  apply_permutation(velocity_m_per_s, new_to_old);
+  apply_permutation(angular_velocity_rad_per_s, new_to_old);
+  apply_permutation(force_N, new_to_old);
+  apply_permutation(torque_N_m, new_to_old);
+  apply_permutation(radius_m, new_to_old);
+  apply_permutation(mass_kg, new_to_old);
+  apply_permutation(inv_mass_per_kg, new_to_old);
+  apply_permutation(inv_inertia_per_kg_m2, new_to_old);
+  apply_permutation(material, new_to_old);
+  apply_permutation(id, new_to_old);
+  apply_permutation(position_at_build_m, new_to_old);
+  for (std::size_t k = 0; k < size(); ++k) index_of_id[id[k]] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace hgmf::dem
