@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/openmp_wait_policy.hpp"
 #include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
 
@@ -29,6 +30,7 @@ double peak_rss_kB() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  hgmf::restart_with_passive_openmp_wait(argv);  // as hgmf does (core/openmp_wait_policy.hpp)
   int side = 12;
   int layers = 14;
   std::size_t steps = 2000;
