@@ -248,7 +248,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                     model->settling_steps, record.bed_seconds));
     if (model->bed_report) {
       say(callbacks.log,
-          fmt::format("bed generation: at its end the container carries {:.0f} % of the bed's "
+          fmt::format("bed: at the end of its generation the container carries {:.0f} % of its "
                       "weight; the local damping holds the rest while the bed creeps (docs/dem.md, "
                       "\"What holds the generated bed\")",
                       100.0 * model->bed_report->weight_carried_fraction));
