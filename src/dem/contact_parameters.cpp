@@ -4,49 +4,31 @@ namespace hgmf::dem {
 
 LinearContactParams linear_pair_params(const Material& a, const Material& b,
                                        const DampingParams& damping) noexcept {
-  return {series_stiffness(a.normal_stiffness_N_per_m2, b.normal_stiffness_N_per_m2),
-          series_stiffness(a.shear_stiffness_N_per_m2, b.shear_stiffness_N_per_m2),
-          contact_friction(a.friction, b.friction),
-          damping.normal_damping_ratio,
-          damping.shear_damping_ratio,
-          damping.dashpot_tension_cutoff};
+  return mix_linear_contact({a.normal_stiffness_N_per_m2, a.shear_stiffness_N_per_m2},
+                            {b.normal_stiffness_N_per_m2, b.shear_stiffness_N_per_m2},
+                            contact_friction(a.friction, b.friction), damping);
 }
 
 LinearContactParams linear_wall_params(const Material& particle, const WallMaterial& wall,
                                        const DampingParams& damping) noexcept {
-  return {series_stiffness(particle.normal_stiffness_N_per_m2, wall.normal_stiffness_N_per_m2),
-          series_stiffness(particle.shear_stiffness_N_per_m2, wall.shear_stiffness_N_per_m2),
-          wall.friction,
-          damping.normal_damping_ratio,
-          damping.shear_damping_ratio,
-          damping.dashpot_tension_cutoff};
+  return mix_linear_contact({particle.normal_stiffness_N_per_m2, particle.shear_stiffness_N_per_m2},
+                            {wall.normal_stiffness_N_per_m2, wall.shear_stiffness_N_per_m2},
+                            wall.friction, damping);
 }
 
 HertzMindlinParams hertz_pair_params(const Material& a, const Material& b,
                                      const DampingParams& damping) noexcept {
-  return {hertz_effective_modulus(a.youngs_modulus_Pa, a.poisson_ratio, b.youngs_modulus_Pa,
-                                  b.poisson_ratio),
-          mindlin_effective_shear_modulus(a.youngs_modulus_Pa, a.poisson_ratio, b.youngs_modulus_Pa,
-                                          b.poisson_ratio),
-          0.0,
-          contact_friction(a.friction, b.friction),
-          damping.normal_damping_ratio,
-          damping.shear_damping_ratio,
-          damping.dashpot_tension_cutoff};
+  return mix_hertz_contact({a.youngs_modulus_Pa, a.poisson_ratio},
+                           {b.youngs_modulus_Pa, b.poisson_ratio}, 0.0,
+                           contact_friction(a.friction, b.friction), damping);
 }
 
 HertzMindlinParams hertz_wall_params(const Material& particle, const WallMaterial& wall,
                                      const double particle_radius_m,
                                      const DampingParams& damping) noexcept {
-  return {hertz_effective_modulus(particle.youngs_modulus_Pa, particle.poisson_ratio,
-                                  wall.youngs_modulus_Pa, wall.poisson_ratio),
-          mindlin_effective_shear_modulus(particle.youngs_modulus_Pa, particle.poisson_ratio,
-                                          wall.youngs_modulus_Pa, wall.poisson_ratio),
-          particle_radius_m,
-          wall.friction,
-          damping.normal_damping_ratio,
-          damping.shear_damping_ratio,
-          damping.dashpot_tension_cutoff};
+  return mix_hertz_contact({particle.youngs_modulus_Pa, particle.poisson_ratio},
+                           {wall.youngs_modulus_Pa, wall.poisson_ratio}, particle_radius_m,
+                           wall.friction, damping);
 }
 
 ContactParameterTable make_contact_parameter_table(const std::span<const Material> materials,
