@@ -1,6 +1,7 @@
 #include "dem/spheres/sphere_store.hpp"
 
 #include "core/check.hpp"
+#include "dem/permutation.hpp"
 
 namespace hgmf::dem {
 
@@ -24,15 +25,6 @@ ParticleId SphereStore::add(const Vec3 position, const double radius, const doub
   index_of_id.push_back(new_id);
   return new_id;
 }
-
-namespace {
-template <class T>
-void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old) {
-  std::vector<T> reordered(values.size());
-  for (std::size_t k = 0; k < values.size(); ++k) reordered[k] = values[new_to_old[k]];
-  values.swap(reordered);
-}
-}  // namespace
 
 void SphereStore::permute(const std::span<const std::uint32_t> new_to_old) {
   HGMF_ASSERT(new_to_old.size() == size());
