@@ -113,6 +113,13 @@ void redirect_console(io::OutputFolder& folder, const std::string& name, const b
 
 /// The answer of --to-fracture: how deep the part can be formed, where and how it tears.
 void print_part_limit(const coupling::PartLimit& limit) {
+  if (limit.limited_by == "drawn_out") {
+    fmt::print(
+        "limit: H_max = {:.2f} mm; the blank is drawn out of the holder (its rim has passed the "
+        "holder's inner edge: no flange is left and the bed is no longer sealed)\n",
+        limit.forming_height_m * 1e3);
+    return;
+  }
   if (!limit.lower_bound) {
     fmt::print(
         "limit: H_max = {:.2f} mm; it tears in the {} (initial radius {:.2f} mm) "

@@ -288,6 +288,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
   Clock::time_point last_progress = Clock::now();
   const Clock::time_point loop_start = Clock::now();
   const double stroke_at_start = record.stroke_m;
+  bool warned_beads_out = false;
 
   while (record.stop_reason.empty()) {
     const double target = record.next_record_m;
@@ -421,8 +422,21 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                                      row.forming_height_m * 1e3, row.stroke_m * 1e3,
                                      worst->initial_radius_m * 1e3, worst->zone));
     }
-    const auto stop = check_stop(spec.process.limits, {row.forming_height_m, row.stroke_m,
-                                                       row.punch_force_N, row.max_flc_ratio});
+    // Beads below the cone's tip have left the chamber: nothing in the model holds them (the
+    // die is the sheet's tool, not the bed's), so they fall.  It happens only once the bed is
+    // no longer sealed (process.stop_at_draw_out); say so, once, rather than go on silently.
+    const std::size_t beads_out = beads_below_m(*model, -spec.tooling.cone_depth_m);
+    if (beads_out > 0 && !warned_beads_out) {
+      warned_beads_out = true;
+      say(callbacks.log,
+          fmt::format("WARNING: {} beads have left the chamber (below the die cone's tip) at "
+                      "H = {:.3f} mm: the bed is no longer sealed, and what follows is not the "
+                      "process",
+                      beads_out, row.forming_height_m * 1e3));
+    }
+    const auto stop =
+        check_stop(spec.process.limits, {row.forming_height_m, row.stroke_m, row.punch_force_N,
+                                         row.max_flc_ratio, state.r_m.back()});
     if (stop) record.stop_reason = std::string(stop_reason_key(*stop));
     if (callbacks.on_record) callbacks.on_record(record);
 

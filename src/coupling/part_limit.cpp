@@ -29,6 +29,15 @@ PartLimit part_limit(const RunRecord& record, const CoupledSpec& spec) {
   }
   limit.forming_height_m = record.history.empty() ? 0.0 : record.history.back().forming_height_m;
   limit.limited_by = record.stop_reason;
+  // The blank drawn out of the holder is the part's limit, not a bound: deeper, it would
+  // have no flange and the bed no seal.  The flange is what failed, at the rim.
+  if (limit.limited_by == "drawn_out") {
+    limit.lower_bound = false;
+    limit.zone = "flange";
+    limit.initial_radius_m = 0.5 * spec.tooling.blank_diameter_m;
+    limit.strain_path = "drawn out of the holder";
+    return limit;
+  }
   // A target at the cone's depth is the die's own end: the part is fully formed.
   if (limit.limited_by == "forming_height" &&
       spec.process.limits.target_forming_height_m >= spec.tooling.cone_depth_m)

@@ -12,12 +12,13 @@ namespace hgmf::coupling {
 struct PartLimit {
   /// H at the predicted fracture, or the last H reached when none was predicted [m].
   double forming_height_m = 0.0;
-  /// "fracture", or what stopped a run without one: "cone_depth" (the part is as deep as
-  /// the die), "forming_height" (a target above the cone's tip), "max_punch_force",
-  /// "max_stroke"; empty for a run that has not stopped.
+  /// "fracture"; "drawn_out" (the blank left the holder: a limit too, with zone "flange");
+  /// or what stopped a run without either: "cone_depth" (the part is as deep as the die),
+  /// "forming_height" (a target above the cone's tip), "max_punch_force", "max_stroke";
+  /// empty for a run that has not stopped.
   std::string limited_by;
-  bool lower_bound = true;        ///< no fracture: the part's limit lies above forming_height_m
-  std::string zone;               ///< where it tore (fracture_zone.hpp); empty without fracture
+  bool lower_bound = true;  ///< no fracture, not drawn out: the limit lies above forming_height_m
+  std::string zone;         ///< where it tore (fracture_zone.hpp); empty without fracture
   double initial_radius_m = 0.0;  ///< the torn element's radius on the flat blank
   /// minor / major true strain of the torn element when it reached the FLC.
   double strain_ratio = 0.0;

@@ -577,6 +577,12 @@ Vec2 apply_bed_loads(ProcessModel& model) {
   return total;
 }
 
+std::size_t beads_below_m(const ProcessModel& model, const double y_m) {
+  const auto& positions = model.dem.particles().position_m;
+  return static_cast<std::size_t>(
+      std::count_if(positions.begin(), positions.end(), [y_m](const Vec2 x) { return x.y < y_m; }));
+}
+
 double bed_weight_N(const ProcessModel& model, const double gravity_m_per_s2) {
   double weight = 0.0;
   const dem::ParticleStore& particles = model.dem.particles();

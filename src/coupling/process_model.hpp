@@ -252,6 +252,9 @@ Vec2 apply_bed_loads(ProcessModel& model);
 [[nodiscard]] ForceBalance measure_forces(const ProcessModel& model);
 /// The bed's weight as a ring load, sum m g 2 pi r [N].
 [[nodiscard]] double bed_weight_N(const ProcessModel& model, double gravity_m_per_s2);
+/// The beads whose centre lies below height y_m: below the die cone's tip they have left the
+/// chamber.
+[[nodiscard]] std::size_t beads_below_m(const ProcessModel& model, double y_m);
 
 /// Sum of forces over an interval, for means that smooth the step-to-step noise of the bed.
 struct ForceAccumulator {

@@ -8,6 +8,9 @@ std::string_view stop_reason_text(const StopReason reason) noexcept {
       return "target forming height reached";
     case StopReason::fracture:
       return "predicted fracture (an element reached the FLC)";
+    case StopReason::drawn_out:
+      return "the blank is drawn out of the holder (its rim has passed the holder's inner edge: "
+             "the flange is gone and the bed is no longer sealed)";
     case StopReason::max_stroke:
       return "maximum stroke reached";
     case StopReason::max_punch_force:
@@ -22,6 +25,8 @@ std::string_view stop_reason_key(const StopReason reason) noexcept {
       return "forming_height";
     case StopReason::fracture:
       return "fracture";
+    case StopReason::drawn_out:
+      return "drawn_out";
     case StopReason::max_stroke:
       return "max_stroke";
     case StopReason::max_punch_force:
@@ -32,6 +37,9 @@ std::string_view stop_reason_key(const StopReason reason) noexcept {
 
 std::optional<StopReason> check_stop(const StopLimits& limits, const RunFigures& figures) noexcept {
   if (limits.stop_at_fracture && figures.max_flc_ratio >= 1.0) return StopReason::fracture;
+  if (limits.stop_at_draw_out && figures.rim_radius_m < limits.holder_inner_radius_m) {
+    return StopReason::drawn_out;
+  }
   if (figures.forming_height_m >= limits.target_forming_height_m) {
     return StopReason::forming_height;
   }

@@ -332,6 +332,10 @@ std::vector<KeyDeclaration> declare_all() {
                between(1.0, 1e9), "stop at this punch force (whole axisymmetric part)"),
       boolean("process.stop_at_fracture", &P::stop_at_fracture, process, "true",
               "stop when the first element crosses the FLC"),
+      boolean("process.stop_at_draw_out", &P::stop_at_draw_out, process, "true",
+              "stop when the blank's rim has been drawn in past the blank holder's inner edge "
+              "(the chamber wall): the flange has left the holder and the bed is no longer "
+              "sealed (docs/forming_limit.md)"),
 
       // --- bulge: FE only, the sheet under a rising uniform pressure ---
       choice("bulge.setup", &U::setup, bulge, {"clamped", "tooling"},

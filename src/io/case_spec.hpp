@@ -105,6 +105,7 @@ struct ProcessSpec {
   double max_stroke_m{};
   double max_punch_force_N{};
   bool stop_at_fracture{};
+  bool stop_at_draw_out{};
 };
 
 /// How bed and sheet are coupled (docs/coupling.md).

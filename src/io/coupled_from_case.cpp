@@ -45,6 +45,8 @@ coupling::CoupledSpec make_coupled_spec(const LoadedCase& loaded, const BedPiece
   process.limits.max_stroke_m = spec.process.max_stroke_m;
   process.limits.max_punch_force_N = spec.process.max_punch_force_N;
   process.limits.stop_at_fracture = spec.process.stop_at_fracture;
+  process.limits.stop_at_draw_out = spec.process.stop_at_draw_out;
+  process.limits.holder_inner_radius_m = tooling.holder_inner_radius_m;
 
   coupling::CouplingParameters& c = coupled.coupling;
   c.scheme = spec.coupling.scheme == "staggered" ? coupling::CouplingScheme::staggered

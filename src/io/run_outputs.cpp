@@ -295,7 +295,9 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
   } else {
     limit_json["zone"] = limit.zone;
     limit_json["initial_radius_mm"] = limit.initial_radius_m * 1e3;
-    limit_json["strain_ratio"] = limit.strain_ratio;
+    limit_json["strain_ratio"] = limit.limited_by == "fracture"
+                                     ? nlohmann::ordered_json(limit.strain_ratio)
+                                     : nlohmann::ordered_json(nullptr);
     limit_json["strain_path"] = limit.strain_path;
   }
   json["limit"] = limit_json;

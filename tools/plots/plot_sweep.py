@@ -36,7 +36,8 @@ NOT_SCALARS = {"status", "fracture_predicted", "fracture_zone", "coupling", "par
                "elements", "limited_by"}
 # What stopped a case that did not tear (summary.json's limited_by), as the map writes it.
 LIMIT_WORDS = {"cone_depth": ">= cone depth", "max_punch_force": ">= force limit",
-               "max_stroke": ">= stroke limit", "forming_height": ">= target H"}
+               "max_stroke": ">= stroke limit", "forming_height": ">= target H",
+               "drawn_out": "drawn out of the holder"}
 UNITS = {"_mm": "mm", "_kN": "kN", "_s": "s", "_C": "°C", "_MPa": "MPa"}
 
 
@@ -163,6 +164,7 @@ def plot_limit(table, keys, out, written):
     if np.all(np.isnan(heights)):
         return
     torn = np.array([b == "fracture" for b in by])
+    drawn_out = np.array([b == "drawn_out" for b in by])
     ok = np.array([s == "ok" for s in status]) & ~np.isnan(heights)
     if len(keys) == 1:
         x = table[keys[0]]
@@ -170,11 +172,13 @@ def plot_limit(table, keys, out, written):
         order = np.argsort(x)
         ax.plot(x[order][ok[order]], heights[order][ok[order]], "-", color="0.6", lw=1.0, zorder=1)
         seen = set()
-        for xi, hi, t, good, label in zip(x, heights, torn, ok, labels):
+        for xi, hi, t, d, good, label in zip(x, heights, torn, drawn_out, ok, labels):
             if not good:
                 continue
-            kind = f"tears: {label}" if t else f"no fracture ({label})"
+            # A fracture and a blank drawn out of the holder are limits; the rest are bounds.
+            kind = (f"tears: {label}" if t else label if d else f"no fracture ({label})")
             style = (dict(marker="X", color=ZONE_COLOURS.get(label, "k"), s=110) if t else
+                     dict(marker="s", color=ZONE_COLOURS["flange"], s=90) if d else
                      dict(marker="^", color="C2", s=90))
             ax.scatter([xi], [hi], label=None if kind in seen else kind, edgecolor="k", lw=0.6,
                        zorder=3, **style)

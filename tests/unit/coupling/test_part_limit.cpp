@@ -56,6 +56,21 @@ TEST(PartLimit, WithoutFractureTheHeightReachedIsALowerBound) {
   }
 }
 
+TEST(PartLimit, ABlankDrawnOutOfTheHolderIsTheLimitAtTheRim) {
+  CoupledSpec spec = spec_with_target(0.07, 0.07);
+  spec.tooling.blank_diameter_m = 0.125;
+  const PartLimit limit = part_limit(stopped_at(0.0457, "drawn_out"), spec);
+  EXPECT_EQ(limit.limited_by, "drawn_out");
+  EXPECT_FALSE(limit.lower_bound);
+  EXPECT_DOUBLE_EQ(limit.forming_height_m, 0.0457);
+  EXPECT_EQ(limit.zone, "flange");
+  EXPECT_DOUBLE_EQ(limit.initial_radius_m, 0.0625);
+  // A fracture before the draw-out is the limit, as anywhere else.
+  RunRecord torn = stopped_at(0.0457, "drawn_out");
+  torn.fracture = {true, 0.040, 0.042, 0.028, "cone", 0.01, 0.2};
+  EXPECT_EQ(part_limit(torn, spec).limited_by, "fracture");
+}
+
 TEST(PartLimit, StrainPathsByTheirRatio) {
   EXPECT_EQ(strain_path_name(1.0), "equibiaxial stretching");
   EXPECT_EQ(strain_path_name(0.5), "biaxial stretching");

@@ -39,3 +39,19 @@ TEST(StopRules, KeysAndTexts) {
   EXPECT_EQ(stop_reason_key(StopReason::max_punch_force), "max_punch_force");
   EXPECT_FALSE(stop_reason_text(StopReason::fracture).empty());
 }
+
+TEST(StopRules, TheBlankDrawnOutOfTheHolderStopsTheRun) {
+  StopLimits l = limits();
+  l.stop_at_draw_out = true;
+  l.holder_inner_radius_m = 0.045;
+  // The rim still under the holder: go on; past its inner edge: stop.
+  EXPECT_EQ(check_stop(l, {0.02, 0.03, 5e4, 0.5, 0.0451}), std::nullopt);
+  EXPECT_EQ(check_stop(l, {0.02, 0.03, 5e4, 0.5, 0.0449}), StopReason::drawn_out);
+  // A fracture at the same record comes first; the draw-out before a target reached.
+  EXPECT_EQ(check_stop(l, {0.02, 0.03, 5e4, 1.0, 0.0449}), StopReason::fracture);
+  EXPECT_EQ(check_stop(l, {0.045, 0.055, 1e5, 0.5, 0.0449}), StopReason::drawn_out);
+  // Off, the rim may go on into the chamber.
+  l.stop_at_draw_out = false;
+  EXPECT_EQ(check_stop(l, {0.02, 0.03, 5e4, 0.5, 0.0449}), std::nullopt);
+  EXPECT_EQ(stop_reason_key(StopReason::drawn_out), "drawn_out");
+}
