@@ -3,6 +3,7 @@ hgmf_add_module(dem
     particle_store.cpp
     cell_list.cpp
     neighbour_lists.cpp
+    wall_candidates.cpp
     wall.cpp
     material.cpp
     contact_parameters.cpp
@@ -18,6 +19,9 @@ hgmf_add_module(dem
     spheres/sphere_material.cpp
     spheres/sphere_contact_parameters.cpp
     spheres/plane_wall.cpp
+    spheres/revolved_wall.cpp
+    spheres/periodic_sector.cpp
+    spheres/sector_ring_loads.cpp
     spheres/sphere_cell_grid.cpp
     spheres/sphere_contact_lists.cpp
     spheres/sphere_force_stage.cpp

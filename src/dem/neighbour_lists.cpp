@@ -4,6 +4,9 @@
 #include <bit>
 #include <cmath>
 
+#include "dem/wall_candidates.hpp"
+#include "dem/wall_springs.hpp"
+
 namespace hgmf::dem {
 
 namespace {
@@ -122,43 +125,8 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
 void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
                      const std::span<const Wall> walls, const double skin_m,
                      WallContactList& list) {
-  struct Candidate {
-    std::uint32_t particle, wall, segment;
-  };
-  std::vector<Candidate> found;
-  double max_radius = 0.0;
-  for (const double r : particles.radius_m) max_radius = std::max(max_radius, r);
-  const double reach_all = max_radius + skin_m;
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    const Wall& wall = walls[w];
-    if (!wall.active) continue;
-    for (std::size_t s = 0; s < wall.n_segments(); ++s) {
-      const Box box = wall_segment_bounds(wall, s);
-      const std::size_t x0 = grid.cell_x(box.low.x - reach_all);
-      const std::size_t x1 = grid.cell_x(box.high.x + reach_all);
-      const std::size_t y0 = grid.cell_y(box.low.y - reach_all);
-      const std::size_t y1 = grid.cell_y(box.high.y + reach_all);
-      for (std::size_t y = y0; y <= y1; ++y) {
-        for (std::size_t x = x0; x <= x1; ++x) {
-          const std::size_t cell = y * grid.n_x + x;
-          for (std::uint32_t k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-            const std::uint32_t p = grid.particles[k];
-            const Vec2 centre = particles.position_m[p];
-            const WallPoint closest = wall_closest_point(wall, s, centre);
-            const double reach = particles.radius_m[p] + skin_m;
-            if (norm2(closest.point_m - centre) < reach * reach) {
-              found.push_back({p, static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(s)});
-            }
-          }
-        }
-      }
-    }
-  }
-  std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.particle != b.particle) return a.particle < b.particle;
-    if (a.wall != b.wall) return a.wall < b.wall;
-    return a.segment < b.segment;
-  });
+  const std::vector<WallCandidate> found =
+      find_wall_candidates(particles.position_m, particles.radius_m, grid, walls, skin_m);
   const std::size_t n = particles.size();
   const std::size_t m = found.size();
   list.offset.assign(n + 1, 0);
@@ -215,32 +183,16 @@ void transfer_pair_history(const PairList& old_list, const std::span<const Parti
 void transfer_wall_history(const WallContactList& old_list,
                            const std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, WallContactList& new_list) {
-  struct Spring {
-    ParticleId id;
-    std::uint32_t wall, segment;
-    Vec2 shear;
-  };
-  const auto less = [](const Spring& a, const Spring& b) {
-    if (a.id != b.id) return a.id < b.id;
-    if (a.wall != b.wall) return a.wall < b.wall;
-    return a.segment < b.segment;
-  };
-  std::vector<Spring> springs;
-  for (std::size_t e = 0; e < old_list.n_entries(); ++e) {
-    if (old_list.shear_N_per_m[e] == Vec2{}) continue;
-    springs.push_back({old_ids[old_list.particle[e]], old_list.wall[e], old_list.segment[e],
-                       old_list.shear_N_per_m[e]});
-  }
-  if (springs.empty()) return;
-  std::sort(springs.begin(), springs.end(), less);
-  for (std::size_t e = 0; e < new_list.n_entries(); ++e) {
-    const Spring probe{particles.id[new_list.particle[e]], new_list.wall[e], new_list.segment[e],
-                       Vec2{}};
-    const auto found = std::lower_bound(springs.begin(), springs.end(), probe, less);
-    if (found != springs.end() && !less(probe, *found)) {
-      new_list.shear_N_per_m[e] = found->shear;
-    }
-  }
+  carry_wall_springs<Vec2>(
+      [&](const std::size_t e) {
+        return WallSpringKey{old_ids[old_list.particle[e]], old_list.wall[e], old_list.segment[e]};
+      },
+      old_list.shear_N_per_m,
+      [&](const std::size_t e) {
+        return WallSpringKey{particles.id[new_list.particle[e]], new_list.wall[e],
+                             new_list.segment[e]};
+      },
+      new_list.shear_N_per_m);
 }
 
 }  // namespace hgmf::dem

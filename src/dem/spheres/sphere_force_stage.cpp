@@ -46,8 +46,8 @@ struct HertzSphereLaw {
 };
 
 template <class Law>
-void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const int n_threads,
-                    SpherePairList& list) {
+void evaluate_pairs(const Law& law, const SphereStore& s, const PeriodicSector* const sector,
+                    const double dt, const int n_threads, SpherePairList& list) {
   const auto m = static_cast<std::int64_t>(list.n_entries());
 #pragma omp parallel for schedule(static) num_threads(n_threads)
   for (std::int64_t k = 0; k < m; ++k) {
@@ -56,7 +56,14 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const
     const std::uint32_t j = list.partner[e];
     const double ri = s.radius_m[i];
     const double rj = s.radius_m[j];
-    const Vec3 centre_to_centre = s.position_m[j] - s.position_m[i];
+    // The partner as the owner sees it: itself, or its image turned by R(s Theta).
+    const int turns = list.turns[e];
+    const AxialTurn turn = turns == 0 ? AxialTurn{} : sector->turn(turns);
+    const Vec3 position_j = turns == 0 ? s.position_m[j] : turn(s.position_m[j]);
+    const Vec3 velocity_j = turns == 0 ? s.velocity_m_per_s[j] : turn(s.velocity_m_per_s[j]);
+    const Vec3 spin_j =
+        turns == 0 ? s.angular_velocity_rad_per_s[j] : turn(s.angular_velocity_rad_per_s[j]);
+    const Vec3 centre_to_centre = position_j - s.position_m[i];
     const double distance2 = norm2(centre_to_centre);
     const double reach = ri + rj;
     if (!(distance2 < reach * reach) || distance2 == 0.0) {
@@ -75,10 +82,8 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const
     const double arm_i = ri - 0.5 * overlap;
     const double arm_j = rj - 0.5 * overlap;
     // Contact-point velocity of i minus j's: v_i + w_i x (a_i n) - (v_j + w_j x (-a_j n)).
-    const Vec3 relative =
-        (s.velocity_m_per_s[i] - s.velocity_m_per_s[j]) +
-        cross(arm_i * s.angular_velocity_rad_per_s[i] + arm_j * s.angular_velocity_rad_per_s[j],
-              normal);
+    const Vec3 relative = (s.velocity_m_per_s[i] - velocity_j) +
+                          cross(arm_i * s.angular_velocity_rad_per_s[i] + arm_j * spin_j, normal);
     const double approach = dot(relative, normal);
     const SphereContactKinematics state{overlap,
                                         normal,
@@ -94,34 +99,70 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const
     // i's lever arm is a_i n, j's is -a_j n and j takes -F: both torques are a n x F.
     const Vec3 moment = cross(normal, result.force_on_i_N_per_m);
     list.owner_torque_N_m[e] = arm_i * moment;
-    list.partner_torque_N_m[e] = arm_j * moment;
+    list.partner_torque_N_m[e] = turns == 0 ? arm_j * moment : turn.inverse()(arm_j * moment);
   }
 }
 
-template <class Law>
-void evaluate_walls(const Law& law, const SphereStore& s, const std::span<const PlaneWall> walls,
-                    const double dt, const int n_threads, SphereWallList& list) {
+// The geometry of a wall entry: the one question a wall answers (style R3).
+struct WallTouch {
+  Vec3 normal;  ///< from the sphere towards the wall
+  double overlap_m;
+  Vec3 wall_velocity_m_per_s;
+  double parameter;
+  bool counts;  ///< touching, and this entry's segment owns the contact
+};
+
+struct PlaneGeometry {
+  std::span<const PlaneWall> walls;
+  [[nodiscard]] WallTouch operator()(const SphereWallList& list, const std::size_t e,
+                                     const Vec3 centre, const double radius) const noexcept {
+    const PlaneWall& wall = walls[list.wall[e]];
+    const double overlap = radius - plane_distance_m(wall, centre);
+    return {-wall.unit_normal, overlap, wall.velocity_m_per_s, 0.0, overlap > 0.0};
+  }
+  [[nodiscard]] std::size_t table_wall(const std::size_t w) const noexcept { return w; }
+};
+
+struct RevolvedGeometry {
+  std::span<const RevolvedWall> walls;
+  std::size_t first_table_wall;  ///< the revolved walls follow the planes in the table
+  [[nodiscard]] WallTouch operator()(const SphereWallList& list, const std::size_t e,
+                                     const Vec3 centre, const double radius) const {
+    const Wall& profile = walls[list.wall[e]].profile;
+    const RevolvedWallContact c = revolved_wall_contact(profile, list.segment[e], centre, radius);
+    return {c.normal, c.overlap_m, c.wall_velocity_m_per_s, c.parameter,
+            profile.active && c.overlap_m > 0.0 && c.owned};
+  }
+  [[nodiscard]] std::size_t table_wall(const std::size_t w) const noexcept {
+    return first_table_wall + w;
+  }
+};
+
+template <class Law, class Geometry>
+void evaluate_walls(const Law& law, const SphereStore& s, const Geometry& geometry, const double dt,
+                    const int n_threads, SphereWallList& list) {
   const auto m = static_cast<std::int64_t>(list.n_entries());
   // Wall contacts are few (the boundary layer): threads pay off only for many of them.
 #pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 4096)
   for (std::int64_t k = 0; k < m; ++k) {
     const auto e = static_cast<std::size_t>(k);
     const std::uint32_t p = list.sphere[e];
-    const PlaneWall& wall = walls[list.wall[e]];
     const double radius = s.radius_m[p];
-    const double overlap = radius - plane_distance_m(wall, s.position_m[p]);
-    if (!(overlap > 0.0)) {
+    const WallTouch touch = geometry(list, e, s.position_m[p], radius);
+    list.parameter[e] = touch.parameter;
+    if (!touch.counts) {
       list.shear_N[e] = Vec3{};
       list.force_N[e] = Vec3{};
       list.normal_force_N[e] = 0.0;
       list.torque_N_m[e] = Vec3{};
       continue;
     }
-    const Vec3 normal = -wall.unit_normal;  // from the sphere towards the wall
+    const Vec3 normal = touch.normal;
+    const double overlap = touch.overlap_m;
     const double arm = radius - 0.5 * overlap;
     const Vec3 relative = s.velocity_m_per_s[p] +
                           cross(arm * s.angular_velocity_rad_per_s[p], normal) -
-                          wall.velocity_m_per_s;
+                          touch.wall_velocity_m_per_s;
     const double approach = dot(relative, normal);
     const SphereContactKinematics state{overlap,
                                         normal,
@@ -130,7 +171,8 @@ void evaluate_walls(const Law& law, const SphereStore& s, const std::span<const 
                                         std::sqrt(s.mass_kg[p]),
                                         rotate_shear_into_tangent_plane(list.shear_N[e], normal),
                                         dt};
-    const SphereContactResult result = law.wall(s.material[p], list.wall[e], radius, state);
+    const SphereContactResult result =
+        law.wall(s.material[p], geometry.table_wall(list.wall[e]), radius, state);
     list.shear_N[e] = result.shear_force_N_per_m;
     list.force_N[e] = result.force_on_i_N_per_m;
     list.normal_force_N[e] = result.normal_force_N_per_m;
@@ -140,8 +182,9 @@ void evaluate_walls(const Law& law, const SphereStore& s, const std::span<const 
 
 // Gathers each sphere's force in the fixed order and integrates it.
 double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const int n_threads,
-                            const SpherePairList& pairs, const SphereWallList& wall_contacts,
-                            SphereStore& s) {
+                            const PeriodicSector* const sector, const SpherePairList& pairs,
+                            const SphereWallList& plane_contacts,
+                            const SphereWallList& revolved_contacts, SphereStore& s) {
   const auto n = static_cast<std::int64_t>(s.size());
   double max_displacement2 = 0.0;
 #pragma omp parallel for schedule(static) num_threads(n_threads) reduction(max : max_displacement2)
@@ -151,16 +194,20 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const 
     Vec3 torque{};
     for (std::uint32_t t = pairs.partner_offset[p]; t < pairs.partner_offset[p + 1]; ++t) {
       const std::uint32_t e = pairs.partner_entries[t];
-      force -= pairs.force_N[e];
+      // An image's force is in the owner's frame: turned back by R(-s Theta).
+      const int turns = pairs.turns[e];
+      force -= turns == 0 ? pairs.force_N[e] : sector->turn(-turns)(pairs.force_N[e]);
       torque += pairs.partner_torque_N_m[e];
     }
     for (std::uint32_t e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
       force += pairs.force_N[e];
       torque += pairs.owner_torque_N_m[e];
     }
-    for (std::uint32_t e = wall_contacts.offset[p]; e < wall_contacts.offset[p + 1]; ++e) {
-      force += wall_contacts.force_N[e];
-      torque += wall_contacts.torque_N_m[e];
+    for (const SphereWallList* const walls : {&plane_contacts, &revolved_contacts}) {
+      for (std::uint32_t e = walls->offset[p]; e < walls->offset[p + 1]; ++e) {
+        force += walls->force_N[e];
+        torque += walls->torque_N_m[e];
+      }
     }
     const ParticleMotionOf<Vec3, Vec3> moved =
         advance_particle(integration,
@@ -178,7 +225,7 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const 
   return max_displacement2;
 }
 
-void sum_wall_forces(const SphereWallList& list, const std::span<PlaneWall> walls) {
+void sum_plane_forces(const SphereWallList& list, const std::span<PlaneWall> walls) {
   for (PlaneWall& wall : walls) {
     wall.force_N = {};
     wall.n_contacts = 0;
@@ -191,30 +238,61 @@ void sum_wall_forces(const SphereWallList& list, const std::span<PlaneWall> wall
   }
 }
 
+// Each contact's force on the wall in its own cylindrical frame, split (1 - t, t) between
+// its segment's vertices (an arc's: its two ends), as the 2D walls do.
+void sum_revolved_forces(const SphereWallList& list, const SphereStore& s,
+                         const std::span<RevolvedWall> walls) {
+  for (RevolvedWall& wall : walls) {
+    wall.force = {};
+    wall.n_contacts = 0;
+    wall.segment_force.assign(wall.profile.n_segments(), {});
+    wall.vertex_force.assign(n_profile_vertices(wall.profile), {});
+  }
+  for (std::size_t e = 0; e < list.n_entries(); ++e) {
+    if (list.normal_force_N[e] <= 0.0 && list.force_N[e] == Vec3{}) continue;
+    RevolvedWall& wall = walls[list.wall[e]];
+    const CylindricalForce on_wall =
+        cylindrical_components(meridian_point(s.position_m[list.sphere[e]]), -list.force_N[e]);
+    const std::size_t segment = list.segment[e];
+    const std::size_t first = wall.profile.shape == WallShape::arc ? 0 : segment;
+    const double t = list.parameter[e];
+    wall.force += on_wall;
+    ++wall.n_contacts;
+    wall.segment_force[segment] += on_wall;
+    wall.vertex_force[first] += (1.0 - t) * on_wall;
+    wall.vertex_force[first + 1] += t * on_wall;
+  }
+}
+
 }  // namespace
 
 double step_sphere_forces_and_motion(const ContactModel& model, const SphereContactTable& table,
                                      const IntegrationParamsOf<Vec3>& integration,
-                                     const int n_threads, const std::span<PlaneWall> walls,
-                                     SphereStore& spheres, SpherePairList& pairs,
-                                     SphereWallList& wall_contacts) {
+                                     const int n_threads, const PeriodicSector* const sector,
+                                     const SphereWalls& walls, SphereStore& spheres,
+                                     const SphereContacts& contacts) {
   const double dt = integration.time_step_s;
+  const PlaneGeometry planes{walls.planes};
+  const RevolvedGeometry revolved{walls.revolved, walls.planes.size()};
+  const auto evaluate = [&](const auto& law) {
+    evaluate_pairs(law, spheres, sector, dt, n_threads, contacts.pairs);
+    evaluate_walls(law, spheres, planes, dt, n_threads, contacts.planes);
+    evaluate_walls(law, spheres, revolved, dt, n_threads, contacts.revolved);
+  };
   std::visit(
       [&](const auto& chosen) {
         using Chosen = std::decay_t<decltype(chosen)>;
         if constexpr (std::is_same_v<Chosen, HertzMindlinModel>) {
-          const HertzSphereLaw law{table};
-          evaluate_pairs(law, spheres, dt, n_threads, pairs);
-          evaluate_walls(law, spheres, walls, dt, n_threads, wall_contacts);
+          evaluate(HertzSphereLaw{table});
         } else {
-          const LinearSphereLaw law{table};
-          evaluate_pairs(law, spheres, dt, n_threads, pairs);
-          evaluate_walls(law, spheres, walls, dt, n_threads, wall_contacts);
+          evaluate(LinearSphereLaw{table});
         }
       },
       model);
-  sum_wall_forces(wall_contacts, walls);
-  return gather_and_integrate(integration, n_threads, pairs, wall_contacts, spheres);
+  sum_plane_forces(contacts.planes, walls.planes);
+  sum_revolved_forces(contacts.revolved, spheres, walls.revolved);
+  return gather_and_integrate(integration, n_threads, sector, contacts.pairs, contacts.planes,
+                              contacts.revolved, spheres);
 }
 
 }  // namespace hgmf::dem

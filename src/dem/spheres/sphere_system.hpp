@@ -5,16 +5,21 @@
 //   wall contacts -> gather and integrate (leapfrog, local damping) -> wall motion.
 // The contact laws, the damping and the integrator are the 2D engine's own text, templated
 // on the vector type (contact_law.hpp, contact_history.hpp, damping.hpp, integrator.hpp).
-// Units are 3D: N, N/m, kg (docs/dem.md, "Sphere engine").  Walls are infinite planes for
-// now (plane_wall.hpp).
+// Units are 3D: N, N/m, kg (docs/dem.md, "Sphere engine").  Walls are infinite planes
+// (plane_wall.hpp) and surfaces of revolution about the y axis (revolved_wall.hpp); the
+// spheres may fill a sector 0 <= phi < Theta with rotational periodic faces
+// (periodic_sector.hpp), brought back into it at each list rebuild.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "core/vec3.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/damping.hpp"
+#include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/plane_wall.hpp"
+#include "dem/spheres/revolved_wall.hpp"
 #include "dem/spheres/sphere_cell_grid.hpp"
 #include "dem/spheres/sphere_contact_lists.hpp"
 #include "dem/spheres/sphere_contact_parameters.hpp"
@@ -45,10 +50,14 @@ struct SphereSettings {
   /// thread stalls every barrier).  The 2D engine's threshold (DemSettings); results are the
   /// same either way.
   std::size_t min_spheres_for_threads = 8000;
+  /// Theta [rad] of a sector 0 <= phi < Theta about the y axis with rotational periodic
+  /// faces, in (0, pi]; 0: no periodic faces.
+  double periodic_sector_rad = 0.0;
 };
 
 class SphereSystem {
  public:
+  /// Throws InputError for a periodic sector angle outside (0, pi] (other than 0).
   explicit SphereSystem(const SphereSettings& settings);
 
   /// Throws ParameterError<MaterialField> for an invalid material.
@@ -61,6 +70,20 @@ class SphereSystem {
   /// Throws ParameterError<MaterialField> for an invalid wall material.
   std::size_t add_wall(const PlaneWall& wall);
   [[nodiscard]] std::span<const PlaneWall> walls() const noexcept { return walls_; }
+  /// A wall of revolution (make_revolved_wall checked it).
+  std::size_t add_revolved_wall(const RevolvedWall& wall);
+  [[nodiscard]] std::span<const RevolvedWall> revolved_walls() const noexcept {
+    return revolved_walls_;
+  }
+  /// Sets an external revolved wall's profile vertices (rho, y) and their velocities, as the
+  /// coupled run does for the 2D sheet wall.  Throws InputError for another drive, a count
+  /// that is not the profile's or a vertex at rho < 0.
+  void set_revolved_wall_vertices(std::size_t wall, std::span<const Vec2> vertices_m,
+                                  std::span<const Vec2> velocities_m_per_s);
+  /// The periodic sector, if the settings ask for one.
+  [[nodiscard]] const std::optional<PeriodicSector>& periodic_sector() const noexcept {
+    return sector_;
+  }
 
   /// Advances n_steps time steps.  Throws InputError without spheres, RunError when a
   /// position becomes non-finite (the state of that step is kept).
@@ -75,6 +98,9 @@ class SphereSystem {
   }
   [[nodiscard]] const SpherePairList& pair_contacts() const noexcept { return pairs_; }
   [[nodiscard]] const SphereWallList& wall_contacts() const noexcept { return wall_contacts_; }
+  [[nodiscard]] const SphereWallList& revolved_wall_contacts() const noexcept {
+    return revolved_contacts_;
+  }
 
   [[nodiscard]] double time_s() const noexcept { return time_s_; }
   [[nodiscard]] double time_step_s() const noexcept { return settings_.time_step_s; }
@@ -92,11 +118,15 @@ class SphereSystem {
   /// Kinetic energy (translation + rotation) with the leapfrog's half-step velocities [J].
   [[nodiscard]] double kinetic_energy_J() const;
 
-  /// Rebuilds the lists now, keeping the contacts' springs.
+  /// Rebuilds the lists now, keeping the contacts' springs; in a periodic sector it first
+  /// brings every sphere back into the sector.  Throws RunError where a sphere is within
+  /// reach of its own image.
   void rebuild_lists();
 
  private:
   void prepare_first_step();
+  void wrap_into_sector();
+  [[nodiscard]] double wall_displacement_since_build_m() const;
 
   SphereSettings settings_;
   std::vector<SphereMaterial> materials_;
@@ -105,9 +135,14 @@ class SphereSystem {
   SphereStore spheres_;
   std::vector<PlaneWall> walls_;
   std::vector<Vec3> wall_point_at_build_m_;
+  std::vector<RevolvedWall> revolved_walls_;
+  std::vector<std::vector<Vec2>> profile_at_build_m_;  ///< vertices (an arc: its centre)
+  std::optional<PeriodicSector> sector_;
+  SectorImages images_;
   SphereCellGrid grid_;
   SpherePairList pairs_;
   SphereWallList wall_contacts_;
+  SphereWallList revolved_contacts_;
   bool lists_stale_ = true;
   double max_displacement_m_ = 0.0;
   double time_s_ = 0.0;
