@@ -11,14 +11,11 @@
 
 #include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
+#include "verification/dem/sphere_state_by_id.hpp"
 #include "verification/dem/sphere_test_material.hpp"
 
 namespace hgmf::dem {
 namespace {
-
-struct State {
-  std::vector<Vec3> position, velocity, spin;
-};
 
 SphereSystem poured_box() {
   SphereSettings settings = sphere_testing::quiet_settings();
@@ -52,7 +49,7 @@ SphereSystem poured_box() {
   return system;
 }
 
-State run(SphereSystem system, const int n_threads) {
+sphere_testing::StateById run(SphereSystem system, const int n_threads) {
   system.set_n_threads(n_threads);
   const std::size_t builds_before = system.n_list_builds();
   system.step(300);
@@ -60,30 +57,16 @@ State run(SphereSystem system, const int n_threads) {
   std::size_t touching = 0;
   for (const double f : system.pair_contacts().normal_force_N) touching += f > 0.0;
   EXPECT_GT(touching, 1000U);  // a frictional, contact-rich state, not a dilute gas
-  const SphereStore& s = system.spheres();
-  State state;  // by id
-  for (std::size_t id = 0; id < s.size(); ++id) {
-    const std::uint32_t k = s.index_of_id[id];
-    state.position.push_back(s.position_m[k]);
-    state.velocity.push_back(s.velocity_m_per_s[k]);
-    state.spin.push_back(s.angular_velocity_rad_per_s[k]);
-  }
-  return state;
+  return sphere_testing::state_by_id(system.spheres());
 }
 
 TEST(SphereDeterminism, OneAndTwoThreadsGiveTheSameBits) {
   const SphereSystem poured = poured_box();
   ASSERT_EQ(poured.spheres().size(), 2016U);
-  const State one = run(poured, 1);
-  const State two = run(poured, 2);
+  const sphere_testing::StateById one = run(poured, 1);
+  const sphere_testing::StateById two = run(poured, 2);
   ASSERT_EQ(one.position.size(), two.position.size());
-  std::size_t differing = 0;
-  for (std::size_t p = 0; p < one.position.size(); ++p) {
-    // operator== on doubles: bit equality for the finite values here.
-    differing += !(one.position[p] == two.position[p] && one.velocity[p] == two.velocity[p] &&
-                   one.spin[p] == two.spin[p]);
-  }
-  EXPECT_EQ(differing, 0U);
+  EXPECT_EQ(sphere_testing::n_differing(one, two), 0U);
 }
 
 }  // namespace

@@ -1,0 +1,317 @@
+// The sector's rotational periodic faces (periodic_sector.hpp, SphereSystem):
+//  - a sphere flying out through face 0 comes back through face Theta, its velocity turned
+//    by Theta and its speed kept;
+//  - a frictional contact pair that a face cuts (one sphere across it, the other not, the
+//    contact through an image, the spring carried through the wrap and the list rebuilds)
+//    evolves as the same pair placed in the middle of the sector;
+//  - a loaded pack in a periodic sector turned as a whole by an angle alpha evolves as the
+//    pack itself, turned by alpha: the faces are nowhere in particular, so whichever spheres
+//    they cut must not matter (it cannot pass by accident: alpha moves some forty per cent
+//    of the spheres across a face, and contacts that were direct become image contacts);
+//  - the same pack gives the same bits on 1 and 2 threads;
+//  - a sector narrower than a bead near the axis is refused, with the way out in the
+//    message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "dem/random.hpp"
+#include "dem/spheres/sphere_system.hpp"
+#include "verification/dem/sphere_state_by_id.hpp"
+#include "verification/dem/sphere_test_material.hpp"
+
+namespace hgmf::dem {
+namespace {
+
+constexpr double radius = 1.5e-4;
+
+Vec3 at(const double rho, const double phi, const double y) {
+  return {rho * std::cos(phi), y, rho * std::sin(phi)};
+}
+
+// A sphere's state in its own cylindrical frame: what a turn about the axis keeps.
+struct Cylindrical {
+  double rho, y;
+  CylindricalForce velocity, spin;  // (radial, axial, hoop) components
+};
+Cylindrical cylindrical(const SphereStore& s, const std::size_t k) {
+  const MeridianPoint m = meridian_point(s.position_m[k]);
+  return {m.meridian_m.x, m.meridian_m.y, cylindrical_components(m, s.velocity_m_per_s[k]),
+          cylindrical_components(m, s.angular_velocity_rad_per_s[k])};
+}
+double azimuth(const Vec3 p) { return std::atan2(p.z, p.x); }
+
+// An azimuth difference, modulo Theta, taken nearest to `expected`.
+double modulo_near(const double difference, const double expected, const double theta) {
+  return difference - theta * std::round((difference - expected) / theta);
+}
+
+TEST(SpherePeriodicSector, CrossingAFaceKeepsTheSpeed) {
+  const double theta = pi / 3.0;
+  SphereSettings settings = sphere_testing::quiet_settings();
+  settings.periodic_sector_rad = theta;
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
+  const Vec3 v0{0.05, 0.01, -0.5};  // out through face 0 (z < 0 at x > 0)
+  const Vec3 x0{0.01, 0.0, 2e-5};
+  system.add_sphere(x0, radius, m, v0, {3.0, -1.0, 2.0});
+  system.set_time_step(1e-6);
+  system.step(200);  // 1e-4 m beyond the face; the lists are rebuilt on the way
+  system.rebuild_lists();
+  const SphereStore& s = system.spheres();
+  const AxialTurn turn = system.periodic_sector()->forward;
+  const Vec3 v = s.velocity_m_per_s[0];
+  EXPECT_NEAR(norm(v), norm(v0), 1e-15 * norm(v0));
+  const Vec3 expected_v = turn(v0);
+  EXPECT_NEAR(v.x, expected_v.x, 1e-15);
+  EXPECT_NEAR(v.y, expected_v.y, 1e-15);
+  EXPECT_NEAR(v.z, expected_v.z, 1e-15);
+  const Vec3 expected_spin = turn(Vec3{3.0, -1.0, 2.0});
+  EXPECT_NEAR(s.angular_velocity_rad_per_s[0].x, expected_spin.x, 1e-14);
+  EXPECT_NEAR(s.angular_velocity_rad_per_s[0].z, expected_spin.z, 1e-14);
+  // Where it went: the straight flight x0 + v0 t, turned by Theta, just inside face Theta.
+  const Vec3 expected_x = turn(x0 + system.time_s() * v0);
+  EXPECT_NEAR(s.position_m[0].x, expected_x.x, 1e-15);
+  EXPECT_NEAR(s.position_m[0].z, expected_x.z, 1e-15);
+  EXPECT_LT(azimuth(s.position_m[0]), theta);
+  EXPECT_GT(azimuth(s.position_m[0]), theta - 0.02);
+}
+
+// Two spheres drifting together along -z at x ~ 1 cm, colliding obliquely (friction loads
+// the spring); the pair's centre starts at azimuth `phi`.  The contact normal has a z part,
+// so sphere A crosses face 0 during the contact while B does not.
+struct PairRecord {
+  std::vector<double> normal_force, spring;
+  int image_steps = 0;  // steps in which the touching entry went through an image
+  Cylindrical a, b;
+  double azimuth_a = 0.0, azimuth_b = 0.0;
+};
+
+PairRecord collide_pair(const double phi) {
+  const double theta = pi / 3.0;
+  SphereSettings settings = sphere_testing::quiet_settings();
+  settings.periodic_sector_rad = theta;
+  settings.neighbour_skin_m = 2e-6;  // rebuilds during the contact
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
+  const AxialTurn place = AxialTurn::by(phi);
+  const Vec3 normal = Vec3{0.3, 0.5, 0.8} / norm(Vec3{0.3, 0.5, 0.8});
+  const Vec3 tangent = Vec3{0.5, -0.3, 0.0} / norm(Vec3{0.5, -0.3, 0.0});
+  const Vec3 drift{0.0, 0.0, -0.5};
+  // Touching from the start, A's centre 0.58 um before face 0: the drift carries it across
+  // a quarter of the way through the contact (1.2 us of 2.3 us).
+  const Vec3 a{0.01, 0.0, 5.8e-7};
+  const Vec3 b = a + (2.0 * radius) * normal;
+  system.add_sphere(place(a), radius, m, place(drift + 0.02 * normal + 0.03 * tangent));
+  system.add_sphere(place(b), radius, m, place(drift - 0.02 * normal - 0.03 * tangent));
+  const SphereMaterial material = sphere_testing::sphere_material();
+  const double mass = sphere_mass_kg(material.density_kg_per_m3, radius);
+  const double contact_time =
+      pi * std::sqrt(0.5 * mass / (0.5 * material.normal_stiffness_N_per_m));
+  system.set_time_step(contact_time / 2000.0);
+  PairRecord record;
+  for (int step = 0; step < 2400; ++step) {
+    system.step(1);
+    const SpherePairList& pairs = system.pair_contacts();
+    double force = 0.0;
+    double spring = 0.0;
+    for (std::size_t e = 0; e < pairs.n_entries(); ++e) {
+      if (pairs.normal_force_N[e] <= 0.0) continue;
+      force = pairs.normal_force_N[e];
+      spring = norm(pairs.shear_N[e]);
+      record.image_steps += pairs.turns[e] != 0;
+    }
+    record.normal_force.push_back(force);
+    record.spring.push_back(spring);
+    if (step % 100 == 50) system.rebuild_lists();  // wraps, and the springs' transfer
+  }
+  const SphereStore& s = system.spheres();
+  record.a = cylindrical(s, s.index_of_id[0]);
+  record.b = cylindrical(s, s.index_of_id[1]);
+  record.azimuth_a = azimuth(s.position_m[s.index_of_id[0]]);
+  record.azimuth_b = azimuth(s.position_m[s.index_of_id[1]]);
+  return record;
+}
+
+void expect_same_cylindrical(const Cylindrical& a, const Cylindrical& b, const double length,
+                             const double speed, const double spin) {
+  EXPECT_NEAR(a.rho, b.rho, length);
+  EXPECT_NEAR(a.y, b.y, length);
+  EXPECT_NEAR(a.velocity.radial_N, b.velocity.radial_N, speed);
+  EXPECT_NEAR(a.velocity.axial_N, b.velocity.axial_N, speed);
+  EXPECT_NEAR(a.velocity.hoop_N, b.velocity.hoop_N, speed);
+  EXPECT_NEAR(a.spin.radial_N, b.spin.radial_N, spin);
+  EXPECT_NEAR(a.spin.axial_N, b.spin.axial_N, spin);
+  EXPECT_NEAR(a.spin.hoop_N, b.spin.hoop_N, spin);
+}
+
+TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
+  const double theta = pi / 3.0;
+  const PairRecord across = collide_pair(0.0);
+  const PairRecord inside = collide_pair(0.5 * theta);  // the same pair, far from the faces
+  ASSERT_GT(across.image_steps, 100);  // the contact went through the face for a while
+  ASSERT_EQ(inside.image_steps, 0);
+  double max_force = 0.0;
+  double max_spring = 0.0;
+  for (std::size_t k = 0; k < across.normal_force.size(); ++k) {
+    max_force = std::max(max_force, inside.normal_force[k]);
+    max_spring = std::max(max_spring, inside.spring[k]);
+  }
+  ASSERT_GT(max_force, 0.0);
+  ASSERT_GT(max_spring, 0.0);
+  // Step by step the same force and spring, to rounding (the two differ by the turn of
+  // every vector, 1e-16 each); 1e-9 of the largest.
+  for (std::size_t k = 0; k < across.normal_force.size(); ++k) {
+    ASSERT_NEAR(across.normal_force[k], inside.normal_force[k], 1e-9 * max_force) << "step " << k;
+    ASSERT_NEAR(across.spring[k], inside.spring[k], 1e-9 * max_spring) << "step " << k;
+  }
+  // And they parted the same way: A wrapped to just inside face Theta.
+  expect_same_cylindrical(across.a, inside.a, 1e-12, 1e-9, 1e-9 / radius);
+  expect_same_cylindrical(across.b, inside.b, 1e-12, 1e-9, 1e-9 / radius);
+  EXPECT_GT(across.azimuth_a, 0.5 * theta);
+  EXPECT_NEAR(modulo_near(inside.azimuth_a - across.azimuth_a, 0.5 * theta, theta), 0.5 * theta,
+              1e-9);
+}
+
+// A pack in a periodic sector of 60 deg: spheres of one radius in rings between a
+// frictionless core (r_core = 2 d / Theta) and the chamber, on a flat bottom, layered in
+// columns, each ring's spheres 1e-5 d closer than a diameter along the hoop and the layers
+// 1e-5 r (the contacts across the faces are as loaded as the others), under gravity, with
+// a random jiggle and a slow spin about the axis, all turned by alpha.
+SphereSystem sector_pack(const double alpha, const int n_threads) {
+  const double theta = pi / 3.0;
+  const double d = 2.0 * radius;
+  const double core = 2.0 * d / theta;
+  const double chamber = 3.2e-3;
+  SphereSettings settings = sphere_testing::quiet_settings();
+  settings.periodic_sector_rad = theta;
+  settings.n_threads = n_threads;
+  settings.min_spheres_for_threads = 0;
+  settings.neighbour_skin_m = 1.5e-5;
+  // No local damping: it acts on each Cartesian component (-alpha |F_x| sign(v_x), ...),
+  // which a turn about the axis does not keep; the dashpots act along the contact.
+  settings.damping = {0.0, 0.2, 0.2, true};
+  settings.gravity_m_per_s2 = {0.0, -2e4, 0.0};
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
+  const SphereWallMaterial walls = sphere_testing::sphere_wall_material(0.3);
+  SphereWallMaterial frictionless = walls;
+  frictionless.friction = 0.0;
+  (void)system.add_revolved_wall(
+      make_revolved_wall(make_segment_wall({0.0, 0.0}, {chamber, 0.0}, {}), walls));
+  (void)system.add_revolved_wall(
+      make_revolved_wall(make_segment_wall({chamber, 0.0}, {chamber, 0.01}, {}), walls));
+  (void)system.add_revolved_wall(
+      make_revolved_wall(make_segment_wall({core, 0.0}, {core, 0.01}, {}), frictionless));
+  const AxialTurn turn = AxialTurn::by(alpha);
+  Random random(11);
+  const double spin_about_axis = 20.0;  // rad/s
+  for (double rho = core + radius + 2e-6; rho + radius < chamber; rho += 1.0005 * d) {
+    const int n = static_cast<int>(std::ceil(rho * theta / (0.99999 * d)));
+    const double ring = n * 0.99999 * d / theta;  // the hoop spacing exactly 0.99999 d
+    for (int layer = 0; layer < 5; ++layer) {
+      for (int j = 0; j < n; ++j) {
+        const Vec3 x = at(ring, (j + 0.5) * theta / n, radius * (1.0 + 1.99998 * layer));
+        const Vec3 jiggle{random.uniform(-1e-4, 1e-4), random.uniform(-1e-4, 1e-4),
+                          random.uniform(-1e-4, 1e-4)};
+        const Vec3 v = cross(Vec3{0.0, spin_about_axis, 0.0}, x) + jiggle;
+        system.add_sphere(turn(x), radius, m, turn(v));
+      }
+    }
+  }
+  return system;
+}
+
+TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
+  const double theta = pi / 3.0;
+  const double alpha = 0.41;  // 39 % of the sector
+  SphereSystem plain = sector_pack(0.0, 1);
+  SphereSystem turned = sector_pack(alpha, 1);
+  plain.step(20);
+  turned.step(20);
+  const auto touching_images = [](const SphereSystem& system) {
+    std::size_t n = 0;
+    const SpherePairList& pairs = system.pair_contacts();
+    for (std::size_t e = 0; e < pairs.n_entries(); ++e) {
+      n += pairs.turns[e] != 0 && pairs.normal_force_N[e] > 0.0;
+    }
+    return n;
+  };
+  // Loaded contacts across the faces in both, not the same ones.
+  EXPECT_GE(touching_images(plain), 20U);
+  EXPECT_GE(touching_images(turned), 20U);
+  plain.step(280);
+  turned.step(280);
+  const SphereStore& a = plain.spheres();
+  const SphereStore& b = turned.spheres();
+  ASSERT_EQ(a.size(), b.size());
+  double max_speed = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    max_speed = std::max(max_speed, norm(a.velocity_m_per_s[k]));
+  }
+  ASSERT_GT(max_speed, 0.01);
+  // The two runs differ by the rounding of every turned vector (1e-16), which the contact
+  // network amplifies about e-fold every 40 steps: after 300 steps measured 1e-16 m on the
+  // positions and 1e-10 m/s on the velocities (3e-10 of the largest speed).  The bounds,
+  // 1e-12 m and 1e-6 of the largest speed, leave room for the growth on another machine;
+  // faces that mishandled a contact give differences of order the speeds themselves.
+  std::size_t n_wrapped = 0;
+  for (std::size_t id = 0; id < a.size(); ++id) {
+    const std::size_t i = a.index_of_id[id];
+    const std::size_t j = b.index_of_id[id];
+    expect_same_cylindrical(cylindrical(a, i), cylindrical(b, j), 1e-12, 1e-6 * max_speed,
+                            1e-6 * max_speed / radius);
+    const double shift = azimuth(b.position_m[j]) - azimuth(a.position_m[i]);
+    n_wrapped += std::abs(shift - alpha) > 1e-3;
+    EXPECT_NEAR(modulo_near(shift, alpha, theta), alpha, 1e-9) << "sphere " << id;
+  }
+  EXPECT_GT(n_wrapped, a.size() / 4);  // turned back through a face in one run only
+  // The bottom takes the same load in both.
+  const double load_a = plain.revolved_walls()[0].force.axial_N;
+  const double load_b = turned.revolved_walls()[0].force.axial_N;
+  EXPECT_LT(load_a, 0.0);
+  EXPECT_NEAR(load_b, load_a, 1e-6 * std::abs(load_a));
+}
+
+TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
+  SphereSystem one = sector_pack(0.41, 1);
+  SphereSystem two = sector_pack(0.41, 2);
+  one.step(600);
+  two.step(600);
+  EXPECT_GT(one.n_list_builds(), 2U);
+  EXPECT_EQ(sphere_testing::n_differing(sphere_testing::state_by_id(one.spheres()),
+                                        sphere_testing::state_by_id(two.spheres())),
+            0U);
+}
+
+TEST(SpherePeriodicSector, RefusesASectorNarrowerThanABead) {
+  // Theta = 10 deg: at rho = 2 r the arc is 0.35 r wide, the sphere overlaps its own image.
+  SphereSettings settings = sphere_testing::quiet_settings();
+  settings.periodic_sector_rad = pi / 18.0;
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
+  system.add_sphere(at(2.0 * radius, pi / 36.0, 0.0), radius, m);
+  system.set_time_step(1e-7);
+  try {
+    system.step(1);
+    FAIL() << "a sphere meeting its own image was accepted";
+  } catch (const RunError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("own image"), std::string::npos) << what;
+    EXPECT_NE(what.find("core"), std::string::npos) << what;
+  }
+  // Outside the core of radius 2 d / Theta the same sector is accepted.
+  SphereSystem wide(settings);
+  (void)wide.add_material(sphere_testing::sphere_material());
+  wide.add_sphere(at(4.0 * radius / (pi / 18.0) + radius, pi / 36.0, 0.0), radius, m);
+  wide.set_time_step(1e-7);
+  EXPECT_NO_THROW(wide.step(1));
+  EXPECT_THROW(SphereSystem(SphereSettings{.periodic_sector_rad = 4.0}), InputError);
+}
+
+}  // namespace
+}  // namespace hgmf::dem
