@@ -36,6 +36,14 @@ struct PeriodicSector {
 /// two images of the same partner, which the lists do not hold.
 [[nodiscard]] PeriodicSector make_periodic_sector(double angle_rad);
 
+/// The radius of the frictionless core that closes a periodic sector's axis: the smallest
+/// at which the sector's arc, r Theta, is two bead diameters wide, 2 d / Theta [m].  Spheres
+/// outside it never reach their own images (docs/dem.md, "The axis").
+[[nodiscard]] constexpr double sector_core_radius_m(const PeriodicSector& sector,
+                                                    const double bead_diameter_m) noexcept {
+  return 2.0 * bead_diameter_m / sector.angle_rad;
+}
+
 /// The turns s that bring a point back into the sector: +1 for phi < 0, -1 for phi >= Theta,
 /// else 0 (phi = atan2(z, x); a point on the axis is inside).
 [[nodiscard]] int turns_into_sector(const PeriodicSector& sector, Vec3 point_m) noexcept;

@@ -96,7 +96,7 @@ std::vector<ImagePair> find_image_pairs(const SphereStore& spheres, const Sphere
             "frictionless revolved core of radius at least 2 d / Theta = {} m, or use a "
             "quadrant or half with mirror planes (docs/dem.md, \"The sector\")",
             sector.angle_rad * 180.0 / pi, spheres.id[i], rho,
-            2.0 * (2.0 * max_radius) / sector.angle_rad));
+            sector_core_radius_m(sector, 2.0 * max_radius)));
       }
       if (i < source) {
         found.push_back({static_cast<std::uint32_t>(i), {source, static_cast<std::int8_t>(s)}});

@@ -179,13 +179,14 @@ TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
 
 // A pack in a periodic sector of 60 deg: spheres of one radius in rings between a
 // frictionless core (r_core = 2 d / Theta) and the chamber, on a flat bottom, layered in
-// columns, each ring's spheres 1e-5 d closer than a diameter along the hoop and the layers
-// 1e-5 r (the contacts across the faces are as loaded as the others), under gravity, with
-// a random jiggle and a slow spin about the axis, all turned by alpha.
-SphereSystem sector_pack(const double alpha, const int n_threads) {
+// columns, each ring's chords 1e-5 d shorter than a diameter (the contacts across the faces
+// are as loaded as the others) and the layers 1e-5 r closer, under gravity, with a random
+// jiggle and a slow spin about the axis, all turned by alpha.
+SphereSystem sector_pack(const double alpha, const int n_threads,
+                         const double spin_about_axis = 20.0 /* rad/s */) {
   const double theta = pi / 3.0;
   const double d = 2.0 * radius;
-  const double core = 2.0 * d / theta;
+  const double core = sector_core_radius_m(make_periodic_sector(theta), d);
   const double chamber = 3.2e-3;
   SphereSettings settings = sphere_testing::quiet_settings();
   settings.periodic_sector_rad = theta;
@@ -209,10 +210,14 @@ SphereSystem sector_pack(const double alpha, const int n_threads) {
       make_revolved_wall(make_segment_wall({core, 0.0}, {core, 0.01}, {}), frictionless));
   const AxialTurn turn = AxialTurn::by(alpha);
   Random random(11);
-  const double spin_about_axis = 20.0;  // rad/s
-  for (double rho = core + radius + 2e-6; rho + radius < chamber; rho += 1.0005 * d) {
-    const int n = static_cast<int>(std::ceil(rho * theta / (0.99999 * d)));
-    const double ring = n * 0.99999 * d / theta;  // the hoop spacing exactly 0.99999 d
+  // Ring after ring outwards, each 5e-4 d clear of the last (rings touch only through the
+  // layers above and below).
+  for (double rho = core + radius + 2e-6;;) {
+    // n spheres whose chords, 2 ring sin(Theta / 2n), are exactly 0.99999 d.
+    const int n = static_cast<int>(std::ceil(theta / (2.0 * std::asin(0.99999 * d / (2.0 * rho)))));
+    const double ring = 0.99999 * d / (2.0 * std::sin(theta / (2.0 * n)));
+    if (ring + radius > chamber) break;
+    rho = ring + 1.0005 * d;
     for (int layer = 0; layer < 5; ++layer) {
       for (int j = 0; j < n; ++j) {
         const Vec3 x = at(ring, (j + 0.5) * theta / n, radius * (1.0 + 1.99998 * layer));
@@ -254,17 +259,18 @@ TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
     max_speed = std::max(max_speed, norm(a.velocity_m_per_s[k]));
   }
   ASSERT_GT(max_speed, 0.01);
-  // The two runs differ by the rounding of every turned vector (1e-16), which the contact
-  // network amplifies about e-fold every 40 steps: after 300 steps measured 1e-16 m on the
-  // positions and 1e-10 m/s on the velocities (3e-10 of the largest speed).  The bounds,
-  // 1e-12 m and 1e-6 of the largest speed, leave room for the growth on another machine;
-  // faces that mishandled a contact give differences of order the speeds themselves.
+  // The two runs differ by the rounding of every turned vector (1e-16 each), which the
+  // contact network amplifies: after 300 steps measured 1.4e-17 m on the meridian
+  // positions and 6e-13 m/s on the velocities (1e-11 of the largest speed).  The bounds,
+  // 1e-13 m and 1e-9 of the largest speed, leave room for the growth on another machine;
+  // a contact through a face mishandled gives differences of order the speeds themselves
+  // from the first step.
   std::size_t n_wrapped = 0;
   for (std::size_t id = 0; id < a.size(); ++id) {
     const std::size_t i = a.index_of_id[id];
     const std::size_t j = b.index_of_id[id];
-    expect_same_cylindrical(cylindrical(a, i), cylindrical(b, j), 1e-12, 1e-6 * max_speed,
-                            1e-6 * max_speed / radius);
+    expect_same_cylindrical(cylindrical(a, i), cylindrical(b, j), 1e-13, 1e-9 * max_speed,
+                            1e-9 * max_speed / radius);
     const double shift = azimuth(b.position_m[j]) - azimuth(a.position_m[i]);
     n_wrapped += std::abs(shift - alpha) > 1e-3;
     EXPECT_NEAR(modulo_near(shift, alpha, theta), alpha, 1e-9) << "sphere " << id;
@@ -274,15 +280,16 @@ TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
   const double load_a = plain.revolved_walls()[0].force.axial_N;
   const double load_b = turned.revolved_walls()[0].force.axial_N;
   EXPECT_LT(load_a, 0.0);
-  EXPECT_NEAR(load_b, load_a, 1e-6 * std::abs(load_a));
+  EXPECT_NEAR(load_b, load_a, 1e-9 * std::abs(load_a));
 }
 
 TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
-  SphereSystem one = sector_pack(0.41, 1);
-  SphereSystem two = sector_pack(0.41, 2);
-  one.step(600);
-  two.step(600);
-  EXPECT_GT(one.n_list_builds(), 2U);
+  // Spun fast (0.07 rad in the run): many spheres cross the faces with their contacts.
+  SphereSystem one = sector_pack(0.41, 1, 2000.0);
+  SphereSystem two = sector_pack(0.41, 2, 2000.0);
+  one.step(300);
+  two.step(300);
+  EXPECT_GT(one.n_list_builds(), 5U);
   EXPECT_EQ(sphere_testing::n_differing(sphere_testing::state_by_id(one.spheres()),
                                         sphere_testing::state_by_id(two.spheres())),
             0U);
@@ -307,7 +314,9 @@ TEST(SpherePeriodicSector, RefusesASectorNarrowerThanABead) {
   // Outside the core of radius 2 d / Theta the same sector is accepted.
   SphereSystem wide(settings);
   (void)wide.add_material(sphere_testing::sphere_material());
-  wide.add_sphere(at(4.0 * radius / (pi / 18.0) + radius, pi / 36.0, 0.0), radius, m);
+  const double core = sector_core_radius_m(*wide.periodic_sector(), 2.0 * radius);
+  EXPECT_NEAR(core, 4.0 * radius / (pi / 18.0), 1e-18);
+  wide.add_sphere(at(core + radius, pi / 36.0, 0.0), radius, m);
   wide.set_time_step(1e-7);
   EXPECT_NO_THROW(wide.step(1));
   EXPECT_THROW(SphereSystem(SphereSettings{.periodic_sector_rad = 4.0}), InputError);
