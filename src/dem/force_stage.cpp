@@ -589,9 +589,7 @@ void accumulate_wall_results(const WallContactList& list, const std::span<Wall> 
     const double t = list.parameter[e];
     wall.force_N_per_m += on_wall;
     ++wall.n_contacts;
-    wall.segment_force_N_per_m[s] += on_wall;
-    wall.vertex_force_N_per_m[s] += (1.0 - t) * on_wall;
-    wall.vertex_force_N_per_m[s + 1] += t * on_wall;
+    add_segment_force(wall.segment_force_N_per_m, wall.vertex_force_N_per_m, s, t, on_wall);
   }
 }
 

@@ -127,19 +127,9 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
                      WallContactList& list) {
   const std::vector<WallCandidate> found =
       find_wall_candidates(particles.position_m, particles.radius_m, grid, walls, skin_m);
-  const std::size_t n = particles.size();
+  assign_wall_topology(found, particles.size(), list.offset, list.particle, list.wall,
+                       list.segment);
   const std::size_t m = found.size();
-  list.offset.assign(n + 1, 0);
-  list.particle.resize(m);
-  list.wall.resize(m);
-  list.segment.resize(m);
-  for (std::size_t e = 0; e < m; ++e) {
-    list.particle[e] = found[e].particle;
-    list.wall[e] = found[e].wall;
-    list.segment[e] = found[e].segment;
-    ++list.offset[found[e].particle + 1];
-  }
-  for (std::size_t p = 0; p < n; ++p) list.offset[p + 1] += list.offset[p];
   list.shear_N_per_m.assign(m, Vec2{});
   list.force_N_per_m.assign(m, Vec2{});
   list.normal_force_N_per_m.assign(m, 0.0);

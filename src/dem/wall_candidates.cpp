@@ -46,4 +46,21 @@ std::vector<WallCandidate> find_wall_candidates(const std::span<const Vec2> cent
   return found;
 }
 
+void assign_wall_topology(const std::span<const WallCandidate> found, const std::size_t n_particles,
+                          std::vector<std::uint32_t>& offset, std::vector<std::uint32_t>& particle,
+                          std::vector<std::uint32_t>& wall, std::vector<std::uint32_t>& segment) {
+  const std::size_t m = found.size();
+  offset.assign(n_particles + 1, 0);
+  particle.resize(m);
+  wall.resize(m);
+  segment.resize(m);
+  for (std::size_t e = 0; e < m; ++e) {
+    particle[e] = found[e].particle;
+    wall[e] = found[e].wall;
+    segment[e] = found[e].segment;
+    ++offset[found[e].particle + 1];
+  }
+  for (std::size_t p = 0; p < n_particles; ++p) offset[p + 1] += offset[p];
+}
+
 }  // namespace hgmf::dem

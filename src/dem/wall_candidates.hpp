@@ -27,4 +27,10 @@ struct WallCandidate {
                                                               std::span<const Wall> walls,
                                                               double skin_m);
 
+/// A wall list's topology from sorted candidates: offsets (n_particles + 1, compressed rows
+/// by particle) and each entry's particle, wall and segment.
+void assign_wall_topology(std::span<const WallCandidate> found, std::size_t n_particles,
+                          std::vector<std::uint32_t>& offset, std::vector<std::uint32_t>& particle,
+                          std::vector<std::uint32_t>& wall, std::vector<std::uint32_t>& segment);
+
 }  // namespace hgmf::dem

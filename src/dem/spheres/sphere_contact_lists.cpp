@@ -121,18 +121,8 @@ std::vector<ImagePair> find_image_pairs(const SphereStore& spheres, const Sphere
 
 void assign_wall_entries(const std::size_t n, const std::vector<WallCandidate>& found,
                          SphereWallList& list) {
+  assign_wall_topology(found, n, list.offset, list.sphere, list.wall, list.segment);
   const std::size_t m = found.size();
-  list.offset.assign(n + 1, 0);
-  list.sphere.resize(m);
-  list.wall.resize(m);
-  list.segment.resize(m);
-  for (std::size_t e = 0; e < m; ++e) {
-    list.sphere[e] = found[e].particle;
-    list.wall[e] = found[e].wall;
-    list.segment[e] = found[e].segment;
-    ++list.offset[found[e].particle + 1];
-  }
-  for (std::size_t p = 0; p < n; ++p) list.offset[p + 1] += list.offset[p];
   list.parameter.assign(m, 0.0);
   list.shear_N.assign(m, Vec3{});
   list.force_N.assign(m, Vec3{});

@@ -253,14 +253,10 @@ void sum_revolved_forces(const SphereWallList& list, const SphereStore& s,
     RevolvedWall& wall = walls[list.wall[e]];
     const CylindricalForce on_wall =
         cylindrical_components(meridian_point(s.position_m[list.sphere[e]]), -list.force_N[e]);
-    const std::size_t segment = list.segment[e];
-    const std::size_t first = wall.profile.shape == WallShape::arc ? 0 : segment;
-    const double t = list.parameter[e];
     wall.force += on_wall;
     ++wall.n_contacts;
-    wall.segment_force[segment] += on_wall;
-    wall.vertex_force[first] += (1.0 - t) * on_wall;
-    wall.vertex_force[first + 1] += t * on_wall;
+    add_segment_force(wall.segment_force, wall.vertex_force, list.segment[e], list.parameter[e],
+                      on_wall);
   }
 }
 

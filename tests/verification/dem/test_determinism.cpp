@@ -12,14 +12,10 @@
 #include "dem/dem_system.hpp"
 #include "dem/random.hpp"
 #include "support/dem_defaults.hpp"
+#include "verification/dem/state_by_id.hpp"
 
 namespace hgmf::dem {
 namespace {
-
-struct State {
-  std::vector<Vec2> position, velocity;
-  std::vector<double> spin;
-};
 
 DemSystem poured_bed() {
   DemSettings settings = hgmf::testing::dem_settings();
@@ -47,7 +43,7 @@ DemSystem poured_bed() {
   return system;
 }
 
-State run(DemSystem system, const int n_threads) {
+auto run(DemSystem system, const int n_threads) {
   system.set_n_threads(n_threads);
   const std::size_t builds_before = system.n_list_builds();
   system.step(600);
@@ -55,21 +51,13 @@ State run(DemSystem system, const int n_threads) {
   std::size_t touching = 0;
   for (const double f : system.pair_contacts().normal_force_N_per_m) touching += f > 0.0;
   EXPECT_GT(touching, 200U);  // a frictional, contact-rich state, not a dilute gas
-  State state;
-  const ParticleStore& p = system.particles();
-  for (std::size_t id = 0; id < p.size(); ++id) {
-    const std::size_t k = p.index_of_id[id];
-    state.position.push_back(p.position_m[k]);
-    state.velocity.push_back(p.velocity_m_per_s[k]);
-    state.spin.push_back(p.spin_rad_per_s[k]);
-  }
-  return state;
+  return determinism::state_by_id(system.particles());
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   const DemSystem start = poured_bed();
-  const State one = run(start, 1);
-  const State two = run(start, 2);
+  const auto one = run(start, 1);
+  const auto two = run(start, 2);
   ASSERT_EQ(one.position.size(), two.position.size());
   for (std::size_t k = 0; k < one.position.size(); ++k) {
     // Exact comparison on purpose: the summation order is fixed, so no rounding may differ.

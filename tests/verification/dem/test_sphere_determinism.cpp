@@ -11,8 +11,8 @@
 
 #include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
-#include "verification/dem/sphere_state_by_id.hpp"
 #include "verification/dem/sphere_test_material.hpp"
+#include "verification/dem/state_by_id.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -49,7 +49,7 @@ SphereSystem poured_box() {
   return system;
 }
 
-sphere_testing::StateById run(SphereSystem system, const int n_threads) {
+auto run(SphereSystem system, const int n_threads) {
   system.set_n_threads(n_threads);
   const std::size_t builds_before = system.n_list_builds();
   system.step(300);
@@ -57,16 +57,16 @@ sphere_testing::StateById run(SphereSystem system, const int n_threads) {
   std::size_t touching = 0;
   for (const double f : system.pair_contacts().normal_force_N) touching += f > 0.0;
   EXPECT_GT(touching, 1000U);  // a frictional, contact-rich state, not a dilute gas
-  return sphere_testing::state_by_id(system.spheres());
+  return determinism::state_by_id(system.spheres());
 }
 
 TEST(SphereDeterminism, OneAndTwoThreadsGiveTheSameBits) {
   const SphereSystem poured = poured_box();
   ASSERT_EQ(poured.spheres().size(), 2016U);
-  const sphere_testing::StateById one = run(poured, 1);
-  const sphere_testing::StateById two = run(poured, 2);
+  const auto one = run(poured, 1);
+  const auto two = run(poured, 2);
   ASSERT_EQ(one.position.size(), two.position.size());
-  EXPECT_EQ(sphere_testing::n_differing(one, two), 0U);
+  EXPECT_EQ(determinism::n_differing(one, two), 0U);
 }
 
 }  // namespace

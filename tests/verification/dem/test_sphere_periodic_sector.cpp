@@ -21,8 +21,8 @@
 #include "core/errors.hpp"
 #include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
-#include "verification/dem/sphere_state_by_id.hpp"
 #include "verification/dem/sphere_test_material.hpp"
+#include "verification/dem/state_by_id.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -290,8 +290,8 @@ TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
   one.step(300);
   two.step(300);
   EXPECT_GT(one.n_list_builds(), 5U);
-  EXPECT_EQ(sphere_testing::n_differing(sphere_testing::state_by_id(one.spheres()),
-                                        sphere_testing::state_by_id(two.spheres())),
+  EXPECT_EQ(determinism::n_differing(determinism::state_by_id(one.spheres()),
+                                     determinism::state_by_id(two.spheres())),
             0U);
 }
 
