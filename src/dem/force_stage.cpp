@@ -7,6 +7,7 @@
 
 #include "dem/contact_history.hpp"
 #include "dem/planar_contact_law.hpp"
+#include "dem/segment_force.hpp"
 
 namespace hgmf::dem {
 

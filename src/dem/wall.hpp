@@ -87,17 +87,6 @@ struct Box {
 };
 [[nodiscard]] Box wall_segment_bounds(const Wall& wall, std::size_t segment);
 
-/// Adds a contact's force on a wall at parameter t of segment `segment` to the segment and,
-/// split (1 - t, t), to its two vertices (an arc's two ends for its one segment).  Force:
-/// Vec2 (the slice, [N/m]) or the sphere walls' cylindrical components ([N]).
-template <class Force>
-void add_segment_force(std::vector<Force>& segment_force, std::vector<Force>& vertex_force,
-                       const std::size_t segment, const double t, const Force& on_wall) {
-  segment_force[segment] += on_wall;
-  vertex_force[segment] += (1.0 - t) * on_wall;
-  vertex_force[segment + 1] += t * on_wall;
-}
-
 /// The servo and prescribed-velocity update, and the rigid motion over one step.
 /// measured forces are those of the previous step.
 void update_wall_velocity(Wall& wall);

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "dem/contact_history.hpp"
+#include "dem/segment_force.hpp"
 
 namespace hgmf::dem {
 

@@ -163,7 +163,9 @@ void SphereSystem::wrap_into_sector() {
     wraps[p] = static_cast<std::int8_t>(w);
     any = true;
   }
-  if (!any || pairs_.offset.size() != spheres_.size() + 1) return;  // no history to turn
+  // The old lists' entries index the spheres as they stand (spheres added since the last
+  // build come after them), so every entry finds its spheres' wraps.
+  if (!any) return;
   SphereWallList* const wall_lists[] = {&wall_contacts_, &revolved_contacts_};
   turn_history_with_wraps(sector, wraps, pairs_, wall_lists);
 }

@@ -7,6 +7,10 @@
 //  - A sphere striking the chamber's cylinder obliquely, along the hoop: the impulse is the
 //    one on the plane tangent to the cylinder where it strikes, to within the angle the
 //    sphere travels round the cylinder during the contact.
+//  - A deforming (external) profile set from outside each step, rising at U, meets a sphere
+//    resting out of its reach at the list build and throws it off at 2U (an undamped linear
+//    contact with an immovable wall gives back all the approach speed): the lists follow the
+//    profile's vertices.
 //  - Rings of spheres resting on a revolved bottom in a quadrant: the ring loads sum to the
 //    weight of the whole round bed the quadrant stands for (2 pi / Theta times its own), and
 //    a uniform load per unit area gives a uniform pressure on each revolved segment.
@@ -117,6 +121,42 @@ TEST(SphereRevolvedWall, ObliqueImpactAlongTheHoopOfTheChamber) {
   // It was a sliding impact with friction: the hoop speed dropped by about 2 mu v_n.
   const Vec3 e_hoop{-std::sin(phi), 0.0, std::cos(phi)};
   EXPECT_NEAR(dot(flat.velocity, e_hoop), 1.0 - 0.02, 1e-6);
+}
+
+TEST(SphereRevolvedWall, ARisingExternalProfileThrowsTheSphereOff) {
+  SphereSettings settings = sphere_testing::quiet_settings();
+  settings.neighbour_skin_m = 2e-6;
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
+  Wall sheet = polyline({{0.0, 0.0}, {2e-3, 0.0}, {4e-3, 0.0}});
+  sheet.drive = WallDrive::external;
+  const std::size_t w = system.add_revolved_wall(
+      make_revolved_wall(sheet, sphere_testing::sphere_wall_material(0.3)));
+  // At rho = 2.5 mm, phi = 1, fifteen skins above the profile.
+  system.add_sphere({2.5e-3 * std::cos(1.0), radius + 3e-5, 2.5e-3 * std::sin(1.0)}, radius, m);
+  const double rise = 0.5;
+  const double dt = 0.01 * system.recommended_time_step_s(1.0);
+  system.set_time_step(dt);
+  const std::vector<Vec2> velocities(3, Vec2{0.0, rise});
+  std::vector<Vec2> vertices = system.revolved_walls()[w].profile.vertices_m;
+  const std::size_t builds_before = system.n_list_builds();
+  for (int step = 0; step < 100000 && system.spheres().velocity_m_per_s[0].y < 1.5 * rise; ++step) {
+    system.set_revolved_wall_vertices(w, vertices, velocities);
+    system.step(1);
+    for (Vec2& v : vertices) v.y += rise * dt;
+  }
+  for (int step = 0; step < 1000; ++step) {  // to the end of the contact
+    system.set_revolved_wall_vertices(w, vertices, velocities);
+    system.step(1);
+    for (Vec2& v : vertices) v.y += rise * dt;
+  }
+  EXPECT_GT(system.n_list_builds(), builds_before + 5);
+  const Vec3 v = system.spheres().velocity_m_per_s[0];
+  // The contact lasts some 300 steps; the leapfrog's error on the rebound is of order
+  // (omega dt)^2, 1e-4 here: 1e-3 bounds the speed.  No friction acts (no tangential slip).
+  EXPECT_NEAR(v.y, 2.0 * rise, 1e-3 * 2.0 * rise);
+  EXPECT_NEAR(std::hypot(v.x, v.z), 0.0, 1e-12);
+  EXPECT_EQ(system.revolved_walls()[w].n_contacts, 0U);  // and has left it
 }
 
 TEST(SphereRevolvedWall, RingLoadsOfRestingRingsAreTheWeightOfTheRoundBed) {
