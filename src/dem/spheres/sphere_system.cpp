@@ -53,6 +53,12 @@ ParticleId SphereSystem::add_sphere(const Vec3 position_m, const double radius_m
 
 std::size_t SphereSystem::add_wall(const PlaneWall& wall) {
   validate(wall.material);
+  // A turn about the axis maps a plane onto itself only if it is normal to the axis.
+  if (sector_ && (wall.unit_normal.x != 0.0 || wall.unit_normal.z != 0.0)) {
+    throw InputError(
+        "add_wall: in a periodic sector a plane wall must be normal to the axis (y); use a "
+        "revolved wall");
+  }
   walls_.push_back(wall);
   table_stale_ = true;
   lists_stale_ = true;

@@ -67,7 +67,8 @@ class SphereSystem {
   /// Throws InputError for an unknown material, a radius <= 0 or a non-finite state.
   ParticleId add_sphere(Vec3 position_m, double radius_m, MaterialIndex material,
                         Vec3 velocity_m_per_s = {}, Vec3 angular_velocity_rad_per_s = {});
-  /// Throws ParameterError<MaterialField> for an invalid wall material.
+  /// Throws ParameterError<MaterialField> for an invalid wall material, InputError for a
+  /// plane not normal to the axis in a periodic sector (a turn would not map it onto itself).
   std::size_t add_wall(const PlaneWall& wall);
   [[nodiscard]] std::span<const PlaneWall> walls() const noexcept { return walls_; }
   /// A wall of revolution (make_revolved_wall checked it).

@@ -320,6 +320,11 @@ TEST(SpherePeriodicSector, RefusesASectorNarrowerThanABead) {
   wide.set_time_step(1e-7);
   EXPECT_NO_THROW(wide.step(1));
   EXPECT_THROW(SphereSystem(SphereSettings{.periodic_sector_rad = 4.0}), InputError);
+  // A plane that a turn about the axis does not map onto itself has no place in the sector.
+  const SphereWallMaterial plane_material = sphere_testing::sphere_wall_material(0.3);
+  EXPECT_THROW((void)wide.add_wall(make_plane_wall({}, {0.0, 0.0, 1.0}, plane_material)),
+               InputError);
+  EXPECT_NO_THROW((void)wide.add_wall(make_plane_wall({}, {0.0, 1.0, 0.0}, plane_material)));
 }
 
 }  // namespace

@@ -200,19 +200,20 @@ TEST(SphereRevolvedWall, RingLoadsOfRestingRingsAreTheWeightOfTheRoundBed) {
     hoop += ring.hoop_N;
   }
   // Settled, each contact carries its sphere's weight: the ring loads sum to the round
-  // bed's weight, 4 x 16 spheres.  The residual acceleration after 30,000 damped steps is
-  // at rounding level; 1e-9 of the total.
+  // bed's weight, 4 x 16 spheres.  After 30,000 damped steps the residual acceleration is
+  // at rounding level (measured: the sum off by 1.5e-16 of it, radial and hoop exactly 0);
+  // 1e-12.
   const double round_bed_weight = 2.0 * pi / theta * static_cast<double>(n_spheres) * weight;
-  EXPECT_NEAR(axial, -round_bed_weight, 1e-9 * round_bed_weight);
-  EXPECT_NEAR(radial, 0.0, 1e-9 * round_bed_weight);
-  EXPECT_NEAR(hoop, 0.0, 1e-9 * round_bed_weight);
+  EXPECT_NEAR(axial, -round_bed_weight, 1e-12 * round_bed_weight);
+  EXPECT_NEAR(radial, 0.0, 1e-12 * round_bed_weight);
+  EXPECT_NEAR(hoop, 0.0, 1e-12 * round_bed_weight);
   // Each segment's ring load over its revolved area pi (r_{k+1}^2 - r_k^2): one pressure,
   // the quadrant's own, a weight per (Theta/2) h^2.
   const double expected_pressure = weight / (0.5 * theta * h * h);
   for (std::size_t k = 0; k < 4; ++k) {
     const double area = pi * (bottom[k + 1].x * bottom[k + 1].x - bottom[k].x * bottom[k].x);
     const double pressure = -(2.0 * pi / theta) * wall.segment_force[k].axial_N / area;
-    EXPECT_NEAR(pressure, expected_pressure, 1e-9 * expected_pressure) << "segment " << k;
+    EXPECT_NEAR(pressure, expected_pressure, 1e-12 * expected_pressure) << "segment " << k;
   }
 }
 
