@@ -177,14 +177,13 @@ TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
               1e-9);
 }
 
-// A pack in a periodic sector of 60 deg: spheres of one radius in rings between a
+// A pack in a periodic sector of angle theta: spheres of one radius in rings between a
 // frictionless core (r_core = 2 d / Theta) and the chamber, on a flat bottom, layered in
 // columns, each ring's chords 1e-5 d shorter than a diameter (the contacts across the faces
 // are as loaded as the others) and the layers 1e-5 r closer, under gravity, with a random
 // jiggle and a slow spin about the axis, all turned by alpha.
-SphereSystem sector_pack(const double alpha, const int n_threads,
+SphereSystem sector_pack(const double theta, const double alpha, const int n_threads,
                          const double spin_about_axis = 20.0 /* rad/s */) {
-  const double theta = pi / 3.0;
   const double d = 2.0 * radius;
   const double core = sector_core_radius_m(make_periodic_sector(theta), d);
   const double chamber = 3.2e-3;
@@ -231,11 +230,9 @@ SphereSystem sector_pack(const double alpha, const int n_threads,
   return system;
 }
 
-TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
-  const double theta = pi / 3.0;
-  const double alpha = 0.41;  // 39 % of the sector
-  SphereSystem plain = sector_pack(0.0, 1);
-  SphereSystem turned = sector_pack(alpha, 1);
+void expect_turned_pack_turns_the_result(const double theta, const double alpha) {
+  SphereSystem plain = sector_pack(theta, 0.0, 1);
+  SphereSystem turned = sector_pack(theta, alpha, 1);
   plain.step(20);
   turned.step(20);
   const auto touching_images = [](const SphereSystem& system) {
@@ -283,10 +280,19 @@ TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
   EXPECT_NEAR(load_b, load_a, 1e-9 * std::abs(load_a));
 }
 
+TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
+  expect_turned_pack_turns_the_result(pi / 3.0, 0.41);  // alpha: 39 % of the sector
+}
+
+TEST(SpherePeriodicSector, TurningAHalfTurnSectorsPackTurnsTheResult) {
+  // Theta = 180 deg, where R(Theta) = R(-Theta) and the turns count modulo 2.
+  expect_turned_pack_turns_the_result(pi, 1.2);  // alpha: 38 % of the sector
+}
+
 TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
   // Spun fast (0.07 rad in the run): many spheres cross the faces with their contacts.
-  SphereSystem one = sector_pack(0.41, 1, 2000.0);
-  SphereSystem two = sector_pack(0.41, 2, 2000.0);
+  SphereSystem one = sector_pack(pi / 3.0, 0.41, 1, 2000.0);
+  SphereSystem two = sector_pack(pi / 3.0, 0.41, 2, 2000.0);
   one.step(300);
   two.step(300);
   EXPECT_GT(one.n_list_builds(), 5U);
