@@ -1,13 +1,19 @@
 // The sector's pure geometry: which turn brings a point back, the distance to a face, the
-// images a pair search sees, and the ring loads a sector's forces stand for.
+// images a pair search sees, and the ring loads a sector's forces stand for; and how a pair
+// through a face is listed and its spring kept through a wrap and an owner swap.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/sector_ring_loads.hpp"
+#include "dem/spheres/sphere_cell_grid.hpp"
+#include "dem/spheres/sphere_contact_lists.hpp"
+#include "dem/spheres/sphere_store.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -85,6 +91,84 @@ TEST(SectorRingLoads, ScaleByTheSectorsShareOfTheRing) {
   EXPECT_EQ(sector_ring_loads(forces, 2.0 * pi)[1].axial_N, 3.0);  // the whole ring
   EXPECT_THROW((void)sector_ring_loads(forces, 0.0), InputError);
   EXPECT_THROW((void)sector_ring_loads(forces, 7.0), InputError);
+}
+
+}  // namespace
+}  // namespace hgmf::dem
+
+namespace hgmf::dem {
+namespace {
+
+// Two spheres touching through face Theta: sphere 0 just inside it, sphere 1 just inside
+// face 0; the owner (0) sees its partner's image R(+Theta) x_1.
+struct TwoAcrossAFace {
+  PeriodicSector sector = make_periodic_sector(pi / 3.0);
+  SphereStore spheres;
+  SpherePairList pairs;
+  TwoAcrossAFace() {
+    const double r = 1.5e-4;
+    const double rho = 0.01;
+    const double half_gap_angle = 0.99 * r / rho;  // touching, 1 % overlap
+    spheres.add(at(rho, sector.angle_rad - half_gap_angle), r, 2500.0, 0, {}, {});
+    spheres.add(at(rho, half_gap_angle), r, 2500.0, 0, {}, {});
+    build(pairs);
+  }
+  void build(SpherePairList& list) const {
+    SectorImages images;
+    make_sector_images(sector, spheres.position_m, 3.2e-4, images);
+    SphereCellGrid grid;
+    build_sphere_cell_grid(images.position_m, 3.2e-4, grid);
+    build_sphere_pair_list(spheres, grid, 2e-5, list, &sector, &images);
+  }
+};
+
+TEST(PeriodicSectorHistory, APairThroughAFaceIsOneEntryWithItsTurns) {
+  const TwoAcrossAFace two;
+  ASSERT_EQ(two.pairs.n_entries(), 1U);
+  EXPECT_EQ(two.pairs.owner[0], 0U);
+  EXPECT_EQ(two.pairs.partner[0], 1U);
+  EXPECT_EQ(two.pairs.turns[0], 1);
+}
+
+TEST(PeriodicSectorHistory, AWrapTurnsTheOwnersSpring) {
+  // Sphere 0 leaves through face Theta and comes back turned by R(-Theta): the pair becomes
+  // direct (turns 1 + w_0 - w_1 = 0) and the spring, in sphere 0's frame, turns with it.
+  TwoAcrossAFace two;
+  const Vec3 spring{1e-3, 2e-3, -4e-3};
+  two.pairs.shear_N[0] = spring;
+  const std::int8_t wraps[] = {-1, 0};
+  two.spheres.position_m[0] = two.sector.turn(-1)(two.spheres.position_m[0]);
+  SphereWallList no_walls;
+  SphereWallList* const wall_lists[] = {&no_walls};
+  turn_history_with_wraps(two.sector, wraps, two.pairs, wall_lists);
+  EXPECT_EQ(two.pairs.turns[0], 0);
+  const Vec3 turned = two.sector.turn(-1)(spring);
+  EXPECT_EQ(two.pairs.shear_N[0], turned);
+  SpherePairList rebuilt;
+  two.build(rebuilt);
+  const std::vector<ParticleId> ids = two.spheres.id;
+  transfer_sphere_pair_history(two.pairs, ids, two.spheres, rebuilt, &two.sector);
+  ASSERT_EQ(rebuilt.n_entries(), 1U);
+  EXPECT_EQ(rebuilt.turns[0], 0);
+  EXPECT_EQ(rebuilt.shear_N[0], turned);
+}
+
+TEST(PeriodicSectorHistory, ASwapFindsThePairThroughTheOtherImage) {
+  // The spheres trade indices (a reorder): the new owner is the old partner, which sees the
+  // old owner's image R(-Theta) x_0; the spring is the force on it in its frame,
+  // -R(-Theta) of the old one.
+  TwoAcrossAFace two;
+  const Vec3 spring{1e-3, 2e-3, -4e-3};
+  two.pairs.shear_N[0] = spring;
+  const std::vector<ParticleId> old_ids = two.spheres.id;
+  const std::uint32_t swap[] = {1, 0};
+  two.spheres.permute(swap);
+  SpherePairList rebuilt;
+  two.build(rebuilt);
+  ASSERT_EQ(rebuilt.n_entries(), 1U);
+  EXPECT_EQ(rebuilt.turns[0], -1);
+  transfer_sphere_pair_history(two.pairs, old_ids, two.spheres, rebuilt, &two.sector);
+  EXPECT_EQ(rebuilt.shear_N[0], -two.sector.turn(-1)(spring));
 }
 
 }  // namespace
