@@ -10,17 +10,15 @@
 // --final-state writes every disk's final position, velocity and spin (by id, exact
 // hexadecimal floats), so that two builds can be compared bit for bit.
 #include <fmt/core.h>
-#include <sys/resource.h>
-
-#include <time.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "core/constants.hpp"
 #include "core/openmp_wait_policy.hpp"
 #include "dem/dem_system.hpp"
@@ -40,12 +38,6 @@ constexpr double time_step = 1.6e-7;
 constexpr double skin = 5e-5;  // [m], 0.16 of the mean diameter; LAMMPS gets the same
 constexpr double top_speed = 0.01;
 constexpr double gravity = 9.81;  // [m/s^2], as in bench/lammps/in.bench
-
-double peak_rss_kB() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss);
-}
 
 void write_lammps_data(const std::string& path, const bench::ReferenceBed& bed,
                        const bench::ReferenceBedParams& params) {
@@ -127,9 +119,7 @@ std::size_t relax_bed(bench::ReferenceBed& bed, const bench::ReferenceBedParams&
   return steps;
 }
 
-/// The relaxed bed takes a minute to make; it is kept in a cache file beside the
-/// executable, tagged with the parameters it was made from (it is deterministic, so the
-/// cache only saves time).
+/// The cache's tag: what the relaxed bed was made from (bench_common.hpp).
 std::string cache_tag(const bench::ReferenceBedParams& params) {
   return fmt::format("hgmf-dem-bench-bed v1 {} {:.17g} {:.17g} {} {}", params.n_particles,
                      params.width_m, params.height_m, params.seed, params.n_sweeps);
@@ -137,30 +127,22 @@ std::string cache_tag(const bench::ReferenceBedParams& params) {
 
 bool read_cached_bed(const std::string& path, const bench::ReferenceBedParams& params,
                      bench::ReferenceBed& bed) {
-  std::FILE* file = std::fopen(path.c_str(), "r");
-  if (file == nullptr) return false;
-  char line[256] = {};
-  const bool tag_ok = std::fgets(line, sizeof line, file) != nullptr &&
-                      std::string(line) == cache_tag(params) + "\n";
-  bool ok = tag_ok;
-  for (std::size_t k = 0; ok && k < bed.centres_m.size(); ++k) {
-    ok = std::fscanf(file, "%lf %lf %lf", &bed.centres_m[k].x, &bed.centres_m[k].y,
-                     &bed.radii_m[k]) == 3;
+  std::vector<double> rows(3 * bed.centres_m.size());
+  if (!bench::read_cached_rows(path, cache_tag(params), rows)) return false;
+  for (std::size_t k = 0; k < bed.centres_m.size(); ++k) {
+    bed.centres_m[k] = {rows[3 * k], rows[3 * k + 1]};
+    bed.radii_m[k] = rows[3 * k + 2];
   }
-  std::fclose(file);
-  return ok;
+  return true;
 }
 
 void write_cached_bed(const std::string& path, const bench::ReferenceBedParams& params,
                       const bench::ReferenceBed& bed) {
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (file == nullptr) return;
-  fmt::print(file, "{}\n", cache_tag(params));
+  std::vector<double> rows;
   for (std::size_t k = 0; k < bed.centres_m.size(); ++k) {
-    fmt::print(file, "{:.17g} {:.17g} {:.17g}\n", bed.centres_m[k].x, bed.centres_m[k].y,
-               bed.radii_m[k]);
+    rows.insert(rows.end(), {bed.centres_m[k].x, bed.centres_m[k].y, bed.radii_m[k]});
   }
-  std::fclose(file);
+  bench::write_cached_rows(path, cache_tag(params), 3, rows);
 }
 
 void write_final_state(const std::string& path, const ParticleStore& particles) {
@@ -178,62 +160,19 @@ void write_final_state(const std::string& path, const ParticleStore& particles) 
   std::fclose(file);
 }
 
-double process_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-double time_steps(DemSystem& system, const int n_threads, const std::size_t n_steps) {
-  system.set_n_threads(n_threads);
-  system.step(1);  // untimed: thread start-up
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
-  system.step(n_steps);
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  const double cpu = process_cpu_seconds() - cpu_start;
-  const double particle_steps =
-      static_cast<double>(system.particles().size()) * static_cast<double>(n_steps);
-  // CPU time shows how much of the wall time the machine's load took away.
-  fmt::print("threads {}: wall {:.3f} s, cpu {:.3f} s ({:.4g} particle-steps per cpu-second)\n",
-             n_threads, elapsed.count(), cpu, particle_steps / cpu);
-  return particle_steps / elapsed.count();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   hgmf::restart_with_passive_openmp_wait(argv);  // as hgmf does (core/openmp_wait_policy.hpp)
-  int threads = 0;
-  std::size_t steps = 2000;
-  std::string lammps_data;
-  std::string final_state;
-  for (int k = 1; k < argc; ++k) {
-    const std::string argument = argv[k];
-    if (argument == "--threads" && k + 1 < argc) {
-      threads = std::atoi(argv[++k]);
-    } else if (argument == "--steps" && k + 1 < argc) {
-      steps = static_cast<std::size_t>(std::atol(argv[++k]));
-    } else if (argument == "--lammps-data" && k + 1 < argc) {
-      lammps_data = argv[++k];
-    } else if (argument == "--final-state" && k + 1 < argc) {
-      final_state = argv[++k];
-    } else {
-      fmt::print(stderr,
-                 "usage: dem_bench [--threads N] [--steps K] [--lammps-data FILE] "
-                 "[--final-state FILE]\n");
-      return 2;
-    }
-  }
-  const char* const wait_policy = std::getenv("OMP_WAIT_POLICY");
-  const char* const spin_count = std::getenv("GOMP_SPINCOUNT");
-  fmt::print("OpenMP wait policy: OMP_WAIT_POLICY={} GOMP_SPINCOUNT={}\n",
-             wait_policy ? wait_policy : "(unset)", spin_count ? spin_count : "(unset)");
-  const double rss_at_start = peak_rss_kB();
+  const std::optional<bench::BenchOptions> options =
+      bench::parse_bench_options(argc, argv, "dem_bench");
+  if (!options) return 2;
+  const int threads = options->threads;
+  const std::size_t steps = options->steps;
+  bench::print_openmp_wait_policy();
+  const double rss_at_start = bench::peak_rss_kB();
   const bench::ReferenceBedParams params;
-  const std::string executable = argv[0];
-  const std::string cache_path =
-      executable.substr(0, executable.find_last_of('/') + 1) + "dem_bench_bed.cache";
+  const std::string cache_path = bench::beside_executable(argv[0], "dem_bench_bed.cache");
   bench::ReferenceBed relaxed{std::vector<Vec2>(params.n_particles),
                               std::vector<double>(params.n_particles)};
   const auto build_start = std::chrono::steady_clock::now();
@@ -245,7 +184,7 @@ int main(int argc, char** argv) {
     write_cached_bed(cache_path, params, relaxed);
   }
   const std::chrono::duration<double> build_time = std::chrono::steady_clock::now() - build_start;
-  if (!lammps_data.empty()) write_lammps_data(lammps_data, relaxed, params);
+  if (!options->lammps_data.empty()) write_lammps_data(options->lammps_data, relaxed, params);
 
   // LAMMPS has no local damping and lets the dashpot pull (no limit_damping): the same here.
   BenchSystem bench_system =
@@ -279,31 +218,15 @@ int main(int argc, char** argv) {
       "skin {:.3g} m, {} steps\n",
       contact_normal_stiffness, contact_shear_stiffness, friction, damping_ratio, time_step, skin,
       steps);
-  std::vector<int> thread_counts;
-  if (threads > 0) {
-    thread_counts.push_back(threads);
-  } else {
-    thread_counts = {1, 2};
-  }
-  double last = 0.0;
-  double one_thread = 0.0;
-  for (const int count : thread_counts) {
-    last = time_steps(system, count, steps);
-    if (count == 1) one_thread = last;
-    fmt::print("threads {}: {:.4g} particle-steps/s{}\n", count, last,
-               count > 1 && one_thread > 0.0
-                   ? fmt::format(" ({:.2f} x one thread)", last / one_thread)
-                   : "");
-  }
-  const double peak = peak_rss_kB();
+  const double last = bench::time_thread_counts(
+      {[&](const int count) { system.set_n_threads(count); },
+       [&](const std::size_t count) { system.step(count); }, relaxed.centres_m.size()},
+      *options);
   fmt::print("list builds {}, settling ratio {:.3g}, top wall stress {:.2f} MPa\n",
              system.n_list_builds(), system.settling_ratio(),
              1e-6 * system.wall(top_id).pushing_force_N_per_m({0.0, -1.0}) / w);
-  fmt::print(
-      "peak memory {:.0f} kB = {:.0f} bytes per particle ({:.0f} bytes above the "
-      "start-up footprint)\n",
-      peak, 1024.0 * peak / n, 1024.0 * (peak - rss_at_start) / n);
-  if (!final_state.empty()) write_final_state(final_state, system.particles());
+  bench::print_peak_memory(rss_at_start, relaxed.centres_m.size());
+  if (!options->final_state.empty()) write_final_state(options->final_state, system.particles());
   fmt::print("particle_steps_per_s {:.6g}\n", last);
   return 0;
 }
