@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `make bench`: runs every benchmark in BUILD_DIR/bench and then the LAMMPS comparison.
+# `make bench`: runs every benchmark in BUILD_DIR/bench and then the LAMMPS comparisons
+# (2D: run.sh, 3D: run3d.sh).
 set -euo pipefail
 build_dir=${1:-build}
 cd "$(dirname "$0")/.."
@@ -8,7 +9,8 @@ for exe in "$build_dir"/bench/*; do
   echo "== $(basename "$exe")"
   "$exe"
 done
-if [[ -x bench/lammps/run.sh ]]; then
-  echo "== bench/lammps/run.sh"
-  bench/lammps/run.sh "$build_dir"
-fi
+for comparison in bench/lammps/run.sh bench/lammps/run3d.sh; do
+  [[ -x $comparison ]] || continue
+  echo "== $comparison"
+  "$comparison" "$build_dir"
+done
