@@ -21,6 +21,7 @@ hgmf_add_module(dem
     spheres/sphere_cell_grid.cpp
     spheres/sphere_contact_lists.cpp
     spheres/sphere_force_stage.cpp
+    spheres/sphere_pair_packs.cpp
     spheres/sphere_system.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated

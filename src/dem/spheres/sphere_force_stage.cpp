@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "dem/contact_history.hpp"
+#include "dem/spheres/sphere_pair_packs.hpp"
 
 namespace hgmf::dem {
 
@@ -49,8 +50,15 @@ template <class Law>
 void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const int n_threads,
                     SpherePairList& list) {
   const auto m = static_cast<std::int64_t>(list.n_entries());
-#pragma omp parallel for schedule(static) num_threads(n_threads)
-  for (std::int64_t k = 0; k < m; ++k) {
+  // The linear law takes the whole packs SIMD-wide, with the same bits (sphere_pair_packs.hpp);
+  // this loop does the rest (fewer than a pack's width of entries: no threads for them).
+  std::int64_t first = 0;
+  if constexpr (std::is_same_v<Law, LinearSphereLaw>) {
+    first = static_cast<std::int64_t>(
+        evaluate_linear_sphere_pair_packs(law.table, s, dt, n_threads, list));
+  }
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (m - first > 4096)
+  for (std::int64_t k = first; k < m; ++k) {
     const auto e = static_cast<std::size_t>(k);
     const std::uint32_t i = list.owner[e];
     const std::uint32_t j = list.partner[e];

@@ -1,0 +1,183 @@
+#include "dem/spheres/sphere_pair_packs.hpp"
+
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "dem/simd.hpp"
+
+// GCC 12's AVX-512 square root intrinsic passes _mm512_undefined_pd() as its unused merge
+// operand, which -Wuninitialized reports once it is inlined into this file's functions (the
+// header is the compiler's; simd.hpp silences the same for -Wmaybe-uninitialized).
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
+namespace hgmf::dem {
+
+namespace {
+
+constexpr std::size_t width = SimdDouble::size();
+
+// The helpers are small and called per pack; GCC left some as calls, which cost a fifth of
+// the stage's time (perf), so they are forced inline.
+#define HGMF_INLINE [[gnu::always_inline]] inline
+
+/// Three packs: the x, y and z of one vector in each lane.
+struct Vec3Pack {
+  SimdDouble x, y, z;
+};
+
+// Vec3's operations (core/vec3.hpp) on packs, in the same order of operations.
+HGMF_INLINE Vec3Pack operator-(const Vec3Pack& a, const Vec3Pack& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+HGMF_INLINE Vec3Pack operator+(const Vec3Pack& a, const Vec3Pack& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+/// Vec3 * double multiplies each component by the scalar (a.x * s).
+HGMF_INLINE Vec3Pack scaled(const Vec3Pack& a, const SimdDouble& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+HGMF_INLINE SimdDouble dot(const Vec3Pack& a, const Vec3Pack& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+HGMF_INLINE Vec3Pack cross(const Vec3Pack& a, const Vec3Pack& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+HGMF_INLINE Vec3Pack select(const SimdMask& mask, const Vec3Pack& a, const Vec3Pack& b) {
+  return {dem::select(mask, a.x, b.x), dem::select(mask, a.y, b.y), dem::select(mask, a.z, b.z)};
+}
+/// std::max(value, 0.0): value < 0 ? 0 : value (so -0.0 stays -0.0, as in the scalar law).
+HGMF_INLINE SimdDouble max_with_zero(const SimdDouble& value) {
+  return dem::select(value < 0.0, SimdDouble(0.0), value);
+}
+
+template <class Field>
+HGMF_INLINE SimdDouble gather(const std::uint32_t* index, const Field& field) {
+  return SimdDouble([&](const auto k) { return field(index[k]); });
+}
+HGMF_INLINE Vec3Pack gather(const std::uint32_t* index, const std::vector<Vec3>& values) {
+  return {gather(index, [&](const std::uint32_t p) { return values[p].x; }),
+          gather(index, [&](const std::uint32_t p) { return values[p].y; }),
+          gather(index, [&](const std::uint32_t p) { return values[p].z; })};
+}
+HGMF_INLINE void scatter(const Vec3Pack& pack, Vec3* out) {
+  alignas(64) double x[width];
+  alignas(64) double y[width];
+  alignas(64) double z[width];
+  pack.x.copy_to(x, stdx::vector_aligned);
+  pack.y.copy_to(y, stdx::vector_aligned);
+  pack.z.copy_to(z, stdx::vector_aligned);
+  for (std::size_t k = 0; k < width; ++k) out[k] = {x[k], y[k], z[k]};
+}
+
+/// rotate_shear_into_tangent_plane (contact_history.hpp), lane by lane.
+HGMF_INLINE Vec3Pack rotate_shear(const Vec3Pack& shear, const Vec3Pack& normal) {
+  const SimdDouble old_length2 = dot(shear, shear);
+  const SimdDouble normal_part = dot(shear, normal);
+  const Vec3Pack projected = shear - scaled(normal, normal_part);
+  const SimdDouble q = normal_part * normal_part / old_length2;
+  const Vec3Pack series = scaled(projected, 1.0 + q * (0.5 + q * (0.375 + q * 0.3125)));
+  const SimdDouble new_length2 = dot(projected, projected);
+  const Vec3Pack rescaled = scaled(projected, sqrt_of(old_length2 / new_length2));
+  Vec3Pack turned = select(q < 1e-4, series, rescaled);
+  turned = select(!(q < 1e-4) && new_length2 == 0.0, Vec3Pack{}, turned);
+  return select(old_length2 == 0.0, shear, turned);
+}
+
+void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const double dt,
+                   const std::size_t first, SpherePairList& list) {
+  const std::uint32_t* const owner = list.owner.data() + first;
+  const std::uint32_t* const partner = list.partner.data() + first;
+  // The lanes' contact parameters (linear_pairs[a n + b], a and b the spheres' materials);
+  // with one material, the same in every lane.
+  std::uint32_t row[width] = {};
+  if (table.n_materials > 1) {
+    for (std::size_t k = 0; k < width; ++k) {
+      row[k] = static_cast<std::uint32_t>(s.material[owner[k]] * table.n_materials +
+                                          s.material[partner[k]]);
+    }
+  }
+  const auto parameter = [&](auto member) {
+    if (table.n_materials == 1)
+      return SimdDouble(static_cast<double>(table.linear_pairs[0].*member));
+    return gather(row, [&](const std::uint32_t r) {
+      return static_cast<double>(table.linear_pairs[r].*member);
+    });
+  };
+  const SimdDouble kn = parameter(&PreparedLinearContact::normal_stiffness_N_per_m2);
+  const SimdDouble ks = parameter(&PreparedLinearContact::shear_stiffness_N_per_m2);
+  const SimdDouble friction = parameter(&PreparedLinearContact::friction);
+  const SimdDouble normal_dashpot = parameter(&PreparedLinearContact::normal_dashpot_factor);
+  const SimdDouble shear_dashpot = parameter(&PreparedLinearContact::shear_dashpot_factor);
+  const SimdMask tension_cutoff = parameter(&PreparedLinearContact::dashpot_tension_cutoff) > 0.5;
+
+  // The kinematics of sphere_force_stage.cpp's evaluate_pairs.
+  const SimdDouble ri = gather(owner, [&](const std::uint32_t p) { return s.radius_m[p]; });
+  const SimdDouble rj = gather(partner, [&](const std::uint32_t p) { return s.radius_m[p]; });
+  const Vec3Pack centre_to_centre = gather(partner, s.position_m) - gather(owner, s.position_m);
+  const SimdDouble distance2 = dot(centre_to_centre, centre_to_centre);
+  const SimdDouble reach = ri + rj;
+  const SimdMask touching = distance2 < reach * reach && distance2 != 0.0;
+  const SimdDouble distance = sqrt_of(distance2);
+  const Vec3Pack normal{centre_to_centre.x / distance, centre_to_centre.y / distance,
+                        centre_to_centre.z / distance};
+  const SimdDouble overlap = reach - distance;
+  const SimdDouble arm_i = ri - 0.5 * overlap;
+  const SimdDouble arm_j = rj - 0.5 * overlap;
+  const Vec3Pack spin_i = gather(owner, s.angular_velocity_rad_per_s);
+  const Vec3Pack spin_j = gather(partner, s.angular_velocity_rad_per_s);
+  const Vec3Pack relative =
+      (gather(owner, s.velocity_m_per_s) - gather(partner, s.velocity_m_per_s)) +
+      cross(scaled(spin_i, arm_i) + scaled(spin_j, arm_j), normal);
+  const SimdDouble approach = dot(relative, normal);
+  const Vec3Pack tangential = relative - scaled(normal, approach);
+  const SimdDouble sqrt_mass(list.sqrt_effective_mass.data() + first, stdx::element_aligned);
+  const Vec3Pack old_shear{SimdDouble([&](const auto k) { return list.shear_N[first + k].x; }),
+                           SimdDouble([&](const auto k) { return list.shear_N[first + k].y; }),
+                           SimdDouble([&](const auto k) { return list.shear_N[first + k].z; })};
+  const Vec3Pack shear = rotate_shear(old_shear, normal);
+
+  // linear_pfc_contact (contact_law.hpp).
+  const SimdDouble spring_normal = kn * overlap;
+  SimdDouble damped = spring_normal + normal_dashpot * sqrt_mass * approach;
+  damped = dem::select(tension_cutoff, max_with_zero(damped), damped);
+  const SimdDouble normal_force = dem::select(normal_dashpot > 0.0, damped, spring_normal);
+  const Vec3Pack trial = shear - scaled(tangential, ks * dt);
+  const SimdDouble limit = friction * spring_normal;
+  const SimdDouble magnitude2 = dot(trial, trial);
+  const SimdMask within = magnitude2 <= limit * limit;
+  const SimdDouble scale =
+      dem::select(magnitude2 > 0.0, limit / sqrt_of(magnitude2), SimdDouble(0.0));
+  const Vec3Pack spring = select(within, trial, scaled(trial, scale));
+  const Vec3Pack shear_total =
+      select(shear_dashpot > 0.0 && within, spring - scaled(tangential, shear_dashpot * sqrt_mass),
+             spring);
+  const Vec3Pack force = shear_total - scaled(normal, normal_force);
+  const Vec3Pack moment = cross(normal, force);
+
+  // Apart (a lost contact's history ends) or coincident centres: zeros.
+  const Vec3Pack zero{};
+  scatter(select(touching, spring, zero), list.shear_N.data() + first);
+  scatter(select(touching, force, zero), list.force_N.data() + first);
+  dem::select(touching, max_with_zero(normal_force), SimdDouble(0.0))
+      .copy_to(list.normal_force_N.data() + first, stdx::element_aligned);
+  scatter(select(touching, scaled(moment, arm_i), zero), list.owner_torque_N_m.data() + first);
+  scatter(select(touching, scaled(moment, arm_j), zero), list.partner_torque_N_m.data() + first);
+}
+
+#undef HGMF_INLINE
+
+}  // namespace
+
+std::size_t evaluate_linear_sphere_pair_packs(const SphereContactTable& table,
+                                              const SphereStore& spheres, const double time_step_s,
+                                              const int n_threads, SpherePairList& list) {
+  const auto n_packs = static_cast<std::int64_t>(list.n_entries() / width);
+#pragma omp parallel for schedule(static) num_threads(n_threads)
+  for (std::int64_t pack = 0; pack < n_packs; ++pack) {
+    evaluate_pack(table, spheres, time_step_s, static_cast<std::size_t>(pack) * width, list);
+  }
+  return static_cast<std::size_t>(n_packs) * width;
+}
+
+}  // namespace hgmf::dem

@@ -1,0 +1,144 @@
+// The SIMD packs of the sphere pair stage (sphere_pair_packs.hpp) give every entry the bits
+// of the scalar evaluation: here the scalar one is written out from the public pieces (the
+// kinematics of sphere_force_stage.cpp, rotate_shear_into_tangent_plane, linear_pfc_contact)
+// and compared, entry by entry, bit for bit, on a cluster of overlapping spheres with random
+// velocities, spins and springs (sticking and sliding contacts, springs that turned a
+// little and a lot, spheres apart), two materials, with and without the dashpot's tension
+// cut-off.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_history.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/random.hpp"
+#include "dem/simd.hpp"
+#include "dem/spheres/sphere_cell_grid.hpp"
+#include "dem/spheres/sphere_contact_lists.hpp"
+#include "dem/spheres/sphere_contact_parameters.hpp"
+#include "dem/spheres/sphere_pair_packs.hpp"
+#include "dem/spheres/sphere_store.hpp"
+
+namespace hgmf::dem {
+namespace {
+
+struct EntryResult {
+  Vec3 shear_N, force_N, owner_torque_N_m, partner_torque_N_m;
+  double normal_force_N = 0.0;
+};
+
+// The scalar force stage's arithmetic for one entry (sphere_force_stage.cpp).
+EntryResult scalar_entry(const SphereContactTable& table, const SphereStore& s, const double dt,
+                         const SpherePairList& list, const std::size_t e) {
+  const std::uint32_t i = list.owner[e];
+  const std::uint32_t j = list.partner[e];
+  const double ri = s.radius_m[i];
+  const double rj = s.radius_m[j];
+  const Vec3 centre_to_centre = s.position_m[j] - s.position_m[i];
+  const double distance2 = norm2(centre_to_centre);
+  const double reach = ri + rj;
+  if (!(distance2 < reach * reach) || distance2 == 0.0) return {};
+  const double distance = std::sqrt(distance2);
+  const Vec3 normal = centre_to_centre / distance;
+  const double overlap = reach - distance;
+  const double arm_i = ri - 0.5 * overlap;
+  const double arm_j = rj - 0.5 * overlap;
+  const Vec3 relative =
+      (s.velocity_m_per_s[i] - s.velocity_m_per_s[j]) +
+      cross(arm_i * s.angular_velocity_rad_per_s[i] + arm_j * s.angular_velocity_rad_per_s[j],
+            normal);
+  const double approach = dot(relative, normal);
+  const SphereContactKinematics state{overlap,
+                                      normal,
+                                      approach,
+                                      relative - approach * normal,
+                                      list.sqrt_effective_mass[e],
+                                      rotate_shear_into_tangent_plane(list.shear_N[e], normal),
+                                      dt};
+  const SphereContactResult result = linear_pfc_contact(
+      table.linear_pairs[s.material[i] * table.n_materials + s.material[j]], state);
+  const Vec3 moment = cross(normal, result.force_on_i_N_per_m);
+  return {result.shear_force_N_per_m, result.force_on_i_N_per_m, arm_i * moment, arm_j * moment,
+          result.normal_force_N_per_m};
+}
+
+void expect_same_bits(const Vec3 a, const Vec3 b, const std::size_t e) {
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.x), std::bit_cast<std::uint64_t>(b.x)) << "entry " << e;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.y), std::bit_cast<std::uint64_t>(b.y)) << "entry " << e;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.z), std::bit_cast<std::uint64_t>(b.z)) << "entry " << e;
+}
+
+void check_packs_against_scalar(const bool tension_cutoff) {
+  Random random(29);
+  SphereStore spheres;
+  const std::vector<SphereMaterial> materials{{1e5, 4e4, 0.3, 2600.0, 5e10, 0.25},
+                                              {6e4, 3e4, 0.15, 7800.0, 2e11, 0.3}};
+  // 400 spheres in a box of 2.2 mm: about 3 mm^3 of spheres in 10.6 mm^3, many overlapping.
+  for (int k = 0; k < 400; ++k) {
+    const double radius = random.uniform(1.3e-4, 1.6e-4);
+    const auto material = static_cast<MaterialIndex>(k % 2);
+    const Vec3 position{random.uniform(0.0, 2.2e-3), random.uniform(0.0, 2.2e-3),
+                        random.uniform(0.0, 2.2e-3)};
+    const Vec3 velocity{random.uniform(-0.2, 0.2), random.uniform(-0.2, 0.2),
+                        random.uniform(-0.2, 0.2)};
+    const Vec3 spin{random.uniform(-500.0, 500.0), random.uniform(-500.0, 500.0),
+                    random.uniform(-500.0, 500.0)};
+    (void)spheres.add(position, radius, materials[material].density_kg_per_m3, material, velocity,
+                      spin);
+  }
+  SphereCellGrid grid;
+  build_sphere_cell_grid(spheres.position_m, 2.0 * 1.6e-4 + 3e-5, grid);
+  SpherePairList list;
+  build_sphere_pair_list(spheres, grid, 3e-5, list);
+  ASSERT_GT(list.n_entries(), 4 * SimdDouble::size());
+  // Springs: none, small and tangent-ish, large (the cap slides), tilted out of the plane.
+  for (std::size_t e = 0; e < list.n_entries(); ++e) {
+    switch (e % 4) {
+      case 0:
+        list.shear_N[e] = {};
+        break;
+      case 1:
+        list.shear_N[e] = {random.uniform(-1e-3, 1e-3), random.uniform(-1e-3, 1e-3), 0.0};
+        break;
+      case 2:
+        list.shear_N[e] = {random.uniform(-5.0, 5.0), random.uniform(-5.0, 5.0), 1.0};
+        break;
+      default:
+        list.shear_N[e] = {0.0, 0.0, random.uniform(-1e-2, 1e-2)};
+        break;
+    }
+  }
+  const SphereContactTable table =
+      make_sphere_contact_table(materials, {}, DampingParams{0.0, 0.3, 0.2, tension_cutoff});
+  const double dt = 1e-7;
+  SpherePairList packed = list;
+  const std::size_t n_packed = evaluate_linear_sphere_pair_packs(table, spheres, dt, 2, packed);
+  EXPECT_EQ(n_packed, list.n_entries() - list.n_entries() % SimdDouble::size());
+  std::size_t touching = 0;
+  std::size_t sliding = 0;
+  for (std::size_t e = 0; e < n_packed; ++e) {
+    const EntryResult one = scalar_entry(table, spheres, dt, list, e);
+    expect_same_bits(packed.shear_N[e], one.shear_N, e);
+    expect_same_bits(packed.force_N[e], one.force_N, e);
+    expect_same_bits(packed.owner_torque_N_m[e], one.owner_torque_N_m, e);
+    expect_same_bits(packed.partner_torque_N_m[e], one.partner_torque_N_m, e);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(packed.normal_force_N[e]),
+              std::bit_cast<std::uint64_t>(one.normal_force_N))
+        << "entry " << e;
+    touching += one.normal_force_N > 0.0;
+    sliding += one.normal_force_N > 0.0 && norm2(one.shear_N) < norm2(list.shear_N[e]) * 0.99;
+  }
+  // The sample covers what it should: contacts and gaps, sliding contacts.
+  EXPECT_GT(touching, n_packed / 4);
+  EXPECT_LT(touching, n_packed);
+  EXPECT_GT(sliding, 10U);
+}
+
+TEST(SpherePairPacks, GiveTheScalarBitsWithTensionCutoff) { check_packs_against_scalar(true); }
+
+TEST(SpherePairPacks, GiveTheScalarBitsWithoutTensionCutoff) { check_packs_against_scalar(false); }
+
+}  // namespace
+}  // namespace hgmf::dem
