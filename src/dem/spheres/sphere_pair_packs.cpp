@@ -55,12 +55,104 @@ template <class Field>
 HGMF_INLINE SimdDouble gather(const std::uint32_t* index, const Field& field) {
   return SimdDouble([&](const auto k) { return field(index[k]); });
 }
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three doubles, packed");
+
+// The data movement: from and to Vec3 arrays.  With AVX-512 (8 lanes) these are register
+// shuffles of whole vectors (AVX-512 F and VL); otherwise one lane at a time.  They only
+// move values, so they cannot change a bit of the results.
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+constexpr bool shuffles = width == 8;
+HGMF_INLINE __m512i lanes(const std::int64_t (&index)[8]) {
+  return _mm512_loadu_si512(static_cast<const void*>(index));
+}
+#else
+constexpr bool shuffles = false;
+#endif
+
+/// The vectors values[index[k]] of the lanes k.
 HGMF_INLINE Vec3Pack gather(const std::uint32_t* index, const std::vector<Vec3>& values) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    // Lane k's (x, y, z) by a masked 4-double load (nothing read past the vector), lanes k
+    // and k + 4 in one register: r_k = (x_k y_k z_k 0 x_k+4 y_k+4 z_k+4 0).
+    const auto row = [&](const int k) {
+      const __m256d low = _mm256_maskz_loadu_pd(0x7, &values[index[k]].x);
+      const __m256d high = _mm256_maskz_loadu_pd(0x7, &values[index[k + 4]].x);
+      return _mm512_insertf64x4(_mm512_castpd256_pd512(low), high, 1);
+    };
+    const __m512d r0 = row(0);
+    const __m512d r1 = row(1);
+    const __m512d r2 = row(2);
+    const __m512d r3 = row(3);
+    // (x0 x1 z0 z1 x4 x5 z4 z5), (y0 y1 0 0 y4 y5 0 0), the same for lanes 2, 3, 6, 7.
+    const __m512d xz01 = _mm512_unpacklo_pd(r0, r1);
+    const __m512d y01 = _mm512_unpackhi_pd(r0, r1);
+    const __m512d xz23 = _mm512_unpacklo_pd(r2, r3);
+    const __m512d y23 = _mm512_unpackhi_pd(r2, r3);
+    constexpr std::int64_t first[8] = {0, 1, 8, 9, 4, 5, 12, 13};
+    constexpr std::int64_t second[8] = {2, 3, 10, 11, 6, 7, 14, 15};
+    return {SimdDouble(_mm512_permutex2var_pd(xz01, lanes(first), xz23)),
+            SimdDouble(_mm512_permutex2var_pd(y01, lanes(first), y23)),
+            SimdDouble(_mm512_permutex2var_pd(xz01, lanes(second), xz23))};
+  }
+#endif
   return {gather(index, [&](const std::uint32_t p) { return values[p].x; }),
           gather(index, [&](const std::uint32_t p) { return values[p].y; }),
           gather(index, [&](const std::uint32_t p) { return values[p].z; })};
 }
-HGMF_INLINE void scatter(const Vec3Pack& pack, Vec3* out) {
+
+/// The vectors in[0 .. width) (entries in a row).
+HGMF_INLINE Vec3Pack load(const Vec3* in) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    // d_n = component n % 3 of vector n / 3, in three registers of eight.
+    const double* const d = &in[0].x;
+    const __m512d a0 = _mm512_loadu_pd(d);
+    const __m512d a1 = _mm512_loadu_pd(d + 8);
+    const __m512d a2 = _mm512_loadu_pd(d + 16);
+    constexpr std::int64_t x01[8] = {0, 3, 6, 9, 12, 15, 0, 0};
+    constexpr std::int64_t x2[8] = {0, 1, 2, 3, 4, 5, 10, 13};
+    constexpr std::int64_t y01[8] = {1, 4, 7, 10, 13, 0, 0, 0};
+    constexpr std::int64_t y2[8] = {0, 1, 2, 3, 4, 8, 11, 14};
+    constexpr std::int64_t z01[8] = {2, 5, 8, 11, 14, 0, 0, 0};
+    constexpr std::int64_t z2[8] = {0, 1, 2, 3, 4, 9, 12, 15};
+    const auto pick = [&](const std::int64_t(&from01)[8], const std::int64_t(&from2)[8]) {
+      return SimdDouble(
+          _mm512_permutex2var_pd(_mm512_permutex2var_pd(a0, lanes(from01), a1), lanes(from2), a2));
+    };
+    return {pick(x01, x2), pick(y01, y2), pick(z01, z2)};
+  }
+#endif
+  return {SimdDouble([&](const auto k) { return in[k].x; }),
+          SimdDouble([&](const auto k) { return in[k].y; }),
+          SimdDouble([&](const auto k) { return in[k].z; })};
+}
+
+/// out[k] = lane k's vector, for k in [0, width).
+HGMF_INLINE void store(const Vec3Pack& pack, Vec3* out) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    const auto x = static_cast<__m512d>(pack.x);
+    const auto y = static_cast<__m512d>(pack.y);
+    const auto z = static_cast<__m512d>(pack.z);
+    // (x0 y0 z0 x1 y1 z1 x2 y2), (z2 x3 y3 z3 x4 y4 z4 x5), (y5 z5 x6 y6 z6 x7 y7 z7): first x
+    // and y into place, then z.
+    constexpr std::int64_t xy0[8] = {0, 8, 0, 1, 9, 0, 2, 10};
+    constexpr std::int64_t z0[8] = {0, 1, 8, 3, 4, 9, 6, 7};
+    constexpr std::int64_t xy1[8] = {0, 3, 11, 0, 4, 12, 0, 5};
+    constexpr std::int64_t z1[8] = {10, 1, 2, 11, 4, 5, 12, 7};
+    constexpr std::int64_t xy2[8] = {13, 0, 6, 14, 0, 7, 15, 0};
+    constexpr std::int64_t z2[8] = {0, 13, 2, 3, 14, 5, 6, 15};
+    const auto put = [&](const std::int64_t(&from_xy)[8], const std::int64_t(&from_z)[8]) {
+      return _mm512_permutex2var_pd(_mm512_permutex2var_pd(x, lanes(from_xy), y), lanes(from_z), z);
+    };
+    double* const d = &out[0].x;
+    _mm512_storeu_pd(d, put(xy0, z0));
+    _mm512_storeu_pd(d + 8, put(xy1, z1));
+    _mm512_storeu_pd(d + 16, put(xy2, z2));
+    return;
+  }
+#endif
   alignas(64) double x[width];
   alignas(64) double y[width];
   alignas(64) double z[width];
@@ -132,10 +224,7 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   const SimdDouble approach = dot(relative, normal);
   const Vec3Pack tangential = relative - scaled(normal, approach);
   const SimdDouble sqrt_mass(list.sqrt_effective_mass.data() + first, stdx::element_aligned);
-  const Vec3Pack old_shear{SimdDouble([&](const auto k) { return list.shear_N[first + k].x; }),
-                           SimdDouble([&](const auto k) { return list.shear_N[first + k].y; }),
-                           SimdDouble([&](const auto k) { return list.shear_N[first + k].z; })};
-  const Vec3Pack shear = rotate_shear(old_shear, normal);
+  const Vec3Pack shear = rotate_shear(load(list.shear_N.data() + first), normal);
 
   // linear_pfc_contact (contact_law.hpp).
   const SimdDouble spring_normal = kn * overlap;
@@ -157,12 +246,12 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
 
   // Apart (a lost contact's history ends) or coincident centres: zeros.
   const Vec3Pack zero{};
-  scatter(select(touching, spring, zero), list.shear_N.data() + first);
-  scatter(select(touching, force, zero), list.force_N.data() + first);
+  store(select(touching, spring, zero), list.shear_N.data() + first);
+  store(select(touching, force, zero), list.force_N.data() + first);
   dem::select(touching, max_with_zero(normal_force), SimdDouble(0.0))
       .copy_to(list.normal_force_N.data() + first, stdx::element_aligned);
-  scatter(select(touching, scaled(moment, arm_i), zero), list.owner_torque_N_m.data() + first);
-  scatter(select(touching, scaled(moment, arm_j), zero), list.partner_torque_N_m.data() + first);
+  store(select(touching, scaled(moment, arm_i), zero), list.owner_torque_N_m.data() + first);
+  store(select(touching, scaled(moment, arm_j), zero), list.partner_torque_N_m.data() + first);
 }
 
 #undef HGMF_INLINE
