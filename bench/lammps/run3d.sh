@@ -16,6 +16,12 @@ command -v lmp >/dev/null || { echo "run3d.sh: lmp (Debian package lammps) not f
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
+# Making and relaxing the bed (once; then it is read from its cache) would count in the
+# peak memory figure: make it first, in a run of its own.
+if [[ ! -f $build_dir/bench/dem_bench3d_bed.cache ]]; then
+  echo "== hgmf dem_bench3d: making the bed (once, about 40 s)"
+  "$bench" --threads 1 --steps 1 >/dev/null
+fi
 echo "== hgmf dem_bench3d, 1 thread, $steps steps"
 "$bench" --threads 1 --steps "$steps" --lammps-data "$work/bed.data" | tee "$work/hgmf.txt"
 value() { awk -v key="$1" '$1 == key {print $2}' "$work/hgmf.txt"; }
