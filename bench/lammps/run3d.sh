@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Runs the 3D DEM reference bench in hgmf and in LAMMPS, one after the other, one thread
 # each, on the same initial bed (dem_bench3d writes it as a LAMMPS data file and prints the
-# LAMMPS variables of the same physics), compares the walls' forces and the kinetic energy
-# at the end, and prints ours over LAMMPS's particle-steps per second; the last line is
-# `ratio_vs_lammps_3d X`.  Usage: bench/lammps/run3d.sh [BUILD_DIR]
-# Environment: STEPS (default 2000, a multiple of 100).  Needs Debian's lammps package (`lmp`).
+# LAMMPS variables of the same physics), runs LAMMPS a second time, untimed, keeping the
+# walls' forces, compares those and the kinetic energy at the end with ours, and prints
+# ours over LAMMPS's particle-steps per second; the last line is `ratio_vs_lammps_3d X`.  Usage: bench/lammps/run3d.sh [BUILD_DIR]
+# Environment: STEPS (default 2000).  Needs Debian's lammps package (`lmp`).
 set -euo pipefail
 build_dir=${1:-build}
 steps=${STEPS:-2000}
@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 bench="$build_dir/bench/dem_bench3d"
 [[ -x $bench ]] || { echo "run3d.sh: $bench not built" >&2; exit 2; }
 command -v lmp >/dev/null || { echo "run3d.sh: lmp (Debian package lammps) not found" >&2; exit 2; }
-(( steps > 0 && steps % 100 == 0 )) || { echo "run3d.sh: STEPS must be a positive multiple of 100" >&2; exit 2; }
+(( steps > 1 )) || { echo "run3d.sh: STEPS must be at least 2" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -30,8 +30,11 @@ ours_cpu=$(awk -F'[(]' '/^threads 1: wall/ {split($2, a, " "); print a[1]}' "$wo
 read -r -a lammps_vars < <(sed -n 's/^lammps_vars //p' "$work/hgmf.txt")
 
 echo "== LAMMPS ($(lmp -h | awk '/Large-scale/ {sub(/.*Simulator - /, ""); print; exit}')), 1 MPI task, 1 OpenMP thread, $steps steps"
-(cd "$work" && OMP_NUM_THREADS=1 lmp -in "$here/in.bench3d" -var data "$work/bed.data" \
-   -var steps "$steps" "${lammps_vars[@]}" -log "$work/log.lammps" -screen none)
+lammps_run() {  # lammps_run CHECK LOG
+  (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$here/in.bench3d" -var data "$work/bed.data" \
+     -var steps "$steps" -var check "$1" "${lammps_vars[@]}" -log "$2" -screen none)
+}
+lammps_run 0 "$work/log.lammps"
 # LAMMPS's own timing breakdown of the timed run (the log's last block).
 awk '/^Loop time/ {block = ""} /^Loop time/, /^Other/ {block = block $0 "\n"} END {printf "%s", block}' \
   "$work/log.lammps"
@@ -41,10 +44,12 @@ lammps=$(python3 -c "print($atoms * $steps / $loop_time)")
 cpu_share=$(awk '/% CPU use/ {sub(/%/, "", $1); s = $1 / 100} END {print s}' "$work/log.lammps")
 lammps_cpu=$(python3 -c "print($lammps / $cpu_share)")
 
-# The same physics: LAMMPS's thermo line of step `steps` (1 + steps - 1 steps after the
-# start) holds the forces of the positions our last step's forces came from (ours ran
-# 1 + steps steps and report the forces evaluated in the last one).  Tolerance 1 %.
-read -r l_top l_bottom l_kinetic < <(awk -v s="$steps" '$1 == s && NF == 7 {print $6, $7, $5}' "$work/log.lammps" | tail -1)
+# The same physics: the same LAMMPS run again, keeping the walls' forces (in.bench3d,
+# check = 1); its thermo line of step `steps` holds the forces our last step evaluated
+# (ours ran 1 + steps steps).  Tolerance 1 %.
+echo "== LAMMPS again for the physics check (wall forces kept; not timed)"
+lammps_run 1 "$work/log.check"
+read -r l_top l_bottom l_kinetic < <(awk -v s="$steps" '$1 == s && NF == 7 {print $6, $7, $5}' "$work/log.check" | tail -1)
 echo "physics check after $steps steps (hgmf / LAMMPS):"
 python3 - "$(value top_wall_force_N)" "$l_top" "$(value bottom_wall_force_N)" "$l_bottom" \
   "$(value kinetic_energy_J)" "$l_kinetic" <<'PY'
