@@ -51,7 +51,9 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const double dt, const
                     SpherePairList& list) {
   const auto m = static_cast<std::int64_t>(list.n_entries());
   // The linear law takes the whole packs SIMD-wide, with the same bits (sphere_pair_packs.hpp);
-  // this loop does the rest (fewer than a pack's width of entries: no threads for them).
+  // this loop does the rest (fewer than a pack's width of entries: no threads for them).  A
+  // change to this loop's arithmetic must be made there too: test_sphere_pair_packs.cpp
+  // compares a contact's motion in a pack and here, bit for bit.
   std::int64_t first = 0;
   if constexpr (std::is_same_v<Law, LinearSphereLaw>) {
     first = static_cast<std::int64_t>(

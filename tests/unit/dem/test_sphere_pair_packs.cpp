@@ -4,7 +4,9 @@
 // and compared, entry by entry, bit for bit, on a cluster of overlapping spheres with random
 // velocities, spins and springs (sticking and sliding contacts, springs that turned a
 // little and a lot, spheres apart), two materials, with and without the dashpot's tension
-// cut-off.
+// cut-off.  And the same through SphereSystem, against its own scalar loop: a cluster of
+// three spheres alone (three entries: all in the scalar remainder) and beside far-away pairs
+// that fill a pack (the cluster's entries then in the first pack) moves with the same bits.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -20,6 +22,7 @@
 #include "dem/spheres/sphere_contact_parameters.hpp"
 #include "dem/spheres/sphere_pair_packs.hpp"
 #include "dem/spheres/sphere_store.hpp"
+#include "dem/spheres/sphere_system.hpp"
 
 namespace hgmf::dem {
 namespace {
@@ -139,6 +142,49 @@ void check_packs_against_scalar(const bool tension_cutoff) {
 TEST(SpherePairPacks, GiveTheScalarBitsWithTensionCutoff) { check_packs_against_scalar(true); }
 
 TEST(SpherePairPacks, GiveTheScalarBitsWithoutTensionCutoff) { check_packs_against_scalar(false); }
+
+// Three spheres pressed together and spinning, with friction, under no gravity; with
+// `far_pairs`, that many more touching pairs 10 mm away along z (the grid orders the spheres
+// by z first, so the cluster's spheres keep the lowest indices and its entries come first).
+std::vector<double> cluster_after_steps(const int far_pairs) {
+  SphereSettings settings;
+  settings.damping = {0.0, 0.2, 0.1, false};
+  settings.time_step_s = 5e-8;
+  settings.neighbour_skin_m = 2e-5;
+  settings.n_threads = 1;
+  SphereSystem system(settings);
+  const MaterialIndex m = system.add_material({1e5, 4e4, 0.3, 2600.0, 5e10, 0.25});
+  system.add_sphere({0.0, 0.0, 0.0}, 1.5e-4, m, {0.05, 0.0, 0.01}, {0.0, 300.0, -200.0});
+  system.add_sphere({2.9e-4, 0.3e-4, 0.0}, 1.5e-4, m, {-0.05, 0.02, 0.0}, {100.0, 0.0, 50.0});
+  system.add_sphere({1.4e-4, 2.6e-4, 0.2e-4}, 1.5e-4, m, {0.0, -0.04, 0.0}, {0.0, -80.0, 0.0});
+  for (int k = 0; k < far_pairs; ++k) {
+    const Vec3 centre{1e-3 * k, 0.0, 1e-2};
+    system.add_sphere(centre, 1.5e-4, m, {0.01, 0.0, 0.0});
+    system.add_sphere(centre + Vec3{2.95e-4, 0.0, 0.0}, 1.5e-4, m, {-0.01, 0.0, 0.0});
+  }
+  system.step(3000);
+  std::vector<double> state;
+  const SphereStore& s = system.spheres();
+  for (ParticleId id = 0; id < 3; ++id) {
+    const std::size_t k = s.index_of_id[id];
+    for (const Vec3 v : {s.position_m[k], s.velocity_m_per_s[k], s.angular_velocity_rad_per_s[k]}) {
+      state.insert(state.end(), {v.x, v.y, v.z});
+    }
+  }
+  return state;
+}
+
+TEST(SpherePairPacks, TheSystemGivesAContactTheSameBitsInAPackAsInTheScalarLoop) {
+  const std::vector<double> alone = cluster_after_steps(0);
+  const std::vector<double> in_a_pack = cluster_after_steps(static_cast<int>(SimdDouble::size()));
+  ASSERT_EQ(alone.size(), in_a_pack.size());
+  for (std::size_t k = 0; k < alone.size(); ++k) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(alone[k]), std::bit_cast<std::uint64_t>(in_a_pack[k]))
+        << "value " << k;
+  }
+  // The cluster did move (so the comparison is not of two unchanged states).
+  EXPECT_NE(alone[0], 0.0);
+}
 
 }  // namespace
 }  // namespace hgmf::dem
