@@ -66,7 +66,8 @@ std::vector<std::string> to_fracture_overrides(const io::CaseSpec& spec) {
 
 void add_to_fracture_option(CLI::App& command, CommonOptions& options) {
   command.add_flag("--to-fracture", options.to_fracture,
-                   "run to the part's limit: until a fracture is predicted, the part is as "
+                   "run to the part's limit: until a fracture is predicted, the blank is "
+                   "drawn out of the holder (process.stop_at_draw_out), the part is as "
                    "deep as the die cone, the punch force reaches process.max_punch_force "
                    "or the punch reaches the die face (sets process.stop_at_fracture, "
                    "target_forming_height and max_stroke; --set still wins)");

@@ -131,6 +131,14 @@ set_tests_properties(cli.run_flange_gap PROPERTIES FIXTURES_REQUIRED to_fracture
 # the run; a --set of a limit wins over --to-fracture's.
 hgmf_cli_test(run_to_fracture_lower_bound 0 "limit: no fracture up to H = [0-9.]+ mm, where the punch reached process.max_stroke: H_max is at least that"
               run ${small_bed} --to-fracture --set "process.max_stroke=2 mm" --out ${out}/to_fracture_bound --force)
+# A blank only a little larger than the chamber is drawn out of the holder: that is the
+# part's limit (not a lower bound), at the flange's rim.
+hgmf_cli_test(run_drawn_out 0 "limit: H_max = [0-9.]+ mm. the blank is drawn out of the holder"
+              run ${small_bed} --to-fracture --set "sheet.blank_diameter=92 mm" --out ${out}/drawn_out --force)
+set_tests_properties(cli.run_drawn_out PROPERTIES FIXTURES_SETUP drawn_out)
+add_test(NAME cli.run_drawn_out_outputs COMMAND ${expect} 0 "drawn out ok" -- bash -c
+         "grep -q '\"limited_by\": \"drawn_out\"' ${out}/drawn_out/summary.json && grep -q '\"lower_bound\": false' ${out}/drawn_out/summary.json && grep -q '\"zone\": \"flange\"' ${out}/drawn_out/summary.json && grep -q 'stopped: the blank is drawn out of the holder' ${out}/drawn_out/run.log && grep -q 'stop_at_draw_out = true' ${out}/drawn_out/case.toml && echo drawn out ok")
+set_tests_properties(cli.run_drawn_out_outputs PROPERTIES FIXTURES_REQUIRED drawn_out LABELS cli)
 hgmf_cli_test(run_help_to_fracture 0 "--to-fracture" run --help)
 # The window of a --to-fracture sweep: H_max per case in sweep.csv and the map.
 hgmf_cli_test(sweep_to_fracture 0 "sweep: 2 of 2 cases ran to the end" sweep ${cases}/low_flc.toml ${small_bed}
