@@ -7,6 +7,7 @@
 
 #include "core/fnv1a.hpp"
 #include "core/version.hpp"
+#include "coupling/bed_sources_digest.hpp"
 #include "coupling/process_model.hpp"
 
 namespace hgmf::coupling {
@@ -43,8 +44,8 @@ long long integer(const std::size_t value) { return static_cast<long long>(value
 // fails otherwise (it changes every case key and compares generated beds).
 std::string bed_inputs(const CoupledSpec& spec) {
   InputLines lines;
-  lines.add_text("hgmf bed",
-                 fmt::format("format {}, hgmf {}", bed_cache_format_version, program_version));
+  lines.add_text("hgmf bed", fmt::format("format {}, hgmf {}, sources {}", bed_cache_format_version,
+                                         program_version, bed_sources_digest));
   // The container.
   lines.add("chamber_radius_m", spec.tooling.holder_inner_radius_m);
   lines.add("floor_y_m", spec.tooling.sheet_thickness_m);

@@ -50,8 +50,10 @@ inline constexpr std::uint32_t bed_cache_format_version = 1;
 
 /// Every value the bed generation reads, one "name = value" line each (doubles exactly,
 /// as the shortest text that reads back to the same number), after a header line with the
-/// cache format and the program's version.  Nothing else: the tools below the chamber,
-/// the sheet's mesh and material, the process and the coupling do not enter.
+/// cache format, the program's version and the SHA-256 of the bed's sources (src/core,
+/// src/dem, src/coupling at build time: a build whose bed code differs generates its own
+/// beds, since an older one's would not be the same bits).  Nothing else: the tools below the
+/// chamber, the sheet's mesh and material, the process and the coupling do not enter.
 [[nodiscard]] std::string bed_inputs(const CoupledSpec& spec);
 
 /// FNV-1a 64 of bed_inputs, as 16 hexadecimal digits: the bed's name in the cache.

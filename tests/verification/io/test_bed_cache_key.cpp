@@ -180,5 +180,21 @@ TEST(BedCacheKey, ChangesExactlyWithTheLatticeBed) {
     EXPECT_EQ(in_key.count(shared), 0U) << shared;
 }
 
+// A bed stored by a build whose bed code differs (the engine, its scenarios, the coupling's
+// generation) is not the bed this build generates bit for bit: the key's header carries the
+// SHA-256 of those sources (cmake/hgmf_source_digest.cmake), which is not the digest of an
+// empty listing (a glob that found no file).
+TEST(BedCacheKey, CarriesTheDigestOfTheBedSources) {
+  const LoadedCase base = load_case(std::nullopt, small_bed);
+  const std::string inputs = coupling::bed_inputs(base.resolved.coupled);
+  const std::string first_line = inputs.substr(0, inputs.find('\n'));
+  const std::size_t at = first_line.find("sources ");
+  ASSERT_NE(at, std::string::npos) << first_line;
+  const std::string digest = first_line.substr(at + 8, 64);
+  ASSERT_EQ(digest.size(), 64U) << first_line;
+  EXPECT_EQ(digest.find_first_not_of("0123456789abcdef"), std::string::npos) << digest;
+  EXPECT_NE(digest, "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
 }  // namespace
 }  // namespace hgmf::io
