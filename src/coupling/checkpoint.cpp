@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/byte_stream.hpp"
 #include "core/errors.hpp"
 #include "core/fnv1a.hpp"
 
@@ -24,72 +25,8 @@ constexpr char old_magic_prefix[7] = {'H', 'G', 'M', 'F', 'C', 'K', 'P'};
 constexpr std::uint32_t flag_has_state = 1U;
 constexpr std::size_t checksum_bytes = sizeof(std::uint64_t);
 
-class Writer {
- public:
-  template <class T>
-  void pod(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
-  }
-  template <class T>
-  void vec(const std::vector<T>& values) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    pod(static_cast<std::uint64_t>(values.size()));
-    if (values.empty()) return;  // data() may be null
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-  }
-  void str(const std::string& text) {
-    pod(static_cast<std::uint64_t>(text.size()));
-    bytes_.append(text);
-  }
-  [[nodiscard]] std::string take() { return std::move(bytes_); }
-
- private:
-  std::string bytes_;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
-  template <class T>
-  T pod() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    need(sizeof(T));
-    T value;
-    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return value;
-  }
-  template <class T>
-  std::vector<T> vec() {
-    const auto n = pod<std::uint64_t>();
-    if (n > bytes_.size()) fail();
-    need(n * sizeof(T));
-    std::vector<T> values(n);
-    // memcpy's pointers must not be null even for 0 bytes (UBSan, found by fuzzing).
-    if (n > 0) std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
-    at_ += n * sizeof(T);
-    return values;
-  }
-  std::string str() {
-    const auto n = pod<std::uint64_t>();
-    need(n);
-    std::string text = bytes_.substr(at_, n);
-    at_ += n;
-    return text;
-  }
-  [[nodiscard]] bool at_end() const noexcept { return at_ == bytes_.size(); }
-
- private:
-  void need(const std::size_t n) const {
-    if (at_ + n > bytes_.size()) fail();
-  }
-  [[noreturn]] static void fail() {
-    throw InputError("the checkpoint is truncated or damaged (its sizes do not add up)");
-  }
-  const std::string& bytes_;
-  std::size_t at_ = 0;
-};
+using Writer = ByteWriter;
+using Reader = ByteReader;
 
 /// The sheet state's arrays in the checkpoint's order: written, read and checked from this
 /// one list, so that a new field cannot be saved without being checked, or the reverse.

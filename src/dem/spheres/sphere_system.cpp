@@ -90,6 +90,7 @@ void SphereSystem::set_revolved_wall_vertices(const std::size_t wall,
       throw InputError("set_revolved_wall_vertices: vertices must be finite, at rho >= 0");
     }
   }
+  changed_since_build_ = true;
   profile.vertices_m.assign(vertices_m.begin(), vertices_m.end());
   profile.vertex_velocity_m_per_s.assign(velocities_m_per_s.begin(), velocities_m_per_s.end());
 }
@@ -222,6 +223,7 @@ void SphereSystem::rebuild_lists() {
   }
   max_displacement_m_ = 0.0;
   lists_stale_ = false;
+  changed_since_build_ = false;
   ++n_list_builds_;
 }
 
@@ -272,6 +274,7 @@ void SphereSystem::step(const std::size_t n_steps) {
     for (PlaneWall& w : walls_) w.point_m += dt * w.velocity_m_per_s;
     for (RevolvedWall& w : revolved_walls_) advance_rigid_wall(w.profile, dt);
     time_s_ += dt;
+    changed_since_build_ = true;
     if (!std::isfinite(max_displacement_m_)) {
       throw RunError(
           fmt::format("sphere DEM diverged (non-finite sphere position) at t = {} s", time_s_));

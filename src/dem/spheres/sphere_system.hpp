@@ -25,6 +25,7 @@
 #include "dem/spheres/sphere_contact_parameters.hpp"
 #include "dem/spheres/sphere_material.hpp"
 #include "dem/spheres/sphere_store.hpp"
+#include "dem/spheres/sphere_system_state.hpp"
 
 namespace hgmf::dem {
 
@@ -124,6 +125,20 @@ class SphereSystem {
   /// reach of its own image.
   void rebuild_lists();
 
+  /// The state to resume from (sphere_system_state.hpp).  Throws InputError unless it is
+  /// taken right after a list rebuild, before any step or profile change (call
+  /// rebuild_lists() first): the
+  /// restore rebuilds the lists, and only then does the resumed run meet the same lists.
+  [[nodiscard]] SphereSystemState capture_state() const;
+  /// Puts a captured state into a system built with the same settings, materials and walls
+  /// (holding no spheres, or as many as the state), then rebuilds the lists and gives the
+  /// springs back: stepping on gives the bits of the run it was captured from.  Throws
+  /// InputError, naming what differs, for a state of another system (sphere count, wall
+  /// counts, a profile's vertex count, unknown materials, ids that are not a permutation) or
+  /// values no run writes (non-finite, a radius or time step <= 0), and when the rebuilt
+  /// lists do not have the saved entries; the system is then left as it was.
+  void restore_state(const SphereSystemState& state);
+
  private:
   void prepare_first_step();
   void wrap_into_sector();
@@ -148,6 +163,8 @@ class SphereSystem {
   double max_displacement_m_ = 0.0;
   double time_s_ = 0.0;
   std::size_t n_list_builds_ = 0;
+  /// A step or a profile set since the last list build (capture_state refuses then).
+  bool changed_since_build_ = true;
 };
 
 }  // namespace hgmf::dem

@@ -19,8 +19,8 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
-#include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
+#include "verification/dem/sphere_sector_pack.hpp"
 #include "verification/dem/sphere_test_material.hpp"
 #include "verification/dem/state_by_id.hpp"
 
@@ -177,62 +177,9 @@ TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
               1e-9);
 }
 
-// A pack in a periodic sector of angle theta: spheres of one radius in rings between a
-// frictionless core (r_core = 2 d / Theta) and the chamber, on a flat bottom, layered in
-// columns, each ring's chords 1e-5 d shorter than a diameter (the contacts across the faces
-// are as loaded as the others) and the layers 1e-5 r closer, under gravity, with a random
-// jiggle and a slow spin about the axis, all turned by alpha.
-SphereSystem sector_pack(const double theta, const double alpha, const int n_threads,
-                         const double spin_about_axis = 20.0 /* rad/s */) {
-  const double d = 2.0 * radius;
-  const double core = sector_core_radius_m(make_periodic_sector(theta), d);
-  const double chamber = 3.2e-3;
-  SphereSettings settings = sphere_testing::quiet_settings();
-  settings.periodic_sector_rad = theta;
-  settings.n_threads = n_threads;
-  settings.min_spheres_for_threads = 0;
-  settings.neighbour_skin_m = 1.5e-5;
-  // No local damping: it acts on each Cartesian component (-alpha |F_x| sign(v_x), ...),
-  // which a turn about the axis does not keep; the dashpots act along the contact.
-  settings.damping = {0.0, 0.2, 0.2, true};
-  settings.gravity_m_per_s2 = {0.0, -2e4, 0.0};
-  SphereSystem system(settings);
-  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
-  const SphereWallMaterial walls = sphere_testing::sphere_wall_material(0.3);
-  SphereWallMaterial frictionless = walls;
-  frictionless.friction = 0.0;
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({0.0, 0.0}, {chamber, 0.0}, {}), walls));
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({chamber, 0.0}, {chamber, 0.01}, {}), walls));
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({core, 0.0}, {core, 0.01}, {}), frictionless));
-  const AxialTurn turn = AxialTurn::by(alpha);
-  Random random(11);
-  // Ring after ring outwards, each 5e-4 d clear of the last (rings touch only through the
-  // layers above and below).
-  for (double rho = core + radius + 2e-6;;) {
-    // n spheres whose chords, 2 ring sin(Theta / 2n), are exactly 0.99999 d.
-    const int n = static_cast<int>(std::ceil(theta / (2.0 * std::asin(0.99999 * d / (2.0 * rho)))));
-    const double ring = 0.99999 * d / (2.0 * std::sin(theta / (2.0 * n)));
-    if (ring + radius > chamber) break;
-    rho = ring + 1.0005 * d;
-    for (int layer = 0; layer < 5; ++layer) {
-      for (int j = 0; j < n; ++j) {
-        const Vec3 x = at(ring, (j + 0.5) * theta / n, radius * (1.0 + 1.99998 * layer));
-        const Vec3 jiggle{random.uniform(-1e-4, 1e-4), random.uniform(-1e-4, 1e-4),
-                          random.uniform(-1e-4, 1e-4)};
-        const Vec3 v = cross(Vec3{0.0, spin_about_axis, 0.0}, x) + jiggle;
-        system.add_sphere(turn(x), radius, m, turn(v));
-      }
-    }
-  }
-  return system;
-}
-
 void expect_turned_pack_turns_the_result(const double theta, const double alpha) {
-  SphereSystem plain = sector_pack(theta, 0.0, 1);
-  SphereSystem turned = sector_pack(theta, alpha, 1);
+  SphereSystem plain = sphere_testing::sector_pack(theta);
+  SphereSystem turned = sphere_testing::sector_pack(theta, {.alpha_rad = alpha});
   plain.step(20);
   turned.step(20);
   const auto touching_images = [](const SphereSystem& system) {
@@ -291,8 +238,10 @@ TEST(SpherePeriodicSector, TurningAHalfTurnSectorsPackTurnsTheResult) {
 
 TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
   // Spun fast (0.07 rad in the run): many spheres cross the faces with their contacts.
-  SphereSystem one = sector_pack(pi / 3.0, 0.41, 1, 2000.0);
-  SphereSystem two = sector_pack(pi / 3.0, 0.41, 2, 2000.0);
+  SphereSystem one = sphere_testing::sector_pack(
+      pi / 3.0, {.alpha_rad = 0.41, .n_threads = 1, .spin_about_axis_rad_per_s = 2000.0});
+  SphereSystem two = sphere_testing::sector_pack(
+      pi / 3.0, {.alpha_rad = 0.41, .n_threads = 2, .spin_about_axis_rad_per_s = 2000.0});
   one.step(300);
   two.step(300);
   EXPECT_GT(one.n_list_builds(), 5U);
