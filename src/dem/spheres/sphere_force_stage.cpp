@@ -195,7 +195,8 @@ void evaluate_walls(const Law& law, const SphereStore& s, const Geometry& geomet
 }
 
 // Gathers each sphere's force in the fixed order and integrates it.
-double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const int n_threads,
+double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration,
+                            const LocalDampingFrame damping_frame, const int n_threads,
                             const PeriodicSector* const sector, const SpherePairList& pairs,
                             const SphereWallList& plane_contacts,
                             const SphereWallList& revolved_contacts, SphereStore& s) {
@@ -224,10 +225,10 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration, const 
       }
     }
     const ParticleMotionOf<Vec3, Vec3> moved =
-        advance_particle(integration,
-                         ParticleMotionOf<Vec3, Vec3>{s.position_m[p], s.velocity_m_per_s[p],
-                                                      s.angular_velocity_rad_per_s[p]},
-                         force, torque, s.inv_mass_per_kg[p], s.inv_inertia_per_kg_m2[p]);
+        advance_sphere(integration, damping_frame,
+                       ParticleMotionOf<Vec3, Vec3>{s.position_m[p], s.velocity_m_per_s[p],
+                                                    s.angular_velocity_rad_per_s[p]},
+                       force, torque, s.inv_mass_per_kg[p], s.inv_inertia_per_kg_m2[p]);
     s.force_N[p] = force;
     s.torque_N_m[p] = torque;
     s.position_m[p] = moved.position_m;
@@ -278,9 +279,9 @@ void sum_revolved_forces(const SphereWallList& list, const SphereStore& s,
 
 double step_sphere_forces_and_motion(const ContactModel& model, const SphereContactTable& table,
                                      const IntegrationParamsOf<Vec3>& integration,
-                                     const int n_threads, const PeriodicSector* const sector,
-                                     const SphereWalls& walls, SphereStore& spheres,
-                                     const SphereContacts& contacts) {
+                                     const LocalDampingFrame damping_frame, const int n_threads,
+                                     const PeriodicSector* const sector, const SphereWalls& walls,
+                                     SphereStore& spheres, const SphereContacts& contacts) {
   const double dt = integration.time_step_s;
   const PlaneGeometry planes{walls.planes};
   const RevolvedGeometry revolved{walls.revolved, walls.planes.size()};
@@ -301,8 +302,8 @@ double step_sphere_forces_and_motion(const ContactModel& model, const SphereCont
       model);
   sum_plane_forces(contacts.planes, walls.planes);
   sum_revolved_forces(contacts.revolved, spheres, walls.revolved);
-  return gather_and_integrate(integration, n_threads, sector, contacts.pairs, contacts.planes,
-                              contacts.revolved, spheres);
+  return gather_and_integrate(integration, damping_frame, n_threads, sector, contacts.pairs,
+                              contacts.planes, contacts.revolved, spheres);
 }
 
 }  // namespace hgmf::dem

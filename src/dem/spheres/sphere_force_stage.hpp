@@ -13,6 +13,7 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/integrator.hpp"
+#include "dem/spheres/cylindrical_damping.hpp"
 #include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/plane_wall.hpp"
 #include "dem/spheres/revolved_wall.hpp"
@@ -34,11 +35,13 @@ struct SphereContacts {
   SphereWallList& revolved;
 };
 
-/// Evaluates the contacts, sums and integrates every sphere, and sums each wall's force.
+/// Evaluates the contacts, sums and integrates every sphere (local damping in
+/// `damping_frame`, cylindrical_damping.hpp), and sums each wall's force.
 /// `sector` (null without periodic faces) turns the images of the pair entries with turns.
 /// Returns the largest squared displacement of a sphere since the list build [m^2].
 double step_sphere_forces_and_motion(const ContactModel& model, const SphereContactTable& table,
-                                     const IntegrationParamsOf<Vec3>& integration, int n_threads,
+                                     const IntegrationParamsOf<Vec3>& integration,
+                                     LocalDampingFrame damping_frame, int n_threads,
                                      const PeriodicSector* sector, const SphereWalls& walls,
                                      SphereStore& spheres, const SphereContacts& contacts);
 

@@ -268,8 +268,9 @@ void SphereSystem::step(const std::size_t n_steps) {
     for (RevolvedWall& w : revolved_walls_) update_wall_velocity(w.profile);
     const double max_displacement2 = step_sphere_forces_and_motion(
         settings_.contact_model, table_,
-        {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads, sector,
-        {walls_, revolved_walls_}, spheres_, {pairs_, wall_contacts_, revolved_contacts_});
+        {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt},
+        settings_.local_damping_frame, threads, sector, {walls_, revolved_walls_}, spheres_,
+        {pairs_, wall_contacts_, revolved_contacts_});
     max_displacement_m_ = std::sqrt(max_displacement2);
     for (PlaneWall& w : walls_) w.point_m += dt * w.velocity_m_per_s;
     for (RevolvedWall& w : revolved_walls_) advance_rigid_wall(w.profile, dt);

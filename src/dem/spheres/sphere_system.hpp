@@ -17,6 +17,7 @@
 #include "core/vec3.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/damping.hpp"
+#include "dem/spheres/cylindrical_damping.hpp"
 #include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/plane_wall.hpp"
 #include "dem/spheres/revolved_wall.hpp"
@@ -34,6 +35,10 @@ namespace hgmf::dem {
 struct SphereSettings {
   ContactModel contact_model = LinearModel{};
   DampingParams damping{};
+  /// The components local damping acts on: PFC's Cartesian x, y, z, or (radial, axial,
+  /// hoop) at each sphere's azimuth, which a turn about the chamber's axis keeps
+  /// (cylindrical_damping.hpp).
+  LocalDampingFrame local_damping_frame = LocalDampingFrame::cartesian;
   Vec3 gravity_m_per_s2{};
   /// [s]; 0 chooses recommended_time_step_s(time_step_safety) at the first step.
   double time_step_s = 0.0;

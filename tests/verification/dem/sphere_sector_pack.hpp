@@ -21,6 +21,7 @@ struct SectorPackOptions {
   double spin_about_axis_rad_per_s = 20.0;
   /// No local damping by default: the dashpots act along the contact, which a turn keeps.
   double local_damping = 0.0;
+  LocalDampingFrame local_damping_frame = LocalDampingFrame::cartesian;
   /// A lid: a plane normal to the axis this far above the top layer, moving down at
   /// lid_speed (none when <= 0).
   double lid_gap_m = 0.0;
@@ -40,6 +41,7 @@ struct SectorPackOptions {
   settings.min_spheres_for_threads = 0;
   settings.neighbour_skin_m = 1.5e-5;
   settings.damping = {options.local_damping, 0.2, 0.2, true};
+  settings.local_damping_frame = options.local_damping_frame;
   settings.gravity_m_per_s2 = {0.0, -2e4, 0.0};
   SphereSystem system(settings);
   const MaterialIndex m = system.add_material(sphere_material());

@@ -8,11 +8,14 @@
 //    pack itself, turned by alpha: the faces are nowhere in particular, so whichever spheres
 //    they cut must not matter (it cannot pass by accident: alpha moves some forty per cent
 //    of the spheres across a face, and contacts that were direct become image contacts);
+//    the same with local damping in the cylindrical frame (cylindrical_damping.hpp), while
+//    PFC's Cartesian local damping visibly breaks it;
 //  - the same pack gives the same bits on 1 and 2 threads;
 //  - a sector narrower than a bead near the axis is refused, with the way out in the
 //    message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -177,9 +180,22 @@ TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
               1e-9);
 }
 
-void expect_turned_pack_turns_the_result(const double theta, const double alpha) {
-  SphereSystem plain = sphere_testing::sector_pack(theta);
-  SphereSystem turned = sphere_testing::sector_pack(theta, {.alpha_rad = alpha});
+// How far the turned pack's result is from the pack's own result turned, after 300 steps.
+struct TurnedPackDeviation {
+  double position_m = 0.0;               ///< the largest on the meridian coordinates
+  double velocity_over_top_speed = 0.0;  ///< cylindrical components, over the largest speed
+  double spin_over_top = 0.0;            ///< cylindrical components, over top speed / r
+  double azimuth_rad = 0.0;              ///< the shift's largest error, modulo Theta
+  double bottom_load = 0.0;              ///< relative
+  std::size_t touching_images_plain = 0, touching_images_turned = 0, n_wrapped = 0, n = 0;
+  double top_speed_m_per_s = 0.0;
+};
+
+TurnedPackDeviation turned_pack_deviation(const double theta, const double alpha,
+                                          sphere_testing::SectorPackOptions options = {}) {
+  SphereSystem plain = sphere_testing::sector_pack(theta, options);
+  options.alpha_rad = alpha;
+  SphereSystem turned = sphere_testing::sector_pack(theta, options);
   plain.step(20);
   turned.step(20);
   const auto touching_images = [](const SphereSystem& system) {
@@ -190,41 +206,65 @@ void expect_turned_pack_turns_the_result(const double theta, const double alpha)
     }
     return n;
   };
-  // Loaded contacts across the faces in both, not the same ones.
-  EXPECT_GE(touching_images(plain), 20U);
-  EXPECT_GE(touching_images(turned), 20U);
+  TurnedPackDeviation deviation;
+  deviation.touching_images_plain = touching_images(plain);
+  deviation.touching_images_turned = touching_images(turned);
   plain.step(280);
   turned.step(280);
   const SphereStore& a = plain.spheres();
   const SphereStore& b = turned.spheres();
-  ASSERT_EQ(a.size(), b.size());
-  double max_speed = 0.0;
+  deviation.n = std::min(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
-    max_speed = std::max(max_speed, norm(a.velocity_m_per_s[k]));
+    deviation.top_speed_m_per_s =
+        std::max(deviation.top_speed_m_per_s, norm(a.velocity_m_per_s[k]));
   }
-  ASSERT_GT(max_speed, 0.01);
+  const double speed = deviation.top_speed_m_per_s;
+  const auto largest = [](const CylindricalForce& u, const CylindricalForce& v) {
+    return std::max({std::abs(u.radial_N - v.radial_N), std::abs(u.axial_N - v.axial_N),
+                     std::abs(u.hoop_N - v.hoop_N)});
+  };
+  for (std::size_t id = 0; id < deviation.n; ++id) {
+    const Cylindrical u = cylindrical(a, a.index_of_id[id]);
+    const Cylindrical v = cylindrical(b, b.index_of_id[id]);
+    deviation.position_m =
+        std::max({deviation.position_m, std::abs(u.rho - v.rho), std::abs(u.y - v.y)});
+    deviation.velocity_over_top_speed =
+        std::max(deviation.velocity_over_top_speed, largest(u.velocity, v.velocity) / speed);
+    deviation.spin_over_top =
+        std::max(deviation.spin_over_top, largest(u.spin, v.spin) * radius / speed);
+    const double shift =
+        azimuth(b.position_m[b.index_of_id[id]]) - azimuth(a.position_m[a.index_of_id[id]]);
+    deviation.n_wrapped += std::abs(shift - alpha) > 1e-3;
+    deviation.azimuth_rad =
+        std::max(deviation.azimuth_rad, std::abs(modulo_near(shift, alpha, theta) - alpha));
+  }
+  const double load_a = plain.revolved_walls()[0].force.axial_N;
+  const double load_b = turned.revolved_walls()[0].force.axial_N;
+  EXPECT_LT(load_a, 0.0);
+  deviation.bottom_load = std::abs(load_b - load_a) / std::abs(load_a);
+  return deviation;
+}
+
+void expect_turned_pack_turns_the_result(const double theta, const double alpha,
+                                         const sphere_testing::SectorPackOptions& options = {}) {
+  const TurnedPackDeviation deviation = turned_pack_deviation(theta, alpha, options);
+  // Loaded contacts across the faces in both, not the same ones.
+  EXPECT_GE(deviation.touching_images_plain, 20U);
+  EXPECT_GE(deviation.touching_images_turned, 20U);
+  ASSERT_GT(deviation.top_speed_m_per_s, 0.01);
   // The two runs differ by the rounding of every turned vector (1e-16 each), which the
   // contact network amplifies: after 300 steps measured 1.4e-17 m on the meridian
   // positions and 6e-13 m/s on the velocities (1e-11 of the largest speed).  The bounds,
   // 1e-13 m and 1e-9 of the largest speed, leave room for the growth on another machine;
   // a contact through a face mishandled gives differences of order the speeds themselves
   // from the first step.
-  std::size_t n_wrapped = 0;
-  for (std::size_t id = 0; id < a.size(); ++id) {
-    const std::size_t i = a.index_of_id[id];
-    const std::size_t j = b.index_of_id[id];
-    expect_same_cylindrical(cylindrical(a, i), cylindrical(b, j), 1e-13, 1e-9 * max_speed,
-                            1e-9 * max_speed / radius);
-    const double shift = azimuth(b.position_m[j]) - azimuth(a.position_m[i]);
-    n_wrapped += std::abs(shift - alpha) > 1e-3;
-    EXPECT_NEAR(modulo_near(shift, alpha, theta), alpha, 1e-9) << "sphere " << id;
-  }
-  EXPECT_GT(n_wrapped, a.size() / 4);  // turned back through a face in one run only
+  EXPECT_LT(deviation.position_m, 1e-13);
+  EXPECT_LT(deviation.velocity_over_top_speed, 1e-9);
+  EXPECT_LT(deviation.spin_over_top, 1e-9);
+  EXPECT_LT(deviation.azimuth_rad, 1e-9);
+  EXPECT_GT(deviation.n_wrapped, deviation.n / 4);  // turned back through a face in one run only
   // The bottom takes the same load in both.
-  const double load_a = plain.revolved_walls()[0].force.axial_N;
-  const double load_b = turned.revolved_walls()[0].force.axial_N;
-  EXPECT_LT(load_a, 0.0);
-  EXPECT_NEAR(load_b, load_a, 1e-9 * std::abs(load_a));
+  EXPECT_LT(deviation.bottom_load, 1e-9);
 }
 
 TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
@@ -234,6 +274,27 @@ TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
 TEST(SpherePeriodicSector, TurningAHalfTurnSectorsPackTurnsTheResult) {
   // Theta = 180 deg, where R(Theta) = R(-Theta) and the turns count modulo 2.
   expect_turned_pack_turns_the_result(pi, 1.2);  // alpha: 38 % of the sector
+}
+
+// Local damping (alpha = 0.7, PFC's default) in the cylindrical frame at each sphere's
+// azimuth is kept by the turn as the dashpots are; in PFC's Cartesian components it is not.
+TEST(SpherePeriodicSector, CylindricalLocalDampingTurnsWithThePack) {
+  sphere_testing::SectorPackOptions damped;
+  damped.local_damping = 0.7;
+  damped.local_damping_frame = LocalDampingFrame::cylindrical;
+  expect_turned_pack_turns_the_result(pi / 3.0, 0.41, damped);
+  expect_turned_pack_turns_the_result(pi, 1.2, damped);
+}
+
+TEST(SpherePeriodicSector, CartesianLocalDampingDoesNotTurnWithThePack) {
+  sphere_testing::SectorPackOptions damped;
+  damped.local_damping = 0.7;
+  damped.local_damping_frame = LocalDampingFrame::cartesian;
+  const TurnedPackDeviation deviation = turned_pack_deviation(pi / 3.0, 0.41, damped);
+  // Measured 1.4e-7 m and 6e-2 of the top speed (the cylindrical frame: 9.5e-18 m and
+  // 3.9e-11): far outside the bounds above (1e-13 m, 1e-9), so the check above can tell.
+  EXPECT_GT(deviation.position_m, 1e-10);
+  EXPECT_GT(deviation.velocity_over_top_speed, 1e-4);
 }
 
 TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
