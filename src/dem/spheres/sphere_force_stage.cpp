@@ -54,14 +54,12 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const PeriodicSector* 
   // The linear law takes the whole packs SIMD-wide, with the same bits (sphere_pair_packs.hpp);
   // this loop does the rest (fewer than a pack's width of entries: no threads for them).  A
   // change to this loop's arithmetic must be made there too: test_sphere_pair_packs.cpp
-  // compares a contact's motion in a pack and here, bit for bit.  The packs do not turn a
-  // partner's periodic image: with periodic faces every entry takes this loop.
+  // compares a contact's motion in a pack and here, bit for bit.  The packs turn a partner's
+  // periodic image as this loop does.
   std::int64_t first = 0;
   if constexpr (std::is_same_v<Law, LinearSphereLaw>) {
-    if (sector == nullptr) {
-      first = static_cast<std::int64_t>(
-          evaluate_linear_sphere_pair_packs(law.table, s, dt, n_threads, list));
-    }
+    first = static_cast<std::int64_t>(
+        evaluate_linear_sphere_pair_packs(law.table, s, dt, n_threads, list, sector));
   }
 #pragma omp parallel for schedule(static) num_threads(n_threads) if (m - first > 4096)
   for (std::int64_t k = first; k < m; ++k) {

@@ -176,10 +176,44 @@ HGMF_INLINE Vec3Pack rotate_shear(const Vec3Pack& shear, const Vec3Pack& normal)
   return select(old_length2 == 0.0, shear, turned);
 }
 
+/// AxialTurn's operator() (meridian.hpp), lane by lane with each lane's cosine and sine.
+HGMF_INLINE Vec3Pack turned(const SimdDouble& cos_a, const SimdDouble& sin_a, const Vec3Pack& v) {
+  return {cos_a * v.x - sin_a * v.z, v.y, sin_a * v.x + cos_a * v.z};
+}
+
+/// The partner as its owner sees it: an entry with turns s sees R(s Theta) of the partner's
+/// vectors (sphere_force_stage.cpp); the lanes without turns keep the vectors as they are
+/// (a select, not a turn by (1, 0), which could change the sign of a zero).
+struct LaneTurns {
+  SimdDouble cos_a, sin_a;
+  SimdMask any;  ///< turns != 0
+};
+HGMF_INLINE LaneTurns lane_turns(const PeriodicSector& sector, const std::int8_t* turns) {
+  const SimdDouble cos_a([&](const auto k) { return sector.turn(turns[k]).cos_a; });
+  const SimdDouble sin_a([&](const auto k) { return sector.turn(turns[k]).sin_a; });
+  const SimdDouble count([&](const auto k) { return static_cast<double>(turns[k]); });
+  return {cos_a, sin_a, count != 0.0};
+}
+HGMF_INLINE Vec3Pack seen_by_owner(const LaneTurns& t, const Vec3Pack& v) {
+  return select(t.any, turned(t.cos_a, t.sin_a, v), v);
+}
+/// The partner's torque back in its own frame: R(-s Theta), AxialTurn::inverse's (cos, -sin).
+HGMF_INLINE Vec3Pack back_to_partner(const LaneTurns& t, const Vec3Pack& v) {
+  return select(t.any, turned(t.cos_a, -t.sin_a, v), v);
+}
+
+template <bool with_images>
 void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const double dt,
-                   const std::size_t first, SpherePairList& list) {
+                   const PeriodicSector* const sector, const std::size_t first,
+                   SpherePairList& list) {
   const std::uint32_t* const owner = list.owner.data() + first;
   const std::uint32_t* const partner = list.partner.data() + first;
+  LaneTurns turns{SimdDouble(1.0), SimdDouble(0.0), SimdDouble(0.0) != 0.0};
+  if constexpr (with_images) turns = lane_turns(*sector, list.turns.data() + first);
+  const auto partners = [&](const Vec3Pack& v) {
+    if constexpr (with_images) return seen_by_owner(turns, v);
+    return v;
+  };
   // The lanes' contact parameters (linear_pairs[a n + b], a and b the spheres' materials);
   // with one material, the same in every lane.
   std::uint32_t row[width] = {};
@@ -206,7 +240,8 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   // The kinematics of sphere_force_stage.cpp's evaluate_pairs.
   const SimdDouble ri = gather(owner, [&](const std::uint32_t p) { return s.radius_m[p]; });
   const SimdDouble rj = gather(partner, [&](const std::uint32_t p) { return s.radius_m[p]; });
-  const Vec3Pack centre_to_centre = gather(partner, s.position_m) - gather(owner, s.position_m);
+  const Vec3Pack centre_to_centre =
+      partners(gather(partner, s.position_m)) - gather(owner, s.position_m);
   const SimdDouble distance2 = dot(centre_to_centre, centre_to_centre);
   const SimdDouble reach = ri + rj;
   const SimdMask touching = distance2 < reach * reach && distance2 != 0.0;
@@ -217,9 +252,9 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   const SimdDouble arm_i = ri - 0.5 * overlap;
   const SimdDouble arm_j = rj - 0.5 * overlap;
   const Vec3Pack spin_i = gather(owner, s.angular_velocity_rad_per_s);
-  const Vec3Pack spin_j = gather(partner, s.angular_velocity_rad_per_s);
+  const Vec3Pack spin_j = partners(gather(partner, s.angular_velocity_rad_per_s));
   const Vec3Pack relative =
-      (gather(owner, s.velocity_m_per_s) - gather(partner, s.velocity_m_per_s)) +
+      (gather(owner, s.velocity_m_per_s) - partners(gather(partner, s.velocity_m_per_s))) +
       cross(scaled(spin_i, arm_i) + scaled(spin_j, arm_j), normal);
   const SimdDouble approach = dot(relative, normal);
   const Vec3Pack tangential = relative - scaled(normal, approach);
@@ -251,7 +286,9 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   dem::select(touching, max_with_zero(normal_force), SimdDouble(0.0))
       .copy_to(list.normal_force_N.data() + first, stdx::element_aligned);
   store(select(touching, scaled(moment, arm_i), zero), list.owner_torque_N_m.data() + first);
-  store(select(touching, scaled(moment, arm_j), zero), list.partner_torque_N_m.data() + first);
+  Vec3Pack partner_torque = scaled(moment, arm_j);
+  if constexpr (with_images) partner_torque = back_to_partner(turns, partner_torque);
+  store(select(touching, partner_torque, zero), list.partner_torque_N_m.data() + first);
 }
 
 #undef HGMF_INLINE
@@ -260,11 +297,17 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
 
 std::size_t evaluate_linear_sphere_pair_packs(const SphereContactTable& table,
                                               const SphereStore& spheres, const double time_step_s,
-                                              const int n_threads, SpherePairList& list) {
+                                              const int n_threads, SpherePairList& list,
+                                              const PeriodicSector* const sector) {
   const auto n_packs = static_cast<std::int64_t>(list.n_entries() / width);
 #pragma omp parallel for schedule(static) num_threads(n_threads)
   for (std::int64_t pack = 0; pack < n_packs; ++pack) {
-    evaluate_pack(table, spheres, time_step_s, static_cast<std::size_t>(pack) * width, list);
+    const auto first = static_cast<std::size_t>(pack) * width;
+    if (sector != nullptr) {
+      evaluate_pack<true>(table, spheres, time_step_s, sector, first, list);
+    } else {
+      evaluate_pack<false>(table, spheres, time_step_s, nullptr, first, list);
+    }
   }
   return static_cast<std::size_t>(n_packs) * width;
 }
