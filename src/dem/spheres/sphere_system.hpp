@@ -17,6 +17,7 @@
 #include "core/vec3.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/damping.hpp"
+#include "dem/spheres/cylindrical_damping.hpp"
 #include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/plane_wall.hpp"
 #include "dem/spheres/revolved_wall.hpp"
@@ -25,6 +26,7 @@
 #include "dem/spheres/sphere_contact_parameters.hpp"
 #include "dem/spheres/sphere_material.hpp"
 #include "dem/spheres/sphere_store.hpp"
+#include "dem/spheres/sphere_system_state.hpp"
 
 namespace hgmf::dem {
 
@@ -33,6 +35,10 @@ namespace hgmf::dem {
 struct SphereSettings {
   ContactModel contact_model = LinearModel{};
   DampingParams damping{};
+  /// The components local damping acts on: PFC's Cartesian x, y, z, or (radial, axial,
+  /// hoop) at each sphere's azimuth, which a turn about the chamber's axis keeps
+  /// (cylindrical_damping.hpp).
+  LocalDampingFrame local_damping_frame = LocalDampingFrame::cartesian;
   Vec3 gravity_m_per_s2{};
   /// [s]; 0 chooses recommended_time_step_s(time_step_safety) at the first step.
   double time_step_s = 0.0;
@@ -124,6 +130,20 @@ class SphereSystem {
   /// reach of its own image.
   void rebuild_lists();
 
+  /// The state to resume from (sphere_system_state.hpp).  Throws InputError unless it is
+  /// taken right after a list rebuild, before any step or profile change (call
+  /// rebuild_lists() first): the
+  /// restore rebuilds the lists, and only then does the resumed run meet the same lists.
+  [[nodiscard]] SphereSystemState capture_state() const;
+  /// Puts a captured state into a system built with the same settings, materials and walls
+  /// (holding no spheres, or as many as the state), then rebuilds the lists and gives the
+  /// springs back: stepping on gives the bits of the run it was captured from.  Throws
+  /// InputError, naming what differs, for a state of another system (sphere count, wall
+  /// counts, a profile's vertex count, unknown materials, ids that are not a permutation) or
+  /// values no run writes (non-finite, a radius or time step <= 0), and when the rebuilt
+  /// lists do not have the saved entries; the system is then left as it was.
+  void restore_state(const SphereSystemState& state);
+
  private:
   void prepare_first_step();
   void wrap_into_sector();
@@ -148,6 +168,8 @@ class SphereSystem {
   double max_displacement_m_ = 0.0;
   double time_s_ = 0.0;
   std::size_t n_list_builds_ = 0;
+  /// A step or a profile set since the last list build (capture_state refuses then).
+  bool changed_since_build_ = true;
 };
 
 }  // namespace hgmf::dem

@@ -8,19 +8,22 @@
 //    pack itself, turned by alpha: the faces are nowhere in particular, so whichever spheres
 //    they cut must not matter (it cannot pass by accident: alpha moves some forty per cent
 //    of the spheres across a face, and contacts that were direct become image contacts);
+//    the same with local damping in the cylindrical frame (cylindrical_damping.hpp), while
+//    PFC's Cartesian local damping visibly breaks it;
 //  - the same pack gives the same bits on 1 and 2 threads;
 //  - a sector narrower than a bead near the axis is refused, with the way out in the
 //    message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
-#include "dem/random.hpp"
 #include "dem/spheres/sphere_system.hpp"
+#include "verification/dem/sphere_sector_pack.hpp"
 #include "verification/dem/sphere_test_material.hpp"
 #include "verification/dem/state_by_id.hpp"
 
@@ -177,62 +180,22 @@ TEST(SpherePeriodicSector, ContactAcrossAFaceKeepsItsForceAndSpring) {
               1e-9);
 }
 
-// A pack in a periodic sector of angle theta: spheres of one radius in rings between a
-// frictionless core (r_core = 2 d / Theta) and the chamber, on a flat bottom, layered in
-// columns, each ring's chords 1e-5 d shorter than a diameter (the contacts across the faces
-// are as loaded as the others) and the layers 1e-5 r closer, under gravity, with a random
-// jiggle and a slow spin about the axis, all turned by alpha.
-SphereSystem sector_pack(const double theta, const double alpha, const int n_threads,
-                         const double spin_about_axis = 20.0 /* rad/s */) {
-  const double d = 2.0 * radius;
-  const double core = sector_core_radius_m(make_periodic_sector(theta), d);
-  const double chamber = 3.2e-3;
-  SphereSettings settings = sphere_testing::quiet_settings();
-  settings.periodic_sector_rad = theta;
-  settings.n_threads = n_threads;
-  settings.min_spheres_for_threads = 0;
-  settings.neighbour_skin_m = 1.5e-5;
-  // No local damping: it acts on each Cartesian component (-alpha |F_x| sign(v_x), ...),
-  // which a turn about the axis does not keep; the dashpots act along the contact.
-  settings.damping = {0.0, 0.2, 0.2, true};
-  settings.gravity_m_per_s2 = {0.0, -2e4, 0.0};
-  SphereSystem system(settings);
-  const MaterialIndex m = system.add_material(sphere_testing::sphere_material());
-  const SphereWallMaterial walls = sphere_testing::sphere_wall_material(0.3);
-  SphereWallMaterial frictionless = walls;
-  frictionless.friction = 0.0;
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({0.0, 0.0}, {chamber, 0.0}, {}), walls));
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({chamber, 0.0}, {chamber, 0.01}, {}), walls));
-  (void)system.add_revolved_wall(
-      make_revolved_wall(make_segment_wall({core, 0.0}, {core, 0.01}, {}), frictionless));
-  const AxialTurn turn = AxialTurn::by(alpha);
-  Random random(11);
-  // Ring after ring outwards, each 5e-4 d clear of the last (rings touch only through the
-  // layers above and below).
-  for (double rho = core + radius + 2e-6;;) {
-    // n spheres whose chords, 2 ring sin(Theta / 2n), are exactly 0.99999 d.
-    const int n = static_cast<int>(std::ceil(theta / (2.0 * std::asin(0.99999 * d / (2.0 * rho)))));
-    const double ring = 0.99999 * d / (2.0 * std::sin(theta / (2.0 * n)));
-    if (ring + radius > chamber) break;
-    rho = ring + 1.0005 * d;
-    for (int layer = 0; layer < 5; ++layer) {
-      for (int j = 0; j < n; ++j) {
-        const Vec3 x = at(ring, (j + 0.5) * theta / n, radius * (1.0 + 1.99998 * layer));
-        const Vec3 jiggle{random.uniform(-1e-4, 1e-4), random.uniform(-1e-4, 1e-4),
-                          random.uniform(-1e-4, 1e-4)};
-        const Vec3 v = cross(Vec3{0.0, spin_about_axis, 0.0}, x) + jiggle;
-        system.add_sphere(turn(x), radius, m, turn(v));
-      }
-    }
-  }
-  return system;
-}
+// How far the turned pack's result is from the pack's own result turned, after 300 steps.
+struct TurnedPackDeviation {
+  double position_m = 0.0;               ///< the largest on the meridian coordinates
+  double velocity_over_top_speed = 0.0;  ///< cylindrical components, over the largest speed
+  double spin_over_top = 0.0;            ///< cylindrical components, over top speed / r
+  double azimuth_rad = 0.0;              ///< the shift's largest error, modulo Theta
+  double bottom_load = 0.0;              ///< relative
+  std::size_t touching_images_plain = 0, touching_images_turned = 0, n_wrapped = 0, n = 0;
+  double top_speed_m_per_s = 0.0;
+};
 
-void expect_turned_pack_turns_the_result(const double theta, const double alpha) {
-  SphereSystem plain = sector_pack(theta, 0.0, 1);
-  SphereSystem turned = sector_pack(theta, alpha, 1);
+TurnedPackDeviation turned_pack_deviation(const double theta, const double alpha,
+                                          sphere_testing::SectorPackOptions options = {}) {
+  SphereSystem plain = sphere_testing::sector_pack(theta, options);
+  options.alpha_rad = alpha;
+  SphereSystem turned = sphere_testing::sector_pack(theta, options);
   plain.step(20);
   turned.step(20);
   const auto touching_images = [](const SphereSystem& system) {
@@ -243,41 +206,65 @@ void expect_turned_pack_turns_the_result(const double theta, const double alpha)
     }
     return n;
   };
-  // Loaded contacts across the faces in both, not the same ones.
-  EXPECT_GE(touching_images(plain), 20U);
-  EXPECT_GE(touching_images(turned), 20U);
+  TurnedPackDeviation deviation;
+  deviation.touching_images_plain = touching_images(plain);
+  deviation.touching_images_turned = touching_images(turned);
   plain.step(280);
   turned.step(280);
   const SphereStore& a = plain.spheres();
   const SphereStore& b = turned.spheres();
-  ASSERT_EQ(a.size(), b.size());
-  double max_speed = 0.0;
+  deviation.n = std::min(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
-    max_speed = std::max(max_speed, norm(a.velocity_m_per_s[k]));
+    deviation.top_speed_m_per_s =
+        std::max(deviation.top_speed_m_per_s, norm(a.velocity_m_per_s[k]));
   }
-  ASSERT_GT(max_speed, 0.01);
+  const double speed = deviation.top_speed_m_per_s;
+  const auto largest = [](const CylindricalForce& u, const CylindricalForce& v) {
+    return std::max({std::abs(u.radial_N - v.radial_N), std::abs(u.axial_N - v.axial_N),
+                     std::abs(u.hoop_N - v.hoop_N)});
+  };
+  for (std::size_t id = 0; id < deviation.n; ++id) {
+    const Cylindrical u = cylindrical(a, a.index_of_id[id]);
+    const Cylindrical v = cylindrical(b, b.index_of_id[id]);
+    deviation.position_m =
+        std::max({deviation.position_m, std::abs(u.rho - v.rho), std::abs(u.y - v.y)});
+    deviation.velocity_over_top_speed =
+        std::max(deviation.velocity_over_top_speed, largest(u.velocity, v.velocity) / speed);
+    deviation.spin_over_top =
+        std::max(deviation.spin_over_top, largest(u.spin, v.spin) * radius / speed);
+    const double shift =
+        azimuth(b.position_m[b.index_of_id[id]]) - azimuth(a.position_m[a.index_of_id[id]]);
+    deviation.n_wrapped += std::abs(shift - alpha) > 1e-3;
+    deviation.azimuth_rad =
+        std::max(deviation.azimuth_rad, std::abs(modulo_near(shift, alpha, theta) - alpha));
+  }
+  const double load_a = plain.revolved_walls()[0].force.axial_N;
+  const double load_b = turned.revolved_walls()[0].force.axial_N;
+  EXPECT_LT(load_a, 0.0);
+  deviation.bottom_load = std::abs(load_b - load_a) / std::abs(load_a);
+  return deviation;
+}
+
+void expect_turned_pack_turns_the_result(const double theta, const double alpha,
+                                         const sphere_testing::SectorPackOptions& options = {}) {
+  const TurnedPackDeviation deviation = turned_pack_deviation(theta, alpha, options);
+  // Loaded contacts across the faces in both, not the same ones.
+  EXPECT_GE(deviation.touching_images_plain, 20U);
+  EXPECT_GE(deviation.touching_images_turned, 20U);
+  ASSERT_GT(deviation.top_speed_m_per_s, 0.01);
   // The two runs differ by the rounding of every turned vector (1e-16 each), which the
   // contact network amplifies: after 300 steps measured 1.4e-17 m on the meridian
   // positions and 6e-13 m/s on the velocities (1e-11 of the largest speed).  The bounds,
   // 1e-13 m and 1e-9 of the largest speed, leave room for the growth on another machine;
   // a contact through a face mishandled gives differences of order the speeds themselves
   // from the first step.
-  std::size_t n_wrapped = 0;
-  for (std::size_t id = 0; id < a.size(); ++id) {
-    const std::size_t i = a.index_of_id[id];
-    const std::size_t j = b.index_of_id[id];
-    expect_same_cylindrical(cylindrical(a, i), cylindrical(b, j), 1e-13, 1e-9 * max_speed,
-                            1e-9 * max_speed / radius);
-    const double shift = azimuth(b.position_m[j]) - azimuth(a.position_m[i]);
-    n_wrapped += std::abs(shift - alpha) > 1e-3;
-    EXPECT_NEAR(modulo_near(shift, alpha, theta), alpha, 1e-9) << "sphere " << id;
-  }
-  EXPECT_GT(n_wrapped, a.size() / 4);  // turned back through a face in one run only
+  EXPECT_LT(deviation.position_m, 1e-13);
+  EXPECT_LT(deviation.velocity_over_top_speed, 1e-9);
+  EXPECT_LT(deviation.spin_over_top, 1e-9);
+  EXPECT_LT(deviation.azimuth_rad, 1e-9);
+  EXPECT_GT(deviation.n_wrapped, deviation.n / 4);  // turned back through a face in one run only
   // The bottom takes the same load in both.
-  const double load_a = plain.revolved_walls()[0].force.axial_N;
-  const double load_b = turned.revolved_walls()[0].force.axial_N;
-  EXPECT_LT(load_a, 0.0);
-  EXPECT_NEAR(load_b, load_a, 1e-9 * std::abs(load_a));
+  EXPECT_LT(deviation.bottom_load, 1e-9);
 }
 
 TEST(SpherePeriodicSector, TurningThePackTurnsTheResult) {
@@ -289,10 +276,33 @@ TEST(SpherePeriodicSector, TurningAHalfTurnSectorsPackTurnsTheResult) {
   expect_turned_pack_turns_the_result(pi, 1.2);  // alpha: 38 % of the sector
 }
 
+// Local damping (alpha = 0.7, PFC's default) in the cylindrical frame at each sphere's
+// azimuth is kept by the turn as the dashpots are; in PFC's Cartesian components it is not.
+TEST(SpherePeriodicSector, CylindricalLocalDampingTurnsWithThePack) {
+  sphere_testing::SectorPackOptions damped;
+  damped.local_damping = 0.7;
+  damped.local_damping_frame = LocalDampingFrame::cylindrical;
+  expect_turned_pack_turns_the_result(pi / 3.0, 0.41, damped);
+  expect_turned_pack_turns_the_result(pi, 1.2, damped);
+}
+
+TEST(SpherePeriodicSector, CartesianLocalDampingDoesNotTurnWithThePack) {
+  sphere_testing::SectorPackOptions damped;
+  damped.local_damping = 0.7;
+  damped.local_damping_frame = LocalDampingFrame::cartesian;
+  const TurnedPackDeviation deviation = turned_pack_deviation(pi / 3.0, 0.41, damped);
+  // Measured 1.4e-7 m and 6e-2 of the top speed (the cylindrical frame: 9.5e-18 m and
+  // 3.9e-11): far outside the bounds above (1e-13 m, 1e-9), so the check above can tell.
+  EXPECT_GT(deviation.position_m, 1e-10);
+  EXPECT_GT(deviation.velocity_over_top_speed, 1e-4);
+}
+
 TEST(SpherePeriodicSector, OneAndTwoThreadsGiveTheSameBits) {
   // Spun fast (0.07 rad in the run): many spheres cross the faces with their contacts.
-  SphereSystem one = sector_pack(pi / 3.0, 0.41, 1, 2000.0);
-  SphereSystem two = sector_pack(pi / 3.0, 0.41, 2, 2000.0);
+  SphereSystem one = sphere_testing::sector_pack(
+      pi / 3.0, {.alpha_rad = 0.41, .n_threads = 1, .spin_about_axis_rad_per_s = 2000.0});
+  SphereSystem two = sphere_testing::sector_pack(
+      pi / 3.0, {.alpha_rad = 0.41, .n_threads = 2, .spin_about_axis_rad_per_s = 2000.0});
   one.step(300);
   two.step(300);
   EXPECT_GT(one.n_list_builds(), 5U);
