@@ -35,6 +35,7 @@ foreach(module IN LISTS HGMF_MODULES)
   hgmf_add_test_tier(verification ${module})
 endforeach()
 
+add_subdirectory(build)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
