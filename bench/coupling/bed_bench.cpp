@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
   const std::unique_ptr<hgmf::coupling::ProcessModel> model =
       hgmf::coupling::build_process_model(spec);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  fmt::print("bed: {} particles, seed {}, {} thread(s)\n", model->dem.particles().size(),
-             spec.bed.bed_generation.seed, threads);
+  fmt::print("bed: {} particles, seed {}, {} thread(s)\n",
+             model->slice_bed().dem.particles().size(), spec.bed.bed_generation.seed, threads);
   fmt::print("porosity {:.4f}, spread over height {:.4f} (the coupled run's measure)\n",
              model->porosity, model->porosity_spread);
   if (model->bed_report) {

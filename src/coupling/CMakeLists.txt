@@ -5,6 +5,9 @@ hgmf_add_module(coupling
     flange_analysis.cpp
     stop_rules.cpp
     bed_state.cpp
+    slice_bed.cpp
+    sector_bed.cpp
+    sector_model.cpp
     process_model.cpp
     schemes.cpp
     checkpoint.cpp

@@ -404,7 +404,9 @@ CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& re
   data.identity = identity;
   data.has_state = true;
   data.punch_start_y_m = model.punch_start_y_m;
-  const dem::ParticleStore& p = model.dem.particles();
+  const SliceBed* slice = model.slice();
+  if (slice == nullptr) throw InputError(sector_checkpoint_refusal);
+  const dem::ParticleStore& p = slice->dem.particles();
   data.particles.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
     data.particles[k] = ParticleRecord{p.position_m[k], p.velocity_m_per_s[k], p.spin_rad_per_s[k],
@@ -412,13 +414,13 @@ CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& re
   }
   // Active walls only: the bed generation's temporary platens stay in the DEM as inactive
   // walls (their ids stay valid), which a model rebuilt for a resume never had.
-  for (const dem::Wall& wall : model.dem.walls()) {
+  for (const dem::Wall& wall : slice->dem.walls()) {
     if (!wall.active) continue;
     data.walls.push_back(
         WallRecord{wall.vertices_m, wall.vertex_velocity_m_per_s, wall.velocity_m_per_s});
   }
-  data.pair_springs_N_per_m = model.dem.pair_contacts().shear_N_per_m;
-  data.wall_springs_N_per_m = model.dem.wall_contacts().shear_N_per_m;
+  data.pair_springs_N_per_m = slice->dem.pair_contacts().shear_N_per_m;
+  data.wall_springs_N_per_m = slice->dem.wall_contacts().shear_N_per_m;
   data.sheet = model.sheet->state();
   data.record = record;
   return data;
@@ -480,14 +482,16 @@ CheckpointData parse_checkpoint(const std::string& bytes) {
 }
 
 std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const CheckpointData& data) {
+  if (spec.bed_geometry != BedGeometry::slice) throw InputError(sector_checkpoint_refusal);
   require_checkpoint(data.has_state, "it holds no state (the bed was not generated yet)");
   check_particles(data.particles, spec.bed);
   require_checkpoint(std::isfinite(data.punch_start_y_m), "the punch position is not finite");
   check_record(data.record, spec);
   auto model = rebuild_process_model(spec, data.particles, data.punch_start_y_m);
+  dem::DemSystem& system = model->slice_bed().dem;
   std::vector<dem::Wall*> walls;
-  for (std::size_t w = 0; w < model->dem.n_walls(); ++w) {
-    if (model->dem.wall(w).active) walls.push_back(&model->dem.wall(w));
+  for (std::size_t w = 0; w < system.n_walls(); ++w) {
+    if (system.wall(w).active) walls.push_back(&system.wall(w));
   }
   // Every particle and wall vertex of a run stays inside the tools' box (the walls as
   // built, with half its size to spare): a point far outside would only blow up the cell
@@ -536,7 +540,7 @@ std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const Check
   require_checkpoint(all_finite(data.pair_springs_N_per_m) && all_finite(data.wall_springs_N_per_m),
                      "a contact spring is not finite");
   try {
-    model->dem.rebuild_lists_with_springs(data.pair_springs_N_per_m, data.wall_springs_N_per_m);
+    system.rebuild_lists_with_springs(data.pair_springs_N_per_m, data.wall_springs_N_per_m);
   } catch (const InputError&) {
     throw InputError("the checkpoint's contact lists do not match the rebuilt bed");
   }

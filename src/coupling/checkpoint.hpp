@@ -54,6 +54,12 @@ struct CheckpointData {
 /// A checkpoint with the identity only (no state yet).
 [[nodiscard]] std::string initial_checkpoint(const CheckpointIdentity& identity);
 
+/// Why a bed other than the planar slice has no checkpoint yet (capture_checkpoint and the
+/// run refuse it with this).
+inline constexpr const char* sector_checkpoint_refusal =
+    "checkpoints (and --resume) are not available for a sphere bed yet: its state is not "
+    "saved; run it without checkpoints";
+
 [[nodiscard]] CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& record,
                                                 const CheckpointIdentity& identity);
 [[nodiscard]] std::string serialize_checkpoint(const CheckpointData& data);

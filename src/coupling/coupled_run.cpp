@@ -39,6 +39,12 @@ double mean_diameter_m(const BedParameters& bed) {
   return weighted / total;
 }
 
+/// The bed's section as the log names it.
+const char* bed_section_name(const CoupledSpec& spec) {
+  if (spec.bed_geometry == BedGeometry::sector) return "sphere sector";
+  return spec.bed.section == SliceSection::full ? "full" : "half";
+}
+
 /// The sheet's elements as sheet.csv rows, with their FLC ratio, zone and wrinkle height.
 std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& spec,
                                  const flc::FormingLimitCurve& flc,
@@ -68,39 +74,20 @@ std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& s
   return rows;
 }
 
-/// Bead pressure on the sheet wall's segments inside the chamber, element by element:
-/// normal force per metre over segment length, at x = +r and (full section) at x = -r.
-std::vector<PressurePoint> pressure_profile(const ProcessModel& model) {
-  const dem::Wall& wall = model.dem.wall(model.sheet_wall);
-  const auto segment_pressure = [&](const std::size_t s) {
-    const Vec2 along = wall.vertices_m[s + 1] - wall.vertices_m[s];
-    const double length = norm(along);
-    if (length <= 0.0) return 0.0;
-    // The wall's vertices run in +x over the whole section: perp(along) points up.
-    const Vec2 normal = perp(along) / length;
-    return 0.0 - dot(wall.segment_force_N_per_m[s], normal) / length;  // no -0 in the CSV
-  };
-  std::vector<PressurePoint> points;
-  for (int element = 0; element < model.sheet->n_elements(); ++element) {
-    const std::size_t plus = sheet_wall_segment(model, element, +1);
-    const double r = 0.5 * (wall.vertices_m[plus].x + wall.vertices_m[plus + 1].x);
-    if (r > model.chamber_radius_m) break;
-    PressurePoint point;
-    point.r_m = r;
-    point.pressure_plus_r_Pa = segment_pressure(plus);
-    point.pressure_minus_r_Pa = model.section == SliceSection::full
-                                    ? segment_pressure(sheet_wall_segment(model, element, -1))
-                                    : point.pressure_plus_r_Pa;
-    point.pressure_Pa = 0.5 * (point.pressure_plus_r_Pa + point.pressure_minus_r_Pa);
-    points.push_back(point);
-  }
-  return points;
-}
-
+/// The slice's beads and contacts; for another bed the sheet's stresses only (the sphere
+/// bed's files are to come).
 StageSnapshot snapshot(const ProcessModel& model) {
   StageSnapshot shot;
-  const dem::ParticleStore& p = model.dem.particles();
-  const dem::PairList& pairs = model.dem.pair_contacts();
+  if (model.slice() == nullptr) {
+    for (const fe::ElementResult& e : model.sheet->element_results()) {
+      shot.meridional_stress_Pa.push_back(e.meridional_stress_Pa);
+      shot.hoop_stress_Pa.push_back(e.hoop_stress_Pa);
+    }
+    return shot;
+  }
+  const dem::DemSystem& system = model.slice_bed().dem;
+  const dem::ParticleStore& p = system.particles();
+  const dem::PairList& pairs = system.pair_contacts();
   for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i) {
     for (std::uint32_t e = pairs.offset[i]; e < pairs.offset[i + 1]; ++e) {
       if (pairs.normal_force_N_per_m[e] <= 0.0) continue;
@@ -108,7 +95,7 @@ StageSnapshot snapshot(const ProcessModel& model) {
           {p.position_m[i], p.position_m[pairs.partner[e]], pairs.normal_force_N_per_m[e]});
     }
   }
-  const dem::WallContactList& walls = model.dem.wall_contacts();
+  const dem::WallContactList& walls = system.wall_contacts();
   for (std::size_t e = 0; e < walls.n_entries(); ++e) {
     if (walls.normal_force_N_per_m[e] <= 0.0) continue;
     shot.contacts.push_back(
@@ -128,7 +115,7 @@ StageSnapshot snapshot(const ProcessModel& model) {
   for (std::size_t e = 0; e < walls.n_entries(); ++e)
     load[walls.particle[e]] += std::max(walls.normal_force_N_per_m[e], 0.0);
   // The store's force is the unbalanced one of the last step, contacts and weight.
-  const Vec2 gravity = model.dem.settings().gravity_m_per_s2;
+  const Vec2 gravity = system.settings().gravity_m_per_s2;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double mean_stress_Pa = load[k] / (2.0 * pi * p.radius_m[k]);
     shot.particles.push_back({p.position_m[k], p.radius_m[k], p.velocity_m_per_s[k], load[k],
@@ -140,6 +127,23 @@ StageSnapshot snapshot(const ProcessModel& model) {
     shot.hoop_stress_Pa.push_back(e.hoop_stress_Pa);
   }
   return shot;
+}
+
+/// The slice's bed from the bed cache, or generated (and handed to the cache), in its model.
+std::unique_ptr<ProcessModel> slice_model_from_cache_or_generation(const CoupledSpec& spec,
+                                                                   const RunCallbacks& callbacks,
+                                                                   RunOutcome& outcome) {
+  std::string note;
+  std::optional<BedState> bed = callbacks.find_bed ? callbacks.find_bed(note) : std::nullopt;
+  if (!note.empty()) say(callbacks.log, "bed cache: " + note);
+  outcome.bed_source = bed ? "reused" : "generated";
+  if (!bed) {
+    bed = generate_bed_state(spec, callbacks.bed_progress, callbacks.interrupt_requested);
+    if (callbacks.store_bed) note = callbacks.store_bed(*bed);
+  }
+  say(callbacks.log, fmt::format("bed cache: key {}, bed {}{}", outcome.bed_cache_key,
+                                 outcome.bed_source, note.empty() ? std::string() : "; " + note));
+  return model_from_bed(spec, *bed);
 }
 
 /// The flange against the wrinkling model, and its restraint handed to the sheet.
@@ -178,9 +182,16 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
   std::unique_ptr<ProcessModel> model;
   // The state of the last record point as a checkpoint (what an interrupt goes back to),
   // kept only when the caller takes checkpoints.
-  const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint);
+  const bool sphere_bed = spec.bed_geometry == BedGeometry::sector;
+  if (sphere_bed && checkpoint) throw InputError(sector_checkpoint_refusal);
+  const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint) && !sphere_bed;
+  if (sphere_bed && callbacks.on_checkpoint) {
+    say(callbacks.log,
+        "WARNING: no checkpoints for a sphere bed yet (its state is not saved): an "
+        "interrupted run cannot be resumed");
+  }
   std::string last_safe_point;
-  outcome.bed_cache_key = bed_cache_key(spec);
+  if (!sphere_bed) outcome.bed_cache_key = bed_cache_key(spec);
   if (checkpoint) {
     CheckpointData data = parse_checkpoint(*checkpoint);
     if (data.identity.fingerprint != identity.fingerprint) {
@@ -213,18 +224,13 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     }
     const Clock::time_point bed_start = Clock::now();
     try {
-      std::string note;
-      std::optional<BedState> bed = callbacks.find_bed ? callbacks.find_bed(note) : std::nullopt;
-      if (!note.empty()) say(callbacks.log, "bed cache: " + note);
-      outcome.bed_source = bed ? "reused" : "generated";
-      if (!bed) {
-        bed = generate_bed_state(spec, callbacks.bed_progress, callbacks.interrupt_requested);
-        if (callbacks.store_bed) note = callbacks.store_bed(*bed);
+      if (sphere_bed) {
+        // Generated in its model: the bed cache keeps planar beds only.
+        outcome.bed_source = "generated";
+        model = build_sector_model(spec, callbacks.bed_progress, callbacks.interrupt_requested);
+      } else {
+        model = slice_model_from_cache_or_generation(spec, callbacks, outcome);
       }
-      say(callbacks.log,
-          fmt::format("bed cache: key {}, bed {}{}", outcome.bed_cache_key, outcome.bed_source,
-                      note.empty() ? std::string() : "; " + note));
-      model = model_from_bed(spec, *bed);
     } catch (const Interrupted& stop) {
       outcome.status = RunStatus::interrupted;
       outcome.interrupted_during = stop.what();
@@ -242,8 +248,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     say(callbacks.log,
         fmt::format("bed: {} particles in the {} section, porosity {:.4f} (spread over height "
                     "{:.4f}), {} in {} steps, {:.1f} s",
-                    model->dem.particles().size(),
-                    model->section == SliceSection::full ? "full" : "half", model->porosity,
+                    model->bed->n_particles(), bed_section_name(spec), model->porosity,
                     model->porosity_spread, model->bed_settled ? "settled" : "NOT settled",
                     model->settling_steps, record.bed_seconds));
     if (model->bed_report) {
@@ -257,16 +262,16 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
       Stage settled;
       settled.index = 0;
       settled.sheet = sheet_rows(*model, spec, flc, {});
-      settled.pressure = pressure_profile(*model);
+      settled.pressure = model->bed->sheet_pressure(model->sheet->n_elements());
       callbacks.on_settled(settled, snapshot(*model));
     }
   }
   // The restraint depends on the state alone: set it from the state the run starts from (a
   // resumed run then continues with the caps it was checkpointed with).
   (void)update_flange(*model, spec);
-  outcome.n_particles = model->dem.particles().size();
+  outcome.n_particles = model->bed->n_particles();
   outcome.n_elements = model->sheet->n_elements();
-  outcome.dem_time_step_s = model->dem.time_step_s();
+  outcome.dem_time_step_s = model->bed->time_step_s();
   outcome.fe_stable_step_s = model->sheet->stable_time_step_s();
   outcome.time_scale =
       spec.process.simulated_punch_speed_m_per_s / spec.process.press_punch_speed_m_per_s;
@@ -358,10 +363,8 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     row.max_flc_ratio = worst->flc_ratio;
     // Inertial number: shear rate ~ punch speed over the bed's height, pressure = the
     // punch's mean stress on the bed (force per metre over the slice's width).
-    const double bed_height =
-        model->dem.wall(model->punch_wall).vertices_m.front().y - spec.tooling.sheet_thickness_m;
-    const double punch_stress =
-        model->dem.wall(model->punch_wall).force_N_per_m.y / model->slice_width_m();
+    const double bed_height = model->bed->punch_y_m() - spec.tooling.sheet_thickness_m;
+    const double punch_stress = model->bed->punch_mean_stress_Pa();
     row.inertial_number =
         staggered ? 0.0
                   : inertial_number(
@@ -446,7 +449,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
       stage.stroke_m = record.stroke_m;
       stage.forming_height_m = row.forming_height_m;
       stage.sheet = rows;
-      stage.pressure = pressure_profile(*model);
+      stage.pressure = model->bed->sheet_pressure(model->sheet->n_elements());
       record.stages.push_back(stage);
       while (record.next_stage_m <= record.stroke_m + 1e-12) {
         record.next_stage_m += spec.coupling.stage_interval_m;
@@ -458,7 +461,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     }
 
     // A safe point: the same list rebuild whether or not a checkpoint follows (checkpoint.hpp).
-    model->dem.rebuild_lists();
+    model->bed->rebuild_lists();
     record.dem_seconds += timers.dem_s;
     record.fe_seconds += timers.fe_s;
     timers = {};

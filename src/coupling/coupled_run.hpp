@@ -57,17 +57,6 @@ struct SheetRow {
   std::string zone;
 };
 
-/// Bead pressure on one element's sheet-wall segment (a row of pressure.csv).  In the full
-/// section the element's two mirror segments (x = +r and x = -r) are both kept and
-/// pressure_Pa is their mean (the axisymmetric estimate, as for the loads: ring_loads.hpp);
-/// in the half section the three are the one segment's.
-struct PressurePoint {
-  double r_m = 0.0;
-  double pressure_Pa = 0.0;
-  double pressure_plus_r_Pa = 0.0;
-  double pressure_minus_r_Pa = 0.0;
-};
-
 struct Stage {
   int index = 0;
   double stroke_m = 0.0;

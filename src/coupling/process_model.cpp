@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "core/check.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "coupling/model_assembly.hpp"
 #include "coupling/ring_loads.hpp"
 #include "dem/bed_generation.hpp"
 #include "dem/random.hpp"
@@ -22,16 +24,7 @@ double largest(const std::vector<double>& values) {
   return *std::max_element(values.begin(), values.end());
 }
 
-/// The granule side of the tools in the planar slice (x = r in the half section, x from -R
-/// to R in the full one; y = z).
-struct SliceGeometry {
-  double chamber_radius_m;
-  double x_min_m;      ///< the slice's left edge: the axis (half) or the mirrored wall (full)
-  double sheet_top_m;  ///< the sheet's upper face at the start (z = t0)
-  double bed_top_m;    ///< sheet_top + bed height
-  double wall_top_m;   ///< how far the chamber and the axis walls reach up
-  double bottom_m;     ///< how far the axis wall reaches down (below the cone)
-};
+}  // namespace
 
 SliceGeometry slice_geometry(const CoupledSpec& spec) {
   SliceGeometry slice{};
@@ -44,8 +37,6 @@ SliceGeometry slice_geometry(const CoupledSpec& spec) {
   return slice;
 }
 
-/// Chamber wall down to the holder's round, the round in 8 chords, the holder face out to
-/// beyond the blank: the particles meet one polyline.
 std::vector<Vec2> chamber_polyline(const CoupledSpec& spec, const SliceGeometry& slice) {
   const double radius = slice.chamber_radius_m;
   const double gap = spec.tooling.holder_gap_m;
@@ -61,6 +52,8 @@ std::vector<Vec2> chamber_polyline(const CoupledSpec& spec, const SliceGeometry&
   return vertices;
 }
 
+namespace {
+
 /// The walls' stiffness with another friction (the sheet, the punch, the symmetry wall).
 dem::WallMaterial wall_material(const BedParameters& bed, const double friction) {
   dem::WallMaterial material = bed.chamber_wall;
@@ -72,26 +65,27 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
   dem::DemSettings settings = spec.bed.dem;
   settings.n_threads = spec.n_threads;
   auto model = std::make_unique<ProcessModel>();
-  model->dem = dem::DemSystem(settings);
+  auto bed = std::make_unique<SliceBed>(settings);
   const SliceGeometry slice = slice_geometry(spec);
   model->chamber_radius_m = slice.chamber_radius_m;
-  model->section = spec.bed.section;
-  model->bed_material = model->dem.add_material(spec.bed.particle);
+  bed->chamber_radius_m = slice.chamber_radius_m;
+  bed->section = spec.bed.section;
+  bed->bed_material = bed->dem.add_material(spec.bed.particle);
 
   // The axis: a frictionless symmetry wall in the half section; the full section has the
   // chamber wall's mirror image instead.
-  if (model->section == SliceSection::half) {
-    model->axis_wall = model->dem.add_wall(dem::make_segment_wall(
+  if (bed->section == SliceSection::half) {
+    bed->axis_wall = bed->dem.add_wall(dem::make_segment_wall(
         {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
   }
   std::vector<Vec2> chamber = chamber_polyline(spec, slice);
   const dem::WallMaterial& chamber_material = spec.bed.chamber_wall;
-  model->chamber_walls.push_back(
-      model->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
-  if (model->section == SliceSection::full) {
+  bed->chamber_walls.push_back(
+      bed->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+  if (bed->section == SliceSection::full) {
     std::transform(chamber.begin(), chamber.end(), chamber.begin(), mirror_through_axis);
-    model->chamber_walls.push_back(
-        model->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+    bed->chamber_walls.push_back(
+        bed->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
   }
 
   // The sheet's upper face at the start: flat at z = t0 over the mesh's nodes.
@@ -102,14 +96,15 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
   for (int node = 0; node < mesh.n_nodes(); ++node) {
     face.push_back({mesh.r_m[static_cast<std::size_t>(node)], spec.tooling.sheet_thickness_m});
   }
-  model->sheet_axis_vertex =
-      model->section == SliceSection::full ? static_cast<std::size_t>(mesh.n_nodes() - 1) : 0;
+  bed->sheet_axis_vertex =
+      bed->section == SliceSection::full ? static_cast<std::size_t>(mesh.n_nodes() - 1) : 0;
   std::vector<Vec2> face_across;
-  across_section(model->section, face, face_across);
+  across_section(bed->section, face, face_across);
   dem::Wall sheet_wall =
       dem::make_polyline_wall(face_across, wall_material(spec.bed, spec.bed.sheet_friction));
   sheet_wall.drive = dem::WallDrive::external;
-  model->sheet_wall = model->dem.add_wall(std::move(sheet_wall));
+  bed->sheet_wall = bed->dem.add_wall(std::move(sheet_wall));
+  model->bed = std::move(bed);
   return model;
 }
 
@@ -123,9 +118,10 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
 std::unique_ptr<ProcessModel> generation_box(const CoupledSpec& spec) {
   dem::DemSettings settings = spec.bed.dem;
   settings.n_threads = spec.n_threads;
-  auto box = std::make_unique<ProcessModel>();
-  box->dem = dem::DemSystem(settings);
+  auto model = std::make_unique<ProcessModel>();
+  auto box = std::make_unique<SliceBed>(settings);
   const SliceGeometry slice = slice_geometry(spec);
+  model->chamber_radius_m = slice.chamber_radius_m;
   box->chamber_radius_m = slice.chamber_radius_m;
   box->section = spec.bed.section;
   box->bed_material = box->dem.add_material(spec.bed.particle);
@@ -146,11 +142,12 @@ std::unique_ptr<ProcessModel> generation_box(const CoupledSpec& spec) {
   const double x_left = box->section == SliceSection::full ? -radius - past : 0.0;
   box->sheet_wall = box->dem.add_wall(dem::make_segment_wall(
       {x_left, floor}, {radius + past, floor}, wall_material(spec.bed, spec.bed.sheet_friction)));
-  return box;
+  model->bed = std::move(box);
+  return model;
 }
 
-/// The FE sheet, once the DEM step is known: mass scaling brings the sheet's stable step to
-/// the DEM's (one shared step in the concurrent scheme; docs/coupling.md).
+}  // namespace
+
 void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
   const fe::SheetMesh mesh =
       fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
@@ -158,7 +155,7 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
   fe::SheetSolverSettings fe_settings = spec.sheet.solver;
   // stable_time_step_s = safety x critical; 2 % margin over the DEM step.
   fe_settings.mass_scaling_target_step_s =
-      1.02 * model.dem.time_step_s() / fe_settings.stable_step_safety;
+      1.02 * model.bed->time_step_s() / fe_settings.stable_step_safety;
   model.sheet = std::make_unique<fe::SheetSolver>(mesh, spec.sheet.material, fe_settings);
   model.die_tool = model.sheet->add_tool(
       fe::RigidTool{fe::die_profile(spec.tooling), spec.tooling.friction_coefficient});
@@ -175,23 +172,27 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
   model.sheet->face_polyline(+1, model.face);
 }
 
+namespace {
+
 void add_punch(ProcessModel& model, const CoupledSpec& spec, const double punch_y_m) {
   model.punch_start_y_m = punch_y_m;
+  SliceBed& bed = model.slice_bed();
   // A vertex on the axis in the full section too: the linear split of a contact force
   // between the vertices keeps its ring radius |x| only within a segment on one side.
   const std::vector<Vec2> half{{0.0, punch_y_m}, {model.chamber_radius_m, punch_y_m}};
   std::vector<Vec2> punch;
-  across_section(model.section, half, punch);
+  across_section(bed.section, half, punch);
   dem::Wall wall =
       dem::make_polyline_wall(punch, wall_material(spec.bed, spec.bed.particle.friction));
   wall.drive = dem::WallDrive::velocity;
-  model.punch_wall = model.dem.add_wall(std::move(wall));
+  bed.punch_wall = bed.dem.add_wall(std::move(wall));
 }
 
 /// Porosity of the bed between the sheet top and the highest particle, in total and in
 /// five height bands (their standard deviation is the spread over height).
 void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
-  const auto& particles = model.dem.particles();
+  const double width_m = model.slice_bed().slice_width_m();
+  const auto& particles = model.slice_bed().dem.particles();
   double top = slice.sheet_top_m;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     top = std::max(top, particles.position_m[k].y + particles.radius_m[k]);
@@ -207,12 +208,12 @@ void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
         static_cast<int>((particles.position_m[k].y - slice.sheet_top_m) / band), 0, n_bands - 1);
     solid[static_cast<std::size_t>(b)] += area;
   }
-  model.porosity = 1.0 - total_solid / (model.slice_width_m() * (top - slice.sheet_top_m));
+  model.porosity = 1.0 - total_solid / (width_m * (top - slice.sheet_top_m));
   double mean = 0.0;
   std::vector<double> band_porosity(n_bands);
   for (int b = 0; b < n_bands; ++b) {
     band_porosity[static_cast<std::size_t>(b)] =
-        1.0 - solid[static_cast<std::size_t>(b)] / (model.slice_width_m() * band);
+        1.0 - solid[static_cast<std::size_t>(b)] / (width_m * band);
     mean += band_porosity[static_cast<std::size_t>(b)] / n_bands;
   }
   double variance = 0.0;
@@ -221,6 +222,18 @@ void measure_porosity(ProcessModel& model, const SliceGeometry& slice) {
 }
 
 }  // namespace
+
+SliceBed& ProcessModel::slice_bed() {
+  SliceBed* bed_slice = slice();
+  if (bed_slice == nullptr) throw std::logic_error("ProcessModel::slice_bed: not a slice bed");
+  return *bed_slice;
+}
+
+const SliceBed& ProcessModel::slice_bed() const {
+  const SliceBed* bed_slice = slice();
+  if (bed_slice == nullptr) throw std::logic_error("ProcessModel::slice_bed: not a slice bed");
+  return *bed_slice;
+}
 
 std::vector<double> BedParameters::diameters_m() const {
   std::vector<double> diameters;
@@ -268,7 +281,15 @@ BedEstimate estimate_bed(const CoupledSpec& spec) {
   const BedParameters& bed = spec.bed;
   double count = 0.0;
   const double width = slice_width_m(spec);
-  if (bed.generation == BedParameters::Generation::under_compaction) {
+  if (spec.bed_geometry == BedGeometry::sector) {
+    // The lattice's sites, counted where their bound (the sector's bed volume over a
+    // spacing cubed: one site per cube at most) is small enough to count.
+    const double spacing = lattice_shape(bed).spacing_m;
+    const double radius = spec.tooling.holder_inner_radius_m;
+    const double bound = 0.5 * spec.sector.angle_rad() * radius * radius * bed.height_m /
+                         (spacing * spacing * spacing);
+    count = bound <= 1e8 ? static_cast<double>(sector_lattice_sites(spec)) : bound;
+  } else if (bed.generation == BedParameters::Generation::under_compaction) {
     // As many particles as fill the bed height at the target porosity.
     count = (1.0 - bed.bed_generation.target_porosity) * width * bed.height_m /
             mean_particle_area_m2(bed);
@@ -346,6 +367,7 @@ void validate(const CoupledSpec& spec) {
                       "({:.4g} mm)",
                       spec.process.limits.target_forming_height_m * 1e3,
                       spec.tooling.cone_depth_m * 1e3));
+  if (spec.bed_geometry == BedGeometry::sector) validate_sector(spec);
 }
 
 namespace {
@@ -361,11 +383,12 @@ void generate_under_compaction(ProcessModel& model, const CoupledSpec& spec,
   params.x_max_m = slice.chamber_radius_m;
   params.floor_y_m = slice.sheet_top_m;
   params.n_particles = estimate_bed(spec).n_particles;
+  dem::DemSystem& system = model.slice_bed().dem;
   const dem::BedReport report =
-      dem::generate_bed(model.dem, model.bed_material, params, progress, interrupted);
+      dem::generate_bed(system, model.slice_bed().bed_material, params, progress, interrupted);
   model.settling_steps += static_cast<long>(report.n_steps);
   model.bed_report = report;
-  model.dem.set_time_step(model.dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
+  system.set_time_step(system.recommended_time_step_s(spec.bed.dem.time_step_safety));
 }
 
 /// A triangular lattice of the largest diameter settled under raised, then normal gravity.
@@ -373,6 +396,8 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
                       const dem::ProgressCallback& progress,
                       const dem::InterruptCheck& interrupted) {
   const BedParameters& bed = spec.bed;
+  dem::DemSystem& system = model.slice_bed().dem;
+  const dem::MaterialIndex bed_material = model.slice_bed().bed_material;
   const std::vector<double> diameters = bed.diameters_m();
   const std::vector<double>& number_ratio = bed.bed_generation.number_ratio;
   const double gravity = bed.gravity_m_per_s2();
@@ -397,10 +422,10 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
     if (y + r_max > slice.bed_top_m) break;
     for (double x = slice.x_min_m + r_max + (row % 2 == 1 ? 0.5 * spacing : 0.0);
          x + r_max <= slice.chamber_radius_m; x += spacing) {
-      model.dem.add_particle({x, y}, draw_radius(), model.bed_material);
+      system.add_particle({x, y}, draw_radius(), bed_material);
     }
   }
-  model.dem.set_time_step(model.dem.recommended_time_step_s(bed.dem.time_step_safety));
+  system.set_time_step(system.recommended_time_step_s(bed.dem.time_step_safety));
 
   // Settle: raised gravity first (the particles drop into the lattice's pockets), then the
   // real gravity, each until the bed is at rest on the tools: the settling ratio reached
@@ -408,10 +433,10 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
   // more steps than the ratio alone suggests (it dips below the target while the bed is
   // still falling onto the sheet), hence both criteria.
   double mass_kg_per_m = 0.0;
-  for (const double m : model.dem.particles().mass_kg_per_m) mass_kg_per_m += m;
+  for (const double m : system.particles().mass_kg_per_m) mass_kg_per_m += m;
   const auto carried_fraction = [&](const double gravity_factor) {
     double carried = 0.0;
-    for (const dem::Wall& wall : model.dem.walls()) {
+    for (const dem::Wall& wall : system.walls()) {
       if (wall.active) carried -= wall.force_N_per_m.y;
     }
     return carried / (mass_kg_per_m * gravity * gravity_factor);
@@ -419,16 +444,16 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
   // Progress: the raised-gravity settling, then the ramp, then the real gravity, each a
   // third (an estimate: each ends when the bed is at rest).
   const auto settle = [&](const double gravity_factor, const long max_steps, const int phase) {
-    model.dem.set_gravity({0.0, -gravity * gravity_factor});
+    system.set_gravity({0.0, -gravity * gravity_factor});
     for (long done = 0; done < max_steps; done += 200) {
       dem::stop_if_interrupted(interrupted, "during the bed generation");
       dem::report_progress(
           progress, (phase + static_cast<double>(done) / static_cast<double>(max_steps)) / 3.0,
           phase == 0 ? "bed generation: lattice settling under raised gravity"
                      : "bed generation: lattice settling under gravity");
-      model.dem.step(200);
+      system.step(200);
       model.settling_steps += 200;
-      if (done > 1000 && model.dem.settling_ratio() < bed.lattice.settle_ratio &&
+      if (done > 1000 && system.settling_ratio() < bed.lattice.settle_ratio &&
           (gravity <= 0.0 || std::abs(carried_fraction(gravity_factor) - 1.0) < 0.02))
         return true;
     }
@@ -446,8 +471,8 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
       dem::report_progress(progress, (1.0 + static_cast<double>(k) / n_ramp) / 3.0,
                            "bed generation: lattice, gravity back to normal");
       const double factor = std::pow(bed.lattice.gravity_factor, 1.0 - double(k) / n_ramp);
-      model.dem.set_gravity({0.0, -gravity * factor});
-      model.dem.step(ramp_steps);
+      system.set_gravity({0.0, -gravity * factor});
+      system.step(ramp_steps);
       model.settling_steps += ramp_steps;
     }
   }
@@ -469,7 +494,7 @@ BedState generate_bed_state(const CoupledSpec& spec, const dem::ProgressCallback
   measure_porosity(*box, slice);
 
   BedState bed;
-  const dem::ParticleStore& p = box->dem.particles();
+  const dem::ParticleStore& p = box->slice_bed().dem.particles();
   bed.top_m = slice.sheet_top_m;
   bed.particles.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -498,6 +523,8 @@ std::unique_ptr<ProcessModel> model_from_bed(const CoupledSpec& spec, const BedS
 std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec,
                                                   const dem::ProgressCallback& progress,
                                                   const dem::InterruptCheck& interrupted) {
+  if (spec.bed_geometry == BedGeometry::sector)
+    return build_sector_model(spec, progress, interrupted);
   return model_from_bed(spec, generate_bed_state(spec, progress, interrupted));
 }
 
@@ -505,34 +532,20 @@ std::unique_ptr<ProcessModel> rebuild_process_model(const CoupledSpec& spec,
                                                     const std::vector<ParticleRecord>& particles,
                                                     const double punch_start_y_m) {
   auto model = assemble(spec);
+  SliceBed& bed = model->slice_bed();
   for (const ParticleRecord& p : particles) {
-    model->dem.add_particle(p.position_m, p.radius_m, model->bed_material, p.velocity_m_per_s,
-                            p.spin_rad_per_s);
+    bed.dem.add_particle(p.position_m, p.radius_m, bed.bed_material, p.velocity_m_per_s,
+                         p.spin_rad_per_s);
   }
-  dem::ParticleStore& store = model->dem.edit_particles();
+  dem::ParticleStore& store = bed.dem.edit_particles();
   for (std::size_t k = 0; k < particles.size(); ++k) {
     store.id[k] = particles[k].id;
     store.index_of_id[particles[k].id] = static_cast<std::uint32_t>(k);
   }
-  model->dem.set_time_step(model->dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
+  bed.dem.set_time_step(bed.dem.recommended_time_step_s(spec.bed.dem.time_step_safety));
   add_punch(*model, spec, punch_start_y_m);
   add_sheet(*model, spec);
   return model;
-}
-
-void across_section(const SliceSection section, const std::span<const Vec2> half,
-                    std::vector<Vec2>& whole) {
-  whole.clear();
-  if (section == SliceSection::full) {
-    for (std::size_t k = half.size(); k-- > 1;) whole.push_back(mirror_through_axis(half[k]));
-  }
-  whole.insert(whole.end(), half.begin(), half.end());
-}
-
-std::size_t sheet_wall_segment(const ProcessModel& model, const int element, const int side) {
-  HGMF_ASSERT(side == +1 || (side == -1 && model.section == SliceSection::full));
-  const auto e = static_cast<std::size_t>(element);
-  return side > 0 ? model.sheet_axis_vertex + e : model.sheet_axis_vertex - 1 - e;
 }
 
 void update_sheet_wall(ProcessModel& model, const bool with_velocities) {
@@ -540,37 +553,14 @@ void update_sheet_wall(ProcessModel& model, const bool with_velocities) {
   if (!with_velocities) {
     std::fill(model.face.velocity_m_per_s.begin(), model.face.velocity_m_per_s.end(), Vec2{});
   }
-  across_section(model.section, model.face.position_m, model.face_across_axis.position_m);
-  across_section(model.section, model.face.velocity_m_per_s,
-                 model.face_across_axis.velocity_m_per_s);
-  model.dem.set_wall_vertices(model.sheet_wall, model.face_across_axis.position_m,
-                              model.face_across_axis.velocity_m_per_s);
+  model.bed->set_sheet_face(model.face.position_m, model.face.velocity_m_per_s);
 }
-
-namespace {
-
-/// The bed's ring load on one node of the sheet [N].
-Vec2 bed_load_on_node(const ProcessModel& model, const int node) {
-  const dem::Wall& wall = model.dem.wall(model.sheet_wall);
-  const std::size_t plus = model.sheet_axis_vertex + static_cast<std::size_t>(node);
-  // The full section: the mean of the two mirror points (ring_loads.hpp).  At the pole
-  // (node 0) both are the axis vertex, which carries both sides' shares; its ring load
-  // is zero (r = 0) either way.
-  const Vec2 force =
-      model.section == SliceSection::full
-          ? mirror_mean(
-                wall.vertex_force_N_per_m[plus],
-                wall.vertex_force_N_per_m[model.sheet_axis_vertex - static_cast<std::size_t>(node)])
-          : wall.vertex_force_N_per_m[plus];
-  return ring_force_N(force, wall.vertices_m[plus].x);
-}
-
-}  // namespace
 
 Vec2 apply_bed_loads(ProcessModel& model) {
+  model.bed->sheet_ring_loads(model.ring_loads_N);
   Vec2 total{};
   for (int node = 0; node < model.sheet->n_nodes(); ++node) {
-    const Vec2 load = bed_load_on_node(model, node);
+    const Vec2 load = model.ring_loads_N[static_cast<std::size_t>(node)];
     model.sheet->set_nodal_force(node, load);
     total += load;
   }
@@ -578,49 +568,22 @@ Vec2 apply_bed_loads(ProcessModel& model) {
 }
 
 std::size_t beads_below_m(const ProcessModel& model, const double y_m) {
-  const auto& positions = model.dem.particles().position_m;
-  return static_cast<std::size_t>(
-      std::count_if(positions.begin(), positions.end(), [y_m](const Vec2 x) { return x.y < y_m; }));
+  return model.bed->beads_below(y_m);
 }
 
 double bed_weight_N(const ProcessModel& model, const double gravity_m_per_s2) {
-  double weight = 0.0;
-  const dem::ParticleStore& particles = model.dem.particles();
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    weight += slice_ring_force_N({0.0, particles.mass_kg_per_m[k] * gravity_m_per_s2},
-                                 particles.position_m[k].x, model.section)
-                  .y;
-  }
-  return weight;
+  return model.bed->weight_N(gravity_m_per_s2);
 }
 
-ForceBalance measure_forces(const ProcessModel& model) {
-  const auto ring_y = [&](const dem::WallId id) {
-    const dem::Wall& wall = model.dem.wall(id);
-    return total_ring_force_N(wall.vertex_force_N_per_m, wall.vertices_m, model.section).y;
-  };
+ForceBalance measure_forces(ProcessModel& model) {
   ForceBalance balance;
-  balance.punch_N = ring_y(model.punch_wall);
-  balance.bed_on_sheet_N = -ring_y(model.sheet_wall);
-  balance.slice_punch_N_per_m = model.dem.wall(model.punch_wall).force_N_per_m.y;
-  balance.slice_sheet_N_per_m = -model.dem.wall(model.sheet_wall).force_N_per_m.y;
-  for (const dem::WallId chamber : model.chamber_walls) {
-    balance.chamber_N -= ring_y(chamber);
-    balance.slice_chamber_N_per_m -= model.dem.wall(chamber).force_N_per_m.y;
-  }
-  const dem::ParticleStore& particles = model.dem.particles();
-  double net_y = 0.0;
-  double weight = 0.0;
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    net_y += particles.force_N_per_m[k].y;
-    weight -= particles.mass_kg_per_m[k] * model.dem.settings().gravity_m_per_s2.y;
-  }
-  balance.slice_bed_carried_N_per_m = -net_y - weight;
+  model.bed->measure_bed_forces(balance);
   balance.die_N = -model.sheet->tool_reaction_N(model.die_tool).y;
   balance.holder_N = -model.sheet->tool_reaction_N(model.holder_tool).y;
   // A node that a tool pushes on (contact or friction) is backed by it.
+  model.bed->sheet_ring_loads(model.ring_loads_N);
   for (int node = 0; node < model.sheet->n_nodes(); ++node) {
-    const double down_N = -bed_load_on_node(model, node).y;
+    const double down_N = -model.ring_loads_N[static_cast<std::size_t>(node)].y;
     const Vec2 contact = model.sheet->node_contact_force_N(node);
     (contact.x != 0.0 || contact.y != 0.0 ? balance.bed_on_backed_sheet_N
                                           : balance.bed_on_free_sheet_N) += down_N;

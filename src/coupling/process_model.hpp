@@ -13,10 +13,13 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "coupling/bed_model.hpp"
 #include "coupling/bed_state.hpp"
 #include "coupling/flange_analysis.hpp"
 #include "coupling/force_balance.hpp"
 #include "coupling/ring_loads.hpp"
+#include "coupling/sector_bed.hpp"
+#include "coupling/slice_bed.hpp"
 #include "coupling/stop_rules.hpp"
 #include "dem/bed_generation.hpp"
 #include "dem/dem_system.hpp"
@@ -111,10 +114,19 @@ struct CouplingParameters {
   FlangeWrinklingModel flange_wrinkling{};
 };
 
+/// Which bed the coupled run puts in the chamber (docs/coupling.md).
+enum class BedGeometry {
+  slice,   ///< the planar slice of disks (BedParameters::section)
+  sector,  ///< a sector of spheres (CoupledSpec::sector)
+};
+
 struct CoupledSpec {
   fe::ConicalToolingParameters tooling{};
   SheetParameters sheet{};
   BedParameters bed{};
+  BedGeometry bed_geometry = BedGeometry::slice;
+  /// The sphere bed's own settings, read for bed_geometry = sector only.
+  SectorBedParameters sector{};
   ProcessParameters process{};
   CouplingParameters coupling{};
   int n_threads = 0;  ///< 0: OpenMP default
@@ -167,48 +179,35 @@ struct BedEstimate {
 void validate(const CoupledSpec& spec);
 
 /// The assembled model.  Build with build_process_model (a generated bed) or
-/// rebuild_process_model (particles from a checkpoint).
+/// rebuild_process_model (particles from a checkpoint).  The bed sits behind the seam of
+/// bed_model.hpp: the schemes and the run reach it only through `bed`.
 struct ProcessModel {
-  dem::DemSystem dem;
+  std::unique_ptr<BedModel> bed;
   std::unique_ptr<fe::SheetSolver> sheet;
-  dem::MaterialIndex bed_material = 0;
-  SliceSection section = SliceSection::half;
-  std::optional<dem::WallId> axis_wall;  ///< the symmetry wall (half section only)
-  /// Chamber wall, holder round and holder face: at x = +R, and in the full section its
-  /// mirror image at x = -R.
-  std::vector<dem::WallId> chamber_walls;
-  dem::WallId punch_wall = 0;
-  /// The sheet's face: FE node k is vertex sheet_axis_vertex + k (x = +r) and, in the full
-  /// section, also vertex sheet_axis_vertex - k (x = -r).
-  dem::WallId sheet_wall = 0;
-  std::size_t sheet_axis_vertex = 0;
   int die_tool = 0;
   int holder_tool = 0;
   double punch_start_y_m = 0.0;  ///< the punch face at stroke 0
   double chamber_radius_m = 0.0;
-  /// The slice's width: the chamber radius (half section) or diameter (full) [m].
-  [[nodiscard]] double slice_width_m() const noexcept {
-    return section == SliceSection::full ? 2.0 * chamber_radius_m : chamber_radius_m;
-  }
   double porosity = 0.0;         ///< of the generated bed
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
   long settling_steps = 0;
   bool bed_settled = true;  ///< the bed generation reached its settling criteria
   /// The under-compaction generation's report (its stages, their steps and times).
   std::optional<dem::BedReport> bed_report;
-  fe::FacePolyline face;              ///< scratch: the sheet's face
-  fe::FacePolyline face_across_axis;  ///< scratch: the face over the slice's width
+  fe::FacePolyline face;           ///< scratch: the sheet's face
+  std::vector<Vec2> ring_loads_N;  ///< scratch: the bed's ring load per FE node
+
+  /// The planar slice of disks, or nullptr where the bed is another kind: what only the
+  /// slice has (its particle files, its checkpoint state) goes through this.
+  [[nodiscard]] SliceBed* slice() noexcept { return dynamic_cast<SliceBed*>(bed.get()); }
+  [[nodiscard]] const SliceBed* slice() const noexcept {
+    return dynamic_cast<const SliceBed*>(bed.get());
+  }
+  /// The planar slice; throws std::logic_error where the bed is another kind (a caller
+  /// that only a slice reaches).
+  [[nodiscard]] SliceBed& slice_bed();
+  [[nodiscard]] const SliceBed& slice_bed() const;
 };
-
-/// A polyline of the half section (x >= 0, its first vertex on the axis) over the whole
-/// section: itself (half), or its mirror image through the axis walked towards the axis,
-/// then itself, the axis vertex shared (full).  Positions and velocities alike (both mirror
-/// as (x, y) -> (-x, y)).  The one place where the full section's geometry is made.
-void across_section(SliceSection section, std::span<const Vec2> half, std::vector<Vec2>& whole);
-
-/// The sheet wall's segment of element `element` on side +1 (x = +r) or -1 (x = -r, full
-/// section only; the half section has side +1 only).
-[[nodiscard]] std::size_t sheet_wall_segment(const ProcessModel& model, int element, int side);
 
 /// Fills the generation's container (bed_state.hpp: the chamber's side walls down to a
 /// flat floor at the sheet's upper face) with a bed and settles it: by the multi-layer
@@ -229,7 +228,22 @@ void across_section(SliceSection section, std::span<const Vec2> half, std::vecto
 [[nodiscard]] std::unique_ptr<ProcessModel> model_from_bed(const CoupledSpec& spec,
                                                            const BedState& bed);
 
-/// generate_bed_state, then model_from_bed.
+/// The sector bed's own checks (validate calls it for bed_geometry = sector): throws
+/// InputError for a sector angle outside (0, pi], a core that leaves no room for a bead
+/// before the chamber wall, or a generation other than the lattice.
+void validate_sector(const CoupledSpec& spec);
+
+/// The lattice sites of the sector bed (sector_model.cpp): its sphere count.
+[[nodiscard]] std::size_t sector_lattice_sites(const CoupledSpec& spec);
+
+/// The model with a sector of spheres (bed_geometry = sector): the tools turned about the
+/// axis, a seeded lattice settled under gravity in the chamber, the punch on it, the sheet.
+/// Throws InputError for a generation other than the lattice.
+[[nodiscard]] std::unique_ptr<ProcessModel> build_sector_model(
+    const CoupledSpec& spec, const dem::ProgressCallback& progress = {},
+    const dem::InterruptCheck& interrupted = {});
+
+/// The slice: generate_bed_state, then model_from_bed; the sector: build_sector_model.
 [[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(
     const CoupledSpec& spec, const dem::ProgressCallback& progress = {},
     const dem::InterruptCheck& interrupted = {});
@@ -239,17 +253,17 @@ void across_section(SliceSection section, std::span<const Vec2> half, std::vecto
 [[nodiscard]] std::unique_ptr<ProcessModel> rebuild_process_model(
     const CoupledSpec& spec, const std::vector<ParticleRecord>& particles, double punch_start_y_m);
 
-/// Copies the sheet's granule-side (+n) face into the DEM sheet wall.  velocities: the
+/// Copies the sheet's granule-side (+n) face into the bed's sheet wall.  velocities: the
 /// face's own (concurrent) or zero (staggered: the frozen rigid wall).
 void update_sheet_wall(ProcessModel& model, bool with_velocities);
 
-/// The DEM contact forces on the sheet wall's vertices as ring loads on the FE nodes
-/// (ring_loads.hpp); returns their sum [N].
+/// The bed's contact forces on the sheet wall's vertices as ring loads on the FE nodes
+/// (BedModel::sheet_ring_loads); returns their sum [N].
 Vec2 apply_bed_loads(ProcessModel& model);
 
 /// The axial forces of the model over the last step, as ring loads of the whole part [N]
 /// (force_balance.hpp), without the bed's weight.
-[[nodiscard]] ForceBalance measure_forces(const ProcessModel& model);
+[[nodiscard]] ForceBalance measure_forces(ProcessModel& model);
 /// The bed's weight as a ring load, sum m g 2 pi r [N].
 [[nodiscard]] double bed_weight_N(const ProcessModel& model, double gravity_m_per_s2);
 /// The beads whose centre lies below height y_m: below the die cone's tip they have left the

@@ -14,24 +14,18 @@ double seconds_since(const Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void set_punch_speed(ProcessModel& model, const double speed_m_per_s) {
-  dem::Wall& punch = model.dem.wall(model.punch_wall);
-  punch.drive = dem::WallDrive::velocity;
-  punch.velocity_m_per_s = {0.0, -speed_m_per_s};
-}
-
 }  // namespace
 
 double punch_stroke_m(const ProcessModel& model) {
-  return model.punch_start_y_m - model.dem.wall(model.punch_wall).vertices_m.front().y;
+  return model.punch_start_y_m - model.bed->punch_y_m();
 }
 
 void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const double target_stroke_m,
                         RunRecord& record, ForceAccumulator& forces, SchemeTimers& timers,
                         const dem::InterruptCheck& interrupted) {
   const double speed = spec.process.simulated_punch_speed_m_per_s;
-  const double dt = model.dem.time_step_s();
-  set_punch_speed(model, speed);
+  const double dt = model.bed->time_step_s();
+  model.bed->set_punch_speed(speed);
   // The last step lands on the target (the punch moves speed x dt a step).
   const auto n_steps = static_cast<long>(
       std::max(1.0, std::ceil((target_stroke_m - punch_stroke_m(model)) / (speed * dt) - 1e-9)));
@@ -44,7 +38,7 @@ void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const doub
     }
     const Clock::time_point dem_start = Clock::now();
     update_sheet_wall(model, true);
-    model.dem.step(1);
+    model.bed->step(1);
     timers.dem_s += seconds_since(dem_start);
     const Clock::time_point fe_start = Clock::now();
     apply_bed_loads(model);
@@ -62,23 +56,23 @@ StaggeredIncrement advance_staggered(ProcessModel& model, const CoupledSpec& spe
                                      const dem::InterruptCheck& interrupted) {
   StaggeredIncrement increment;
   const double speed = spec.process.simulated_punch_speed_m_per_s;
-  const double dt = model.dem.time_step_s();
+  const double dt = model.bed->time_step_s();
   const Clock::time_point dem_start = Clock::now();
   // 1-2: the punch to S with the sheet a rigid, frozen wall; then the bed settles.
   update_sheet_wall(model, false);
-  set_punch_speed(model, speed);
+  model.bed->set_punch_speed(speed);
   increment.punch_steps = static_cast<long>(
       std::max(1.0, std::ceil((target_stroke_m - punch_stroke_m(model)) / (speed * dt) - 1e-9)));
   constexpr long chunk = 100;
   for (long done = 0; done < increment.punch_steps; done += chunk) {
     dem::stop_if_interrupted(interrupted, "during the stroke");
-    model.dem.step(static_cast<std::size_t>(std::min(chunk, increment.punch_steps - done)));
+    model.bed->step(static_cast<std::size_t>(std::min(chunk, increment.punch_steps - done)));
   }
-  set_punch_speed(model, 0.0);
+  model.bed->set_punch_speed(0.0);
   for (; increment.settle_steps < spec.coupling.max_settle_steps; increment.settle_steps += chunk) {
     dem::stop_if_interrupted(interrupted, "during the stroke");
-    model.dem.step(chunk);
-    increment.settling_ratio = model.dem.settling_ratio();
+    model.bed->step(chunk);
+    increment.settling_ratio = model.bed->settling_ratio();
     if (increment.settling_ratio < spec.coupling.settle_ratio) {
       increment.settle_steps += chunk;
       increment.settled = true;

@@ -51,8 +51,8 @@ std::unique_ptr<ProcessModel> tiny_model(const CoupledSpec& spec) {
     }
   }
   auto model = rebuild_process_model(spec, particles, spec.tooling.sheet_thickness_m + 5 * d_max);
-  model->dem.step(50);  // some contacts and springs
-  model->dem.rebuild_lists();
+  model->slice_bed().dem.step(50);  // some contacts and springs
+  model->slice_bed().dem.rebuild_lists();
   return model;
 }
 
@@ -209,7 +209,7 @@ TEST(CheckpointFuzz, MutationsBehindAValidChecksumAreRefusedOrRestored) {
       const CheckpointData data = parse_checkpoint(bytes);
       if (data.has_state) {
         const auto model = restore_model(spec, data);
-        EXPECT_EQ(model->dem.particles().size(), data.particles.size());
+        EXPECT_EQ(model->slice_bed().dem.particles().size(), data.particles.size());
       }
     } catch (const InputError&) {
       ++n_refused;

@@ -1,0 +1,250 @@
+// The coupled model with a sector of spheres for its bed (sector_bed.hpp): the tools as
+// surfaces of revolution of the planar slice's profiles (model_assembly.hpp), the bed filled
+// by a seeded lattice settled under gravity, the punch placed on it, then the FE sheet.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "coupling/model_assembly.hpp"
+#include "dem/random.hpp"
+#include "dem/spheres/periodic_sector.hpp"
+#include "fe/sheet_mesh.hpp"
+
+namespace hgmf::coupling {
+
+namespace {
+
+double largest(const std::vector<double>& values) {
+  return *std::max_element(values.begin(), values.end());
+}
+
+dem::SphereWallMaterial sphere_wall_material(const CoupledSpec& spec, const double friction) {
+  const SectorBedParameters& sector = spec.sector;
+  return {sector.wall_normal_stiffness_N_per_m, sector.wall_shear_stiffness_N_per_m, friction,
+          spec.bed.chamber_wall.youngs_modulus_Pa, spec.bed.chamber_wall.poisson_ratio};
+}
+
+/// The sector's axis: the frictionless core's radius (periodic faces), or 0 (mirror planes).
+double core_radius_m(const CoupledSpec& spec) {
+  if (spec.sector.axis == SectorBedParameters::Axis::mirror_quadrant) return 0.0;
+  return dem::sector_core_radius_m(dem::make_periodic_sector(spec.sector.angle_rad()),
+                                   largest(spec.bed.diameters_m()));
+}
+
+/// The lattice's sites, ring by ring outwards from the axis (or the core) and layer by layer
+/// up to the bed height: rings one spacing (the largest diameter plus 0.1 %) apart, on each
+/// ring as many sites as keep neighbours (and the images across the faces, or the mirror
+/// planes) a spacing apart, evenly in azimuth; layers a spacing apart, the rings of
+/// alternate layers half a spacing further out (no columns).  Calls site(position) for each.
+template <typename Site>
+void for_each_lattice_site(const CoupledSpec& spec, Site&& site) {
+  const SliceGeometry geometry = slice_geometry(spec);
+  const double theta = spec.sector.angle_rad();
+  const double spacing = largest(spec.bed.diameters_m()) * 1.001;
+  const double r_max = 0.5 * spacing / 1.001;
+  const double core = core_radius_m(spec);
+  for (int layer = 0;; ++layer) {
+    const double y = geometry.sheet_top_m + r_max + layer * spacing;
+    if (y + r_max > geometry.bed_top_m) break;
+    const double first_ring = core + (layer % 2 == 1 ? 1.0 : 0.5) * spacing;
+    for (double rho = first_ring; rho + r_max <= geometry.chamber_radius_m; rho += spacing) {
+      // Neighbours' chord 2 rho sin(Theta / 2n) >= spacing, and half of it to a face.
+      const double half_angle = std::asin(std::min(1.0, 0.5 * spacing / rho));
+      const int n = static_cast<int>(std::floor(theta / (2.0 * half_angle)));
+      if (n < 1 || 0.5 * theta < half_angle) continue;
+      for (int j = 0; j < n; ++j) {
+        const double phi = (j + 0.5) * theta / n;
+        site(Vec3{rho * std::cos(phi), y, rho * std::sin(phi)});
+      }
+    }
+  }
+}
+
+/// Steps the bed under gravity_factor x g until the settling ratio and the walls carrying
+/// the weight (within 2 %) say it is at rest, the slice's criteria (process_model.cpp), or
+/// max_steps; true when at rest.
+bool settle_sector_bed(ProcessModel& model, SectorBed& bed, const CoupledSpec& spec,
+                       const double gravity_factor, const dem::ProgressCallback& progress,
+                       const double progress_from, const dem::InterruptCheck& interrupted) {
+  const LatticeSettling& lattice = spec.bed.lattice;
+  const double gravity = spec.bed.gravity_m_per_s2();
+  double mass_kg = 0.0;
+  for (const double m : bed.spheres.spheres().mass_kg) mass_kg += m;
+  const auto carried_fraction = [&]() {
+    const SectorWallLoads loads = bed.wall_loads();
+    const double carried = -(loads.sheet.axial_N + loads.chamber.axial_N + loads.mirror_planes_N.y);
+    return carried / (bed.ring_scale() * mass_kg * gravity * gravity_factor);
+  };
+  for (long done = 0; done < lattice.max_steps; done += 200) {
+    dem::stop_if_interrupted(interrupted, "during the bed generation");
+    dem::report_progress(
+        progress,
+        progress_from + 0.5 * static_cast<double>(done) / static_cast<double>(lattice.max_steps),
+        "bed generation: sphere lattice settling under gravity");
+    bed.step(200);
+    model.settling_steps += 200;
+    if (done > 1000 && bed.settling_ratio() < lattice.settle_ratio &&
+        (gravity <= 0.0 || std::abs(carried_fraction() - 1.0) < 0.02))
+      return true;
+  }
+  return false;
+}
+
+/// The sector's bed with its tools (no spheres, no punch) under gravity_factor x g: the
+/// slice's chamber profile turned about the axis, the axis closed by the frictionless core
+/// or the two mirror planes, the sheet's face flat at z = t0 over the mesh's nodes until
+/// the FE sheet takes over.
+std::unique_ptr<SectorBed> sector_bed_with_tools(const CoupledSpec& spec,
+                                                 const double gravity_factor) {
+  const BedParameters& bed_parameters = spec.bed;
+  const SectorBedParameters& sector = spec.sector;
+  dem::SphereSettings settings;
+  settings.contact_model = bed_parameters.dem.contact_model;
+  settings.damping = bed_parameters.dem.damping;
+  settings.gravity_m_per_s2 = {0.0, gravity_factor * bed_parameters.dem.gravity_m_per_s2.y, 0.0};
+  settings.time_step_safety = bed_parameters.dem.time_step_safety;
+  settings.n_threads = spec.n_threads;
+  settings.min_spheres_for_threads = sector.min_spheres_for_threads;
+  const bool periodic = sector.axis == SectorBedParameters::Axis::periodic_core;
+  settings.periodic_sector_rad = periodic ? sector.angle_rad() : 0.0;
+
+  auto bed = std::make_unique<SectorBed>(settings);
+  const SliceGeometry geometry = slice_geometry(spec);
+  bed->chamber_radius_m = geometry.chamber_radius_m;
+  bed->sector_angle_rad = sector.angle_rad();
+  bed->core_radius_m = core_radius_m(spec);
+  bed->bed_material = bed->spheres.add_material(
+      {sector.particle_normal_stiffness_N_per_m, sector.particle_shear_stiffness_N_per_m,
+       bed_parameters.particle.friction, bed_parameters.particle.density_kg_per_m3,
+       bed_parameters.particle.youngs_modulus_Pa, bed_parameters.particle.poisson_ratio});
+  const dem::SphereWallMaterial frictionless = sphere_wall_material(spec, 0.0);
+  bed->chamber_walls.push_back(bed->spheres.add_revolved_wall(
+      dem::make_revolved_wall(dem::make_polyline_wall(chamber_polyline(spec, geometry), {}),
+                              sphere_wall_material(spec, bed_parameters.chamber_wall.friction))));
+  if (periodic) {
+    bed->chamber_walls.push_back(bed->spheres.add_revolved_wall(dem::make_revolved_wall(
+        dem::make_segment_wall({bed->core_radius_m, geometry.bottom_m},
+                               {bed->core_radius_m, geometry.wall_top_m}, {}),
+        frictionless)));
+  } else {
+    bed->mirror_planes.push_back(
+        bed->spheres.add_wall(dem::make_plane_wall({}, {0.0, 0.0, 1.0}, frictionless)));
+    bed->mirror_planes.push_back(
+        bed->spheres.add_wall(dem::make_plane_wall({}, {1.0, 0.0, 0.0}, frictionless)));
+  }
+  const fe::SheetMesh mesh =
+      fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
+                          0.5 * spec.tooling.sheet_thickness_m);
+  std::vector<Vec2> face;
+  for (int node = 0; node < mesh.n_nodes(); ++node)
+    face.push_back({mesh.r_m[static_cast<std::size_t>(node)], spec.tooling.sheet_thickness_m});
+  dem::Wall sheet_profile = dem::make_polyline_wall(face, {});
+  sheet_profile.drive = dem::WallDrive::external;
+  bed->sheet_wall = bed->spheres.add_revolved_wall(dem::make_revolved_wall(
+      sheet_profile, sphere_wall_material(spec, bed_parameters.sheet_friction)));
+  return bed;
+}
+
+}  // namespace
+
+void validate_sector(const CoupledSpec& spec) {
+  const SectorBedParameters& sector = spec.sector;
+  if (sector.axis == SectorBedParameters::Axis::periodic_core) {
+    (void)dem::make_periodic_sector(sector.angle_rad());  // throws for Theta outside (0, pi]
+  }
+  const double d_max = largest(spec.bed.diameters_m());
+  const double core = core_radius_m(spec);
+  if (core + 2.0 * d_max > spec.tooling.holder_inner_radius_m) {
+    throw InputError(fmt::format(
+        "the sector's frictionless core (radius 2 d / Theta = {:.4g} mm) leaves less than two "
+        "bead diameters before the chamber wall ({:.4g} mm): widen the sector",
+        core * 1e3, spec.tooling.holder_inner_radius_m * 1e3));
+  }
+  if (spec.bed.generation != BedParameters::Generation::lattice) {
+    throw InputError(
+        "the sphere bed is filled by the lattice only for now (bed.generation = \"lattice\")");
+  }
+}
+
+std::size_t sector_lattice_sites(const CoupledSpec& spec) {
+  std::size_t n = 0;
+  for_each_lattice_site(spec, [&n](const Vec3) { ++n; });
+  return n;
+}
+
+std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
+                                                 const dem::ProgressCallback& progress,
+                                                 const dem::InterruptCheck& interrupted) {
+  validate_sector(spec);
+  const BedParameters& bed_parameters = spec.bed;
+  // Where the sector's under-compaction is to plug in: it fills `filling` in place of the
+  // lattice and its settling below (validate_sector refuses it until then).
+  auto model = std::make_unique<ProcessModel>();
+  model->chamber_radius_m = slice_geometry(spec).chamber_radius_m;
+  const double raised =
+      bed_parameters.lattice.gravity_factor > 1.0 && bed_parameters.gravity_m_per_s2() > 0.0
+          ? bed_parameters.lattice.gravity_factor
+          : 1.0;
+  auto filling = sector_bed_with_tools(spec, raised);
+  // The lattice, sizes drawn by number ratio (seeded), as in the slice.
+  const std::vector<double> diameters = bed_parameters.diameters_m();
+  const std::vector<double>& number_ratio = bed_parameters.bed_generation.number_ratio;
+  const double ratio_sum = std::accumulate(number_ratio.begin(), number_ratio.end(), 0.0);
+  dem::Random random(bed_parameters.bed_generation.seed);
+  const auto draw_radius = [&]() {
+    double pick = random.uniform() * ratio_sum;
+    for (std::size_t k = 0; k < diameters.size(); ++k) {
+      if (pick < number_ratio[k]) return 0.5 * diameters[k];
+      pick -= number_ratio[k];
+    }
+    return 0.5 * diameters.back();
+  };
+  for_each_lattice_site(spec, [&](const Vec3 position) {
+    filling->spheres.add_sphere(position, draw_radius(), filling->bed_material);
+  });
+  if (filling->spheres.spheres().size() == 0) {
+    throw InputError("the sphere bed's lattice has no site: the sector is too narrow");
+  }
+  const double time_step_s =
+      filling->spheres.recommended_time_step_s(bed_parameters.dem.time_step_safety);
+  filling->spheres.set_time_step(time_step_s);
+  // The slice's two phases (process_model.cpp): raised gravity (the spheres drop into the
+  // lattice's pockets), then real gravity.  The sphere system's gravity is fixed when it is
+  // made, so the settled spheres move to a bed of their own under real gravity (their
+  // stored order, velocities and spins; no springs) in one go, without the slice's ramp: a
+  // column of beads under the raised weight overlaps by well under a micrometre at these
+  // stiffnesses, against beads of millimetres (an estimate, m g x 100 x layers / k).
+  bool settled = true;
+  if (raised > 1.0) {
+    settled = settle_sector_bed(*model, *filling, spec, raised, progress, 0.0, interrupted);
+  }
+  auto bed = raised > 1.0 ? sector_bed_with_tools(spec, 1.0) : std::move(filling);
+  if (raised > 1.0) {
+    const dem::SphereStore& from = filling->spheres.spheres();
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      bed->spheres.add_sphere(from.position_m[k], from.radius_m[k], bed->bed_material,
+                              from.velocity_m_per_s[k], from.angular_velocity_rad_per_s[k]);
+    }
+    bed->spheres.set_time_step(time_step_s);
+  }
+  settled = settle_sector_bed(*model, *bed, spec, 1.0, progress, 0.5, interrupted) && settled;
+  model->bed_settled = settled;
+  dem::report_progress(progress, 1.0, "bed generation: settled");
+
+  // The punch on the bed's top, then the sheet mass-scaled to the bed's step.
+  double top = slice_geometry(spec).sheet_top_m;
+  const dem::SphereStore& spheres = bed->spheres.spheres();
+  for (std::size_t k = 0; k < spheres.size(); ++k)
+    top = std::max(top, spheres.position_m[k].y + spheres.radius_m[k]);
+  bed->add_punch(top, sphere_wall_material(spec, bed_parameters.particle.friction));
+  model->punch_start_y_m = top;
+  model->bed = std::move(bed);
+  add_sheet(*model, spec);
+  return model;
+}
+
+}  // namespace hgmf::coupling
