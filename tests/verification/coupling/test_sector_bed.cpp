@@ -62,8 +62,8 @@ struct Pressed {
   double build_s = 0.0;
   double stroke_s = 0.0;
 };
-const Pressed& pressed() {
-  static const Pressed run = [] {
+Pressed& pressed() {
+  static Pressed run = [] {
     Pressed p;
     const CoupledSpec spec = sector_case(SectorBedParameters::Axis::periodic_core);
     validate(spec);
@@ -84,27 +84,7 @@ const SectorBed& sector_of(const ProcessModel& model) {
   return dynamic_cast<const SectorBed&>(*model.bed);
 }
 
-}  // namespace
-
-TEST(SectorBed, ConcurrentStrokeFormsTheSheetDownwards) {
-  const Pressed& p = pressed();
-  const ProcessModel& model = *p.model;
-  RecordProperty("spheres", static_cast<int>(model.bed->n_particles()));
-  std::printf(
-      "sector bed: %zu spheres, built and settled in %.1f s (%ld steps, %s), %.1f mm of "
-      "stroke in %.1f s: H = %.3f mm\n",
-      model.bed->n_particles(), p.build_s, model.settling_steps,
-      model.bed_settled ? "settled" : "NOT settled", stroke_m * 1e3, p.stroke_s,
-      forming_height_m(*model.sheet) * 1e3);
-  EXPECT_GT(model.bed->n_particles(), 1000U);
-  EXPECT_NEAR(punch_stroke_m(model), stroke_m, 1e-6);
-  // The pole's lower face has gone below the die face by more than a tenth of a mm.
-  EXPECT_GT(forming_height_m(*model.sheet), 1e-4);
-  EXPECT_GT(p.forces.mean().punch_N, 0.0);
-}
-
-TEST(SectorBed, RingLoadsSumToTheSpheresAxialForceOnTheSheet) {
-  const ProcessModel& model = *pressed().model;
+void ring_loads_sum_to_the_spheres_axial_force_on_the_sheet(const ProcessModel& model) {
   const SectorBed& bed = sector_of(model);
   std::vector<Vec2> loads;
   bed.sheet_ring_loads(loads);
@@ -127,8 +107,7 @@ TEST(SectorBed, RingLoadsSumToTheSpheresAxialForceOnTheSheet) {
   EXPECT_NEAR(ring_sum, contact_sum, 1e-12 * std::abs(contact_sum));
 }
 
-TEST(SectorBed, BedBalanceClosesAndHoopLoadsAreSmall) {
-  Pressed& p = const_cast<Pressed&>(pressed());
+void bed_balance_closes_and_hoop_loads_are_small(Pressed& p) {
   const SectorBed& bed = sector_of(*p.model);
   const ForceBalance last = measure_forces(*p.model);
   const double carried = bed.carried_by_beads_N();
@@ -151,6 +130,35 @@ TEST(SectorBed, BedBalanceClosesAndHoopLoadsAreSmall) {
     std::printf("  %s: radial %.4g N, axial %.4g N, hoop %.4g N\n", name, ring.radial_N,
                 ring.axial_N, ring.hoop_N);
     EXPECT_LT(std::abs(ring.hoop_N), 0.05 * meridian) << name;
+  }
+}
+
+}  // namespace
+
+// One test for the checks on the concurrent stroke: ctest runs every test in a process of
+// its own, and each would build and press the bed again.
+TEST(SectorBed, ConcurrentStroke) {
+  Pressed& p = pressed();
+  const ProcessModel& model = *p.model;
+  RecordProperty("spheres", static_cast<int>(model.bed->n_particles()));
+  std::printf(
+      "sector bed: %zu spheres, built and settled in %.1f s (%ld steps, %s), %.1f mm of "
+      "stroke in %.1f s: H = %.3f mm\n",
+      model.bed->n_particles(), p.build_s, model.settling_steps,
+      model.bed_settled ? "settled" : "NOT settled", stroke_m * 1e3, p.stroke_s,
+      forming_height_m(*model.sheet) * 1e3);
+  EXPECT_GT(model.bed->n_particles(), 1000U);
+  EXPECT_NEAR(punch_stroke_m(model), stroke_m, 1e-6);
+  // The pole's lower face has gone below the die face by more than a tenth of a mm.
+  EXPECT_GT(forming_height_m(*model.sheet), 1e-4);
+  EXPECT_GT(p.forces.mean().punch_N, 0.0);
+  {
+    SCOPED_TRACE("the ring loads sum to the spheres' axial force on the sheet");
+    ring_loads_sum_to_the_spheres_axial_force_on_the_sheet(model);
+  }
+  {
+    SCOPED_TRACE("the bed's balance closes and the hoop loads are small");
+    bed_balance_closes_and_hoop_loads_are_small(p);
   }
 }
 
