@@ -27,6 +27,7 @@ hgmf_add_module(dem
     spheres/sphere_force_stage.cpp
     spheres/sphere_pair_packs.cpp
     spheres/sphere_system.cpp
+    spheres/sphere_bed_generation.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated
 # alone must round identically, whichever entries a thread's range puts in which form

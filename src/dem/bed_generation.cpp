@@ -12,6 +12,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "dem/layered_generation.hpp"
 #include "dem/random.hpp"
 
 namespace hgmf::dem {
@@ -109,88 +110,6 @@ std::vector<Vec2> place_layer(const DemSystem& system, Random& random,
   return centres;
 }
 
-/// The generator's settling (run_until_settled's rule) in chunks of 100 steps, with the
-/// caller's interrupt polled and `on_chunk(steps done)` told after each chunk.
-template <class OnChunk>
-std::size_t settle(DemSystem& system, const double ratio, const std::size_t max_steps,
-                   const InterruptCheck& interrupted, const OnChunk& on_chunk) {
-  constexpr std::size_t chunk = 100;
-  std::size_t steps = 0;
-  while (steps < max_steps) {
-    stop_if_interrupted(interrupted, "during the bed generation");
-    const std::size_t n = std::min(chunk, max_steps - steps);
-    system.step(n);
-    steps += n;
-    on_chunk(steps);
-    if (system.settling_ratio() < ratio) break;
-  }
-  return steps;
-}
-
-/// Shares of the generation for the progress display: layer k (0-based) costs about k + 1
-/// (the steps are as many per layer, the particles in the system grow layer by layer), the
-/// final settling about half the last layer; within a layer the compaction takes the first
-/// 60 %, the hold the next 30 %, the release the rest.
-class GenerationProgress {
- public:
-  GenerationProgress(const ProgressCallback& progress, const std::size_t n_layers)
-      : progress_(progress), n_layers_(n_layers) {
-    const auto n = static_cast<double>(n_layers);
-    total_ = 0.5 * n * (n + 1.0) + 0.5 * n;
-  }
-  /// `within`: the fraction done of the layer's stage, in [0, 1].
-  void layer(const std::size_t layer, const BedStageKind kind, const double within) const {
-    if (!progress_) return;
-    const auto k = static_cast<double>(layer);
-    const double before = 0.5 * k * (k + 1.0);
-    const double share = k + 1.0;
-    const double start = kind == BedStageKind::compaction ? 0.0
-                         : kind == BedStageKind::hold     ? 0.6
-                                                          : 0.9;
-    const double width = kind == BedStageKind::compaction ? 0.6
-                         : kind == BedStageKind::hold     ? 0.3
-                                                          : 0.1;
-    report(
-        before + share * (start + width * std::clamp(within, 0.0, 1.0)),
-        fmt::format("bed generation: layer {} of {}, {}", layer + 1, n_layers_, stage_name(kind)));
-  }
-  void final_settling(const double within) const {
-    if (!progress_) return;
-    const auto n = static_cast<double>(n_layers_);
-    report(0.5 * n * (n + 1.0) + 0.5 * n * std::clamp(within, 0.0, 1.0),
-           "bed generation: final settling under gravity");
-  }
-
- private:
-  void report(const double done, const std::string& what) const {
-    report_progress(progress_, done / total_, what);
-  }
-  const ProgressCallback& progress_;
-  std::size_t n_layers_;
-  double total_ = 1.0;
-};
-
-/// Zeroes all velocities and spins (the end of a quasi-static generation stage).
-void stop_particles(DemSystem& system) {
-  ParticleStore& p = system.edit_particles();
-  std::fill(p.velocity_m_per_s.begin(), p.velocity_m_per_s.end(), Vec2{});
-  std::fill(p.spin_rad_per_s.begin(), p.spin_rad_per_s.end(), 0.0);
-}
-
-/// Steps in one period 4 H / c of the lowest elastic mode of a bed of height H, with the
-/// contact wave speed c = d_min sqrt(k_max / m_min) = d_min / recommended_time_step_s(1).
-std::size_t bed_period_steps(const DemSystem& system, const double height_m) {
-  const ParticleStore& p = system.particles();
-  const double min_radius = *std::min_element(p.radius_m.begin(), p.radius_m.end());
-  const double wave_speed = 2.0 * min_radius / system.recommended_time_step_s(1.0);
-  return static_cast<std::size_t>(
-      std::ceil(4.0 * std::max(height_m, 2.0 * min_radius) / wave_speed / system.time_step_s()));
-}
-
-std::size_t periods_to_steps(const double periods, const std::size_t period_steps) {
-  return static_cast<std::size_t>(std::ceil(periods * static_cast<double>(period_steps)));
-}
-
 double bed_top(const DemSystem& system, const double floor_y) {
   double top = floor_y;
   const ParticleStore& p = system.particles();
@@ -198,34 +117,106 @@ double bed_top(const DemSystem& system, const double floor_y) {
   return top;
 }
 
-/// Measures one stage: steps, list builds and wall-clock time between construction and end().
-class StageClock {
+/// The disk slice's binding of the layered schedule (layered_generation.hpp): a DemSystem
+/// whose walls already form the container [x_min, x_max] above floor_y.
+class DiskBed {
  public:
-  StageClock(const DemSystem& system, const std::size_t layer, const BedStageKind kind)
-      : system_(system),
-        layer_(layer),
-        kind_(kind),
-        builds_(system.n_list_builds()),
-        start_(std::chrono::steady_clock::now()) {}
-  BedStageRecord end(const std::size_t n_steps) const {
-    BedStageRecord record;
-    record.layer = layer_;
-    record.kind = kind_;
-    record.n_particles = system_.particles().size();
-    record.n_steps = n_steps;
-    record.n_list_builds = system_.n_list_builds() - builds_;
-    record.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    record.settling_ratio = system_.settling_ratio();
-    return record;
+  DiskBed(DemSystem& system, const MaterialIndex material, const BedGenerationParams& params)
+      : system_(system), material_(material), params_(params) {
+    const Material& body = system.materials().at(material);
+    platen_material_.normal_stiffness_N_per_m2 = body.normal_stiffness_N_per_m2;
+    platen_material_.shear_stiffness_N_per_m2 = body.shear_stiffness_N_per_m2;
+    platen_material_.friction = 0.0;  // the temporary platen only pushes down
+    caller_damping_ = system.settings().damping;
+    caller_time_step_s_ = system.time_step_s();
+  }
+  [[nodiscard]] std::size_t n_particles() const { return system_.particles().size(); }
+  [[nodiscard]] static double solid_of(const double diameter) {
+    return 0.25 * pi * diameter * diameter;
+  }
+  [[nodiscard]] double cross_section() const { return params_.x_max_m - params_.x_min_m; }
+  [[nodiscard]] double placement_solid_fraction() const { return params_.placement_solid_fraction; }
+  [[nodiscard]] double bed_top() const { return dem::bed_top(system_, params_.floor_y_m); }
+  void place_layer(Random& random, const std::span<const double> diameters,
+                   const double zone_bottom, const double zone_height, const double max_diameter) {
+    const std::vector<Vec2> centres =
+        dem::place_layer(system_, random, diameters, params_.x_min_m, params_.x_max_m, zone_bottom,
+                         zone_height, max_diameter);
+    for (std::size_t q = 0; q < centres.size(); ++q) {
+      system_.add_particle(centres[q], 0.5 * diameters[q], material_);
+    }
+  }
+  void add_platen(const double y, const double max_diameter) {
+    platen_ =
+        system_.add_wall(make_segment_wall({params_.x_min_m - max_diameter, y},
+                                           {params_.x_max_m + max_diameter, y}, platen_material_));
+  }
+  [[nodiscard]] double platen_y() const { return system_.wall(platen_).vertices_m[0].y; }
+  void move_platen(const double velocity_y) {
+    system_.wall(platen_).drive = WallDrive::velocity;
+    system_.wall(platen_).velocity_m_per_s = {0.0, velocity_y};
+  }
+  void fix_platen() {
+    system_.wall(platen_).drive = WallDrive::fixed;
+    system_.wall(platen_).velocity_m_per_s = {};
+  }
+  [[nodiscard]] std::size_t platen_contacts() const { return system_.wall(platen_).n_contacts; }
+  void remove_platen() { system_.remove_wall(platen_); }
+  void use_generation_damping(const double local_damping) {
+    DampingParams generation_damping;
+    generation_damping.local_damping = local_damping;
+    generation_damping.normal_damping_ratio = 0.0;
+    generation_damping.shear_damping_ratio = 0.0;
+    generation_damping.dashpot_tension_cutoff = caller_damping_.dashpot_tension_cutoff;
+    system_.set_damping(generation_damping);
+  }
+  void use_generation_time_step(const double safety) {
+    system_.set_time_step(system_.recommended_time_step_s(safety));
+  }
+  void restore_caller_settings() {
+    system_.set_damping(caller_damping_);
+    system_.set_time_step(caller_time_step_s_);
+  }
+  void step(const std::size_t n) { system_.step(n); }
+  [[nodiscard]] double settling_ratio() const { return system_.settling_ratio(); }
+  [[nodiscard]] std::size_t n_list_builds() const { return system_.n_list_builds(); }
+  [[nodiscard]] double time_step_s() const { return system_.time_step_s(); }
+  [[nodiscard]] double min_radius_m() const {
+    const ParticleStore& p = system_.particles();
+    return *std::min_element(p.radius_m.begin(), p.radius_m.end());
+  }
+  /// c = d_min sqrt(k_max / m_min) = d_min / recommended_time_step_s(1).
+  [[nodiscard]] double contact_wave_speed_m_per_s() const {
+    return 2.0 * min_radius_m() / system_.recommended_time_step_s(1.0);
+  }
+  void stop_particles() {
+    ParticleStore& p = system_.edit_particles();
+    std::fill(p.velocity_m_per_s.begin(), p.velocity_m_per_s.end(), Vec2{});
+    std::fill(p.spin_rad_per_s.begin(), p.spin_rad_per_s.end(), 0.0);
+  }
+  [[nodiscard]] BedReport measure() const {
+    return measure_bed(system_, params_.x_min_m, params_.x_max_m, params_.floor_y_m,
+                       params_.n_porosity_bands);
+  }
+  [[nodiscard]] double weight_carried_fraction() const {
+    double weight_N_per_m = 0.0;
+    for (const double m : system_.particles().mass_kg_per_m) weight_N_per_m -= m;
+    weight_N_per_m *= system_.settings().gravity_m_per_s2.y;
+    double carried_N_per_m = 0.0;
+    for (const Wall& wall : system_.walls()) {
+      if (wall.active) carried_N_per_m -= wall.force_N_per_m.y;
+    }
+    return weight_N_per_m > 0.0 ? carried_N_per_m / weight_N_per_m : 0.0;
   }
 
  private:
-  const DemSystem& system_;
-  std::size_t layer_;
-  BedStageKind kind_;
-  std::size_t builds_;
-  std::chrono::steady_clock::time_point start_;
+  DemSystem& system_;
+  MaterialIndex material_;
+  const BedGenerationParams& params_;
+  WallMaterial platen_material_;
+  DampingParams caller_damping_;
+  double caller_time_step_s_ = 0.0;
+  WallId platen_{};
 };
 
 }  // namespace
@@ -350,161 +341,8 @@ BedReport generate_bed(DemSystem& system, const MaterialIndex material,
   if (params.n_layers == 0 || params.n_particles == 0 || !(params.x_max_m > params.x_min_m)) {
     throw InputError("bed generation: needs particles, layers and a container width");
   }
-  const double width = params.x_max_m - params.x_min_m;
-  const std::vector<double> diameters = particle_diameters(params, params.n_particles, params.seed);
-  const double max_diameter = *std::max_element(diameters.begin(), diameters.end());
-  Random random(params.seed ^ 0x5DEECE66DULL);
-  const Material& body = system.materials().at(material);
-  WallMaterial platen_material;
-  platen_material.normal_stiffness_N_per_m2 = body.normal_stiffness_N_per_m2;
-  platen_material.shear_stiffness_N_per_m2 = body.shear_stiffness_N_per_m2;
-  platen_material.friction = 0.0;  // the temporary platen only pushes down
-  // The generation's damping (local only) and time step; the caller's come back at the end.
-  const DampingParams caller_damping = system.settings().damping;
-  const double caller_time_step_s = system.time_step_s();
-  DampingParams generation_damping;
-  generation_damping.local_damping = params.local_damping;
-  generation_damping.normal_damping_ratio = 0.0;
-  generation_damping.shear_damping_ratio = 0.0;
-  generation_damping.dashpot_tension_cutoff = caller_damping.dashpot_tension_cutoff;
-  system.set_damping(generation_damping);
-  std::size_t steps = 0;
-  std::vector<BedStageRecord> stages;
-  double target_top = params.floor_y_m;
-  std::size_t placed = 0;
-  const std::size_t n_layers = params.n_layers;
-  const GenerationProgress shown(progress, n_layers);
-  for (std::size_t layer = 0; layer < n_layers; ++layer) {
-    shown.layer(layer, BedStageKind::compaction, 0.0);
-    const std::size_t end = params.n_particles * (layer + 1) / n_layers;
-    double solid_area = 0.0;
-    for (std::size_t k = placed; k < end; ++k)
-      solid_area += 0.25 * pi * diameters[k] * diameters[k];
-    // Jiang et al. (2003): U_k falls linearly from U_1 at the bottom to 0 at the top.
-    const double under_compaction = n_layers > 1 ? params.bottom_under_compaction *
-                                                       static_cast<double>(n_layers - 1 - layer) /
-                                                       static_cast<double>(n_layers - 1)
-                                                 : 0.0;
-    const double layer_porosity = params.target_porosity * (1.0 + under_compaction);
-    target_top += solid_area / ((1.0 - layer_porosity) * width);
-    // Random sequential placement at a loose solid fraction above the bed.
-    const double zone_bottom =
-        system.particles().size() > 0 ? bed_top(system, params.floor_y_m) : params.floor_y_m;
-    // The placement takes well under a second per layer (the cell grid): one poll suffices.
-    stop_if_interrupted(interrupted, "during the bed generation");
-    const double zone_height =
-        solid_area / (params.placement_solid_fraction * width) + max_diameter;
-    const std::vector<Vec2> layer_centres =
-        place_layer(system, random, std::span(diameters).subspan(placed, end - placed),
-                    params.x_min_m, params.x_max_m, zone_bottom, zone_height, max_diameter);
-    for (std::size_t q = 0; q < layer_centres.size(); ++q) {
-      system.add_particle(layer_centres[q], 0.5 * diameters[placed + q], material);
-    }
-    placed = end;
-    // The platen comes down from above the layer to the layer's target top, then holds.
-    // The platen starts just above the highest particle of the new layer.
-    const double start_y = bed_top(system, params.floor_y_m) + 0.05 * max_diameter;
-    Wall platen = make_segment_wall({params.x_min_m - max_diameter, start_y},
-                                    {params.x_max_m + max_diameter, start_y}, platen_material);
-    platen.drive = WallDrive::velocity;
-    platen.velocity_m_per_s = {0.0, -params.platen_speed_m_per_s};
-    const WallId platen_id = system.add_wall(platen);
-    system.set_time_step(system.recommended_time_step_s(params.time_step_safety));
-    const double dt = system.time_step_s();
-    // Full speed down to slow_down_diameters above the target, then a speed falling in
-    // proportion to the distance left, down to platen_final_speed: the layer jams at a
-    // low strain rate and the platen stops without a shock.
-    const double slow_zone = params.slow_down_diameters * max_diameter;
-    const auto platen_speed = [&](const double remaining) {
-      return std::clamp(params.platen_speed_m_per_s * remaining / slow_zone,
-                        params.platen_final_speed_m_per_s, params.platen_speed_m_per_s);
-    };
-    const double travel = std::max(start_y - target_top, 0.0);
-    std::size_t layer_steps = 0;
-    StageClock compaction_clock(system, layer, BedStageKind::compaction);
-    while (system.wall(platen_id).vertices_m[0].y > target_top &&
-           layer_steps < params.max_steps_per_stage) {
-      stop_if_interrupted(interrupted, "during the bed generation");
-      const double remaining = system.wall(platen_id).vertices_m[0].y - target_top;
-      const double speed = platen_speed(remaining);
-      system.wall(platen_id).velocity_m_per_s = {0.0, -speed};
-      // Chunks of up to 100 steps, never past the target.
-      const auto chunk =
-          static_cast<std::size_t>(std::clamp(std::floor(remaining / (speed * dt)), 1.0, 100.0));
-      system.step(chunk);
-      layer_steps += chunk;
-      const double done =
-          travel > 0.0 ? 1.0 - (system.wall(platen_id).vertices_m[0].y - target_top) / travel : 1.0;
-      shown.layer(layer, BedStageKind::compaction, done);
-    }
-    stages.push_back(compaction_clock.end(layer_steps));
-    system.wall(platen_id).drive = WallDrive::fixed;
-    system.wall(platen_id).velocity_m_per_s = {};
-    // The hold: until the layer is quasi-static under the platen (hold_settled_ratio), at
-    // most max_hold_periods.  See BedGenerationParams for why the hold is bounded.
-    const StageClock hold_clock(system, layer, BedStageKind::hold);
-    const std::size_t max_hold_steps = periods_to_steps(
-        params.max_hold_periods, bed_period_steps(system, target_top - params.floor_y_m));
-    const std::size_t hold_steps =
-        settle(system, params.hold_settled_ratio, max_hold_steps, interrupted,
-               [&](const std::size_t steps_done) {
-                 shown.layer(layer, BedStageKind::hold,
-                             static_cast<double>(steps_done) / static_cast<double>(max_hold_steps));
-               });
-    stages.push_back(hold_clock.end(hold_steps));
-    layer_steps += hold_steps;
-    // Unload slowly: a platen pulled away at once would let the compacted layer spring up
-    // and throw its top particles (gravity takes milliseconds, i.e. 1e4-1e5 steps, to
-    // bring them back).  Raise it until nothing touches it, then stop the bed.
-    system.wall(platen_id).drive = WallDrive::velocity;
-    system.wall(platen_id).velocity_m_per_s = {0.0, params.platen_release_speed_m_per_s};
-    const StageClock release_clock(system, layer, BedStageKind::release);
-    std::size_t release_steps = 0;
-    shown.layer(layer, BedStageKind::release, 0.0);
-    for (std::size_t k = 0; k < params.max_steps_per_stage; k += 10) {
-      if (k % 100 == 0) stop_if_interrupted(interrupted, "during the bed generation");
-      system.step(10);
-      release_steps += 10;
-      if (system.wall(platen_id).n_contacts == 0) break;
-    }
-    stages.push_back(release_clock.end(release_steps));
-    layer_steps += release_steps;
-    system.remove_wall(platen_id);
-    stop_particles(system);
-    steps += layer_steps;
-    shown.layer(layer, BedStageKind::release, 1.0);
-  }
-  // Under gravity alone the contact forces are small and the ratio falls slowly; the bed
-  // is already at rest (stopped after the last layer), so a bounded settle suffices.
-  const StageClock final_clock(system, n_layers, BedStageKind::final_settling);
-  const std::size_t max_final_steps = periods_to_steps(
-      params.max_final_settle_periods,
-      bed_period_steps(system, bed_top(system, params.floor_y_m) - params.floor_y_m));
-  const std::size_t final_steps =
-      settle(system, params.settled_ratio, max_final_steps, interrupted,
-             [&](const std::size_t steps_done) {
-               shown.final_settling(static_cast<double>(steps_done) /
-                                    static_cast<double>(max_final_steps));
-             });
-  stages.push_back(final_clock.end(final_steps));
-  steps += final_steps;
-  shown.final_settling(1.0);
-  BedReport report = measure_bed(system, params.x_min_m, params.x_max_m, params.floor_y_m,
-                                 params.n_porosity_bands);
-  report.n_steps = steps;
-  report.final_settling_ratio = system.settling_ratio();
-  double weight_N_per_m = 0.0;
-  for (const double m : system.particles().mass_kg_per_m) weight_N_per_m -= m;
-  weight_N_per_m *= system.settings().gravity_m_per_s2.y;
-  double carried_N_per_m = 0.0;
-  for (const Wall& wall : system.walls()) {
-    if (wall.active) carried_N_per_m -= wall.force_N_per_m.y;
-  }
-  report.weight_carried_fraction = weight_N_per_m > 0.0 ? carried_N_per_m / weight_N_per_m : 0.0;
-  report.stages = std::move(stages);
-  system.set_damping(caller_damping);
-  system.set_time_step(caller_time_step_s);
-  return report;
+  DiskBed bed(system, material, params);
+  return run_layered_generation(bed, params, progress, interrupted);
 }
 
 }  // namespace hgmf::dem

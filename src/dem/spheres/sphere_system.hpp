@@ -71,6 +71,9 @@ class SphereSystem {
   /// plane not normal to the axis in a periodic sector (a turn would not map it onto itself).
   std::size_t add_wall(const PlaneWall& wall);
   [[nodiscard]] std::span<const PlaneWall> walls() const noexcept { return walls_; }
+  /// Write access to a plane wall's motion (point, velocity), as a generation's platen needs;
+  /// a move is seen by the lists' validity check.  Its material is not to change.
+  [[nodiscard]] PlaneWall& edit_wall(const std::size_t wall) { return walls_.at(wall); }
   /// A wall of revolution (make_revolved_wall checked it).
   std::size_t add_revolved_wall(const RevolvedWall& wall);
   [[nodiscard]] std::span<const RevolvedWall> revolved_walls() const noexcept {
@@ -108,6 +111,11 @@ class SphereSystem {
   void set_time_step(double time_step_s) noexcept { settings_.time_step_s = time_step_s; }
   void set_n_threads(int n_threads) noexcept { settings_.n_threads = n_threads; }
   [[nodiscard]] const SphereSettings& settings() const noexcept { return settings_; }
+  /// New damping (the contact table is rebuilt at the next step).
+  void set_damping(const DampingParams& damping) noexcept {
+    settings_.damping = damping;
+    table_stale_ = true;
+  }
   [[nodiscard]] double neighbour_skin_m() const noexcept { return settings_.neighbour_skin_m; }
   [[nodiscard]] std::size_t n_list_builds() const noexcept { return n_list_builds_; }
 
