@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/command.hpp"
+#include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "dem/dem_system.hpp"
 #include "io/case_json.hpp"
@@ -15,6 +16,22 @@
 
 namespace hgmf::app {
 namespace {
+
+/// bed.geometry = "sector": the round bed's sphere counts and memory.
+std::string sector_estimates(const io::LoadedCase& loaded) {
+  if (loaded.spec.bed.geometry != "sector") return {};
+  const io::ResolvedCase& resolved = loaded.resolved;
+  return fmt::format(
+      "# sector bed ({:.4g} deg, axis closed by {}): about {:.0f} spheres and {:.0f} MB in the "
+      "run's chamber (bed.height, at bed.sphere_target_porosity); hgmf compress: {:.0f} "
+      "spheres, about {:.0f} MB\n",
+      loaded.spec.bed.sector_angle_rad * 180.0 / pi,
+      loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
+      resolved.sector_chamber_estimate.n_spheres,
+      resolved.sector_chamber_estimate.memory_bytes * 1e-6,
+      resolved.sector_compression_estimate.n_spheres,
+      resolved.sector_compression_estimate.memory_bytes * 1e-6);
+}
 
 /// The beds the commands would make, as TOML comments: their particle counts and memory.
 std::string bed_estimates(const io::LoadedCase& loaded) {
@@ -26,12 +43,16 @@ std::string bed_estimates(const io::LoadedCase& loaded) {
   const double compression = static_cast<double>(resolved.compression.box.bed.n_particles);
   const double pressure = static_cast<double>(resolved.pressure_test.box.bed.n_particles);
   return fmt::format(
-      "# bed of hgmf run: about {:.0f} particles in the {} section, about {:.0f} MB of memory "
-      "(bed.max_particles = {})\n"
-      "# beds of hgmf compress / calibrate: {:.0f} particles, about {:.0f} MB; pressure-test: "
-      "{:.0f} particles, about {:.0f} MB\n",
-      run_particles, loaded.spec.bed.slice, resolved.bed_estimate.memory_bytes * 1e-6,
-      loaded.spec.bed.max_particles, compression, memory(compression), pressure, memory(pressure));
+             "# bed of hgmf run: about {:.0f} particles in the {} section, about {:.0f} MB of "
+             "memory "
+             "(bed.max_particles = {})\n"
+             "# beds of hgmf compress / calibrate: {:.0f} particles, about {:.0f} MB; "
+             "pressure-test: "
+             "{:.0f} particles, about {:.0f} MB\n",
+             run_particles, loaded.spec.bed.slice, resolved.bed_estimate.memory_bytes * 1e-6,
+             loaded.spec.bed.max_particles, compression, memory(compression), pressure,
+             memory(pressure)) +
+         sector_estimates(loaded);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include "app/progress_display.hpp"
 #include "app/python_tools.hpp"
 #include "core/errors.hpp"
+#include "dem/scenarios/sector_compression.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bed_from_case.hpp"
+#include "io/case_reader.hpp"
 #include "io/case_writer.hpp"
 #include "io/csv.hpp"
 #include "io/dem_outputs.hpp"
@@ -33,9 +35,18 @@ int run_compress(const CommonOptions& options) {
   const auto& out = folder.path();
   io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.quiet, "compress");
-  const dem::ConfinedCompressionResult result = dem::run_confined_compression(
-      params,
-      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+  const auto shown = [&](const double fraction, const std::string_view what) {
+    progress.update(fraction, what);
+  };
+  dem::ConfinedCompressionResult result;
+  if (loaded.resolved.sector_compression) {
+    // The round bed: a sector of spheres (bed.geometry = "sector").
+    dem::SectorCompressionParams sector = *loaded.resolved.sector_compression;
+    sector.bed.settings.n_threads = options.threads;
+    result = dem::run_sector_compression(sector, shown);
+  } else {
+    result = dem::run_confined_compression(params, shown);
+  }
   progress.finish();
   io::write_compression_csv(folder.track("compression.csv"), result.curve);
   if (!options.quiet) {
@@ -59,6 +70,11 @@ struct CalibrateOptions {
 int run_calibrate(const CalibrateOptions& options) {
   apply_threads(options.common);
   const io::LoadedCase loaded = load_case(options.common);
+  if (loaded.spec.bed.geometry == "sector") {
+    io::fail_at(loaded, {"bed.geometry"},
+                "hgmf calibrate takes the slice only for now (the sector's calibration is not "
+                "built yet): set the sphere stiffnesses by hand and compare with hgmf compress");
+  }
   dem::CalibrationParams params = loaded.resolved.calibration;
   params.compression.box.dem.n_threads = options.common.threads;
   const io::CsvColumns measured_table =

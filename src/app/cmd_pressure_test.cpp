@@ -12,6 +12,7 @@
 #include "app/python_tools.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bed_from_case.hpp"
+#include "io/case_reader.hpp"
 #include "io/case_writer.hpp"
 #include "io/csv.hpp"
 #include "io/dem_outputs.hpp"
@@ -36,6 +37,11 @@ void print_bed_stages(const dem::BedReport& bed) {
 int run_pressure_test(const CommonOptions& options) {
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
+  if (loaded.spec.bed.geometry == "sector") {
+    io::fail_at(loaded, {"bed.geometry"},
+                "hgmf pressure-test takes the slice only for now (the round test is not built "
+                "yet)");
+  }
   dem::PressureTransferParams params = loaded.resolved.pressure_test;
   params.box.dem.n_threads = options.threads;
   io::OutputFolder folder = prepare_output_folder(options, "pressure-test");

@@ -13,6 +13,7 @@ hgmf_add_module(dem
     measurements.cpp
     scenarios/box_bed.cpp
     scenarios/confined_compression.cpp
+    scenarios/sector_compression.cpp
     scenarios/calibration.cpp
     scenarios/pressure_transfer.cpp
     spheres/sphere_store.cpp

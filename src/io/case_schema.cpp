@@ -314,6 +314,39 @@ std::vector<KeyDeclaration> declare_all() {
       integer("bed.max_particles", &B::max_particles, bed, "5000000", between(1, 1e9),
               "a bed estimated at more particles than this is refused before it is made "
               "(hgmf check prints the estimate and its memory)"),
+      choice("bed.geometry", &B::geometry, bed, {"slice", "sector"},
+             "the bed of hgmf compress, calibrate and pressure-test: the planar 2D slice of "
+             "disks, or a sector of the round chamber filled with spheres (docs/dem.md, \"The "
+             "round bed\"; hgmf run takes the slice only for now)"),
+      quantity("bed.sector_angle", &B::sector_angle_rad, bed, "rad", "90 deg",
+               Range{0.0, pi, false, true},
+               "angle Theta of the round bed's sector, in (0, 180] deg; with a core its radius "
+               "2 d_max / Theta must leave two bead diameters to the chamber wall; mirror "
+               "planes need 90 or 180 deg"),
+      choice("bed.sector_axis", &B::sector_axis, bed, {"mirror", "core"},
+             "how the sector's axis is closed: frictionless mirror planes at phi = 0 and "
+             "Theta (90 or 180 deg), or rotational periodic faces with a frictionless core "
+             "r = 2 d_max / Theta"),
+      number("bed.sphere_target_porosity", &B::sphere_target_porosity, bed, "0.36",
+             above_below(0.2, 0.7),
+             "volume porosity the sphere bed's layers aim at (assumed: random close packing "
+             "of equal spheres, 0.36, Scott & Kilgour 1969)"),
+      quantity("bed.sphere_normal_stiffness", &B::sphere_normal_stiffness_N_per_m, bed, "N/m",
+               "0 N/m", between(0.0, 1e12),
+               "sphere normal stiffness kn of the sector bed, force per overlap [N/m]; not "
+               "the slice's N/m^2 and not converted from it: fit it to a compression curve "
+               "(hgmf calibrate with bed.geometry = \"sector\"); 0 = not set, which a sector "
+               "bed refuses"),
+      quantity("bed.sphere_shear_stiffness", &B::sphere_shear_stiffness_N_per_m, bed, "N/m",
+               "0 N/m", between(0.0, 1e12),
+               "sphere shear stiffness ks of the sector bed [N/m], fitted with kn; 0 = not set"),
+      quantity("bed.sphere_wall_normal_stiffness", &B::sphere_wall_normal_stiffness_N_per_m, bed,
+               "N/m", "0 N/m", between(0.0, 1e12),
+               "wall normal stiffness for spheres [N/m]; 0 = the sphere's (assumed, as "
+               "bed.wall_normal_stiffness for disks)"),
+      quantity("bed.sphere_wall_shear_stiffness", &B::sphere_wall_shear_stiffness_N_per_m, bed,
+               "N/m", "0 N/m", between(0.0, 1e12),
+               "wall shear stiffness for spheres [N/m]; 0 = the sphere's (assumed)"),
 
       // --- process: docs/README.md and docs/coupling.md ---
       quantity("process.temperature", &P::temperature_C, process, "degC", "250 degC",

@@ -94,6 +94,15 @@ struct BedSpec {
   double time_step_safety{};
   double generation_local_damping{};  ///< PFC local damping during the bed generation
   std::int64_t max_particles{};       ///< refuse a larger bed before making it
+  // The round bed: a sector of spheres (docs/dem.md, "The round bed").
+  std::string geometry{};           ///< "slice" (the planar 2D slice) or "sector" (spheres)
+  double sector_angle_rad{};        ///< Theta
+  std::string sector_axis{};        ///< "core" (periodic faces and a core) or "mirror"
+  double sphere_target_porosity{};  ///< volume porosity the sphere layers aim at
+  double sphere_normal_stiffness_N_per_m{};  ///< 0: not set (a sector bed needs it)
+  double sphere_shear_stiffness_N_per_m{};
+  double sphere_wall_normal_stiffness_N_per_m{};
+  double sphere_wall_shear_stiffness_N_per_m{};
 };
 
 /// The forming process (docs/README.md and docs/coupling.md).

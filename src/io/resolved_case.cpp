@@ -5,6 +5,7 @@
 #include "io/case_reader.hpp"
 #include "io/coupled_from_case.hpp"
 #include "io/flc_from_case.hpp"
+#include "io/sector_bed_from_case.hpp"
 #include "io/sheet_from_case.hpp"
 #include "io/tooling_from_case.hpp"
 
@@ -24,6 +25,15 @@ ResolvedCase resolve_case(const LoadedCase& loaded) {
   resolved.compression = make_compression_params(loaded, pieces);
   resolved.calibration = make_calibration_params(loaded, resolved.compression);
   resolved.pressure_test = make_pressure_test_params(loaded, pieces);
+  if (loaded.spec.bed.geometry == "sector") {
+    resolved.sector_compression = make_sector_compression_params(loaded, resolved.compression);
+    resolved.sector_chamber_estimate =
+        estimate_sector_bed(loaded, loaded.spec.tools.chamber_diameter_m, loaded.spec.bed.height_m);
+    const dem::SectorBedParams& bed = resolved.sector_compression->bed;
+    resolved.sector_compression_estimate.n_spheres = static_cast<double>(bed.bed.n_particles);
+    resolved.sector_compression_estimate.memory_bytes =
+        static_cast<double>(bed.bed.n_particles) * dem::estimated_bytes_per_sphere();
+  }
   return resolved;
 }
 

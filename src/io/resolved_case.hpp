@@ -9,10 +9,12 @@
 #include "dem/scenarios/calibration.hpp"
 #include "dem/scenarios/confined_compression.hpp"
 #include "dem/scenarios/pressure_transfer.hpp"
+#include "dem/scenarios/sector_compression.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/scenarios/bulge.hpp"
 #include "flc/forming_limit_curve.hpp"
 #include "flc/marciniak_kuczynski.hpp"
+#include "io/sector_bed_estimate.hpp"
 #include "material/sheet_material.hpp"
 
 namespace hgmf::io {
@@ -29,6 +31,11 @@ struct ResolvedCase {
   dem::ConfinedCompressionParams compression{};
   dem::CalibrationParams calibration{};
   dem::PressureTransferParams pressure_test{};
+  /// bed.geometry = "sector": hgmf compress's sector bed, and the estimates of the sector
+  /// beds in the run's chamber and the compression cylinder (hgmf check).
+  std::optional<dem::SectorCompressionParams> sector_compression;
+  SectorBedEstimate sector_chamber_estimate{};
+  SectorBedEstimate sector_compression_estimate{};
 };
 
 }  // namespace hgmf::io

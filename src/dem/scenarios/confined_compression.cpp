@@ -1,9 +1,42 @@
 #include "dem/scenarios/confined_compression.hpp"
 
+#include "dem/scenarios/compression_curve.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace hgmf::dem {
+
+namespace {
+
+/// The slice's indenter: a segment wall across the box; stresses per metre of depth over
+/// the box's width.
+class SliceIndenter {
+ public:
+  SliceIndenter(DemSystem& system, const WallId indenter, const double width_m,
+                const double solid_area_m2)
+      : system_(system), indenter_(indenter), width_m_(width_m), solid_area_m2_(solid_area_m2) {}
+  [[nodiscard]] double y_m() const { return system_.wall(indenter_).vertices_m[0].y; }
+  void step(const std::size_t n) { system_.step(n); }
+  [[nodiscard]] double time_step_s() const {
+    return system_.time_step_s() > 0.0 ? system_.time_step_s()
+                                       : system_.recommended_time_step_s(0.2);
+  }
+  [[nodiscard]] double axial_stress_Pa() const {
+    return system_.wall(indenter_).pushing_force_N_per_m({0.0, -1.0}) / width_m_;
+  }
+  [[nodiscard]] double porosity(const double height_m) const {
+    return 1.0 - solid_area_m2_ / (width_m_ * height_m);
+  }
+
+ private:
+  DemSystem& system_;
+  WallId indenter_;
+  double width_m_;
+  double solid_area_m2_;
+};
+
+}  // namespace
 
 std::vector<CurvePoint> compress_bed(BoxBed box, const ConfinedCompressionParams& params,
                                      double& initial_height_m, const ProgressCallback& progress) {
@@ -11,33 +44,14 @@ std::vector<CurvePoint> compress_bed(BoxBed box, const ConfinedCompressionParams
   const double width = box.width_m;
   const double top = highest_particle_top_m(system);
   initial_height_m = top;  // the floor is at y = 0
-  const double solid_area = particle_area_m2(system);
   Wall indenter =
       make_segment_wall({-0.5 * width, top}, {1.5 * width, top}, system.wall(box.bottom).material);
   indenter.drive = WallDrive::velocity;
   indenter.velocity_m_per_s = {0.0, -params.indenter_speed_m_per_s};
   const WallId indenter_id = system.add_wall(indenter);
-  std::vector<CurvePoint> curve;
-  curve.push_back({0.0, 0.0, 1.0 - solid_area / (width * initial_height_m)});
-  const double dt =
-      system.time_step_s() > 0.0 ? system.time_step_s() : system.recommended_time_step_s(0.2);
-  for (std::size_t k = 1; k <= params.n_points; ++k) {
-    const double strain =
-        params.max_axial_strain * static_cast<double>(k) / static_cast<double>(params.n_points);
-    const double target_y = top - strain * initial_height_m;
-    const double remaining = system.wall(indenter_id).vertices_m[0].y - target_y;
-    const auto n_steps = static_cast<std::size_t>(
-        std::max(1.0, std::round(remaining / (params.indenter_speed_m_per_s * dt))));
-    system.step(n_steps);
-    const double height = system.wall(indenter_id).vertices_m[0].y;
-    const double stress = system.wall(indenter_id).pushing_force_N_per_m({0.0, -1.0}) / width;
-    curve.push_back(
-        {(top - height) / initial_height_m, stress, 1.0 - solid_area / (width * height)});
-    report_progress(progress, static_cast<double>(k) / static_cast<double>(params.n_points),
-                    "confined compression");
-    if (stress > params.max_axial_stress_Pa) break;
-  }
-  return curve;
+  SliceIndenter slice(system, indenter_id, width, particle_area_m2(system));
+  return compression_curve(slice, top, params.indenter_speed_m_per_s, params.max_axial_strain,
+                           params.max_axial_stress_Pa, params.n_points, progress);
 }
 
 ConfinedCompressionResult run_confined_compression(const ConfinedCompressionParams& params,

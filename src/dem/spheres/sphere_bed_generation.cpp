@@ -246,7 +246,7 @@ SectorContainer make_sector_container(const double radius_m, const double floor_
   const double degrees = sector_angle_rad * 180.0 / pi;
   if (!(sector_angle_rad > 0.0 && sector_angle_rad <= pi)) {
     throw InputError(
-        fmt::format("the sector's angle must be in (0, 180] deg, got {} deg", degrees));
+        fmt::format("the sector's angle must be in (0, 180] deg, got {:.4g} deg", degrees));
   }
   if (!(radius_m > 0.0) || !(height_m > 0.0) || !(max_diameter_m > 0.0)) {
     throw InputError("the sector's chamber needs a radius, a height and a bead diameter > 0");
@@ -258,7 +258,7 @@ SectorContainer make_sector_container(const double radius_m, const double floor_
         std::abs(sector_angle_rad - pi) > tolerance) {
       throw InputError(fmt::format(
           "mirror planes close a sector of 90 or 180 deg only (a wedge of another angle is not "
-          "a mirror image of the round bed), got {} deg",
+          "a mirror image of the round bed), got {:.4g} deg",
           degrees));
     }
     return container;
@@ -270,9 +270,10 @@ SectorContainer make_sector_container(const double radius_m, const double floor_
                                 ? 2.0 * max_diameter_m / (radius_m - 2.0 * max_diameter_m)
                                 : std::numeric_limits<double>::infinity();
     throw InputError(fmt::format(
-        "a sector of {} deg is too narrow for this chamber: its core (r = 2 d / Theta = {} mm) "
-        "leaves less than two bead diameters to the wall at R = {} mm; the sector needs at "
-        "least {} deg",
+        "a sector of {:.4g} deg is too narrow for this chamber: its core (r = 2 d / Theta = {:.4g} "
+        "mm) "
+        "leaves less than two bead diameters to the wall at R = {:.4g} mm; the sector needs at "
+        "least {:.4g} deg",
         degrees, container.core_radius_m * 1e3, radius_m * 1e3, smallest * 180.0 / pi));
   }
   return container;
@@ -313,6 +314,22 @@ double sphere_volume_between(const double y0_m, const double y1_m, const double 
                              const double radius_m) noexcept {
   return sphere_volume_below(y1_m, centre_y_m, radius_m) -
          sphere_volume_below(y0_m, centre_y_m, radius_m);
+}
+
+double estimated_bytes_per_sphere() noexcept {
+  // SphereStore: six Vec3 arrays (position, velocity, angular velocity, force, torque,
+  // position at the build), four doubles, material, id, index_of_id.
+  constexpr double store = 6.0 * sizeof(Vec3) + 4.0 * sizeof(double) + sizeof(MaterialIndex) +
+                           sizeof(ParticleId) + sizeof(std::uint32_t);
+  // A pair entry: owner, partner, partner_entries (uint32), sqrt mass, normal force
+  // (double), turns (int8), shear, force and two torques (Vec3).
+  constexpr double pair =
+      3.0 * sizeof(std::uint32_t) + 2.0 * sizeof(double) + sizeof(std::int8_t) + 4.0 * sizeof(Vec3);
+  constexpr double pairs_per_sphere = 7.0;
+  // Offsets, the grid's slot and about one wall entry per sphere.
+  constexpr double other = 3.0 * sizeof(std::uint32_t) + 3.0 * sizeof(std::uint32_t) +
+                           sizeof(double) * 3.0 + 3.0 * sizeof(Vec3);
+  return store + pairs_per_sphere * pair + other;
 }
 
 double sector_area_m2(const SectorContainer& container) noexcept {

@@ -68,6 +68,12 @@ std::size_t add_sector_container(SphereSystem& system, const SectorContainer& co
 /// DemSystem::settling_ratio(); +infinity without contacts.
 [[nodiscard]] double sphere_settling_ratio(const SphereSystem& system);
 
+/// Memory of one sphere of a dense bed [bytes]: its arrays in SphereStore and 7 entries of
+/// the pair list (a half list: a dense random packing has about 6 contacts per sphere,
+/// Bernal & Mason 1960, and the Verlet skin lists about as many near neighbours again) with
+/// its wall entries and cell grid slot.  An estimate for hgmf check, not a measurement.
+[[nodiscard]] double estimated_bytes_per_sphere() noexcept;
+
 /// Fills the container (its walls added by add_sector_container) with spheres of
 /// `material`.  `params` gives the schedule as for disks (its x_min, x_max and floor are not
 /// read; target_porosity is the volume porosity aimed at).  Placement: random sequential,
