@@ -44,6 +44,11 @@ dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
               true);
     }
   }
+  if (!(bed.sphere_target_porosity * (1.0 + bed.under_compaction) < 1.0)) {
+    fail_at(loaded, {"bed.sphere_target_porosity", "bed.under_compaction"},
+            fmt::format("the lowest layer's porosity {} x (1 + {}) must stay below 1",
+                        bed.sphere_target_porosity, bed.under_compaction));
+  }
   dem::SectorBedParams params;
   params.material = {bed.sphere_normal_stiffness_N_per_m,
                      bed.sphere_shear_stiffness_N_per_m,

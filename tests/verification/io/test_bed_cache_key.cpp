@@ -147,11 +147,13 @@ std::set<std::string> check_every_key(const std::vector<std::string>& overrides)
   std::printf("keys in the bed's cache key: %s\nkeys not tested (no other valid value): %s\n",
               fmt::format("{}", fmt::join(in_key, " ")).c_str(),
               fmt::format("{}", fmt::join(untested, " ")).c_str());
-  // Only file names go untested, and the two choices whose other value needs a file (a
-  // tabulated flow curve, a measured FLC): no bed key names a file.
+  // Only file names go untested, the two choices whose other value needs a file (a
+  // tabulated flow curve, a measured FLC): no bed key names a file; and bed.geometry, whose
+  // other value (a sector of spheres) needs the sphere stiffnesses set, and which the
+  // slice's bed (this cache's) does not read.
   for (const std::string& name : untested)
     EXPECT_TRUE(find_key(name)->kind == KeyKind::path || name == "sheet.flow_model" ||
-                name == "flc.method")
+                name == "flc.method" || name == "bed.geometry")
         << name << " was not tested";
   return in_key;
 }
