@@ -48,20 +48,15 @@ CalibrationResult calibrate_stiffness(const CalibrationParams& params,
                                       const ProgressCallback& progress) {
   if (measured.empty()) throw InputError("calibration: the measured curve has no points");
   double max_strain = 0.0;
-  double measured_square = 0.0;
-  for (const MeasuredPoint& point : measured) {
-    max_strain = std::max(max_strain, point.axial_strain);
-    measured_square += point.axial_stress_Pa * point.axial_stress_Pa;
-  }
+  for (const MeasuredPoint& point : measured) max_strain = std::max(max_strain, point.axial_strain);
   if (!(max_strain > 0.0)) throw InputError("calibration: the measured strains must be positive");
-  const double measured_rms = std::sqrt(measured_square / static_cast<double>(measured.size()));
   ConfinedCompressionParams compression = params.compression;
   compression.max_axial_strain = max_strain;
   compression.max_axial_stress_Pa = std::numeric_limits<double>::infinity();
   report_progress(progress, 0.0, "calibration: generating the bed");
   const BoxBed prepared = make_box_bed(compression.box);
   const Material initial = compression.box.material;
-  CalibrationResult result;
+  std::size_t simulations = 0;
   const std::size_t n_total =
       params.n_rounds * (params.n_search_steps + 2) * (params.fit_shear_stiffness ? 2 : 1);
   const auto simulate = [&](const double kn, const double ks) {
@@ -74,42 +69,23 @@ CalibrationResult calibrate_stiffness(const CalibrationParams& params,
     trial.system.set_time_step(
         trial.system.recommended_time_step_s(compression.box.dem.time_step_safety));
     double height = 0.0;
-    ++result.n_simulations;
-    report_progress(
-        progress,
-        std::min(1.0, static_cast<double>(result.n_simulations) / static_cast<double>(n_total)),
-        "calibration: compression trial");
+    ++simulations;
+    report_progress(progress,
+                    std::min(1.0, static_cast<double>(simulations) / static_cast<double>(n_total)),
+                    "calibration: compression trial");
     return compress_bed(std::move(trial), compression, height);
   };
-  const auto rms_error = [&](const std::vector<CurvePoint>& curve) {
-    double sum = 0.0;
-    for (const MeasuredPoint& point : measured) {
-      const double difference = stress_at_strain(curve, point.axial_strain) - point.axial_stress_Pa;
-      sum += difference * difference;
-    }
-    return std::sqrt(sum / static_cast<double>(measured.size()));
-  };
-  double kn = initial.normal_stiffness_N_per_m2;
-  double ratio = initial.shear_stiffness_N_per_m2 / initial.normal_stiffness_N_per_m2;
-  for (std::size_t round = 0; round < params.n_rounds; ++round) {
-    const double log_kn = golden_section_minimum(
-        [&](const double value) {
-          const double trial_kn = std::exp(value);
-          return rms_error(simulate(trial_kn, ratio * trial_kn));
-        },
-        std::log(params.normal_stiffness_min_N_per_m2),
-        std::log(params.normal_stiffness_max_N_per_m2), params.n_search_steps);
-    kn = std::exp(log_kn);
-    if (!params.fit_shear_stiffness) break;
-    ratio = golden_section_minimum(
-        [&](const double value) { return rms_error(simulate(kn, value * kn)); },
-        params.shear_ratio_min, params.shear_ratio_max, params.n_search_steps);
-  }
-  result.normal_stiffness_N_per_m2 = kn;
-  result.shear_stiffness_N_per_m2 = ratio * kn;
-  result.fitted_curve = simulate(kn, ratio * kn);
-  result.rms_error_Pa = rms_error(result.fitted_curve);
-  result.relative_rms_error = measured_rms > 0.0 ? result.rms_error_Pa / measured_rms : 0.0;
+  const StiffnessSearch search{params.normal_stiffness_min_N_per_m2,
+                               params.normal_stiffness_max_N_per_m2,
+                               params.fit_shear_stiffness,
+                               params.shear_ratio_min,
+                               params.shear_ratio_max,
+                               params.n_search_steps,
+                               params.n_rounds};
+  CalibrationResult result =
+      fit_stiffness(simulate, measured, initial.normal_stiffness_N_per_m2,
+                    initial.shear_stiffness_N_per_m2 / initial.normal_stiffness_N_per_m2, search);
+  result.n_simulations = simulations;
   report_progress(progress, 1.0, "calibration: done");
   return result;
 }

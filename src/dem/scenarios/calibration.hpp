@@ -6,6 +6,7 @@
 // differences at the measured strains (simulated stress interpolated linearly).  kn is
 // found by golden-section search in log kn with ks/kn fixed, then ks/kn by golden-section
 // search with kn fixed; the two searches alternate for a few rounds.
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -63,6 +64,61 @@ struct CalibrationResult {
 
 /// Linear interpolation of a curve's stress at a strain (clamped to the curve's ends).
 [[nodiscard]] double stress_at_strain(std::span<const CurvePoint> curve, double axial_strain);
+
+/// The search of calibrate_stiffness, for any bed: kn by golden-section search in log kn
+/// over [kn_min, kn_max] with ks/kn fixed, then ks/kn over [ratio_min, ratio_max] with kn
+/// fixed, for n_rounds.  `simulate(kn, ks)` returns the curve of one trial.  The stiffness
+/// unit is the bed's (N/m^2 for disks, N/m for spheres); the result's fields say N/m^2.
+struct StiffnessSearch {
+  double kn_min{};
+  double kn_max{};
+  bool fit_ratio{};
+  double ratio_min{};
+  double ratio_max{};
+  std::size_t n_steps{};
+  std::size_t n_rounds{};
+};
+template <class Simulate>
+[[nodiscard]] CalibrationResult fit_stiffness(const Simulate& simulate,
+                                              const std::span<const MeasuredPoint> measured,
+                                              const double initial_kn, const double initial_ratio,
+                                              const StiffnessSearch& search) {
+  double measured_square = 0.0;
+  for (const MeasuredPoint& point : measured) {
+    measured_square += point.axial_stress_Pa * point.axial_stress_Pa;
+  }
+  const double measured_rms = std::sqrt(measured_square / static_cast<double>(measured.size()));
+  const auto rms_error = [&](const std::vector<CurvePoint>& curve) {
+    double sum = 0.0;
+    for (const MeasuredPoint& point : measured) {
+      const double difference = stress_at_strain(curve, point.axial_strain) - point.axial_stress_Pa;
+      sum += difference * difference;
+    }
+    return std::sqrt(sum / static_cast<double>(measured.size()));
+  };
+  CalibrationResult result;
+  double kn = initial_kn;
+  double ratio = initial_ratio;
+  for (std::size_t round = 0; round < search.n_rounds; ++round) {
+    const double log_kn = golden_section_minimum(
+        [&](const double value) {
+          const double trial_kn = std::exp(value);
+          return rms_error(simulate(trial_kn, ratio * trial_kn));
+        },
+        std::log(search.kn_min), std::log(search.kn_max), search.n_steps);
+    kn = std::exp(log_kn);
+    if (!search.fit_ratio) break;
+    ratio = golden_section_minimum(
+        [&](const double value) { return rms_error(simulate(kn, value * kn)); }, search.ratio_min,
+        search.ratio_max, search.n_steps);
+  }
+  result.normal_stiffness_N_per_m2 = kn;
+  result.shear_stiffness_N_per_m2 = ratio * kn;
+  result.fitted_curve = simulate(kn, ratio * kn);
+  result.rms_error_Pa = rms_error(result.fitted_curve);
+  result.relative_rms_error = measured_rms > 0.0 ? result.rms_error_Pa / measured_rms : 0.0;
+  return result;
+}
 
 /// Golden-section minimisation of f on [low, high] in n_steps steps; returns the best
 /// abscissa found (core/golden_section.hpp).

@@ -6,9 +6,11 @@
 // F (2 pi / Theta) / (pi R^2).  The loading and its sampling are the slice's
 // (compression_curve.hpp); the curve has the slice's columns (porosity: 3D, by volume).
 #include <cstddef>
+#include <span>
 
 #include "dem/bed_generation.hpp"
 #include "dem/progress.hpp"
+#include "dem/scenarios/calibration.hpp"
 #include "dem/scenarios/confined_compression.hpp"
 #include "dem/spheres/sphere_bed_generation.hpp"
 #include "dem/spheres/sphere_system.hpp"
@@ -57,5 +59,13 @@ struct SectorBed {
                                                           const SectorCompressionParams& params,
                                                           double& initial_height_m,
                                                           const ProgressCallback& progress = {});
+
+/// `hgmf calibrate` in the round: the sphere kn (and ks/kn) fitted to a measured curve by
+/// the slice's search (calibration.hpp, fit_stiffness) over `search` [N/m].  One bed is
+/// generated with compression.bed.material (the initial guess) and reused for every trial,
+/// as for disks.  The result's stiffness fields hold N/m.
+[[nodiscard]] CalibrationResult calibrate_sector_stiffness(
+    const SectorCompressionParams& compression, const StiffnessSearch& search,
+    std::span<const MeasuredPoint> measured, const ProgressCallback& progress = {});
 
 }  // namespace hgmf::dem

@@ -63,6 +63,13 @@ class SphereSystem {
   /// Throws ParameterError<MaterialField> for an invalid material.
   MaterialIndex add_material(const SphereMaterial& material);
   [[nodiscard]] const std::vector<SphereMaterial>& materials() const noexcept { return materials_; }
+  /// Replaces a material (a calibration's trial stiffness); the contact table is rebuilt at
+  /// the next step.  Throws ParameterError<MaterialField> for an invalid material.
+  void set_material(const MaterialIndex index, const SphereMaterial& material) {
+    validate(material);
+    materials_.at(index) = material;
+    table_stale_ = true;
+  }
 
   /// Throws InputError for an unknown material, a radius <= 0 or a non-finite state.
   ParticleId add_sphere(Vec3 position_m, double radius_m, MaterialIndex material,
