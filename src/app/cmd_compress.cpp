@@ -13,7 +13,6 @@
 #include "dem/scenarios/sector_compression.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bed_from_case.hpp"
-#include "io/case_reader.hpp"
 #include "io/case_writer.hpp"
 #include "io/csv.hpp"
 #include "io/dem_outputs.hpp"
@@ -70,11 +69,6 @@ struct CalibrateOptions {
 int run_calibrate(const CalibrateOptions& options) {
   apply_threads(options.common);
   const io::LoadedCase loaded = load_case(options.common);
-  if (loaded.spec.bed.geometry == "sector") {
-    io::fail_at(loaded, {"bed.geometry"},
-                "hgmf calibrate takes the slice only for now (the sector's calibration is not "
-                "built yet): set the sphere stiffnesses by hand and compare with hgmf compress");
-  }
   dem::CalibrationParams params = loaded.resolved.calibration;
   params.compression.box.dem.n_threads = options.common.threads;
   const io::CsvColumns measured_table =
@@ -97,15 +91,36 @@ int run_calibrate(const CalibrateOptions& options) {
   const auto& out = folder.path();
   io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
   ProgressDisplay progress(options.common.quiet, "calibrate");
-  const dem::CalibrationResult result = dem::calibrate_stiffness(
-      params, measured,
-      [&](const double fraction, const std::string_view what) { progress.update(fraction, what); });
+  const auto shown = [&](const double fraction, const std::string_view what) {
+    progress.update(fraction, what);
+  };
+  const bool sector = loaded.resolved.sector_compression.has_value();
+  dem::CalibrationResult result;
+  if (sector) {
+    // The round bed: the sphere kn searched a decade either side of the case's
+    // bed.sphere_normal_stiffness (the initial guess), ks/kn over the case's ratio range.
+    dem::SectorCompressionParams compression = *loaded.resolved.sector_compression;
+    compression.bed.settings.n_threads = options.common.threads;
+    const double kn = compression.bed.material.normal_stiffness_N_per_m;
+    const dem::StiffnessSearch search{0.1 * kn,
+                                      10.0 * kn,
+                                      params.fit_shear_stiffness,
+                                      params.shear_ratio_min,
+                                      params.shear_ratio_max,
+                                      params.n_search_steps,
+                                      params.n_rounds};
+    result = dem::calibrate_sector_stiffness(compression, search, measured, shown);
+  } else {
+    result = dem::calibrate_stiffness(params, measured, shown);
+  }
   progress.finish();
 
   io::write_compression_csv(folder.track("compression_fitted.csv"), result.fitted_curve);
-  const nlohmann::json report = {
-      {"normal_stiffness_N_per_m2", result.normal_stiffness_N_per_m2},
-      {"shear_stiffness_N_per_m2", result.shear_stiffness_N_per_m2},
+  // A sector's stiffnesses are the spheres' [N/m] (the result's fields hold them).
+  const std::string unit = sector ? "N_per_m" : "N_per_m2";
+  nlohmann::json report = {
+      {"normal_stiffness_" + unit, result.normal_stiffness_N_per_m2},
+      {"shear_stiffness_" + unit, result.shear_stiffness_N_per_m2},
       {"shear_to_normal_ratio", result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2},
       {"rms_error_MPa", result.rms_error_Pa * 1e-6},
       {"relative_rms_error", result.relative_rms_error},
@@ -113,12 +128,14 @@ int run_calibrate(const CalibrateOptions& options) {
       {"measured_file", options.measured_file},
       {"measured_points", measured.size()},
       {"fitted_curve", "compression_fitted.csv"}};
+  report["geometry"] = loaded.spec.bed.geometry;
   io::write_file_atomically(folder.track("calibration.json"), report.dump(2) + "\n");
   if (!options.common.quiet)
     fmt::print(
-        "fitted kn = {:.4g} N/m^2, ks = {:.4g} N/m^2 (ks/kn = {:.3f}); rms error {:.4f} MPa "
+        "fitted kn = {:.4g} {}, ks = {:.4g} {} (ks/kn = {:.3f}); rms error {:.4f} MPa "
         "({:.2f} % of the measured stresses), {} simulations; wrote {}\n",
-        result.normal_stiffness_N_per_m2, result.shear_stiffness_N_per_m2,
+        result.normal_stiffness_N_per_m2, sector ? "N/m" : "N/m^2", result.shear_stiffness_N_per_m2,
+        sector ? "N/m" : "N/m^2",
         result.shear_stiffness_N_per_m2 / result.normal_stiffness_N_per_m2,
         result.rms_error_Pa * 1e-6, 100.0 * result.relative_rms_error, result.n_simulations,
         (out / "calibration.json").string());
@@ -142,7 +159,9 @@ Command register_compress(CLI::App& parent) {
 Command register_calibrate(CLI::App& parent) {
   auto options = std::make_shared<CalibrateOptions>();
   CLI::App* command = parent.add_subcommand(
-      "calibrate", "DEM: fit kn and ks to a measured confined-compression curve");
+      "calibrate",
+      "DEM: fit kn and ks to a measured confined-compression curve (with bed.geometry = "
+      "\"sector\" the spheres' kn and ks, in N/m)");
   add_common_options(*command, options->common, true);
   command
       ->add_option("--measured", options->measured_file,

@@ -315,9 +315,9 @@ std::vector<KeyDeclaration> declare_all() {
               "a bed estimated at more particles than this is refused before it is made "
               "(hgmf check prints the estimate and its memory)"),
       choice("bed.geometry", &B::geometry, bed, {"slice", "sector"},
-             "the bed of hgmf compress, calibrate and pressure-test: the planar 2D slice of "
-             "disks, or a sector of the round chamber filled with spheres (docs/dem.md, \"The "
-             "round bed\"; hgmf run takes the slice only for now)"),
+             "the bed of hgmf compress and calibrate: the planar 2D slice of disks, or a sector "
+             "of the round cylinder filled with spheres (docs/dem.md, \"The round bed\"; "
+             "pressure-test refuses the sector and hgmf run takes the slice, for now)"),
       quantity("bed.sector_angle", &B::sector_angle_rad, bed, "rad", "90 deg",
                Range{0.0, pi, false, true},
                "angle Theta of the round bed's sector, in (0, 180] deg; with a core its radius "
@@ -410,7 +410,8 @@ std::vector<KeyDeclaration> declare_all() {
               "points of the strain-stress curve"),
       quantity("compression.calibration_kn_min", &Q::calibration_normal_stiffness_min_N_per_m2,
                compression, "N/m^2", "2.5e7 N/m^2", between(1e3, 1e13),
-               "calibrate: lower end of the kn search"),
+               "calibrate: lower end of the kn search (the slice's; a sector searches a decade "
+               "either side of bed.sphere_normal_stiffness)"),
       quantity("compression.calibration_kn_max", &Q::calibration_normal_stiffness_max_N_per_m2,
                compression, "N/m^2", "2.5e9 N/m^2", between(1e3, 1e13),
                "calibrate: upper end of the kn search"),

@@ -91,7 +91,8 @@ hgmf_cli_test(calibrate_small 0 "fitted kn = " calibrate ${small_compression} --
 hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${out}/calibrate_none)
 # The round bed (bed.geometry = "sector", docs/dem.md "The round bed"): a small quadrant of
 # spheres compressed; the sphere stiffnesses are required, a sector too narrow for its core
-# is refused naming bed.sector_angle; calibrate and pressure-test take the slice only.
+# is refused naming bed.sector_angle; calibrate fits the spheres' kn; pressure-test takes the
+# slice only.
 set(sphere_stiffness --set bed.geometry=sector --set "bed.sphere_normal_stiffness=1e5 N/m"
     --set "bed.sphere_shear_stiffness=4e4 N/m")
 hgmf_cli_test(compress_sector_small 0 "compressed to axial strain 0.004" compress ${small_compression}
@@ -105,8 +106,10 @@ hgmf_cli_test(sector_too_narrow 2 "key 'bed.sector_angle': a sector of 2 deg is 
               check ${sphere_stiffness} --set bed.sector_axis=core --set "bed.sector_angle=2 deg")
 hgmf_cli_test(sector_mirror_angle 2 "key 'bed.sector_angle': mirror planes close a sector of 90 or 180 deg only"
               check ${sphere_stiffness} --set "bed.sector_angle=60 deg")
-hgmf_cli_test(calibrate_sector_refused 2 "key 'bed.geometry': hgmf calibrate takes the slice only"
-              calibrate ${sphere_stiffness} --measured ${cases}/measured_compression.csv
+hgmf_cli_test(calibrate_sector_small 0 "fitted kn = [0-9.e+]+ N/m, ks" calibrate ${small_compression}
+              ${sphere_stiffness} --set "compression.cylinder_diameter=2.5 mm" --set compression.layers=2
+              --set compression.calibrate_ks=false --set compression.calibration_search_steps=2
+              --set compression.calibration_rounds=1 --measured ${cases}/measured_compression.csv
               --out ${out}/calibrate_sector --force)
 hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
