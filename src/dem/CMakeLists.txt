@@ -13,6 +13,7 @@ hgmf_add_module(dem
     measurements.cpp
     scenarios/box_bed.cpp
     scenarios/confined_compression.cpp
+    scenarios/sector_compression.cpp
     scenarios/calibration.cpp
     scenarios/pressure_transfer.cpp
     spheres/sphere_store.cpp
@@ -29,6 +30,7 @@ hgmf_add_module(dem
     spheres/sphere_system.cpp
     spheres/sphere_system_state.cpp
     spheres/sphere_state_bytes.cpp
+    spheres/sphere_bed_generation.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated
 # alone must round identically, whichever entries a thread's range puts in which form
