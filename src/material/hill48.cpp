@@ -60,6 +60,72 @@ StressUpdate hill48_update(const SheetMaterial& material, const FlowCurveSlice& 
 StressUpdate hill48_update(const PlaneStressElasticity& elasticity, const double r_value,
                            const FlowCurveSlice& flow, const MaterialPointState& before,
                            const StrainIncrement& increment) noexcept {
+  return hill48_update(elasticity, r_value, flow, before, increment,
+                       flow.evaluate(before.eq_plastic_strain));
+}
+
+namespace {
+
+/// The elastic predictor in (sa, sb, s12) and Hill-48's phi of the trial stress.
+struct Hill48Trial {
+  double sa_before, sa_trial, sb_trial, s12_trial;
+  double mean_square, deviator_square;  ///< the two parts of phi^2
+  double phi_trial;
+};
+
+inline Hill48Trial hill48_trial(const PlaneStressElasticity& elasticity, const double r,
+                                const MaterialPointState& before,
+                                const StrainIncrement& increment) noexcept {
+  const double youngs_modulus = elasticity.youngs_modulus_Pa;
+  const double nu = elasticity.poisson_ratio;
+  const double bulk_plane = youngs_modulus / (1.0 - nu);  // sa = bulk_plane * ea
+  const double shear2 = youngs_modulus / (1.0 + nu);      // sb = 2G eb, s12 = G g12
+  Hill48Trial trial{};
+  trial.sa_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
+  trial.sa_trial = trial.sa_before + bulk_plane * 0.5 * (increment.e11 + increment.e22);
+  trial.sb_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
+                   shear2 * 0.5 * (increment.e11 - increment.e22);
+  trial.s12_trial = before.stress.s12_Pa + 0.5 * shear2 * increment.g12;
+  const double ca = 2.0 / (1.0 + r);
+  const double cb = 2.0 * (1.0 + 2.0 * r) / (1.0 + r);
+  trial.mean_square = ca * trial.sa_trial * trial.sa_trial;
+  trial.deviator_square =
+      cb * (trial.sb_trial * trial.sb_trial + trial.s12_trial * trial.s12_trial);
+  trial.phi_trial = std::sqrt(trial.mean_square + trial.deviator_square);
+  return trial;
+}
+
+/// The update of a point that stays elastic: the trial stress.
+inline StressUpdate hill48_elastic_result(const Hill48Trial& trial,
+                                          const PlaneStressElasticity& elasticity,
+                                          const double eq_plastic_strain) noexcept {
+  StressUpdate update;
+  update.state.stress = {trial.sa_trial + trial.sb_trial, trial.sa_trial - trial.sb_trial,
+                         trial.s12_trial};
+  update.state.eq_plastic_strain = eq_plastic_strain;
+  update.thickness_strain_increment = -elasticity.poisson_ratio / elasticity.youngs_modulus_Pa *
+                                      2.0 * (trial.sa_trial - trial.sa_before);
+  update.eq_plastic_strain_increment = 0.0;
+  update.plastic = false;
+  return update;
+}
+
+}  // namespace
+
+bool hill48_elastic_update(const PlaneStressElasticity& elasticity, const double r_value,
+                           const MaterialPointState& before, const StrainIncrement& increment,
+                           const double yield_bound_Pa, StressUpdate& update) noexcept {
+  const Hill48Trial trial = hill48_trial(elasticity, r_value, before, increment);
+  // The test of hill48_update(), monotone in the yield stress.
+  if (trial.phi_trial > yield_bound_Pa * (1.0 + 1e-13)) return false;
+  update = hill48_elastic_result(trial, elasticity, before.eq_plastic_strain);
+  return true;
+}
+
+StressUpdate hill48_update(const PlaneStressElasticity& elasticity, const double r_value,
+                           const FlowCurveSlice& flow, const MaterialPointState& before,
+                           const StrainIncrement& increment,
+                           const FlowValue& yield_before) noexcept {
   const double youngs_modulus = elasticity.youngs_modulus_Pa;
   const double nu = elasticity.poisson_ratio;
   const double r = r_value;
@@ -67,30 +133,24 @@ StressUpdate hill48_update(const PlaneStressElasticity& elasticity, const double
   // Elastic predictor in (sa, sb, s12).
   const double bulk_plane = youngs_modulus / (1.0 - nu);  // sa = bulk_plane * ea
   const double shear2 = youngs_modulus / (1.0 + nu);      // sb = 2G eb, s12 = G g12
-  const double sa_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
-  const double sa_trial = sa_before + bulk_plane * 0.5 * (increment.e11 + increment.e22);
-  const double sb_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
-                          shear2 * 0.5 * (increment.e11 - increment.e22);
-  const double s12_trial = before.stress.s12_Pa + 0.5 * shear2 * increment.g12;
-
+  const Hill48Trial trial = hill48_trial(elasticity, r, before, increment);
+  const double sa_trial = trial.sa_trial;
+  const double sb_trial = trial.sb_trial;
+  const double s12_trial = trial.s12_trial;
+  const double phi_trial = trial.phi_trial;
+  const double sa_before = trial.sa_before;
+  const double mean_square = trial.mean_square;
+  const double deviator_square = trial.deviator_square;
   const double ca = 2.0 / (1.0 + r);
   const double cb = 2.0 * (1.0 + 2.0 * r) / (1.0 + r);
-  const double mean_square = ca * sa_trial * sa_trial;
-  const double deviator_square = cb * (sb_trial * sb_trial + s12_trial * s12_trial);
-  const double phi_trial = std::sqrt(mean_square + deviator_square);
 
   const double eps_p = before.eq_plastic_strain;
-  const FlowValue yield = flow.evaluate(eps_p);
+  const FlowValue& yield = yield_before;
 
-  StressUpdate update;
   if (!(phi_trial > yield.stress_Pa * (1.0 + 1e-13))) {
-    update.state.stress = {sa_trial + sb_trial, sa_trial - sb_trial, s12_trial};
-    update.state.eq_plastic_strain = eps_p;
-    update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (sa_trial - sa_before);
-    update.eq_plastic_strain_increment = 0.0;
-    update.plastic = false;
-    return update;
+    return hill48_elastic_result(trial, elasticity, eps_p);
   }
+  StressUpdate update;
 
   // Plastic corrector: with the multiplier g = d eps_p / phi, the flow rule gives
   // sa = sa_trial / (1 + ka g), (sb, s12) = (sb, s12)_trial / (1 + kb g).  Consistency,

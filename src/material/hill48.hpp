@@ -57,4 +57,21 @@ namespace hgmf::material {
                                          const MaterialPointState& before,
                                          const StrainIncrement& increment) noexcept;
 
+/// The same with the flow curve's value at the strain before the increment,
+/// `yield_before` = flow.evaluate(before.eq_plastic_strain), from a caller that has it
+/// already (the FE solver's per-point cache); the result is the same bit for bit.
+[[nodiscard]] StressUpdate hill48_update(const PlaneStressElasticity& elasticity, double r_value,
+                                         const FlowCurveSlice& flow,
+                                         const MaterialPointState& before,
+                                         const StrainIncrement& increment,
+                                         const FlowValue& yield_before) noexcept;
+
+/// The elastic check alone, against a yield stress `yield_bound_Pa` no larger than that of
+/// the point's flow curve at before.eq_plastic_strain: true, with `update` set to what
+/// hill48_update() returns (the elastic step, the same bits, whatever the curve), if the
+/// trial stress lies inside it; otherwise false and `update` is left as it was.
+bool hill48_elastic_update(const PlaneStressElasticity& elasticity, double r_value,
+                           const MaterialPointState& before, const StrainIncrement& increment,
+                           double yield_bound_Pa, StressUpdate& update) noexcept;
+
 }  // namespace hgmf::material

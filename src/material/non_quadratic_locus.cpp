@@ -46,6 +46,16 @@ inline double power_a_minus_two(const double u, const int even_power_half,
   return std::pow(std::abs(u), exponent - 2.0);
 }
 
+/// |u|^(a-2) for a = 2 half + 2 known when compiling: the loop of power_a_minus_two() with
+/// its count fixed, unrolled (the same products in the same order, so the same bits).
+template <int Half>
+inline double even_power_a_minus_two(const double u) noexcept {
+  const double u2 = u * u;
+  double p = 1.0;
+  for (int k = 0; k < Half; ++k) p *= u2;
+  return p;
+}
+
 /// sqrt(x^2 + y^2) without std::hypot's overflow guard (stresses and strains are far from
 /// 1e154): std::hypot is several times slower, and an elastic step takes two.
 inline double mohr_radius(const double x, const double y) noexcept {
@@ -70,13 +80,18 @@ inline double root_a(const double z, const int root_halvings, const double expon
 
 }  // namespace
 
-TermSums NonQuadraticLocus::term_sums(const double x, const double y) const noexcept {
+namespace {
+
+/// The sums of term_sums() with |u|^(a-2) from `power_a_minus_two`.
+template <class Power>
+inline TermSums sums_with(const std::array<NonQuadraticLocus::Term, 3>& terms, const double x,
+                          const double y, const Power& power_a_minus_two) noexcept {
   // F = sum w |u|^a, u = cS x + cR y: F_x = a sum w |u|^(a-2) u cS, F_xy = a(a-1) sum w
   // |u|^(a-2) cS cR (one power per term); the sums here leave out the factors a, a(a-1).
   TermSums sum;
-  for (const Term& term : terms_) {
+  for (const NonQuadraticLocus::Term& term : terms) {
     const double u = term.coefficient_s * x + term.coefficient_r * y;
-    const double wp = term.weight * power_a_minus_two(u, even_power_half_, exponent_);
+    const double wp = term.weight * power_a_minus_two(u);
     sum.f += wp * u * u;
     sum.f_s += wp * u * term.coefficient_s;
     sum.f_r += wp * u * term.coefficient_r;
@@ -85,6 +100,36 @@ TermSums NonQuadraticLocus::term_sums(const double x, const double y) const noex
     sum.f_rr += wp * term.coefficient_r * term.coefficient_r;
   }
   return sum;
+}
+
+/// is_outside() with |u|^(a-2) from `power_a_minus_two` and x^a from `power_a`.
+template <class PowerMinusTwo, class Power>
+inline bool outside_with(const std::array<NonQuadraticLocus::Term, 3>& terms,
+                         const double inverse_normaliser, const double mean_Pa,
+                         const double radius_Pa, const double stress_Pa,
+                         const PowerMinusTwo& power_a_minus_two, const Power& power_a) noexcept {
+  // phi > sigma  <=>  F / W > (sigma / scale)^a at unit scale: no root to take.
+  const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
+  if (scale == 0.0) return false;
+  const double x = mean_Pa / scale;
+  const double y = radius_Pa / scale;
+  double f = 0.0;
+  for (const NonQuadraticLocus::Term& term : terms) {
+    const double u = term.coefficient_s * x + term.coefficient_r * y;
+    f += term.weight * power_a_minus_two(u) * u * u;
+  }
+  // NaN stays "not outside", so that the elastic branch passes it on.
+  return f * inverse_normaliser > power_a(stress_Pa / scale);
+}
+
+}  // namespace
+
+TermSums NonQuadraticLocus::term_sums(const double x, const double y) const noexcept {
+  // a = 8 (aluminium, the default) with the power's loop unrolled; the same sums.
+  if (even_power_half_ == 3) return sums_with(terms_, x, y, even_power_a_minus_two<3>);
+  return sums_with(terms_, x, y, [this](const double u) {
+    return power_a_minus_two(u, even_power_half_, exponent_);
+  });
 }
 
 double NonQuadraticLocus::value(const double mean_Pa, const double radius_Pa) const noexcept {
@@ -104,18 +149,16 @@ double NonQuadraticLocus::value(const double mean_Pa, const double radius_Pa) co
 
 bool NonQuadraticLocus::is_outside(const double mean_Pa, const double radius_Pa,
                                    const double stress_Pa) const noexcept {
-  // phi > sigma  <=>  F / W > (sigma / scale)^a at unit scale: no root to take.
-  const double scale = std::abs(mean_Pa) + std::abs(radius_Pa);
-  if (scale == 0.0) return false;
-  const double x = mean_Pa / scale;
-  const double y = radius_Pa / scale;
-  double f = 0.0;
-  for (const Term& term : terms_) {
-    const double u = term.coefficient_s * x + term.coefficient_r * y;
-    f += term.weight * power_a_minus_two(u, even_power_half_, exponent_) * u * u;
+  // a = 8 (aluminium, the default) with the power's loop unrolled; the same test.
+  if (even_power_half_ == 3) {
+    return outside_with(terms_, inverse_normaliser_, mean_Pa, radius_Pa, stress_Pa,
+                        even_power_a_minus_two<3>,
+                        [](const double z) { return even_power_a_minus_two<3>(z) * z * z; });
   }
-  // NaN stays "not outside", so that the elastic branch passes it on.
-  return f * inverse_normaliser_ > power_a(stress_Pa / scale, even_power_half_, exponent_);
+  return outside_with(
+      terms_, inverse_normaliser_, mean_Pa, radius_Pa, stress_Pa,
+      [this](const double u) { return power_a_minus_two(u, even_power_half_, exponent_); },
+      [this](const double z) { return power_a(z, even_power_half_, exponent_); });
 }
 
 LocusDerivatives NonQuadraticLocus::derivatives(const double mean_Pa,
@@ -353,30 +396,81 @@ bool NonQuadraticLocus::plastic_return(const double mean_trial_Pa, const double 
   return false;
 }
 
+namespace {
+
+/// The elastic predictor in (S, b, s12) and the Mohr radius of the trial stress.
+struct ElasticTrial {
+  double mean_before, mean_trial, b_trial, s12_trial, radius_trial;
+};
+
+inline ElasticTrial elastic_trial(const PlaneStressElasticity& elasticity,
+                                  const MaterialPointState& before,
+                                  const StrainIncrement& increment) noexcept {
+  const double youngs_modulus = elasticity.youngs_modulus_Pa;
+  const double nu = elasticity.poisson_ratio;
+  // The mean stress S and the deviator (b, s12) separately.
+  ElasticTrial trial{};
+  trial.mean_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
+  trial.mean_trial =
+      trial.mean_before + youngs_modulus / (1.0 - nu) * 0.5 * (increment.e11 + increment.e22);
+  trial.b_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
+                  youngs_modulus / (1.0 + nu) * 0.5 * (increment.e11 - increment.e22);
+  trial.s12_trial = before.stress.s12_Pa + 0.5 * youngs_modulus / (1.0 + nu) * increment.g12;
+  trial.radius_trial = mohr_radius(trial.b_trial, trial.s12_trial);
+  return trial;
+}
+
+/// The update of a point that stays elastic: the trial stress.
+inline StressUpdate elastic_result(const ElasticTrial& trial,
+                                   const PlaneStressElasticity& elasticity,
+                                   const double eq_plastic_strain) noexcept {
+  StressUpdate update;
+  update.state.stress = {trial.mean_trial + trial.b_trial, trial.mean_trial - trial.b_trial,
+                         trial.s12_trial};
+  update.state.eq_plastic_strain = eq_plastic_strain;
+  update.thickness_strain_increment = -elasticity.poisson_ratio / elasticity.youngs_modulus_Pa *
+                                      2.0 * (trial.mean_trial - trial.mean_before);
+  return update;
+}
+
+}  // namespace
+
+bool NonQuadraticLocus::elastic_update(const PlaneStressElasticity& elasticity,
+                                       const MaterialPointState& before,
+                                       const StrainIncrement& increment,
+                                       const double yield_bound_Pa,
+                                       StressUpdate& update) const noexcept {
+  const ElasticTrial trial = elastic_trial(elasticity, before, increment);
+  // The test of update_once(): is_outside() grows with the stress it is given, so a trial
+  // inside the bound is inside every yield stress above it.
+  if (is_outside(trial.mean_trial, trial.radius_trial, yield_bound_Pa * (1.0 + 1e-13))) {
+    return false;
+  }
+  update = elastic_result(trial, elasticity, before.eq_plastic_strain);
+  return true;
+}
+
 StressUpdate NonQuadraticLocus::update_once(const PlaneStressElasticity& elasticity,
                                             const FlowCurveSlice& flow,
                                             const MaterialPointState& before,
                                             const StrainIncrement& increment,
+                                            const FlowValue& yield_before,
                                             bool& converged) const noexcept {
   const double youngs_modulus = elasticity.youngs_modulus_Pa;
   const double nu = elasticity.poisson_ratio;
-  // Elastic predictor: the mean stress S and the deviator (b, s12) separately.
-  const double mean_before = 0.5 * (before.stress.s11_Pa + before.stress.s22_Pa);
-  const double mean_trial =
-      mean_before + youngs_modulus / (1.0 - nu) * 0.5 * (increment.e11 + increment.e22);
-  const double b_trial = 0.5 * (before.stress.s11_Pa - before.stress.s22_Pa) +
-                         youngs_modulus / (1.0 + nu) * 0.5 * (increment.e11 - increment.e22);
-  const double s12_trial = before.stress.s12_Pa + 0.5 * youngs_modulus / (1.0 + nu) * increment.g12;
-  const double radius_trial = mohr_radius(b_trial, s12_trial);
+  // Elastic predictor.
+  const ElasticTrial trial = elastic_trial(elasticity, before, increment);
+  const double mean_before = trial.mean_before;
+  const double mean_trial = trial.mean_trial;
+  const double b_trial = trial.b_trial;
+  const double s12_trial = trial.s12_trial;
+  const double radius_trial = trial.radius_trial;
   const double eps_p = before.eq_plastic_strain;
-  const FlowValue yield = flow.evaluate(eps_p);
+  const FlowValue& yield = yield_before;
   StressUpdate update;
   converged = true;
   if (!is_outside(mean_trial, radius_trial, yield.stress_Pa * (1.0 + 1e-13))) {
-    update.state.stress = {mean_trial + b_trial, mean_trial - b_trial, s12_trial};
-    update.state.eq_plastic_strain = eps_p;
-    update.thickness_strain_increment = -nu / youngs_modulus * 2.0 * (mean_trial - mean_before);
-    return update;
+    return elastic_result(trial, elasticity, eps_p);
   }
   double mean = mean_trial;
   double radius = radius_trial;
@@ -400,8 +494,16 @@ StressUpdate NonQuadraticLocus::update_once(const PlaneStressElasticity& elastic
 StressUpdate NonQuadraticLocus::update(const PlaneStressElasticity& elasticity,
                                        const FlowCurveSlice& flow, const MaterialPointState& before,
                                        const StrainIncrement& increment) const noexcept {
+  return update(elasticity, flow, before, increment, flow.evaluate(before.eq_plastic_strain));
+}
+
+StressUpdate NonQuadraticLocus::update(const PlaneStressElasticity& elasticity,
+                                       const FlowCurveSlice& flow, const MaterialPointState& before,
+                                       const StrainIncrement& increment,
+                                       const FlowValue& yield_before) const noexcept {
   bool converged = true;
-  const StressUpdate once = update_once(elasticity, flow, before, increment, converged);
+  const StressUpdate once =
+      update_once(elasticity, flow, before, increment, yield_before, converged);
   if (converged) return once;
   // Last resort for an increment too large for Newton near a sharp corner of the locus:
   // 2, 4, ..., 64 equal sub-steps.
@@ -412,7 +514,9 @@ StressUpdate NonQuadraticLocus::update(const PlaneStressElasticity& elasticity,
     total.state = before;
     bool all_converged = true;
     for (int k = 0; k < n_parts && all_converged; ++k) {
-      const StressUpdate u = update_once(elasticity, flow, total.state, step, all_converged);
+      const StressUpdate u =
+          update_once(elasticity, flow, total.state, step,
+                      flow.evaluate(total.state.eq_plastic_strain), all_converged);
       total.state = u.state;
       total.thickness_strain_increment += u.thickness_strain_increment;
       total.eq_plastic_strain_increment += u.eq_plastic_strain_increment;

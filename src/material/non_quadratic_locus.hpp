@@ -96,6 +96,22 @@ class NonQuadraticLocus {
   [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
                                     const FlowCurveSlice& flow, const MaterialPointState& before,
                                     const StrainIncrement& increment) const noexcept;
+  /// The same update with the flow curve's value at the point's strain before the increment,
+  /// `yield_before` = flow.evaluate(before.eq_plastic_strain), supplied by a caller that has
+  /// it already (the FE solver keeps it per point while the point stays elastic): saves the
+  /// elastic check its pow(); the result is the same bit for bit.
+  [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
+                                    const FlowCurveSlice& flow, const MaterialPointState& before,
+                                    const StrainIncrement& increment,
+                                    const FlowValue& yield_before) const noexcept;
+  /// The elastic check alone, against a yield stress `yield_bound_Pa` no larger than that of
+  /// the point's flow curve at before.eq_plastic_strain: if the trial stress lies inside it,
+  /// `update` gets what update() returns (the elastic step, the same bits, whatever the
+  /// curve) and the result is true; otherwise false and `update` is left as it was.  Lets
+  /// the FE solver settle its elastic points before it finds their strain rate.
+  bool elastic_update(const PlaneStressElasticity& elasticity, const MaterialPointState& before,
+                      const StrainIncrement& increment, double yield_bound_Pa,
+                      StressUpdate& update) const noexcept;
 
  private:
   [[nodiscard]] TermSums term_sums(double x, double y) const noexcept;
@@ -115,6 +131,7 @@ class NonQuadraticLocus {
                                          const FlowCurveSlice& flow,
                                          const MaterialPointState& before,
                                          const StrainIncrement& increment,
+                                         const FlowValue& yield_before,
                                          bool& converged) const noexcept;
 
   std::array<Term, 3> terms_;

@@ -11,6 +11,8 @@
 //     inverse_flow(StrainIncrement)           both of the above at once
 //     approximate_equivalent_strain(...)      the dual norm to 1e-6, cheaply (strain rates)
 //     update(elasticity, flow, before, d)     the plane-stress return mapping
+//     update(..., yield_before)               the same with flow.evaluate(eps_p) supplied
+//     elastic_update(e, before, d, bound, u)  the elastic step alone, below a yield bound
 #include <concepts>
 #include <variant>
 
@@ -48,18 +50,33 @@ struct Hill48Locus {
                                     const StrainIncrement& increment) const noexcept {
     return hill48_update(elasticity, r_value, flow, before, increment);
   }
+  /// The same with flow.evaluate(before.eq_plastic_strain) supplied (a caller's cache).
+  [[nodiscard]] StressUpdate update(const PlaneStressElasticity& elasticity,
+                                    const FlowCurveSlice& flow, const MaterialPointState& before,
+                                    const StrainIncrement& increment,
+                                    const FlowValue& yield_before) const noexcept {
+    return hill48_update(elasticity, r_value, flow, before, increment, yield_before);
+  }
+  bool elastic_update(const PlaneStressElasticity& elasticity, const MaterialPointState& before,
+                      const StrainIncrement& increment, const double yield_bound_Pa,
+                      StressUpdate& update) const noexcept {
+    return hill48_elastic_update(elasticity, r_value, before, increment, yield_bound_Pa, update);
+  }
 };
 
 /// What the loops need of a yield function.
 template <class Locus>
 concept PlaneStressLocus = requires(const Locus& locus, const PlaneStress& s,
                                     const StrainIncrement& d, const PlaneStressElasticity& e,
-                                    const FlowCurveSlice& flow, const MaterialPointState& state) {
+                                    const FlowCurveSlice& flow, const MaterialPointState& state,
+                                    StressUpdate& update) {
   { locus.equivalent_stress(s) } -> std::same_as<double>;
   { locus.gradient(s) } -> std::same_as<PlaneStress>;
   { locus.equivalent_strain(d) } -> std::same_as<double>;
   { locus.stress_direction(d) } -> std::same_as<PlaneStress>;
   { locus.update(e, flow, state, d) } -> std::same_as<StressUpdate>;
+  { locus.update(e, flow, state, d, FlowValue{}) } -> std::same_as<StressUpdate>;
+  { locus.elastic_update(e, state, d, 0.0, update) } -> std::same_as<bool>;
 };
 static_assert(PlaneStressLocus<Hill48Locus>);
 static_assert(PlaneStressLocus<NonQuadraticLocus>);
