@@ -523,6 +523,14 @@ void SheetSolver::build_rate_slices() {
   }
   bucket_lower_rate_[static_cast<std::size_t>(n_buckets)] = std::numeric_limits<double>::infinity();
   point_rate_bucket_.assign(state_.eq_plastic_strain.size(), 0);
+  // Bucket -1 matches no point: the first step evaluates every point's flow value.
+  point_yield_.assign(state_.eq_plastic_strain.size(), CachedYield{0.0, -1, {0.0, 0.0}});
+  // Equation 1 with m >= 0 (FlowCurve::power_law rejects m < 0) grows with the rate, eps0
+  // with it: bucket 0, at the floor, has the lowest yield stress at every plastic strain.
+  // Tables may soften with rate, so they take the full path.
+  floor_bounds_yield_ = material_->flow.kind() == material::FlowCurve::Kind::power_law;
+  point_floor_yield_.assign(state_.eq_plastic_strain.size(),
+                            FloorYield{std::numeric_limits<double>::quiet_NaN(), 0.0});
 }
 
 void SheetSolver::compute_face_pressures() noexcept {
@@ -584,6 +592,7 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
   const double* const positions = rule_.position.data();
   const double* const weights = rule_.weight.data();
   const long n_elements = n_elements_;
+  const std::size_t n_buckets = rate_slices_.size();
   // Elements are independent; each writes its own slots of the element force arrays, which
   // are gathered to the nodes in a fixed order below, so the result does not depend on the
   // number of threads.
@@ -612,26 +621,61 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
       material::StrainIncrement strain;
       strain.e11 = increment.membrane_meridional + zeta_m * increment.curvature_meridional_per_m;
       strain.e22 = increment.membrane_hoop + zeta_m * increment.curvature_hoop_per_m;
-      // The physical strain rate (docs/coupling.md): simulated rate over the time scale.
-      const double strain_rate_per_s =
-          fixed_rate ? fixed_strain_rate_per_s_
-                     : locus.approximate_equivalent_strain(strain) * rate_factor;
-      // The point's bucket of the last step is the likely one: check its bounds before
-      // taking the logarithm (a cache only; the bucket found is the same either way).
-      int& bucket = point_rate_bucket_[first + k];
-      const auto cached = static_cast<std::size_t>(bucket);
-      if (!(strain_rate_per_s >= bucket_lower_rate_[cached] &&
-            strain_rate_per_s < bucket_lower_rate_[cached + 1])) {
-        bucket = rate_bucket(strain_rate_per_s);
-      }
-      const material::FlowCurveSlice& slice = rate_slices_[static_cast<std::size_t>(bucket)];
       material::MaterialPointState before_point;
       before_point.stress.s11_Pa = state_.stress_meridional_Pa[first + k];
       before_point.stress.s22_Pa = state_.stress_hoop_Pa[first + k];
       before_point.stress.s12_Pa = state_.stress_shear_Pa[first + k];
       before_point.eq_plastic_strain = state_.eq_plastic_strain[first + k];
-      const material::StressUpdate updated = material::update_with_normal_stress(
-          locus, elasticity, slice, before_point, strain, normal_stress_Pa);
+      material::StressUpdate updated;
+      // A point inside the lowest yield stress of any rate stays elastic whatever its rate
+      // (the elastic step does not read the flow curve): settled before its rate is found.
+      bool settled = false;
+      if (floor_bounds_yield_) {
+        FloorYield& floor = point_floor_yield_[first + k];
+        if (!(floor.eq_plastic_strain == before_point.eq_plastic_strain)) {
+          floor = {before_point.eq_plastic_strain,
+                   rate_slices_.front().evaluate(before_point.eq_plastic_strain).stress_Pa *
+                       (1.0 - floor_yield_margin)};
+        }
+        settled = material::elastic_update_with_normal_stress(
+            locus, elasticity, before_point, strain, normal_stress_Pa, floor.bound_Pa, updated);
+      }
+      if (!settled) {
+        // The physical strain rate (docs/coupling.md): simulated rate over the time scale.
+        const double strain_rate_per_s =
+            fixed_rate ? fixed_strain_rate_per_s_
+                       : locus.approximate_equivalent_strain(strain) * rate_factor;
+        // The point's bucket of the last step is the likely one, then its neighbours (a
+        // rate moves little from step to step): their bounds are checked before the
+        // logarithm is taken.  The bounds are rate_bucket()'s exact transitions, so the
+        // bucket found is the same either way.
+        int& bucket = point_rate_bucket_[first + k];
+        const auto cached = static_cast<std::size_t>(bucket);
+        const auto holds = [&](const std::size_t b) {
+          return strain_rate_per_s >= bucket_lower_rate_[b] &&
+                 strain_rate_per_s < bucket_lower_rate_[b + 1];
+        };
+        if (!holds(cached)) {
+          if (cached + 1 < n_buckets && holds(cached + 1)) {
+            bucket = static_cast<int>(cached + 1);
+          } else if (cached > 0 && holds(cached - 1)) {
+            bucket = static_cast<int>(cached - 1);
+          } else {
+            bucket = rate_bucket(strain_rate_per_s);
+          }
+        }
+        const material::FlowCurveSlice& slice = rate_slices_[static_cast<std::size_t>(bucket)];
+        // The flow value at the point's strain: kept from an earlier step while the point
+        // has neither yielded nor changed bucket (the same arguments give the same bits).
+        CachedYield& yield = point_yield_[first + k];
+        if (!(yield.bucket == bucket &&
+              yield.eq_plastic_strain == before_point.eq_plastic_strain)) {
+          yield = {before_point.eq_plastic_strain, bucket,
+                   slice.evaluate(before_point.eq_plastic_strain)};
+        }
+        updated = material::update_with_normal_stress(locus, elasticity, slice, before_point,
+                                                      strain, normal_stress_Pa, yield.value);
+      }
       state_.stress_meridional_Pa[first + k] = updated.state.stress.s11_Pa;
       state_.stress_hoop_Pa[first + k] = updated.state.stress.s22_Pa;
       state_.stress_shear_Pa[first + k] = updated.state.stress.s12_Pa;

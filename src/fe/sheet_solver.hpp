@@ -252,6 +252,27 @@ class SheetSolver {
   material::YieldLocus yield_locus_;       ///< the sheet's yield function at the temperature
   std::vector<double> bucket_lower_rate_;  ///< [1/s] bucket k holds [lower[k], lower[k+1])
   std::vector<int> point_rate_bucket_;     ///< per point: its bucket of the last step (a cache)
+  /// Per point: the flow curve's value at a plastic strain in a rate bucket, and which (a
+  /// cache: a point that stays elastic in its bucket skips the pow() of its elastic check).
+  struct CachedYield {
+    double eq_plastic_strain;
+    int bucket;
+    material::FlowValue value;
+  };
+  std::vector<CachedYield> point_yield_;
+  /// Whether bucket 0's yield stress is the lowest of all buckets at any plastic strain.
+  bool floor_bounds_yield_ = false;
+  /// Per point: bucket 0's yield stress at a plastic strain, lowered by floor_yield_margin
+  /// (a cache, as point_yield_): a trial stress inside it is elastic in every bucket.
+  struct FloorYield {
+    double eq_plastic_strain;
+    double bound_Pa;
+  };
+  std::vector<FloorYield> point_floor_yield_;
+  /// Far above the rounding of pow() (1e-16), which could otherwise put another bucket's
+  /// value an ulp below bucket 0's: a point within it of bucket 0's yield stress only
+  /// takes the full path.
+  static constexpr double floor_yield_margin = 1e-9;
 
   // Model (fixed after construction).
   std::vector<double> initial_r_m_, initial_z_m_;
