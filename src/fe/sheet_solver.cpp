@@ -530,7 +530,8 @@ void SheetSolver::build_rate_slices() {
   // Tables may soften with rate, so they take the full path.
   floor_bounds_yield_ = material_->flow.kind() == material::FlowCurve::Kind::power_law;
   point_floor_yield_.assign(state_.eq_plastic_strain.size(),
-                            FloorYield{std::numeric_limits<double>::quiet_NaN(), 0.0});
+                            FloorYield{std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN()});
 }
 
 void SheetSolver::compute_face_pressures() noexcept {
@@ -629,16 +630,23 @@ void SheetSolver::update_elements_with(const double dt_s, const Locus& locus) {
       material::StressUpdate updated;
       // A point inside the lowest yield stress of any rate stays elastic whatever its rate
       // (the elastic step does not read the flow curve): settled before its rate is found.
+      // A point whose strain moved in the last step is likely yielding still: it goes the
+      // full path at once, and its bound (NaN: not taken yet) is taken once its strain has
+      // stayed for a step.
       bool settled = false;
       if (floor_bounds_yield_) {
         FloorYield& floor = point_floor_yield_[first + k];
-        if (!(floor.eq_plastic_strain == before_point.eq_plastic_strain)) {
-          floor = {before_point.eq_plastic_strain,
-                   rate_slices_.front().evaluate(before_point.eq_plastic_strain).stress_Pa *
-                       (1.0 - floor_yield_margin)};
+        if (floor.eq_plastic_strain == before_point.eq_plastic_strain) {
+          if (std::isnan(floor.bound_Pa)) {
+            floor.bound_Pa =
+                rate_slices_.front().evaluate(before_point.eq_plastic_strain).stress_Pa *
+                (1.0 - floor_yield_margin);
+          }
+          settled = material::elastic_update_with_normal_stress(
+              locus, elasticity, before_point, strain, normal_stress_Pa, floor.bound_Pa, updated);
+        } else {
+          floor = {before_point.eq_plastic_strain, std::numeric_limits<double>::quiet_NaN()};
         }
-        settled = material::elastic_update_with_normal_stress(
-            locus, elasticity, before_point, strain, normal_stress_Pa, floor.bound_Pa, updated);
       }
       if (!settled) {
         // The physical strain rate (docs/coupling.md): simulated rate over the time scale.
