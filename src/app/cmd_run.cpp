@@ -168,6 +168,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
   const auto start = std::chrono::steady_clock::now();
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
+  require_slice_bed_for_run(loaded);
   coupling::CoupledSpec spec = loaded.resolved.coupled;
   spec.n_threads = options.threads;
   const material::SheetMaterial& material = spec.sheet.material;

@@ -44,6 +44,14 @@ void add_bed_cache_option(CLI::App& command, CommonOptions& options) {
                    "else ~/.cache/hgmf/beds; docs/bed_cache.md)");
 }
 
+void require_slice_bed_for_run(const io::LoadedCase& loaded) {
+  if (loaded.spec.bed.geometry == "sector") {
+    io::fail_at(loaded, {"bed.geometry"},
+                "the coupled run takes the slice only for now: the round bed runs in hgmf "
+                "compress and hgmf calibrate (docs/dem.md, \"The round bed\")");
+  }
+}
+
 io::LoadedCase load_case(const CommonOptions& options) {
   std::optional<std::filesystem::path> file;
   if (!options.case_file.empty()) file = options.case_file;

@@ -37,6 +37,11 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// applied before the --set values (so that --set still wins).  Throws hgmf::InputError.
 [[nodiscard]] io::LoadedCase load_case(const CommonOptions& options);
 
+/// The coupled run (hgmf run, each case of hgmf sweep) takes the planar slice only for now:
+/// a case with bed.geometry = "sector" is refused (io::fail_at names the key), rather than
+/// run silently with the slice.  Throws hgmf::InputError.
+void require_slice_bed_for_run(const io::LoadedCase& loaded);
+
 /// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;
 /// process.target_forming_height = tools.cone_depth (the part cannot get deeper than the
 /// die); process.max_stroke = bed.height (the punch face has reached the die face's level,

@@ -111,6 +111,9 @@ hgmf_cli_test(calibrate_sector_small 0 "fitted kn = [0-9.e+]+ N/m, ks" calibrate
               --set compression.calibrate_ks=false --set compression.calibration_search_steps=2
               --set compression.calibration_rounds=1 --measured ${cases}/measured_compression.csv
               --out ${out}/calibrate_sector --force)
+# hgmf run and each case of hgmf sweep refuse the round bed (not run silently as the slice).
+hgmf_cli_test(run_sector_refused 2 "key 'bed.geometry': the coupled run takes the slice only for now"
+              run ${sphere_stiffness} --out ${out}/run_sector --force)
 hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
