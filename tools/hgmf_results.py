@@ -42,8 +42,8 @@ UNIT_SUFFIXES = (
 )
 # The SI units that the resolved case.toml writes after its numbers (the units the case
 # schema declares); a value in one of them is read as its number, nothing is converted.
-SI_CASE_UNITS = ("m", "s", "N", "Pa", "rad", "degC", "m/s", "m/s^2", "1/s", "1/degC", "N/m^2",
-                 "kg/m^3", "Pa/s")
+SI_CASE_UNITS = ("m", "s", "N", "Pa", "rad", "degC", "m/s", "m/s^2", "1/s", "1/degC", "N/m",
+                 "N/m^2", "kg/m^3", "Pa/s")
 
 
 class ResultError(Exception):

@@ -43,23 +43,24 @@ void validate(const CalibrationParams& params) {
     throw ParameterError<Field>(Field::n_rounds, "at least one round is needed");
 }
 
-CalibrationResult calibrate_stiffness(const CalibrationParams& params,
-                                      const std::span<const MeasuredPoint> measured,
-                                      const ProgressCallback& progress) {
+double max_measured_strain(const std::span<const MeasuredPoint> measured) {
   if (measured.empty()) throw InputError("calibration: the measured curve has no points");
   double max_strain = 0.0;
   for (const MeasuredPoint& point : measured) max_strain = std::max(max_strain, point.axial_strain);
   if (!(max_strain > 0.0)) throw InputError("calibration: the measured strains must be positive");
+  return max_strain;
+}
+
+CalibrationResult calibrate_stiffness(const CalibrationParams& params,
+                                      const std::span<const MeasuredPoint> measured,
+                                      const ProgressCallback& progress) {
   ConfinedCompressionParams compression = params.compression;
-  compression.max_axial_strain = max_strain;
+  compression.max_axial_strain = max_measured_strain(measured);
   compression.max_axial_stress_Pa = std::numeric_limits<double>::infinity();
   report_progress(progress, 0.0, "calibration: generating the bed");
   const BoxBed prepared = make_box_bed(compression.box);
   const Material initial = compression.box.material;
-  std::size_t simulations = 0;
-  const std::size_t n_total =
-      params.n_rounds * (params.n_search_steps + 2) * (params.fit_shear_stiffness ? 2 : 1);
-  const auto simulate = [&](const double kn, const double ks) {
+  const auto run_trial = [&](const double kn, const double ks) {
     BoxBed trial = prepared;
     Material material = initial;
     material.normal_stiffness_N_per_m2 = kn;
@@ -69,10 +70,6 @@ CalibrationResult calibrate_stiffness(const CalibrationParams& params,
     trial.system.set_time_step(
         trial.system.recommended_time_step_s(compression.box.dem.time_step_safety));
     double height = 0.0;
-    ++simulations;
-    report_progress(progress,
-                    std::min(1.0, static_cast<double>(simulations) / static_cast<double>(n_total)),
-                    "calibration: compression trial");
     return compress_bed(std::move(trial), compression, height);
   };
   const StiffnessSearch search{params.normal_stiffness_min_N_per_m2,
@@ -82,12 +79,8 @@ CalibrationResult calibrate_stiffness(const CalibrationParams& params,
                                params.shear_ratio_max,
                                params.n_search_steps,
                                params.n_rounds};
-  CalibrationResult result =
-      fit_stiffness(simulate, measured, initial.normal_stiffness_N_per_m2,
-                    initial.shear_stiffness_N_per_m2 / initial.normal_stiffness_N_per_m2, search);
-  result.n_simulations = simulations;
-  report_progress(progress, 1.0, "calibration: done");
-  return result;
+  return calibrate_by_trials(run_trial, measured, initial.normal_stiffness_N_per_m2,
+                             initial.shear_stiffness_N_per_m2, search, progress);
 }
 
 }  // namespace hgmf::dem

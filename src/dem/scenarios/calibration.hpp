@@ -6,6 +6,7 @@
 // differences at the measured strains (simulated stress interpolated linearly).  kn is
 // found by golden-section search in log kn with ks/kn fixed, then ks/kn by golden-section
 // search with kn fixed; the two searches alternate for a few rounds.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -117,6 +118,36 @@ template <class Simulate>
   result.fitted_curve = simulate(kn, ratio * kn);
   result.rms_error_Pa = rms_error(result.fitted_curve);
   result.relative_rms_error = measured_rms > 0.0 ? result.rms_error_Pa / measured_rms : 0.0;
+  return result;
+}
+
+/// The largest measured strain, which the trials compress to.  Throws InputError for an
+/// empty curve or one without a positive strain.
+[[nodiscard]] double max_measured_strain(std::span<const MeasuredPoint> measured);
+
+/// fit_stiffness with a trial count and progress, the driver the slice's and the sector's
+/// calibrations share: run_trial(kn, ks) compresses a copy of one prepared bed with the
+/// trial stiffnesses and returns its curve.
+template <class RunTrial>
+[[nodiscard]] CalibrationResult calibrate_by_trials(const RunTrial& run_trial,
+                                                    const std::span<const MeasuredPoint> measured,
+                                                    const double initial_kn,
+                                                    const double initial_ks,
+                                                    const StiffnessSearch& search,
+                                                    const ProgressCallback& progress) {
+  std::size_t simulations = 0;
+  const std::size_t n_total = search.n_rounds * (search.n_steps + 2) * (search.fit_ratio ? 2 : 1);
+  const auto simulate = [&](const double kn, const double ks) {
+    ++simulations;
+    report_progress(progress,
+                    std::min(1.0, static_cast<double>(simulations) / static_cast<double>(n_total)),
+                    "calibration: compression trial");
+    return run_trial(kn, ks);
+  };
+  CalibrationResult result =
+      fit_stiffness(simulate, measured, initial_kn, initial_ks / initial_kn, search);
+  result.n_simulations = simulations;
+  report_progress(progress, 1.0, "calibration: done");
   return result;
 }
 

@@ -120,19 +120,13 @@ CalibrationResult calibrate_sector_stiffness(const SectorCompressionParams& comp
                                              const StiffnessSearch& search,
                                              const std::span<const MeasuredPoint> measured,
                                              const ProgressCallback& progress) {
-  if (measured.empty()) throw InputError("calibration: the measured curve has no points");
-  double max_strain = 0.0;
-  for (const MeasuredPoint& point : measured) max_strain = std::max(max_strain, point.axial_strain);
-  if (!(max_strain > 0.0)) throw InputError("calibration: the measured strains must be positive");
   SectorCompressionParams params = compression;
-  params.max_axial_strain = max_strain;
+  params.max_axial_strain = max_measured_strain(measured);
   params.max_axial_stress_Pa = std::numeric_limits<double>::infinity();
   report_progress(progress, 0.0, "calibration: generating the bed");
   const SectorBed prepared = make_sector_bed(params.bed);
   const SphereMaterial initial = params.bed.material;
-  std::size_t simulations = 0;
-  const std::size_t n_total = search.n_rounds * (search.n_steps + 2) * (search.fit_ratio ? 2 : 1);
-  const auto simulate = [&](const double kn, const double ks) {
+  const auto run_trial = [&](const double kn, const double ks) {
     SectorBed trial = prepared;
     SphereMaterial material = initial;
     material.normal_stiffness_N_per_m = kn;
@@ -142,18 +136,10 @@ CalibrationResult calibrate_sector_stiffness(const SectorCompressionParams& comp
     trial.system.set_time_step(
         trial.system.recommended_time_step_s(params.bed.settings.time_step_safety));
     double height = 0.0;
-    ++simulations;
-    report_progress(progress,
-                    std::min(1.0, static_cast<double>(simulations) / static_cast<double>(n_total)),
-                    "calibration: compression trial");
     return compress_sector_bed(std::move(trial), params, height);
   };
-  CalibrationResult result =
-      fit_stiffness(simulate, measured, initial.normal_stiffness_N_per_m,
-                    initial.shear_stiffness_N_per_m / initial.normal_stiffness_N_per_m, search);
-  result.n_simulations = simulations;
-  report_progress(progress, 1.0, "calibration: done");
-  return result;
+  return calibrate_by_trials(run_trial, measured, initial.normal_stiffness_N_per_m,
+                             initial.shear_stiffness_N_per_m, search, progress);
 }
 
 }  // namespace hgmf::dem
