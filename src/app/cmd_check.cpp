@@ -23,12 +23,14 @@ std::string sector_estimates(const io::LoadedCase& loaded) {
   const io::ResolvedCase& resolved = loaded.resolved;
   return fmt::format(
       "# sector bed ({:.4g} deg, axis closed by {}): about {:.0f} spheres and {:.0f} MB in the "
-      "run's chamber (bed.height, at bed.sphere_target_porosity); hgmf compress: {:.0f} "
+      "run's chamber (bed.height; bed.generation {}); hgmf compress: {:.0f} "
       "spheres, about {:.0f} MB\n",
       loaded.spec.bed.sector_angle_rad * 180.0 / pi,
       loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
       resolved.sector_chamber_estimate.n_spheres,
       resolved.sector_chamber_estimate.memory_bytes * 1e-6,
+      loaded.spec.bed.generation == "lattice" ? "lattice: its sites"
+                                              : "under_compaction: at bed.sphere_target_porosity",
       resolved.sector_compression_estimate.n_spheres,
       resolved.sector_compression_estimate.memory_bytes * 1e-6);
 }
@@ -49,9 +51,10 @@ std::string bed_estimates(const io::LoadedCase& loaded) {
              "# beds of hgmf compress / calibrate: {:.0f} particles, about {:.0f} MB; "
              "pressure-test: "
              "{:.0f} particles, about {:.0f} MB\n",
-             run_particles, loaded.spec.bed.slice, resolved.bed_estimate.memory_bytes * 1e-6,
-             loaded.spec.bed.max_particles, compression, memory(compression), pressure,
-             memory(pressure)) +
+             run_particles,
+             loaded.spec.bed.geometry == "sector" ? "sphere sector" : loaded.spec.bed.slice,
+             resolved.bed_estimate.memory_bytes * 1e-6, loaded.spec.bed.max_particles, compression,
+             memory(compression), pressure, memory(pressure)) +
          sector_estimates(loaded);
 }
 

@@ -168,7 +168,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
   const auto start = std::chrono::steady_clock::now();
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  require_slice_bed_for_run(loaded);
+  require_runnable_sector_bed(loaded, options.resume);
   coupling::CoupledSpec spec = loaded.resolved.coupled;
   spec.n_threads = options.threads;
   const material::SheetMaterial& material = spec.sheet.material;
@@ -309,7 +309,10 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
     fmt::print(
         "{} particles in the {} section, {} elements; wall time {:.1f} s (bed {:.1f}, DEM {:.1f}, "
         "FE {:.1f}, other {:.1f}); max inertial number {:.2e}; max force-balance error {:.3f}\n",
-        outcome.n_particles, spec.bed.section == coupling::SliceSection::full ? "full" : "half",
+        outcome.n_particles,
+        spec.bed_geometry == coupling::BedGeometry::sector
+            ? "sphere sector"
+            : (spec.bed.section == coupling::SliceSection::full ? "full" : "half"),
         outcome.n_elements, total_s, r.bed_seconds, r.dem_seconds, r.fe_seconds, r.other_seconds,
         r.max_inertial_number, r.max_balance_error);
     fmt::print("wrote {}\n", (out / "summary.json").string());

@@ -3,12 +3,14 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "app/python_tools.hpp"
+#include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/nearest_name.hpp"
 
@@ -47,8 +49,25 @@ void add_bed_cache_option(CLI::App& command, CommonOptions& options) {
 void require_slice_bed_for_run(const io::LoadedCase& loaded) {
   if (loaded.spec.bed.geometry == "sector") {
     io::fail_at(loaded, {"bed.geometry"},
-                "the coupled run takes the slice only for now: the round bed runs in hgmf "
-                "compress and hgmf calibrate (docs/dem.md, \"The round bed\")");
+                "hgmf sweep takes the slice only for now: the round bed runs in hgmf run, "
+                "compress and calibrate (docs/dem.md, \"The round bed\")");
+  }
+}
+
+void require_runnable_sector_bed(const io::LoadedCase& loaded, const bool resume) {
+  const io::BedSpec& bed = loaded.spec.bed;
+  if (bed.geometry != "sector") return;
+  if (resume) {
+    io::fail_at(loaded, {"bed.geometry"},
+                "a run with the sphere bed cannot be resumed: it writes no checkpoint yet "
+                "(docs/coupling.md, \"The sector bed\")");
+  }
+  if (bed.sector_axis == "mirror" && std::abs(bed.sector_angle_rad - 0.5 * pi) > 1e-12) {
+    io::fail_at(loaded, {"bed.sector_angle", "bed.sector_axis"},
+                fmt::format("hgmf run closes the axis by mirror planes for the quadrant only "
+                            "(bed.sector_angle = 90 deg), not {:.6g} deg: set 90 deg, or "
+                            "bed.sector_axis = \"core\"",
+                            bed.sector_angle_rad * 180.0 / pi));
   }
 }
 

@@ -37,10 +37,15 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// applied before the --set values (so that --set still wins).  Throws hgmf::InputError.
 [[nodiscard]] io::LoadedCase load_case(const CommonOptions& options);
 
-/// The coupled run (hgmf run, each case of hgmf sweep) takes the planar slice only for now:
-/// a case with bed.geometry = "sector" is refused (io::fail_at names the key), rather than
-/// run silently with the slice.  Throws hgmf::InputError.
+/// Each case of hgmf sweep takes the planar slice only for now (its bed cache and its
+/// checkpoints are the slice's): a case with bed.geometry = "sector" is refused (io::fail_at names
+/// the key), rather than run silently with the slice.  Throws hgmf::InputError.
 void require_slice_bed_for_run(const io::LoadedCase& loaded);
+
+/// hgmf run with bed.geometry = "sector": refused (io::fail_at names the key) for what the
+/// round bed cannot do yet: a resume (a sphere bed writes no checkpoint) and mirror planes
+/// at another angle than the quadrant's 90 deg.  Throws hgmf::InputError.
+void require_runnable_sector_bed(const io::LoadedCase& loaded, bool resume);
 
 /// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;
 /// process.target_forming_height = tools.cone_depth (the part cannot get deeper than the

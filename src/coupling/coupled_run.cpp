@@ -246,11 +246,16 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                                : spec.coupling.record_interval_m;
     record.next_stage_m = spec.coupling.stage_interval_m;
     say(callbacks.log,
-        fmt::format("bed: {} particles in the {} section, porosity {:.4f} (spread over height "
+        fmt::format("bed: {} particles in the {} section, porosity {:.4f}{} (spread over height "
                     "{:.4f}), {} in {} steps, {:.1f} s",
                     model->bed->n_particles(), bed_section_name(spec), model->porosity,
-                    model->porosity_spread, model->bed_settled ? "settled" : "NOT settled",
-                    model->settling_steps, record.bed_seconds));
+                    sphere_bed ? " by volume" : "", model->porosity_spread,
+                    model->bed_settled ? "settled" : "NOT settled", model->settling_steps,
+                    record.bed_seconds));
+    if (sphere_bed) {
+      say(callbacks.log,
+          "bed: generated for this run and kept nowhere (the bed cache keeps planar beds only)");
+    }
     if (model->bed_report) {
       say(callbacks.log,
           fmt::format("bed: at the end of its generation the container carries {:.0f} % of its "

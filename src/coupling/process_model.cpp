@@ -14,6 +14,7 @@
 #include "coupling/ring_loads.hpp"
 #include "dem/bed_generation.hpp"
 #include "dem/random.hpp"
+#include "dem/spheres/sphere_bed_generation.hpp"
 #include "fe/sheet_mesh.hpp"
 
 namespace hgmf::coupling {
@@ -281,7 +282,10 @@ BedEstimate estimate_bed(const CoupledSpec& spec) {
   const BedParameters& bed = spec.bed;
   double count = 0.0;
   const double width = slice_width_m(spec);
-  if (spec.bed_geometry == BedGeometry::sector) {
+  const bool spheres = spec.bed_geometry == BedGeometry::sector;
+  if (spheres && bed.generation == BedParameters::Generation::under_compaction) {
+    count = sector_under_compaction_spheres(spec);
+  } else if (spheres) {
     // The lattice's sites, counted where their bound (the sector's bed volume over a
     // spacing cubed: one site per cube at most) is small enough to count.
     const double spacing = lattice_shape(bed).spacing_m;
@@ -302,7 +306,8 @@ BedEstimate estimate_bed(const CoupledSpec& spec) {
   // Beyond any count that fits an index: report it as it is (a double), capped for the
   // size_t only.
   estimate.n_particles = count < 1e18 ? static_cast<std::size_t>(count) : std::size_t{1} << 60;
-  estimate.memory_bytes = count * dem::estimated_bytes_per_particle();
+  estimate.memory_bytes =
+      count * (spheres ? dem::estimated_bytes_per_sphere() : dem::estimated_bytes_per_particle());
   return estimate;
 }
 

@@ -236,6 +236,11 @@ void validate_sector(const CoupledSpec& spec);
 /// The lattice sites of the sector bed (sector_model.cpp): its sphere count.
 [[nodiscard]] std::size_t sector_lattice_sites(const CoupledSpec& spec);
 
+/// The spheres the under-compaction puts in the sector (sector_model.cpp): as many as fill
+/// the bed height at SectorBedParameters::target_porosity (a volume porosity),
+/// (1 - n) Theta / 2 (R^2 - r_core^2) h over the mean sphere volume by number ratio.
+[[nodiscard]] double sector_under_compaction_spheres(const CoupledSpec& spec);
+
 /// The model with a sector of spheres (bed_geometry = sector): the tools turned about the
 /// axis, a seeded lattice settled under gravity in the chamber, the punch on it, the sheet.
 /// Throws InputError for a generation other than the lattice.

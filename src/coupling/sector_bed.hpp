@@ -35,6 +35,9 @@ struct SectorBedParameters {
   /// frictions from BedParameters as in the slice.
   double wall_normal_stiffness_N_per_m{};
   double wall_shear_stiffness_N_per_m{};
+  /// The volume (3D) porosity the under-compaction aims at (BedParameters::generation =
+  /// under_compaction); the slice's bed_generation.target_porosity is an area porosity.
+  double target_porosity{};
   /// The sphere system's threshold for threads (dem::SphereSettings): a numerical knob.
   std::size_t min_spheres_for_threads = dem::SphereSettings{}.min_spheres_for_threads;
 

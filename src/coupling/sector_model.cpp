@@ -1,6 +1,7 @@
 // The coupled model with a sector of spheres for its bed (sector_bed.hpp): the tools as
 // surfaces of revolution of the planar slice's profiles (model_assembly.hpp), the bed filled
-// by a seeded lattice settled under gravity, the punch placed on it, then the FE sheet.
+// by the under-compaction (dem/spheres/sphere_bed_generation.hpp) or a seeded lattice settled
+// under gravity, the punch placed on it, then the FE sheet.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "coupling/model_assembly.hpp"
 #include "dem/random.hpp"
 #include "dem/spheres/periodic_sector.hpp"
+#include "dem/spheres/sphere_bed_generation.hpp"
 #include "fe/sheet_mesh.hpp"
 
 namespace hgmf::coupling {
@@ -149,7 +151,53 @@ std::unique_ptr<SectorBed> sector_bed_with_tools(const CoupledSpec& spec,
   return bed;
 }
 
+/// The sphere bed generation's container for the sector: the chamber's radius, its floor
+/// the sheet's flat face, the bed's height, the axis as the bed closes it.  The bed's own
+/// revolved walls (the chamber polyline, the core or mirror planes, the sheet) hold the
+/// spheres; the container places them and measures the porosity.
+dem::SectorContainer sector_container(const CoupledSpec& spec) {
+  const SliceGeometry geometry = slice_geometry(spec);
+  dem::SectorContainer container;
+  container.radius_m = geometry.chamber_radius_m;
+  container.floor_y_m = geometry.sheet_top_m;
+  container.height_m = spec.bed.height_m;
+  container.sector_angle_rad = spec.sector.angle_rad();
+  container.axis = spec.sector.axis == SectorBedParameters::Axis::periodic_core
+                       ? dem::SectorAxis::core
+                       : dem::SectorAxis::mirror;
+  container.core_radius_m = core_radius_m(spec);
+  return container;
+}
+
+/// The multi-layer under-compaction (Jiang, Konrad and Leroueil 2003) of the sector on the
+/// sheet's flat face, as the slice's (process_model.cpp): as many spheres as fill the bed
+/// height at the target volume porosity, placed and compacted layer by layer.
+void generate_sector_under_compaction(ProcessModel& model, SectorBed& bed, const CoupledSpec& spec,
+                                      const dem::ProgressCallback& progress,
+                                      const dem::InterruptCheck& interrupted) {
+  dem::BedGenerationParams params = spec.bed.bed_generation;
+  params.n_particles = static_cast<std::size_t>(sector_under_compaction_spheres(spec));
+  params.target_porosity = spec.sector.target_porosity;
+  const dem::BedReport report = dem::generate_sphere_bed(
+      bed.spheres, bed.bed_material, params, sector_container(spec), progress, interrupted);
+  model.settling_steps += static_cast<long>(report.n_steps);
+  model.bed_report = report;
+  bed.spheres.set_time_step(bed.spheres.recommended_time_step_s(spec.bed.dem.time_step_safety));
+}
+
 }  // namespace
+
+double sector_under_compaction_spheres(const CoupledSpec& spec) {
+  const std::vector<double> diameters = spec.bed.diameters_m();
+  const std::vector<double>& ratio = spec.bed.bed_generation.number_ratio;
+  const double ratio_sum = std::accumulate(ratio.begin(), ratio.end(), 0.0);
+  double mean_volume_m3 = 0.0;
+  for (std::size_t k = 0; k < diameters.size() && k < ratio.size(); ++k) {
+    mean_volume_m3 += ratio[k] / ratio_sum * pi / 6.0 * std::pow(diameters[k], 3);
+  }
+  return (1.0 - spec.sector.target_porosity) * dem::sector_area_m2(sector_container(spec)) *
+         spec.bed.height_m / mean_volume_m3;
+}
 
 void validate_sector(const CoupledSpec& spec) {
   const SectorBedParameters& sector = spec.sector;
@@ -164,9 +212,10 @@ void validate_sector(const CoupledSpec& spec) {
         "bead diameters before the chamber wall ({:.4g} mm): widen the sector",
         core * 1e3, spec.tooling.holder_inner_radius_m * 1e3));
   }
-  if (spec.bed.generation != BedParameters::Generation::lattice) {
-    throw InputError(
-        "the sphere bed is filled by the lattice only for now (bed.generation = \"lattice\")");
+  if (spec.bed.generation == BedParameters::Generation::under_compaction &&
+      !(spec.sector.target_porosity > 0.0 && spec.sector.target_porosity < 1.0)) {
+    throw InputError(fmt::format("the sphere bed's target porosity {} is not in (0, 1)",
+                                 spec.sector.target_porosity));
   }
 }
 
@@ -176,21 +225,19 @@ std::size_t sector_lattice_sites(const CoupledSpec& spec) {
   return n;
 }
 
-std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
-                                                 const dem::ProgressCallback& progress,
-                                                 const dem::InterruptCheck& interrupted) {
-  validate_sector(spec);
+namespace {
+
+/// The lattice, sizes drawn by number ratio (seeded) as in the slice, settled under raised
+/// then real gravity; returns the settled bed.
+std::unique_ptr<SectorBed> settled_sector_lattice(ProcessModel& model, const CoupledSpec& spec,
+                                                  const dem::ProgressCallback& progress,
+                                                  const dem::InterruptCheck& interrupted) {
   const BedParameters& bed_parameters = spec.bed;
-  // Where the sector's under-compaction is to plug in: it fills `filling` in place of the
-  // lattice and its settling below (validate_sector refuses it until then).
-  auto model = std::make_unique<ProcessModel>();
-  model->chamber_radius_m = slice_geometry(spec).chamber_radius_m;
   const double raised =
       bed_parameters.lattice.gravity_factor > 1.0 && bed_parameters.gravity_m_per_s2() > 0.0
           ? bed_parameters.lattice.gravity_factor
           : 1.0;
   auto filling = sector_bed_with_tools(spec, raised);
-  // The lattice, sizes drawn by number ratio (seeded), as in the slice.
   const std::vector<double> diameters = bed_parameters.diameters_m();
   const std::vector<double>& number_ratio = bed_parameters.bed_generation.number_ratio;
   const double ratio_sum = std::accumulate(number_ratio.begin(), number_ratio.end(), 0.0);
@@ -220,7 +267,7 @@ std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
   // stiffnesses, against beads of millimetres (an estimate, m g x 100 x layers / k).
   bool settled = true;
   if (raised > 1.0) {
-    settled = settle_sector_bed(*model, *filling, spec, raised, progress, 0.0, interrupted);
+    settled = settle_sector_bed(model, *filling, spec, raised, progress, 0.0, interrupted);
   }
   auto bed = raised > 1.0 ? sector_bed_with_tools(spec, 1.0) : std::move(filling);
   if (raised > 1.0) {
@@ -231,9 +278,34 @@ std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
     }
     bed->spheres.set_time_step(time_step_s);
   }
-  settled = settle_sector_bed(*model, *bed, spec, 1.0, progress, 0.5, interrupted) && settled;
-  model->bed_settled = settled;
+  settled = settle_sector_bed(model, *bed, spec, 1.0, progress, 0.5, interrupted) && settled;
+  model.bed_settled = settled;
   dem::report_progress(progress, 1.0, "bed generation: settled");
+  return bed;
+}
+
+}  // namespace
+
+std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
+                                                 const dem::ProgressCallback& progress,
+                                                 const dem::InterruptCheck& interrupted) {
+  validate_sector(spec);
+  const BedParameters& bed_parameters = spec.bed;
+  auto model = std::make_unique<ProcessModel>();
+  model->chamber_radius_m = slice_geometry(spec).chamber_radius_m;
+  std::unique_ptr<SectorBed> bed;
+  if (bed_parameters.generation == BedParameters::Generation::under_compaction) {
+    bed = sector_bed_with_tools(spec, 1.0);
+    generate_sector_under_compaction(*model, *bed, spec, progress, interrupted);
+  } else {
+    bed = settled_sector_lattice(*model, spec, progress, interrupted);
+  }
+  // The volume porosity over the bed's height without its top diameter, and its spread over
+  // height bands (dem::measure_sphere_bed), for either filling.
+  const dem::BedReport measured = dem::measure_sphere_bed(
+      bed->spheres, sector_container(spec), bed_parameters.bed_generation.n_porosity_bands);
+  model->porosity = measured.porosity;
+  model->porosity_spread = measured.porosity_spread;
 
   // The punch on the bed's top, then the sheet mass-scaled to the bed's step.
   double top = slice_geometry(spec).sheet_top_m;

@@ -1,6 +1,7 @@
 #include "io/coupled_from_case.hpp"
 
 #include "io/parameter_keys.hpp"
+#include "io/sector_bed_from_case.hpp"
 
 namespace hgmf::io {
 
@@ -36,6 +37,10 @@ coupling::CoupledSpec make_coupled_spec(const LoadedCase& loaded, const BedPiece
                        : coupling::BedParameters::Generation::under_compaction;
   bed.section = b.slice == "full" ? coupling::SliceSection::full : coupling::SliceSection::half;
   bed.max_particles = static_cast<std::size_t>(b.max_particles);
+  if (b.geometry == "sector") {
+    coupled.bed_geometry = coupling::BedGeometry::sector;
+    coupled.sector = make_run_sector_parameters(loaded);
+  }
 
   coupling::ProcessParameters& process = coupled.process;
   process.temperature_C = spec.process.temperature_C;

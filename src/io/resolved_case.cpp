@@ -19,6 +19,11 @@ ResolvedCase resolve_case(const LoadedCase& loaded) {
   if (loaded.spec.flc.method == "table")
     resolved.flc_table = flc::read_flc_table_csv(loaded.spec.flc.table_file);
   const BedPieces pieces = make_bed_pieces(loaded);
+  // A sector that hgmf compress refuses is refused by its figures (its cylinder) before the
+  // run's chamber is checked.
+  if (loaded.spec.bed.geometry == "sector") {
+    (void)make_sector_compression_params(loaded, make_compression_params(loaded, pieces));
+  }
   resolved.coupled = make_coupled_spec(loaded, pieces, resolved.sheet_material, resolved.tooling);
   resolved.bed_estimate = coupling::estimate_bed(resolved.coupled);
   resolved.bulge = make_bulge_params(loaded, resolved.sheet_material, resolved.tooling);
@@ -27,8 +32,11 @@ ResolvedCase resolve_case(const LoadedCase& loaded) {
   resolved.pressure_test = make_pressure_test_params(loaded, pieces);
   if (loaded.spec.bed.geometry == "sector") {
     resolved.sector_compression = make_sector_compression_params(loaded, resolved.compression);
-    resolved.sector_chamber_estimate =
-        estimate_sector_bed(loaded, loaded.spec.tools.chamber_diameter_m, loaded.spec.bed.height_m);
+    // The run's own count (coupling::estimate_bed), so that hgmf check says what hgmf run
+    // makes and refuses.
+    resolved.sector_chamber_estimate.n_spheres =
+        static_cast<double>(resolved.bed_estimate.n_particles);
+    resolved.sector_chamber_estimate.memory_bytes = resolved.bed_estimate.memory_bytes;
     const dem::SectorBedParams& bed = resolved.sector_compression->bed;
     resolved.sector_compression_estimate.n_spheres = static_cast<double>(bed.bed.n_particles);
     resolved.sector_compression_estimate.memory_bytes =

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "coupling/part_limit.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
@@ -309,6 +310,13 @@ std::string summary_json(const coupling::RunOutcome& outcome, const coupling::Co
   // Ours.
   json["stop_reason"] = record.stop_reason;
   json["bed_slice"] = spec.bed.section == coupling::SliceSection::full ? "full" : "half";
+  if (spec.bed_geometry == coupling::BedGeometry::sector) {
+    // The round bed (keys only it writes): bed_porosity is then a volume porosity.
+    json["bed_geometry"] = "sector";
+    json["bed_sector_angle_deg"] = spec.sector.angle_rad() * 180.0 / pi;
+    json["bed_sector_axis"] =
+        spec.sector.axis == coupling::SectorBedParameters::Axis::periodic_core ? "core" : "mirror";
+  }
   json["timing_s"] = {{"bed_generation", record.bed_seconds},
                       {"dem", record.dem_seconds},
                       {"fe", record.fe_seconds},

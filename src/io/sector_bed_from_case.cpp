@@ -1,6 +1,7 @@
 #include "io/sector_bed_from_case.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
@@ -24,12 +25,10 @@ dem::SectorAxis sector_axis(const BedSpec& bed) {
   return bed.sector_axis == "core" ? dem::SectorAxis::core : dem::SectorAxis::mirror;
 }
 
-}  // namespace
+/// Wall stiffness 0: the sphere's (assumed, as for disks).
+double wall_or_sphere(const double wall, const double sphere) { return wall > 0.0 ? wall : sphere; }
 
-dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
-                                            const dem::BedGenerationParams& schedule,
-                                            const double cylinder_diameter_m,
-                                            const std::size_t n_particles) {
+void require_sphere_stiffnesses(const LoadedCase& loaded) {
   const BedSpec& bed = loaded.spec.bed;
   for (const char* key : {"bed.sphere_normal_stiffness", "bed.sphere_shear_stiffness"}) {
     const double value = std::string(key) == "bed.sphere_normal_stiffness"
@@ -49,6 +48,16 @@ dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
             fmt::format("the lowest layer's porosity {} x (1 + {}) must stay below 1",
                         bed.sphere_target_porosity, bed.under_compaction));
   }
+}
+
+}  // namespace
+
+dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
+                                            const dem::BedGenerationParams& schedule,
+                                            const double cylinder_diameter_m,
+                                            const std::size_t n_particles) {
+  const BedSpec& bed = loaded.spec.bed;
+  require_sphere_stiffnesses(loaded);
   dem::SectorBedParams params;
   params.material = {bed.sphere_normal_stiffness_N_per_m,
                      bed.sphere_shear_stiffness_N_per_m,
@@ -56,12 +65,9 @@ dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
                      bed.density_kg_per_m3,
                      bed.youngs_modulus_Pa,
                      bed.poisson_ratio};
-  // 0: the sphere's stiffness (assumed, as for disks).
   params.wall = {
-      bed.sphere_wall_normal_stiffness_N_per_m > 0.0 ? bed.sphere_wall_normal_stiffness_N_per_m
-                                                     : bed.sphere_normal_stiffness_N_per_m,
-      bed.sphere_wall_shear_stiffness_N_per_m > 0.0 ? bed.sphere_wall_shear_stiffness_N_per_m
-                                                    : bed.sphere_shear_stiffness_N_per_m,
+      wall_or_sphere(bed.sphere_wall_normal_stiffness_N_per_m, bed.sphere_normal_stiffness_N_per_m),
+      wall_or_sphere(bed.sphere_wall_shear_stiffness_N_per_m, bed.sphere_shear_stiffness_N_per_m),
       bed.chamber_wall_friction, bed.youngs_modulus_Pa, bed.poisson_ratio};
   const dem::DemSettings slice = make_dem_settings(loaded);
   params.settings.contact_model = slice.contact_model;
@@ -95,27 +101,29 @@ dem::SectorCompressionParams make_sector_compression_params(
   return params;
 }
 
-SectorBedEstimate estimate_sector_bed(const LoadedCase& loaded, const double chamber_diameter_m,
-                                      const double height_m) {
+coupling::SectorBedParameters make_run_sector_parameters(const LoadedCase& loaded) {
   const BedSpec& bed = loaded.spec.bed;
-  double mean_volume = 0.0;
-  double ratio_sum = 0.0;
-  for (std::size_t c = 0; c < bed.real_diameters_m.size() && c < bed.number_ratio.size(); ++c) {
-    const double d = bed.size_amplification * bed.real_diameters_m[c];
-    mean_volume += bed.number_ratio[c] * pi / 6.0 * d * d * d;
-    ratio_sum += bed.number_ratio[c];
+  require_sphere_stiffnesses(loaded);
+  coupling::SectorBedParameters sector;
+  // A mirrored sector runs as the quadrant (hgmf run refuses another angle by name).
+  sector.axis = bed.sector_axis == "core" ? coupling::SectorBedParameters::Axis::periodic_core
+                                          : coupling::SectorBedParameters::Axis::mirror_quadrant;
+  try {
+    (void)dem::make_sector_container(0.5 * loaded.spec.tools.chamber_diameter_m, 0.0, 1.0,
+                                     bed.sector_angle_rad, sector_axis(bed),
+                                     largest_bead_diameter_m(bed));
+  } catch (const InputError& error) {
+    fail_at(loaded, {"bed.sector_angle", "bed.sector_axis", "bed.geometry"}, error.what());
   }
-  if (!(ratio_sum > 0.0)) return {};
-  mean_volume /= ratio_sum;
-  const double radius = 0.5 * chamber_diameter_m;
-  const double core = sector_axis(bed) == dem::SectorAxis::core
-                          ? 2.0 * largest_bead_diameter_m(bed) / bed.sector_angle_rad
-                          : 0.0;
-  const double area = 0.5 * bed.sector_angle_rad * std::max(radius * radius - core * core, 0.0);
-  SectorBedEstimate estimate;
-  estimate.n_spheres = (1.0 - bed.sphere_target_porosity) * area * height_m / mean_volume;
-  estimate.memory_bytes = estimate.n_spheres * dem::estimated_bytes_per_sphere();
-  return estimate;
+  sector.sector_angle_rad = bed.sector_angle_rad;
+  sector.particle_normal_stiffness_N_per_m = bed.sphere_normal_stiffness_N_per_m;
+  sector.particle_shear_stiffness_N_per_m = bed.sphere_shear_stiffness_N_per_m;
+  sector.wall_normal_stiffness_N_per_m =
+      wall_or_sphere(bed.sphere_wall_normal_stiffness_N_per_m, bed.sphere_normal_stiffness_N_per_m);
+  sector.wall_shear_stiffness_N_per_m =
+      wall_or_sphere(bed.sphere_wall_shear_stiffness_N_per_m, bed.sphere_shear_stiffness_N_per_m);
+  sector.target_porosity = bed.sphere_target_porosity;
+  return sector;
 }
 
 }  // namespace hgmf::io

@@ -5,10 +5,10 @@
 #include <cstddef>
 #include <optional>
 
+#include "coupling/sector_bed.hpp"
 #include "dem/scenarios/confined_compression.hpp"
 #include "dem/scenarios/sector_compression.hpp"
 #include "io/case_reader.hpp"
-#include "io/sector_bed_estimate.hpp"
 
 namespace hgmf::io {
 
@@ -25,9 +25,11 @@ namespace hgmf::io {
 [[nodiscard]] dem::SectorCompressionParams make_sector_compression_params(
     const LoadedCase& loaded, const dem::ConfinedCompressionParams& slice);
 
-/// The spheres a sector of the round chamber holds at bed.sphere_target_porosity, and
-/// their memory (hgmf check).
-[[nodiscard]] SectorBedEstimate estimate_sector_bed(const LoadedCase& loaded,
-                                                    double chamber_diameter_m, double height_m);
+/// The coupled run's sector bed (hgmf run with bed.geometry = "sector"): the axis
+/// (bed.sector_axis "core": periodic faces and a core; "mirror": the quadrant's mirror
+/// planes: the quadrant, whatever bed.sector_angle says; hgmf run refuses another angle), the
+/// angle, the sphere stiffnesses (a tool's 0:
+/// the sphere's) and bed.sphere_target_porosity.  Throws InputError naming the key.
+[[nodiscard]] coupling::SectorBedParameters make_run_sector_parameters(const LoadedCase& loaded);
 
 }  // namespace hgmf::io

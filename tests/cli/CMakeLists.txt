@@ -111,9 +111,28 @@ hgmf_cli_test(calibrate_sector_small 0 "fitted kn = [0-9.e+]+ N/m, ks" calibrate
               --set compression.calibrate_ks=false --set compression.calibration_search_steps=2
               --set compression.calibration_rounds=1 --measured ${cases}/measured_compression.csv
               --out ${out}/calibrate_sector --force)
-# hgmf run and each case of hgmf sweep refuse the round bed (not run silently as the slice).
-hgmf_cli_test(run_sector_refused 2 "key 'bed.geometry': the coupled run takes the slice only for now"
-              run ${sphere_stiffness} --out ${out}/run_sector --force)
+# Each case of hgmf sweep refuses the round bed (not run silently as the slice).
+hgmf_cli_test(sweep_sector_refused 1 "key 'bed.geometry': hgmf sweep takes the slice only for now"
+              sweep ${sphere_stiffness} --vary "sheet.blank_diameter=125 mm,124 mm"
+              --out ${out}/sweep_sector --force)
+# hgmf run with the round bed: a small quadrant of spheres (beads 15 times their size, about
+# 5,600 spheres, filled by the under-compaction) forms the part; its summary and log say
+# which bed ran and that it is kept nowhere.  A resume, and mirror planes at another angle
+# than 90 deg, are refused naming the key.
+set(small_sector --set "bed.height=20 mm" --set bed.size_amplification=15 --set sheet.elements=50
+    --set sheet.thickness_points=5 --set "process.target_forming_height=2 mm"
+    --set "process.simulated_punch_speed=1 m/s" --set bed.geometry=sector
+    --set "bed.sphere_normal_stiffness=1e6 N/m" --set "bed.sphere_shear_stiffness=4e5 N/m" --threads 1)
+hgmf_cli_test(run_sector_small 0 "in the sphere sector section" run ${small_sector}
+              --out ${out}/run_sector --force)
+set_tests_properties(cli.run_sector_small PROPERTIES FIXTURES_SETUP run_sector_small)
+add_test(NAME cli.run_sector_small_outputs COMMAND ${expect} 0 "sector outputs ok" -- bash -c
+         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && test -s sheet.csv && test -s history.csv && echo sector outputs ok")
+set_tests_properties(cli.run_sector_small_outputs PROPERTIES FIXTURES_REQUIRED run_sector_small LABELS cli)
+hgmf_cli_test(run_sector_resume_refused 2 "key 'bed.geometry': a run with the sphere bed cannot be resumed"
+              run ${small_sector} --out ${out}/run_sector_resume --resume)
+hgmf_cli_test(run_sector_mirror_half 2 "key 'bed.sector_angle': hgmf run closes the axis by mirror planes for the quadrant only"
+              run ${small_sector} --set "bed.sector_angle=180 deg" --out ${out}/run_sector_half --force)
 hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"

@@ -7,9 +7,11 @@
 //    small against their radial and axial parts;
 //  - both schemes press the punch down and form the sheet downwards;
 //  - 1 and 2 threads give the same bits;
-//  - a resume is refused for a sphere bed.
+//  - a resume is refused for a sphere bed;
+//  - the under-compaction fills the quadrant with the spheres its porosity asks for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -236,4 +238,61 @@ TEST(SectorBed, ResumeIsRefused) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("sphere bed"), std::string::npos) << error.what();
   }
+}
+
+// bed.generation = under_compaction: the sphere bed generation fills the quadrant with as
+// many spheres as the bed height holds at the target volume porosity, counted here from the
+// sizes alone; every sphere lies inside the quadrant, on the sheet, below the punch; the
+// porosity the model reports matches the solid volume counted sphere by sphere.
+TEST(SectorBed, UnderCompactionFillsTheQuadrant) {
+  CoupledSpec spec = sector_case(SectorBedParameters::Axis::mirror_quadrant);
+  spec.bed.generation = BedParameters::Generation::under_compaction;
+  spec.bed.bed_generation.size_amplification = 20.0;  // a couple of thousand spheres
+  spec.sector.target_porosity = 0.36;
+  validate(spec);
+  const std::vector<double> diameters = spec.bed.diameters_m();
+  const std::vector<double>& ratio = spec.bed.bed_generation.number_ratio;
+  double ratio_sum = 0.0;
+  double mean_volume = 0.0;
+  for (std::size_t k = 0; k < diameters.size(); ++k) {
+    ratio_sum += ratio[k];
+    mean_volume += ratio[k] * pi / 6.0 * diameters[k] * diameters[k] * diameters[k];
+  }
+  mean_volume /= ratio_sum;
+  const double radius = spec.tooling.holder_inner_radius_m;
+  const double quadrant_volume = 0.25 * pi * radius * radius * spec.bed.height_m;
+  const auto expected =
+      static_cast<std::size_t>((1.0 - spec.sector.target_porosity) * quadrant_volume / mean_volume);
+  EXPECT_EQ(estimate_bed(spec).n_particles, expected);
+
+  const auto model = build_process_model(spec);
+  const auto& bed = dynamic_cast<const SectorBed&>(*model->bed);
+  const dem::SphereStore& spheres = bed.spheres.spheres();
+  ASSERT_EQ(spheres.size(), expected);
+  const double floor = spec.tooling.sheet_thickness_m;
+  double solid = 0.0;
+  double top = floor;
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const Vec3 c = spheres.position_m[k];
+    const double r = spheres.radius_m[k];
+    const double tolerance = 0.05 * r;  // contact overlaps
+    EXPECT_GT(c.x, r - tolerance);
+    EXPECT_GT(c.z, r - tolerance);
+    EXPECT_LT(std::hypot(c.x, c.z), radius - r + tolerance);
+    EXPECT_GT(c.y, floor + r - tolerance);
+    solid += 4.0 / 3.0 * pi * r * r * r;
+    top = std::max(top, c.y + r);
+  }
+  EXPECT_GE(model->bed->punch_y_m(), top);
+  // The bulk porosity n_b up to the highest top H: the reported one covers H' = H - d_max,
+  // whose solid lies between the whole solid less a full top slab and the whole solid, so
+  // 1 - (1 - n_b) H / H' <= n <= n_b H / H' (1e-3: the beads' overlaps with the walls).
+  const double height = top - floor;
+  const double bulk = 1.0 - solid / (0.25 * pi * radius * radius * height);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const double measured_height = height - d_max;
+  EXPECT_LE(model->porosity, bulk * height / measured_height + 1e-3);
+  EXPECT_GE(model->porosity, 1.0 - (1.0 - bulk) * height / measured_height - 1e-3);
+  EXPECT_GT(model->porosity_spread, 0.0);
+  EXPECT_LT(model->porosity_spread, 0.05);
 }
