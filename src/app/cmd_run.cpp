@@ -168,7 +168,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
   const auto start = std::chrono::steady_clock::now();
   apply_threads(options);
   const io::LoadedCase loaded = load_case(options);
-  require_runnable_sector_bed(loaded, options.resume);
+  require_runnable_sector_bed(loaded);
   coupling::CoupledSpec spec = loaded.resolved.coupled;
   spec.n_threads = options.threads;
   const material::SheetMaterial& material = spec.sheet.material;
@@ -201,6 +201,7 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
       outputs.pressure_window_beads * io::mean_simulated_bead_diameter_m(loaded.spec.bed);
   // Nothing is written before the run has accepted the checkpoint (or starts afresh).
   std::optional<io::RunVtkSeries> vtk_series;
+  const bool sphere_bed = spec.bed_geometry == coupling::BedGeometry::sector;
   callbacks.on_start = [&]() {
     io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
     // A resume keeps the first invocation's (its command line is the run's).
@@ -208,9 +209,9 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
       io::write_file_atomically(folder.track("case_input.toml"), case_input_text(options));
     }
     if (outputs.vtk) {
-      for (const std::string& name : io::RunVtkSeries::folders(outputs.contacts))
+      for (const std::string& name : io::RunVtkSeries::folders(outputs.contacts, sphere_bed))
         folder.track_folder(name);
-      for (const std::string& name : io::RunVtkSeries::collections(outputs.contacts))
+      for (const std::string& name : io::RunVtkSeries::collections(outputs.contacts, sphere_bed))
         folder.track(name);
       vtk_series.emplace(out, spec, outputs.contacts, pressure_window_m);
     }
@@ -237,7 +238,8 @@ int run_run(const CommonOptions& options, const std::string& console_log) {
       io::write_stage_snapshot(out, stage, snapshot);
     }
     if (outputs.vtk && stage.index % outputs.vtk_every_stage == 0) {
-      for (const std::string& name : io::RunVtkSeries::stage_files(stage.index, outputs.contacts))
+      for (const std::string& name :
+           io::RunVtkSeries::stage_files(stage.index, outputs.contacts, sphere_bed))
         folder.track(name);
       vtk_series->write_stage(stage, snapshot);
     }

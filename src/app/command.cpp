@@ -54,14 +54,9 @@ void require_slice_bed_for_run(const io::LoadedCase& loaded) {
   }
 }
 
-void require_runnable_sector_bed(const io::LoadedCase& loaded, const bool resume) {
+void require_runnable_sector_bed(const io::LoadedCase& loaded) {
   const io::BedSpec& bed = loaded.spec.bed;
   if (bed.geometry != "sector") return;
-  if (resume) {
-    io::fail_at(loaded, {"bed.geometry"},
-                "a run with the sphere bed cannot be resumed: it writes no checkpoint yet "
-                "(docs/coupling.md, \"The sector bed\")");
-  }
   if (bed.sector_axis == "mirror" && std::abs(bed.sector_angle_rad - 0.5 * pi) > 1e-12) {
     io::fail_at(loaded, {"bed.sector_angle", "bed.sector_axis"},
                 fmt::format("hgmf run closes the axis by mirror planes for the quadrant only "

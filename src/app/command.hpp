@@ -42,10 +42,10 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// the key), rather than run silently with the slice.  Throws hgmf::InputError.
 void require_slice_bed_for_run(const io::LoadedCase& loaded);
 
-/// hgmf run with bed.geometry = "sector": refused (io::fail_at names the key) for what the
-/// round bed cannot do yet: a resume (a sphere bed writes no checkpoint) and mirror planes
-/// at another angle than the quadrant's 90 deg.  Throws hgmf::InputError.
-void require_runnable_sector_bed(const io::LoadedCase& loaded, bool resume);
+/// hgmf run with bed.geometry = "sector": mirror planes at another angle than the
+/// quadrant's 90 deg are refused (io::fail_at names the key): the run's sphere bed has the
+/// quadrant's two planes only.  Throws hgmf::InputError.
+void require_runnable_sector_bed(const io::LoadedCase& loaded);
 
 /// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;
 /// process.target_forming_height = tools.cone_depth (the part cannot get deeper than the

@@ -9,10 +9,12 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/byte_stream.hpp"
 #include "core/errors.hpp"
 #include "core/fnv1a.hpp"
+#include "dem/spheres/sphere_state_bytes.hpp"
 
 namespace hgmf::coupling {
 
@@ -23,6 +25,7 @@ namespace {
 constexpr char magic[8] = {'H', 'G', 'M', 'F', 'C', 'K', 'P', 'T'};
 constexpr char old_magic_prefix[7] = {'H', 'G', 'M', 'F', 'C', 'K', 'P'};
 constexpr std::uint32_t flag_has_state = 1U;
+constexpr std::uint32_t flag_sphere_bed = 2U;
 constexpr std::size_t checksum_bytes = sizeof(std::uint64_t);
 
 using Writer = ByteWriter;
@@ -207,10 +210,11 @@ std::uint32_t check_envelope(const std::string& bytes) {
   return flags;
 }
 
-void write_envelope_start(Writer& out, const CheckpointIdentity& identity, const bool has_state) {
+void write_envelope_start(Writer& out, const CheckpointIdentity& identity, const bool has_state,
+                          const bool sphere_bed = false) {
   out.pod(magic);
   out.pod(checkpoint_format_version);
-  out.pod(has_state ? flag_has_state : 0U);
+  out.pod((has_state ? flag_has_state : 0U) | (sphere_bed ? flag_sphere_bed : 0U));
   out.pod(identity.fingerprint);
   out.str(identity.description);
 }
@@ -341,8 +345,16 @@ CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& re
   data.identity = identity;
   data.has_state = true;
   data.punch_start_y_m = model.punch_start_y_m;
+  data.sheet = model.sheet->state();
+  data.record = record;
+  if (const SectorBed* sector = model.sector()) {
+    data.spheres = sector->spheres.capture_state();
+    data.sphere_punch_y_m = sector->punch_y_m();
+    data.sphere_punch_speed_m_per_s = sector->punch_speed_m_per_s();
+    return data;
+  }
   const SliceBed* slice = model.slice();
-  if (slice == nullptr) throw InputError(sector_checkpoint_refusal);
+  if (slice == nullptr) throw std::logic_error("capture_checkpoint: a bed of no known kind");
   const dem::ParticleStore& p = slice->dem.particles();
   data.particles.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -358,15 +370,20 @@ CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& re
   }
   data.pair_springs_N_per_m = slice->dem.pair_contacts().shear_N_per_m;
   data.wall_springs_N_per_m = slice->dem.wall_contacts().shear_N_per_m;
-  data.sheet = model.sheet->state();
-  data.record = record;
   return data;
 }
 
 std::string serialize_checkpoint(const CheckpointData& data) {
   Writer out;
-  write_envelope_start(out, data.identity, data.has_state);
-  if (data.has_state) {
+  write_envelope_start(out, data.identity, data.has_state, data.spheres.has_value());
+  if (data.has_state && data.spheres) {
+    out.pod(data.punch_start_y_m);
+    out.pod(data.sphere_punch_y_m);
+    out.pod(data.sphere_punch_speed_m_per_s);
+    dem::write_sphere_state(out, *data.spheres);
+    write_sheet(out, data.sheet);
+    write_record(out, data.record);
+  } else if (data.has_state) {
     out.pod(data.punch_start_y_m);
     out.vec(data.particles);
     out.pod(static_cast<std::uint64_t>(data.walls.size()));
@@ -392,13 +409,21 @@ CheckpointIdentity read_checkpoint_identity(const std::string& bytes) {
 
 CheckpointData parse_checkpoint(const std::string& bytes) {
   const std::uint32_t flags = check_envelope(bytes);
-  if ((flags & ~flag_has_state) != 0U) throw InputError("the checkpoint has unknown flags");
+  if ((flags & ~(flag_has_state | flag_sphere_bed)) != 0U)
+    throw InputError("the checkpoint has unknown flags");
   const std::string content = bytes.substr(0, bytes.size() - checksum_bytes);
   Reader in(content);
   CheckpointData data;
   data.identity = read_identity(in);
   data.has_state = (flags & flag_has_state) != 0U;
-  if (data.has_state) {
+  if (data.has_state && (flags & flag_sphere_bed) != 0U) {
+    data.punch_start_y_m = in.pod<double>();
+    data.sphere_punch_y_m = in.pod<double>();
+    data.sphere_punch_speed_m_per_s = in.pod<double>();
+    data.spheres = dem::read_sphere_state(in);
+    data.sheet = read_sheet(in);
+    data.record = read_record(in);
+  } else if (data.has_state) {
     data.punch_start_y_m = in.pod<double>();
     data.particles = in.vec<ParticleRecord>();
     const auto n_walls = in.pod<std::uint64_t>();
@@ -418,9 +443,37 @@ CheckpointData parse_checkpoint(const std::string& bytes) {
   return data;
 }
 
+namespace {
+
+/// The sphere bed's model from its checkpoint: the sphere system checks its own state
+/// (SphereSystem::restore_state names what differs); the punch, the sheet and the record
+/// are checked here as the slice's are.
+std::unique_ptr<ProcessModel> restore_sector_model(const CoupledSpec& spec,
+                                                   const CheckpointData& data) {
+  require_checkpoint(std::isfinite(data.punch_start_y_m) && std::isfinite(data.sphere_punch_y_m) &&
+                         std::isfinite(data.sphere_punch_speed_m_per_s),
+                     "the punch's position or speed is not finite");
+  check_record(data.record, spec);
+  std::unique_ptr<ProcessModel> model;
+  try {
+    model = sector_model_for_state(spec, *data.spheres, data.punch_start_y_m, data.sphere_punch_y_m,
+                                   data.sphere_punch_speed_m_per_s);
+  } catch (const InputError& error) {
+    throw InputError(fmt::format("the checkpoint does not fit the sphere bed: {}", error.what()));
+  }
+  check_sheet(data.sheet, model->sheet->state());
+  model->sheet->restore(data.sheet);
+  model->sheet->face_polyline(+1, model->face);
+  return model;
+}
+
+}  // namespace
+
 std::unique_ptr<ProcessModel> restore_model(const CoupledSpec& spec, const CheckpointData& data) {
-  if (spec.bed_geometry != BedGeometry::slice) throw InputError(sector_checkpoint_refusal);
   require_checkpoint(data.has_state, "it holds no state (the bed was not generated yet)");
+  const bool sphere_bed = spec.bed_geometry == BedGeometry::sector;
+  if (sphere_bed != data.spheres.has_value()) throw InputError(checkpoint_bed_mismatch);
+  if (sphere_bed) return restore_sector_model(spec, data);
   check_particles(data.particles, spec.bed);
   require_checkpoint(std::isfinite(data.punch_start_y_m), "the punch position is not finite");
   check_record(data.record, spec);

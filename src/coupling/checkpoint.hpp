@@ -9,11 +9,16 @@
 // atomically by the caller (io/atomic_file.hpp).
 //
 // Layout (little-endian, as the machine's doubles): magic "HGMFCKPT", format version
-// (u32), flags (u32: 1 = holds a state), the identity (fingerprint u64, description
-// string), the state when flagged, then an FNV-1a 64 checksum (core/fnv1a.hpp) of all the
-// bytes before it.  A checkpoint without a state is written before the bed exists: a
+// (u32), flags (u32: 1 = holds a state, 2 = the state is a sphere bed's), the identity
+// (fingerprint u64, description string), the state when flagged, then an FNV-1a 64
+// checksum (core/fnv1a.hpp) of all the bytes before it.  A slice's state: the punch's start,
+// the particles, walls and springs, the sheet, the record.  A sphere bed's (format 7 on):
+// the punch's start, its height and speed, the sphere system's state
+// (dem/spheres/sphere_state_bytes.hpp, its own layout version inside), the sheet, the
+// record.  A checkpoint without a state is written before the bed exists: a
 // resume from it generates the (seeded, so identical) bed again.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,12 +26,13 @@
 #include "coupling/coupled_run.hpp"
 #include "coupling/process_model.hpp"
 #include "dem/neighbour_lists.hpp"
+#include "dem/spheres/sphere_system_state.hpp"
 #include "fe/sheet_state.hpp"
 
 namespace hgmf::coupling {
 
 /// The layout of serialize_checkpoint; the caller puts it into the identity's fingerprint.
-inline constexpr std::uint32_t checkpoint_format_version = 6;
+inline constexpr std::uint32_t checkpoint_format_version = 7;
 
 struct WallRecord {
   std::vector<Vec2> vertices_m;
@@ -49,16 +55,20 @@ struct CheckpointData {
   std::vector<WallSpring> wall_springs_N_per_m;
   fe::SheetState sheet;
   RunRecord record;
+  /// A sphere bed's state (bed_geometry = sector; then particles, walls and springs are
+  /// empty): the spheres, walls and springs, and the punch the bed drives itself.
+  std::optional<dem::SphereSystemState> spheres;
+  double sphere_punch_y_m = 0.0;
+  double sphere_punch_speed_m_per_s = 0.0;
 };
 
 /// A checkpoint with the identity only (no state yet).
 [[nodiscard]] std::string initial_checkpoint(const CheckpointIdentity& identity);
 
-/// Why a bed other than the planar slice has no checkpoint yet (capture_checkpoint and the
-/// run refuse it with this).
-inline constexpr const char* sector_checkpoint_refusal =
-    "checkpoints (and --resume) are not available for a sphere bed yet: its state is not "
-    "saved; run it without checkpoints";
+/// A checkpoint of one bed resumed with the other (restore_model refuses it with this).
+inline constexpr const char* checkpoint_bed_mismatch =
+    "the checkpoint holds another bed (the planar slice or the sphere sector) than the case "
+    "asks for";
 
 [[nodiscard]] CheckpointData capture_checkpoint(const ProcessModel& model, const RunRecord& record,
                                                 const CheckpointIdentity& identity);

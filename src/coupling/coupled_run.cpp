@@ -74,14 +74,18 @@ std::vector<SheetRow> sheet_rows(const ProcessModel& model, const CoupledSpec& s
   return rows;
 }
 
-/// The slice's beads and contacts; for another bed the sheet's stresses only (the sphere
-/// bed's files are to come).
+/// The slice's beads and contacts; for the sphere bed its spheres (no contacts yet) and the
+/// sheet's stresses.
 StageSnapshot snapshot(const ProcessModel& model) {
   StageSnapshot shot;
   if (model.slice() == nullptr) {
     for (const fe::ElementResult& e : model.sheet->element_results()) {
       shot.meridional_stress_Pa.push_back(e.meridional_stress_Pa);
       shot.hoop_stress_Pa.push_back(e.hoop_stress_Pa);
+    }
+    if (const SectorBed* sector = model.sector()) {
+      shot.spheres = sector->spheres.spheres();
+      shot.sphere_periodic_sector_rad = sector->spheres.settings().periodic_sector_rad;
     }
     return shot;
   }
@@ -183,13 +187,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
   // The state of the last record point as a checkpoint (what an interrupt goes back to),
   // kept only when the caller takes checkpoints.
   const bool sphere_bed = spec.bed_geometry == BedGeometry::sector;
-  if (sphere_bed && checkpoint) throw InputError(sector_checkpoint_refusal);
-  const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint) && !sphere_bed;
-  if (sphere_bed && callbacks.on_checkpoint) {
-    say(callbacks.log,
-        "WARNING: no checkpoints for a sphere bed yet (its state is not saved): an "
-        "interrupted run cannot be resumed");
-  }
+  const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint);
   std::string last_safe_point;
   if (!sphere_bed) outcome.bed_cache_key = bed_cache_key(spec);
   if (checkpoint) {

@@ -16,6 +16,7 @@
 #include "coupling/process_model.hpp"
 #include "coupling/stop_rules.hpp"
 #include "dem/progress.hpp"
+#include "dem/spheres/sphere_store.hpp"
 #include "flc/forming_limit_curve.hpp"
 
 namespace hgmf::coupling {
@@ -91,6 +92,11 @@ struct StageSnapshot {
   /// sigma_11 (meridional) and sigma_22 (hoop) [Pa].
   std::vector<double> meridional_stress_Pa;
   std::vector<double> hoop_stress_Pa;
+  /// A sphere bed's spheres in stored order (empty for the slice), and how its sector is
+  /// closed, for the copies drawn round the axis: Theta of the periodic faces, or 0 for the
+  /// quadrant's two mirror planes.
+  dem::SphereStore spheres;
+  double sphere_periodic_sector_rad = 0.0;
 };
 
 struct Fracture {

@@ -203,6 +203,10 @@ struct ProcessModel {
   [[nodiscard]] const SliceBed* slice() const noexcept {
     return dynamic_cast<const SliceBed*>(bed.get());
   }
+  /// The sphere bed, or nullptr for the slice.
+  [[nodiscard]] const SectorBed* sector() const noexcept {
+    return dynamic_cast<const SectorBed*>(bed.get());
+  }
   /// The planar slice; throws std::logic_error where the bed is another kind (a caller
   /// that only a slice reaches).
   [[nodiscard]] SliceBed& slice_bed();
@@ -247,6 +251,15 @@ void validate_sector(const CoupledSpec& spec);
 [[nodiscard]] std::unique_ptr<ProcessModel> build_sector_model(
     const CoupledSpec& spec, const dem::ProgressCallback& progress = {},
     const dem::InterruptCheck& interrupted = {});
+
+/// The sector's model for a checkpoint's state (checkpoint.cpp): its tools as
+/// build_sector_model makes them (the under-compaction's parked platen included), the punch
+/// at its start, the sheet on the saved time step; then the spheres' state and the punch's
+/// height and speed put back.  The caller restores the sheet.  Throws InputError (from
+/// dem::SphereSystem::restore_state) for a state of another system.
+[[nodiscard]] std::unique_ptr<ProcessModel> sector_model_for_state(
+    const CoupledSpec& spec, const dem::SphereSystemState& state, double punch_start_y_m,
+    double punch_y_m, double punch_speed_m_per_s);
 
 /// The slice: generate_bed_state, then model_from_bed; the sector: build_sector_model.
 [[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(

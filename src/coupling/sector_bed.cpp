@@ -25,6 +25,12 @@ void SectorBed::add_punch(const double y_m, const dem::SphereWallMaterial& mater
   has_punch = true;
 }
 
+void SectorBed::restore_punch(const double y_m, const double down_m_per_s) {
+  punch_y_m_ = y_m;
+  punch_speed_m_per_s_ = down_m_per_s;
+  for (Vec2& vertex : punch_vertices_m_) vertex.y = y_m;
+}
+
 void SectorBed::step(const std::size_t n_steps) {
   if (!has_punch) {
     spheres.step(n_steps);

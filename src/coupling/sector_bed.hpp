@@ -76,6 +76,9 @@ class SectorBed final : public BedModel {
 
   /// Puts the punch face at height y_m, from the axis to the chamber wall (once).
   void add_punch(double y_m, const dem::SphereWallMaterial& material);
+  /// The punch's height and downward speed [m, m/s], saved in a checkpoint and put back.
+  [[nodiscard]] double punch_speed_m_per_s() const noexcept { return punch_speed_m_per_s_; }
+  void restore_punch(double y_m, double down_m_per_s);
   /// (2 pi / Theta): the ring load of a unit force of the sector [-].
   [[nodiscard]] double ring_scale() const noexcept;
   [[nodiscard]] SectorWallLoads wall_loads() const;

@@ -319,4 +319,32 @@ std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
   return model;
 }
 
+std::unique_ptr<ProcessModel> sector_model_for_state(const CoupledSpec& spec,
+                                                     const dem::SphereSystemState& state,
+                                                     const double punch_start_y_m,
+                                                     const double punch_y_m,
+                                                     const double punch_speed_m_per_s) {
+  validate_sector(spec);
+  auto model = std::make_unique<ProcessModel>();
+  model->chamber_radius_m = slice_geometry(spec).chamber_radius_m;
+  auto bed = sector_bed_with_tools(spec, 1.0);
+  if (spec.bed.generation == BedParameters::Generation::under_compaction) {
+    // The generation's platen stays in the system as a plane wall parked out of reach
+    // (dem::generate_sphere_bed): the same wall here, which the state puts back where it
+    // was; it touches no sphere, so its material does not enter the run.
+    (void)bed->spheres.add_wall(
+        dem::make_plane_wall({0.0, 1e3, 0.0}, {0.0, -1.0, 0.0}, sphere_wall_material(spec, 0.0)));
+  }
+  bed->add_punch(punch_start_y_m, sphere_wall_material(spec, spec.bed.particle.friction));
+  model->punch_start_y_m = punch_start_y_m;
+  // The sheet's mass scaling follows the bed's step, as in build_sector_model.
+  bed->spheres.set_time_step(state.time_step_s);
+  model->bed = std::move(bed);
+  add_sheet(*model, spec);
+  auto& sector = static_cast<SectorBed&>(*model->bed);
+  sector.spheres.restore_state(state);
+  sector.restore_punch(punch_y_m, punch_speed_m_per_s);
+  return model;
+}
+
 }  // namespace hgmf::coupling

@@ -1,9 +1,12 @@
 #include "io/run_vtk.hpp"
 
+#include <array>
+
 #include <fmt/format.h>
 
 #include "fe/conical_tooling.hpp"
 #include "io/run_outputs.hpp"
+#include "io/sphere_vtk.hpp"
 
 namespace hgmf::io {
 namespace {
@@ -41,21 +44,25 @@ std::string stage_file(const std::string& series, const int stage, const char* e
 
 }  // namespace
 
-std::vector<std::string> RunVtkSeries::folders(const bool with_contacts) {
-  if (!with_contacts) return {"particles", "sheet", "sheet_3d", "tools", "tools_3d"};
-  return {"particles", "contacts", "sheet", "sheet_3d", "tools", "tools_3d"};
-}
-
-std::vector<std::string> RunVtkSeries::collections(const bool with_contacts) {
-  std::vector<std::string> names;
-  for (const std::string& series : folders(with_contacts)) names.push_back(series + ".pvd");
+std::vector<std::string> RunVtkSeries::folders(const bool with_contacts, const bool with_spheres) {
+  std::vector<std::string> names{"particles", "sheet", "sheet_3d", "tools", "tools_3d"};
+  if (with_contacts) names.insert(names.begin() + 1, "contacts");
+  if (with_spheres) names.emplace_back("spheres");
   return names;
 }
 
-std::vector<std::string> RunVtkSeries::stage_files(const int stage_index,
-                                                   const bool with_contacts) {
+std::vector<std::string> RunVtkSeries::collections(const bool with_contacts,
+                                                   const bool with_spheres) {
+  std::vector<std::string> names;
+  for (const std::string& series : folders(with_contacts, with_spheres))
+    names.push_back(series + ".pvd");
+  return names;
+}
+
+std::vector<std::string> RunVtkSeries::stage_files(const int stage_index, const bool with_contacts,
+                                                   const bool with_spheres) {
   std::vector<std::string> files;
-  for (const std::string& series : folders(with_contacts)) {
+  for (const std::string& series : folders(with_contacts, with_spheres)) {
     files.push_back(stage_file(series, stage_index, series.ends_with("_3d") ? "vtu" : "vtp"));
   }
   return files;
@@ -67,13 +74,15 @@ RunVtkSeries::RunVtkSeries(const std::filesystem::path& folder, const coupling::
       spec_(spec),
       with_contacts_(with_contacts),
       pressure_window_m_(pressure_window_m),
+      with_spheres_(spec.bed_geometry == coupling::BedGeometry::sector),
       particles_(folder / "particles.pvd"),
       contacts_(folder / "contacts.pvd"),
       sheet_(folder / "sheet.pvd"),
       sheet_3d_(folder / "sheet_3d.pvd"),
       tools_(folder / "tools.pvd"),
-      tools_3d_(folder / "tools_3d.pvd") {
-  for (const std::string& series : folders(with_contacts))
+      tools_3d_(folder / "tools_3d.pvd"),
+      spheres_(folder / "spheres.pvd") {
+  for (const std::string& series : folders(with_contacts, with_spheres_))
     std::filesystem::create_directories(folder / series);
 }
 
@@ -123,6 +132,23 @@ void RunVtkSeries::write_stage(const coupling::Stage& stage,
 
   if (with_contacts_) write_contacts(stage, snapshot);
   write_sheet_and_tools(stage, snapshot);
+  if (with_spheres_) write_spheres(stage, snapshot);
+}
+
+void RunVtkSeries::write_spheres(const coupling::Stage& stage,
+                                 const coupling::StageSnapshot& snapshot) {
+  // The simulated sector and its copies round the axis (copy 0 the sector itself): the
+  // periodic sector's turns, or the quadrant's reflections across its two mirror planes.
+  const std::array<std::array<double, 2>, 2> quadrant_planes{{{0.0, 1.0}, {1.0, 0.0}}};
+  const vtk::SectorCopies copies =
+      snapshot.sphere_periodic_sector_rad > 0.0
+          ? vtk::periodic_sector_copies(snapshot.sphere_periodic_sector_rad)
+          : vtk::mirror_plane_copies(quadrant_planes);
+  const vtk::SphereArrayStorage arrays = vtk::sphere_arrays_of(snapshot.spheres);
+  const std::string file = stage_file("spheres", stage.index, "vtp");
+  vtk::write_vtp(folder_ / file,
+                 vtk::sphere_polydata(arrays.view(), copies, vtk::ScalarType::float32));
+  spheres_.add(stage.stroke_m * 1e3, folder_ / file);
 }
 
 void RunVtkSeries::write_contacts(const coupling::Stage& stage,

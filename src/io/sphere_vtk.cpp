@@ -158,7 +158,10 @@ PolyData sphere_polydata(const SphereArrays& spheres, const SectorCopies& copies
 }
 
 SphereArrayStorage sphere_arrays_of(const dem::SphereSystem& system) {
-  const dem::SphereStore& s = system.spheres();
+  return sphere_arrays_of(system.spheres());
+}
+
+SphereArrayStorage sphere_arrays_of(const dem::SphereStore& s) {
   SphereArrayStorage out;
   const auto flatten = [](std::vector<double>& into, const std::vector<Vec3>& vectors) {
     into.reserve(3 * vectors.size());

@@ -72,6 +72,8 @@ struct SphereArrayStorage {
   }
 };
 [[nodiscard]] SphereArrayStorage sphere_arrays_of(const dem::SphereSystem& system);
+/// The same from the spheres alone (a stage's copy of them).
+[[nodiscard]] SphereArrayStorage sphere_arrays_of(const dem::SphereStore& spheres);
 
 /// The copies a system's periodic sector asks for; none without one (a sector closed by
 /// mirror planes names its planes: mirror_plane_copies).

@@ -117,8 +117,9 @@ hgmf_cli_test(sweep_sector_refused 1 "key 'bed.geometry': hgmf sweep takes the s
               --out ${out}/sweep_sector --force)
 # hgmf run with the round bed: a small quadrant of spheres (beads 15 times their size, about
 # 5,600 spheres, filled by the under-compaction) forms the part; its summary and log say
-# which bed ran and that it is kept nowhere.  A resume, and mirror planes at another angle
-# than 90 deg, are refused naming the key.
+# which bed ran and that it is kept nowhere; spheres.pvd holds each stage's spheres with the
+# quadrant's four copies round the axis.  Mirror planes at another angle than 90 deg are
+# refused naming the key.
 set(small_sector --set "bed.height=20 mm" --set bed.size_amplification=15 --set sheet.elements=50
     --set sheet.thickness_points=5 --set "process.target_forming_height=2 mm"
     --set "process.simulated_punch_speed=1 m/s" --set bed.geometry=sector
@@ -127,10 +128,13 @@ hgmf_cli_test(run_sector_small 0 "in the sphere sector section" run ${small_sect
               --out ${out}/run_sector --force)
 set_tests_properties(cli.run_sector_small PROPERTIES FIXTURES_SETUP run_sector_small)
 add_test(NAME cli.run_sector_small_outputs COMMAND ${expect} 0 "sector outputs ok" -- bash -c
-         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && test -s sheet.csv && test -s history.csv && echo sector outputs ok")
+         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && test -s sheet.csv && test -s history.csv && p=$(grep -o '\"particles\": [0-9]*' summary.json | grep -o '[0-9]*$') && grep -aq \"NumberOfPoints=.$((4 * p)).\" spheres/stage_1.vtp && grep -aq 'Name=.copy.' spheres/stage_0.vtp && grep -q 'spheres/stage_1.vtp' spheres.pvd && echo sector outputs ok")
 set_tests_properties(cli.run_sector_small_outputs PROPERTIES FIXTURES_REQUIRED run_sector_small LABELS cli)
-hgmf_cli_test(run_sector_resume_refused 2 "key 'bed.geometry': a run with the sphere bed cannot be resumed"
-              run ${small_sector} --out ${out}/run_sector_resume --resume)
+# --resume reads the sphere bed's checkpoint (bit for bit: tests/verification/coupling
+# test_resume.cpp); a finished run has nothing to resume.
+hgmf_cli_test(run_sector_resume_finished 0 "holds a finished run. nothing to resume"
+              run ${small_sector} --out ${out}/run_sector --resume)
+set_tests_properties(cli.run_sector_resume_finished PROPERTIES FIXTURES_REQUIRED run_sector_small)
 hgmf_cli_test(run_sector_mirror_half 2 "key 'bed.sector_angle': hgmf run closes the axis by mirror planes for the quadrant only"
               run ${small_sector} --set "bed.sector_angle=180 deg" --out ${out}/run_sector_half --force)
 hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)

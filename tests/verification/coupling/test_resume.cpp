@@ -12,10 +12,12 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/coupled_run.hpp"
@@ -122,10 +124,10 @@ void expect_same_record(const RunRecord& resumed, const RunRecord& whole) {
 }
 
 /// Runs with `interrupt(records so far)` polled, keeps the last checkpoint handed out, then
-/// resumes from it and compares with the uninterrupted run.
-void interrupt_and_resume(const Variant& variant, const std::function<bool(int)>& interrupt,
+/// resumes from it and compares with the uninterrupted run `whole`.
+void interrupt_and_resume(const CoupledSpec& spec, const RunRecord& whole,
+                          const std::function<bool(int)>& interrupt,
                           const std::string& expected_phase, const bool expect_state) {
-  const CoupledSpec spec = resume_case(variant);
   std::string checkpoint;
   int records = 0;
   RunCallbacks callbacks;
@@ -139,7 +141,26 @@ void interrupt_and_resume(const Variant& variant, const std::function<bool(int)>
   EXPECT_EQ(parse_checkpoint(checkpoint).has_state, expect_state);
   const RunOutcome resumed = run_coupled(spec, test_cases::test_flc(), {}, checkpoint, identity);
   ASSERT_EQ(resumed.status, RunStatus::finished);
-  expect_same_record(resumed.record, baseline(variant).record);
+  expect_same_record(resumed.record, whole);
+}
+
+void interrupt_and_resume(const Variant& variant, const std::function<bool(int)>& interrupt,
+                          const std::string& expected_phase, const bool expect_state) {
+  interrupt_and_resume(resume_case(variant), baseline(variant).record, interrupt, expected_phase,
+                       expect_state);
+}
+
+/// The first poll after the second record point (the record point's own poll).
+std::function<bool(int)> at_second_record_point() {
+  auto polls_after_record = std::make_shared<int>(0);
+  auto seen = std::make_shared<int>(-1);
+  return [=](const int records) {
+    if (records != *seen) {
+      *seen = records;
+      *polls_after_record = 0;
+    }
+    return records >= 2 && ++*polls_after_record == 1;
+  };
 }
 
 class Resume : public testing::TestWithParam<Variant> {};
@@ -193,5 +214,63 @@ INSTANTIATE_TEST_SUITE_P(EveryGenerationSchemeAndSlice, Resume, testing::ValuesI
                          [](const testing::TestParamInfo<Variant>& param_info) {
                            return variant_name(param_info.param);
                          });
+
+// The sphere bed (coupling/sector_bed.hpp): the quadrant filled by the under-compaction
+// (whose platen stays in the sphere system, parked) with beads 15 times their real size
+// (about 2,800 spheres in the 10 mm bed), sphere stiffnesses 1e6 N/m normal and 4e5 N/m shear
+// (the sector test's), punch at 1 m/s.  The checkpoint (format 7) holds the sphere system's
+// state; a resume at a record point and within an interval continues bit for bit.  Before
+// format 7 a resume of a sphere bed was refused.
+CoupledSpec sector_resume_case() {
+  CoupledSpec spec =
+      resume_case({Generation::under_compaction, CouplingScheme::concurrent, SliceSection::half});
+  spec.bed_geometry = BedGeometry::sector;
+  spec.bed.bed_generation.size_amplification = 15.0;
+  spec.sector.axis = SectorBedParameters::Axis::mirror_quadrant;
+  spec.sector.particle_normal_stiffness_N_per_m = 1e6;
+  spec.sector.particle_shear_stiffness_N_per_m = 4e5;
+  spec.sector.wall_normal_stiffness_N_per_m = 1e6;
+  spec.sector.wall_shear_stiffness_N_per_m = 4e5;
+  spec.sector.target_porosity = 0.36;
+  spec.process.simulated_punch_speed_m_per_s = 1.0;
+  return spec;
+}
+
+TEST(ResumeSphereBed, BitForBitAfterAnInterrupt) {
+  const CoupledSpec spec = sector_resume_case();
+  const RunOutcome whole = run_coupled(spec, test_cases::test_flc(), {});
+  ASSERT_EQ(whole.status, RunStatus::finished);
+  ASSERT_GE(whole.record.history.size(), 4U);
+  {
+    SCOPED_TRACE("at the second record point");
+    interrupt_and_resume(spec, whole.record, at_second_record_point(), "during the stroke", true);
+  }
+  {
+    SCOPED_TRACE("within the second interval: back to the first record point");
+    int polls = 0;
+    interrupt_and_resume(
+        spec, whole.record, [&](const int records) { return records >= 1 && ++polls == 3; },
+        "during the stroke", true);
+  }
+}
+
+// A checkpoint of the slice does not resume a sphere bed's case, nor the reverse.
+TEST(ResumeSphereBed, ACheckpointOfTheOtherBedIsRefused) {
+  const Variant slice{Generation::lattice, CouplingScheme::concurrent, SliceSection::half};
+  std::string checkpoint;
+  RunCallbacks callbacks;
+  callbacks.on_checkpoint = [&](const std::string& bytes) { checkpoint = bytes; };
+  int records = 0;
+  callbacks.on_record = [&](const RunRecord&) { ++records; };
+  callbacks.interrupt_requested = [&]() { return records >= 1; };
+  (void)run_coupled(resume_case(slice), test_cases::test_flc(), callbacks, {}, identity);
+  ASSERT_TRUE(parse_checkpoint(checkpoint).has_state);
+  try {
+    (void)run_coupled(sector_resume_case(), test_cases::test_flc(), {}, checkpoint, identity);
+    FAIL() << "a slice's checkpoint resumed a sphere bed";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("another bed"), std::string::npos) << error.what();
+  }
+}
 
 }  // namespace

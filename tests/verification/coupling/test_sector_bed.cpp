@@ -7,7 +7,6 @@
 //    small against their radial and axial parts;
 //  - both schemes press the punch down and form the sheet downwards;
 //  - 1 and 2 threads give the same bits;
-//  - a resume is refused for a sphere bed;
 //  - the under-compaction fills the quadrant with the spheres its porosity asks for.
 #include <gtest/gtest.h>
 
@@ -227,16 +226,6 @@ TEST(SectorBed, OneAndTwoThreadsGiveTheSameBits) {
   for (std::size_t k = 0; k < sa.z_m.size(); ++k) {
     EXPECT_EQ(sa.r_m[k], sb.r_m[k]);
     EXPECT_EQ(sa.z_m[k], sb.z_m[k]);
-  }
-}
-
-TEST(SectorBed, ResumeIsRefused) {
-  const CoupledSpec spec = sector_case(SectorBedParameters::Axis::periodic_core);
-  try {
-    (void)run_coupled(spec, test_cases::test_flc(), {}, std::string("checkpoint bytes"));
-    FAIL() << "a resume of a sphere bed was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("sphere bed"), std::string::npos) << error.what();
   }
 }
 
