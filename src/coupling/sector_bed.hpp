@@ -35,6 +35,9 @@ struct SectorBedParameters {
   /// frictions from BedParameters as in the slice.
   double wall_normal_stiffness_N_per_m{};
   double wall_shear_stiffness_N_per_m{};
+  /// The volume (3D) porosity the under-compaction aims at (BedParameters::generation =
+  /// under_compaction); the slice's bed_generation.target_porosity is an area porosity.
+  double target_porosity{};
   /// The sphere system's threshold for threads (dem::SphereSettings): a numerical knob.
   std::size_t min_spheres_for_threads = dem::SphereSettings{}.min_spheres_for_threads;
 
@@ -73,6 +76,9 @@ class SectorBed final : public BedModel {
 
   /// Puts the punch face at height y_m, from the axis to the chamber wall (once).
   void add_punch(double y_m, const dem::SphereWallMaterial& material);
+  /// The punch's height and downward speed [m, m/s], saved in a checkpoint and put back.
+  [[nodiscard]] double punch_speed_m_per_s() const noexcept { return punch_speed_m_per_s_; }
+  void restore_punch(double y_m, double down_m_per_s);
   /// (2 pi / Theta): the ring load of a unit force of the sector [-].
   [[nodiscard]] double ring_scale() const noexcept;
   [[nodiscard]] SectorWallLoads wall_loads() const;
