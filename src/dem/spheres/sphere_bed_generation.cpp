@@ -321,10 +321,11 @@ double estimated_bytes_per_sphere() noexcept {
   // position at the build), four doubles, material, id, index_of_id.
   constexpr double store = 6.0 * sizeof(Vec3) + 4.0 * sizeof(double) + sizeof(MaterialIndex) +
                            sizeof(ParticleId) + sizeof(std::uint32_t);
-  // A pair entry: owner, partner, partner_entries (uint32), sqrt mass, normal force
-  // (double), turns (int8), shear, force and two torques (Vec3).
+  // A pair entry: owner, partner, partner_entries, partner_slot (uint32), sqrt mass, normal
+  // force (double), turns (int8), shear, force, owner torque and the partner's share (a force
+  // and a torque) (Vec3).
   constexpr double pair =
-      3.0 * sizeof(std::uint32_t) + 2.0 * sizeof(double) + sizeof(std::int8_t) + 4.0 * sizeof(Vec3);
+      4.0 * sizeof(std::uint32_t) + 2.0 * sizeof(double) + sizeof(std::int8_t) + 5.0 * sizeof(Vec3);
   constexpr double pairs_per_sphere = 7.0;
   // Offsets, the grid's slot and about one wall entry per sphere.
   constexpr double other = 3.0 * sizeof(std::uint32_t) + 3.0 * sizeof(std::uint32_t) +

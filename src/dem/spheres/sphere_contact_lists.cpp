@@ -21,7 +21,7 @@ void size_pair_results(SpherePairList& list) {
   list.force_N.assign(m, Vec3{});
   list.normal_force_N.assign(m, 0.0);
   list.owner_torque_N_m.assign(m, Vec3{});
-  list.partner_torque_N_m.assign(m, Vec3{});
+  list.partner_share.assign(m, SpherePairList::PartnerShare{});
 }
 
 // The transposed rows, by a counting sort of the entries by partner (stable: entry order).
@@ -30,9 +30,12 @@ void build_partner_rows(const std::size_t n, SpherePairList& list) {
   for (const std::uint32_t j : list.partner) ++list.partner_offset[j + 1];
   for (std::size_t p = 0; p < n; ++p) list.partner_offset[p + 1] += list.partner_offset[p];
   list.partner_entries.resize(list.partner.size());
+  list.partner_slot.resize(list.partner.size());
   std::vector<std::uint32_t> fill(list.partner_offset.begin(), list.partner_offset.end() - 1);
   for (std::size_t e = 0; e < list.partner.size(); ++e) {
-    list.partner_entries[fill[list.partner[e]]++] = static_cast<std::uint32_t>(e);
+    const std::uint32_t slot = fill[list.partner[e]]++;
+    list.partner_entries[slot] = static_cast<std::uint32_t>(e);
+    list.partner_slot[e] = slot;
   }
 }
 

@@ -40,12 +40,20 @@ struct SpherePairList {
   /// order (partner_entries[partner_offset[j]..partner_offset[j+1]]).
   std::vector<std::uint32_t> partner_offset;
   std::vector<std::uint32_t> partner_entries;
+  std::vector<std::uint32_t> partner_slot;  ///< each entry's place in partner_entries
   // History and results, per entry.
   std::vector<Vec3> shear_N;  ///< shear spring force on the owner (history)
   std::vector<Vec3> force_N;  ///< last total contact force on the owner (the partner: minus)
-  std::vector<double> normal_force_N;    ///< last normal force (0: not touching)
-  std::vector<Vec3> owner_torque_N_m;    ///< last torque of the contact force on the owner
-  std::vector<Vec3> partner_torque_N_m;  ///< and on the partner
+  std::vector<double> normal_force_N;  ///< last normal force (0: not touching)
+  std::vector<Vec3> owner_torque_N_m;  ///< last torque of the contact force on the owner
+  /// What an entry's partner gathers, kept in the partner rows' order (partner_share[t] for
+  /// the entry partner_entries[t]) so that the partner reads its shares in one sweep instead
+  /// of entries scattered over the list.
+  struct PartnerShare {
+    Vec3 force_on_owner_N;  ///< force_N turned into the partner's frame (it takes minus this)
+    Vec3 torque_N_m;        ///< torque of the contact force on the partner, in its frame
+  };
+  std::vector<PartnerShare> partner_share;
 
   [[nodiscard]] std::size_t n_entries() const noexcept { return partner.size(); }
 };

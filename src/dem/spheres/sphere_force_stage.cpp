@@ -84,7 +84,9 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const PeriodicSector* 
       list.force_N[e] = Vec3{};
       list.normal_force_N[e] = 0.0;
       list.owner_torque_N_m[e] = Vec3{};
-      list.partner_torque_N_m[e] = Vec3{};
+      // What the gather subtracted before the shares: the stored zero, turned (style R6).
+      list.partner_share[list.partner_slot[e]] = {turns == 0 ? Vec3{} : turn.inverse()(Vec3{}),
+                                                  Vec3{}};
       continue;
     }
     const double distance = std::sqrt(distance2);
@@ -111,7 +113,10 @@ void evaluate_pairs(const Law& law, const SphereStore& s, const PeriodicSector* 
     // i's lever arm is a_i n, j's is -a_j n and j takes -F: both torques are a n x F.
     const Vec3 moment = cross(normal, result.force_on_i_N_per_m);
     list.owner_torque_N_m[e] = arm_i * moment;
-    list.partner_torque_N_m[e] = turns == 0 ? arm_j * moment : turn.inverse()(arm_j * moment);
+    // The partner's share in its own frame: R(-s Theta) of the owner's vectors.
+    list.partner_share[list.partner_slot[e]] = {
+        turns == 0 ? result.force_on_i_N_per_m : turn.inverse()(result.force_on_i_N_per_m),
+        turns == 0 ? arm_j * moment : turn.inverse()(arm_j * moment)};
   }
 }
 
@@ -195,8 +200,7 @@ void evaluate_walls(const Law& law, const SphereStore& s, const Geometry& geomet
 // Gathers each sphere's force in the fixed order and integrates it.
 double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration,
                             const LocalDampingFrame damping_frame, const int n_threads,
-                            const PeriodicSector* const sector, const SpherePairList& pairs,
-                            const SphereWallList& plane_contacts,
+                            const SpherePairList& pairs, const SphereWallList& plane_contacts,
                             const SphereWallList& revolved_contacts, SphereStore& s) {
   const auto n = static_cast<std::int64_t>(s.size());
   double max_displacement2 = 0.0;
@@ -205,12 +209,10 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration,
     const auto p = static_cast<std::size_t>(k);
     Vec3 force = s.mass_kg[p] * integration.gravity_m_per_s2;
     Vec3 torque{};
+    // The entries where p is the partner, in entry order, their shares in one sweep.
     for (std::uint32_t t = pairs.partner_offset[p]; t < pairs.partner_offset[p + 1]; ++t) {
-      const std::uint32_t e = pairs.partner_entries[t];
-      // An image's force is in the owner's frame: turned back by R(-s Theta).
-      const int turns = pairs.turns[e];
-      force -= turns == 0 ? pairs.force_N[e] : sector->turn(-turns)(pairs.force_N[e]);
-      torque += pairs.partner_torque_N_m[e];
+      force -= pairs.partner_share[t].force_on_owner_N;
+      torque += pairs.partner_share[t].torque_N_m;
     }
     for (std::uint32_t e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
       force += pairs.force_N[e];
@@ -300,7 +302,7 @@ double step_sphere_forces_and_motion(const ContactModel& model, const SphereCont
       model);
   sum_plane_forces(contacts.planes, walls.planes);
   sum_revolved_forces(contacts.revolved, spheres, walls.revolved);
-  return gather_and_integrate(integration, damping_frame, n_threads, sector, contacts.pairs,
+  return gather_and_integrate(integration, damping_frame, n_threads, contacts.pairs,
                               contacts.planes, contacts.revolved, spheres);
 }
 

@@ -169,10 +169,16 @@ HGMF_INLINE Vec3Pack rotate_shear(const Vec3Pack& shear, const Vec3Pack& normal)
   const Vec3Pack projected = shear - scaled(normal, normal_part);
   const SimdDouble q = normal_part * normal_part / old_length2;
   const Vec3Pack series = scaled(projected, 1.0 + q * (0.5 + q * (0.375 + q * 0.3125)));
-  const SimdDouble new_length2 = dot(projected, projected);
-  const Vec3Pack rescaled = scaled(projected, sqrt_of(old_length2 / new_length2));
-  Vec3Pack turned = select(q < 1e-4, series, rescaled);
-  turned = select(!(q < 1e-4) && new_length2 == 0.0, Vec3Pack{}, turned);
+  const SimdMask small_turn = q < 1e-4;
+  Vec3Pack turned = series;
+  // The exact rescaling (a division and a square root) only where a lane needs it: springs
+  // turn by far less than 1e-2 rad a step, so nearly every pack takes the series alone.
+  if (stdx::any_of(!small_turn && old_length2 != 0.0)) {
+    const SimdDouble new_length2 = dot(projected, projected);
+    const Vec3Pack rescaled = scaled(projected, sqrt_of(old_length2 / new_length2));
+    turned = select(small_turn, series, rescaled);
+    turned = select(!small_turn && new_length2 == 0.0, Vec3Pack{}, turned);
+  }
   return select(old_length2 == 0.0, shear, turned);
 }
 
@@ -270,9 +276,14 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   const SimdDouble limit = friction * spring_normal;
   const SimdDouble magnitude2 = dot(trial, trial);
   const SimdMask within = magnitude2 <= limit * limit;
-  const SimdDouble scale =
-      dem::select(magnitude2 > 0.0, limit / sqrt_of(magnitude2), SimdDouble(0.0));
-  const Vec3Pack spring = select(within, trial, scaled(trial, scale));
+  Vec3Pack spring = trial;
+  // The cap (a division and a square root) only where a touching lane slides; the other
+  // lanes' results are zeroed below.
+  if (stdx::any_of(touching && !within)) {
+    const SimdDouble scale =
+        dem::select(magnitude2 > 0.0, limit / sqrt_of(magnitude2), SimdDouble(0.0));
+    spring = select(within, trial, scaled(trial, scale));
+  }
   const Vec3Pack shear_total =
       select(shear_dashpot > 0.0 && within, spring - scaled(tangential, shear_dashpot * sqrt_mass),
              spring);
@@ -281,14 +292,26 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
 
   // Apart (a lost contact's history ends) or coincident centres: zeros.
   const Vec3Pack zero{};
+  const Vec3Pack stored_force = select(touching, force, zero);
   store(select(touching, spring, zero), list.shear_N.data() + first);
-  store(select(touching, force, zero), list.force_N.data() + first);
+  store(stored_force, list.force_N.data() + first);
   dem::select(touching, max_with_zero(normal_force), SimdDouble(0.0))
       .copy_to(list.normal_force_N.data() + first, stdx::element_aligned);
   store(select(touching, scaled(moment, arm_i), zero), list.owner_torque_N_m.data() + first);
+  // The partners' shares (sphere_contact_lists.hpp), in their frames: the stored force and
+  // the torque turned back, as evaluate_pairs does; each lane to its own slot.
+  Vec3Pack partner_force = stored_force;
   Vec3Pack partner_torque = scaled(moment, arm_j);
-  if constexpr (with_images) partner_torque = back_to_partner(turns, partner_torque);
-  store(select(touching, partner_torque, zero), list.partner_torque_N_m.data() + first);
+  if constexpr (with_images) {
+    partner_force = back_to_partner(turns, partner_force);
+    partner_torque = back_to_partner(turns, partner_torque);
+  }
+  Vec3 forces[width];
+  Vec3 torques[width];
+  store(partner_force, forces);
+  store(select(touching, partner_torque, zero), torques);
+  const std::uint32_t* const slot = list.partner_slot.data() + first;
+  for (std::size_t k = 0; k < width; ++k) list.partner_share[slot[k]] = {forces[k], torques[k]};
 }
 
 #undef HGMF_INLINE

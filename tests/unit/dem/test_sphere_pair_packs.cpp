@@ -35,6 +35,7 @@ namespace {
 struct EntryResult {
   Vec3 shear_N, force_N, owner_torque_N_m, partner_torque_N_m;
   double normal_force_N = 0.0;
+  Vec3 partner_force_N;  ///< force_N in the partner's frame (its share)
 };
 
 // The scalar force stage's arithmetic for one entry (sphere_force_stage.cpp).
@@ -56,7 +57,12 @@ struct EntryResult {
   const Vec3 centre_to_centre = seen(s.position_m[j]) - s.position_m[i];
   const double distance2 = norm2(centre_to_centre);
   const double reach = ri + rj;
-  if (!(distance2 < reach * reach) || distance2 == 0.0) return {};
+  if (!(distance2 < reach * reach) || distance2 == 0.0) {
+    // The zero force, turned into the partner's frame as any force (the sign of a zero).
+    EntryResult apart;
+    apart.partner_force_N = turns == 0 ? Vec3{} : turn.inverse()(Vec3{});
+    return apart;
+  }
   const double distance = std::sqrt(distance2);
   const Vec3 normal = centre_to_centre / distance;
   const double overlap = reach - distance;
@@ -77,9 +83,12 @@ struct EntryResult {
   const SphereContactResult result = linear_pfc_contact(
       table.linear_pairs[s.material[i] * table.n_materials + s.material[j]], state);
   const Vec3 moment = cross(normal, result.force_on_i_N_per_m);
-  return {result.shear_force_N_per_m, result.force_on_i_N_per_m, arm_i * moment,
+  return {result.shear_force_N_per_m,
+          result.force_on_i_N_per_m,
+          arm_i * moment,
           turns == 0 ? arm_j * moment : turn.inverse()(arm_j * moment),
-          result.normal_force_N_per_m};
+          result.normal_force_N_per_m,
+          turns == 0 ? result.force_on_i_N_per_m : turn.inverse()(result.force_on_i_N_per_m)};
 }
 
 void expect_same_bits(const Vec3 a, const Vec3 b, const std::size_t e) {
@@ -174,9 +183,16 @@ void check_packs_against_scalar(const bool tension_cutoff, const double theta = 
       SCOPED_TRACE("owner torque");
       expect_same_bits(packed.owner_torque_N_m[e], one.owner_torque_N_m, e);
     }
+    // The partner's share sits in its partner row's slot (sphere_contact_lists.hpp).
+    const SpherePairList::PartnerShare& share = packed.partner_share[packed.partner_slot[e]];
+    EXPECT_EQ(packed.partner_entries[packed.partner_slot[e]], e);
     {
       SCOPED_TRACE("partner torque");
-      expect_same_bits(packed.partner_torque_N_m[e], one.partner_torque_N_m, e);
+      expect_same_bits(share.torque_N_m, one.partner_torque_N_m, e);
+    }
+    {
+      SCOPED_TRACE("partner force");
+      expect_same_bits(share.force_on_owner_N, one.partner_force_N, e);
     }
     EXPECT_EQ(std::bit_cast<std::uint64_t>(packed.normal_force_N[e]),
               std::bit_cast<std::uint64_t>(one.normal_force_N))
