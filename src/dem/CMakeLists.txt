@@ -27,6 +27,7 @@ hgmf_add_module(dem
     spheres/sphere_contact_lists.cpp
     spheres/sphere_force_stage.cpp
     spheres/sphere_pair_packs.cpp
+    spheres/sphere_wall_packs.cpp
     spheres/sphere_system.cpp
     spheres/sphere_system_state.cpp
     spheres/sphere_state_bytes.cpp

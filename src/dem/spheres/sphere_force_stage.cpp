@@ -9,6 +9,7 @@
 #include "dem/contact_history.hpp"
 #include "dem/segment_force.hpp"
 #include "dem/spheres/sphere_pair_packs.hpp"
+#include "dem/spheres/sphere_wall_packs.hpp"
 
 namespace hgmf::dem {
 
@@ -159,9 +160,17 @@ template <class Law, class Geometry>
 void evaluate_walls(const Law& law, const SphereStore& s, const Geometry& geometry, const double dt,
                     const int n_threads, SphereWallList& list) {
   const auto m = static_cast<std::int64_t>(list.n_entries());
+  // The linear law on planes takes the whole packs SIMD-wide, with the same bits
+  // (sphere_wall_packs.hpp); a change to this loop's arithmetic must be made there too
+  // (test_sphere_wall_packs.cpp compares them bit for bit).
+  std::int64_t first = 0;
+  if constexpr (std::is_same_v<Law, LinearSphereLaw> && std::is_same_v<Geometry, PlaneGeometry>) {
+    first = static_cast<std::int64_t>(
+        evaluate_linear_plane_wall_packs(law.table, s, geometry.walls, dt, n_threads, list));
+  }
   // Wall contacts are few (the boundary layer): threads pay off only for many of them.
-#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 4096)
-  for (std::int64_t k = 0; k < m; ++k) {
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (m - first > 4096)
+  for (std::int64_t k = first; k < m; ++k) {
     const auto e = static_cast<std::size_t>(k);
     const std::uint32_t p = list.sphere[e];
     const double radius = s.radius_m[p];
