@@ -2,6 +2,7 @@
 // (compression.csv), and `hgmf calibrate [CASE] --measured FILE`: kn and ks fitted to a
 // measured curve (calibration.json and the fitted curve).
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,15 @@ namespace {
 void print_bed(const dem::BedReport& bed) {
   fmt::print("bed: {} particles, porosity {:.4f} (spread over height {:.4f}), top at {:.2f} mm\n",
              bed.n_particles, bed.porosity, bed.porosity_spread, bed.bed_top_m * 1e3);
+  if (!bed.bulk_porosity_by_inset.empty()) {
+    std::string insets;
+    for (std::size_t i = 0; i < bed.bulk_porosity_by_inset.size(); ++i) {
+      insets += fmt::format("{}{}: {:.4f}", i == 0 ? "" : ", ", i, bed.bulk_porosity_by_inset[i]);
+    }
+    fmt::print(
+        "bulk porosity at an inset of n largest diameters from the walls, axis and top: {}\n",
+        insets);
+  }
 }
 
 int run_compress(const CommonOptions& options) {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "core/errors.hpp"
 #include "coupling/checkpoint.hpp"
@@ -250,6 +251,16 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                     sphere_bed ? " by volume" : "", model->porosity_spread,
                     model->bed_settled ? "settled" : "NOT settled", model->settling_steps,
                     record.bed_seconds));
+    if (!model->bulk_porosity_by_inset.empty()) {
+      std::string insets;
+      for (std::size_t i = 0; i < model->bulk_porosity_by_inset.size(); ++i) {
+        insets +=
+            fmt::format("{}{}: {:.4f}", i == 0 ? "" : ", ", i, model->bulk_porosity_by_inset[i]);
+      }
+      say(callbacks.log, fmt::format("bed: bulk porosity by volume at an inset of n largest "
+                                     "diameters from the walls, axis and top: {}",
+                                     insets));
+    }
     if (sphere_bed) {
       say(callbacks.log,
           "bed: generated for this run and kept nowhere (the bed cache keeps planar beds only)");

@@ -190,6 +190,9 @@ struct ProcessModel {
   double chamber_radius_m = 0.0;
   double porosity = 0.0;         ///< of the generated bed
   double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
+  /// A sphere bed's bulk porosity at 0, 1, ... largest diameters from its walls, axis and
+  /// top (dem::bulk_porosity_by_inset); empty for disks.
+  std::vector<double> bulk_porosity_by_inset;
   long settling_steps = 0;
   bool bed_settled = true;  ///< the bed generation reached its settling criteria
   /// The under-compaction generation's report (its stages, their steps and times).

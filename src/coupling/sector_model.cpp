@@ -14,6 +14,7 @@
 #include "dem/random.hpp"
 #include "dem/spheres/periodic_sector.hpp"
 #include "dem/spheres/sphere_bed_generation.hpp"
+#include "dem/spheres/sphere_bulk_porosity.hpp"
 #include "fe/sheet_mesh.hpp"
 
 namespace hgmf::coupling {
@@ -306,6 +307,10 @@ std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
       bed->spheres, sector_container(spec), bed_parameters.bed_generation.n_porosity_bands);
   model->porosity = measured.porosity;
   model->porosity_spread = measured.porosity_spread;
+  // The bulk away from the wall layers, at insets of 0 to 4 largest diameters.
+  constexpr std::size_t bulk_insets = 5;
+  model->bulk_porosity_by_inset =
+      dem::bulk_porosity_by_inset(bed->spheres.spheres(), sector_container(spec), bulk_insets);
 
   // The punch on the bed's top, then the sheet mass-scaled to the bed's step.
   double top = slice_geometry(spec).sheet_top_m;

@@ -31,6 +31,7 @@ hgmf_add_module(dem
     spheres/sphere_system_state.cpp
     spheres/sphere_state_bytes.cpp
     spheres/sphere_bed_generation.cpp
+    spheres/sphere_bulk_porosity.cpp
   DEPENDS hgmf_core OpenMP::OpenMP_CXX)
 # No fused multiply-add contraction: a contact evaluated in a SIMD lane and one evaluated
 # alone must round identically, whichever entries a thread's range puts in which form

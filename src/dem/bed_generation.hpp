@@ -113,6 +113,10 @@ struct BedReport {
   double porosity = 0.0;              ///< over the bed without its top diameter
   std::vector<double> band_porosity;  ///< from the bottom up
   double porosity_spread = 0.0;       ///< standard deviation of band_porosity
+  /// Sphere beds only (empty for disks): the volume porosity of the bulk, at 0, 1, 2, ...
+  /// largest diameters from every wall, the axis and the measured top
+  /// (spheres/sphere_bulk_porosity.hpp); NaN where nothing is left at that inset.
+  std::vector<double> bulk_porosity_by_inset;
   std::size_t n_steps = 0;
   double final_settling_ratio = 0.0;  ///< DemSystem::settling_ratio() at the end
   /// The container's upward reaction over the bed's weight at the end (1 for a bed at

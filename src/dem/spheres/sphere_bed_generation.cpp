@@ -13,10 +13,15 @@
 #include "core/errors.hpp"
 #include "dem/layered_generation.hpp"
 #include "dem/random.hpp"
+#include "dem/spheres/sphere_bulk_porosity.hpp"
 
 namespace hgmf::dem {
 
 namespace {
+
+/// The bulk porosity's insets reported with a generated bed: 0 to 4 largest diameters (the
+/// wall layer's order fades within some 4-5 diameters, Benenati & Brosilow 1962).
+constexpr std::size_t bulk_porosity_insets = 5;
 
 /// Volume of a sphere below height y: the cap of height h = clamp(y - (y_c - r), 0, 2 r),
 /// pi h^2 (3 r - h) / 3.
@@ -410,7 +415,10 @@ BedReport generate_sphere_bed(SphereSystem& system, const MaterialIndex material
     throw InputError("sphere bed generation: needs spheres, layers and a chamber radius");
   }
   SphereBed bed(system, material, params, container);
-  return run_layered_generation(bed, params, progress, interrupted);
+  BedReport report = run_layered_generation(bed, params, progress, interrupted);
+  report.bulk_porosity_by_inset =
+      bulk_porosity_by_inset(system.spheres(), container, bulk_porosity_insets);
+  return report;
 }
 
 }  // namespace hgmf::dem

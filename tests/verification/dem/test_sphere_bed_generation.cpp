@@ -150,6 +150,8 @@ void print(const char* what, const GeneratedSphereBed& bed) {
   std::printf("%s: porosity %.4f, spread %.4f, bands:", what, report.porosity,
               report.porosity_spread);
   for (const double value : report.band_porosity) std::printf(" %.4f", value);
+  std::printf(", bulk at 0-4 d_max:");
+  for (const double value : report.bulk_porosity_by_inset) std::printf(" %.4f", value);
   std::printf(", %zu steps, weight carried %.3f, settling ratio %.2e\n", report.n_steps,
               report.weight_carried_fraction, report.final_settling_ratio);
   for (const BedStageRecord& stage : report.stages) {
@@ -172,6 +174,10 @@ void expect_a_good_bed(const GeneratedSphereBed& bed) {
   // Homogeneity: a slab holds ~50 spheres, whose porosity scatters by about 0.02 by chance,
   // and the lowest slab holds the floor's wall layer; 0.04 allows both.
   EXPECT_LT(report.porosity_spread, 0.04);
+  // The bulk porosity at an inset of 0 is the whole measured bed's (exact slabs against
+  // the region's quadrature; only the spheres' overlaps with the walls differ).
+  ASSERT_EQ(report.bulk_porosity_by_inset.size(), 5U);
+  EXPECT_NEAR(report.bulk_porosity_by_inset[0], report.porosity, 2e-3);
   // At rest: without local damping the floor and walls carry the weight (the disk bed's
   // container carries 91-97 % after the same change, docs/dem.md); 0.9 asked.
   EXPECT_GT(bed.weight_carried_viscous, 0.9);
