@@ -98,6 +98,10 @@ set(sphere_stiffness --set bed.geometry=sector --set "bed.sphere_normal_stiffnes
 hgmf_cli_test(compress_sector_small 0 "compressed to axial strain 0.004" compress ${small_compression}
               ${sphere_stiffness} --set "compression.cylinder_diameter=2.5 mm" --set compression.layers=2
               --out ${out}/compress_sector --force)
+# A sphere bed's bulk porosity (docs/dem.md, "The bulk porosity") under the bed's line.
+hgmf_cli_test(compress_sector_bulk_porosity 0 "bulk porosity at an inset of n largest diameters from the walls, axis and top: 0: 0[.][0-9]+, 1: "
+              compress ${small_compression} ${sphere_stiffness} --set "compression.cylinder_diameter=2.5 mm"
+              --set compression.layers=2 --out ${out}/compress_sector_bulk --force)
 hgmf_cli_test(check_sector_estimate 0 "sector bed .90 deg, axis closed by mirror planes.: about [0-9]+ spheres"
               check ${sphere_stiffness})
 hgmf_cli_test(sector_needs_sphere_stiffness 2 "key 'bed.sphere_normal_stiffness': a sector bed"
@@ -128,7 +132,7 @@ hgmf_cli_test(run_sector_small 0 "in the sphere sector section" run ${small_sect
               --out ${out}/run_sector --force)
 set_tests_properties(cli.run_sector_small PROPERTIES FIXTURES_SETUP run_sector_small)
 add_test(NAME cli.run_sector_small_outputs COMMAND ${expect} 0 "sector outputs ok" -- bash -c
-         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && test -s sheet.csv && test -s history.csv && p=$(grep -o '\"particles\": [0-9]*' summary.json | grep -o '[0-9]*$') && grep -aq \"NumberOfPoints=.$((4 * p)).\" spheres/stage_1.vtp && grep -aq 'Name=.copy.' spheres/stage_0.vtp && grep -q 'spheres/stage_1.vtp' spheres.pvd && echo sector outputs ok")
+         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && grep -q 'bed: bulk porosity by volume at an inset' run.log && test -s sheet.csv && test -s history.csv && p=$(grep -o '\"particles\": [0-9]*' summary.json | grep -o '[0-9]*$') && grep -aq \"NumberOfPoints=.$((4 * p)).\" spheres/stage_1.vtp && grep -aq 'Name=.copy.' spheres/stage_0.vtp && grep -q 'spheres/stage_1.vtp' spheres.pvd && echo sector outputs ok")
 set_tests_properties(cli.run_sector_small_outputs PROPERTIES FIXTURES_REQUIRED run_sector_small LABELS cli)
 # --resume reads the sphere bed's checkpoint (bit for bit: tests/verification/coupling
 # test_resume.cpp); a finished run has nothing to resume.
