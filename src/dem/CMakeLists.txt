@@ -16,6 +16,7 @@ hgmf_add_module(dem
     scenarios/sector_compression.cpp
     scenarios/calibration.cpp
     scenarios/pressure_transfer.cpp
+    scenarios/sector_pressure_transfer.cpp
     spheres/sphere_store.cpp
     spheres/sphere_material.cpp
     spheres/sphere_contact_parameters.cpp

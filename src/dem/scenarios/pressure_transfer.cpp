@@ -1,11 +1,73 @@
 #include "dem/scenarios/pressure_transfer.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <span>
 
 #include "core/errors.hpp"
 
 namespace hgmf::dem {
+
+namespace {
+
+/// The slice's rig for load_stage_by_stage: the box's walls, the indenter a servo wall of
+/// the 2D engine; radial readings averaged over both side walls, axial ones over both
+/// halves of the bottom (the slice's symmetry allows it).  Forces per metre of depth.
+class SliceRig {
+ public:
+  SliceRig(BoxBed& box, const WallId indenter, const std::size_t n_axial_sensors)
+      : box_(box),
+        indenter_(indenter),
+        axial_step_(0.5 * box.width_m / static_cast<double>(n_axial_sensors)) {}
+  void set_load(const double load_Pa) {
+    box_.system.wall(indenter_).servo.target_force_N_per_m = load_Pa * box_.width_m;
+  }
+  void step(const std::size_t n) { box_.system.step(n); }
+  [[nodiscard]] double indenter_pressure_Pa() const {
+    return box_.system.wall(indenter_).pushing_force_N_per_m({0.0, -1.0}) / box_.width_m;
+  }
+  [[nodiscard]] double settling_ratio() const { return box_.system.settling_ratio(); }
+  [[nodiscard]] double bed_height_m() const { return box_.system.wall(indenter_).vertices_m[0].y; }
+  [[nodiscard]] double axial_sensor_position_m(const std::size_t k) const {
+    return axial_step_ * (static_cast<double>(k) + 0.5);
+  }
+  void read_sensors(const double radial_step, const std::span<double> radial,
+                    const std::span<double> axial) const {
+    const DemSystem& system = box_.system;
+    const double width = box_.width_m;
+    for (std::size_t k = 0; k < radial.size(); ++k) {
+      const double y0 = radial_step * static_cast<double>(k);
+      const double left = read_sensor(system, {box_.left, y0, y0 + radial_step}).pressure_Pa;
+      const double right = read_sensor(system, {box_.right, y0, y0 + radial_step}).pressure_Pa;
+      radial[k] = 0.5 * (left + right);
+    }
+    for (std::size_t k = 0; k < axial.size(); ++k) {
+      const double r0 = axial_step_ * static_cast<double>(k);
+      const double right =
+          read_sensor(system, {box_.bottom, 0.5 * width + r0, 0.5 * width + r0 + axial_step_})
+              .pressure_Pa;
+      const double left =
+          read_sensor(system, {box_.bottom, 0.5 * width - r0 - axial_step_, 0.5 * width - r0})
+              .pressure_Pa;
+      axial[k] = 0.5 * (left + right);
+    }
+  }
+  [[nodiscard]] PressureTestForces forces() const {
+    const DemSystem& system = box_.system;
+    return {system.wall(indenter_).pushing_force_N_per_m({0.0, -1.0}),
+            system.wall(box_.bottom).pushing_force_N_per_m({0.0, 1.0}),
+            system.wall(box_.left).pushing_force_N_per_m({0.0, 1.0}) +
+                system.wall(box_.right).pushing_force_N_per_m({0.0, 1.0})};
+  }
+  [[nodiscard]] double pressure_of_force(const double force_N_per_m) const {
+    return force_N_per_m / box_.width_m;
+  }
+
+ private:
+  BoxBed& box_;
+  WallId indenter_;
+  double axial_step_;
+};
+
+}  // namespace
 
 PressureTransferResult run_pressure_transfer(const PressureTransferParams& params,
                                              const ProgressCallback& progress) {
@@ -43,80 +105,21 @@ PressureTransferResult run_pressure_transfer(const PressureTransferParams& param
       params.servo_relaxation, width / mean_diameter, contact_stiffness, system.time_step_s());
   const WallId indenter_id = system.add_wall(indenter);
 
-  // Sensor windows: radial ones split the bed height under the indenter (at the load), axial
-  // ones the half width.
-  const double axial_step = 0.5 * width / static_cast<double>(params.n_axial_sensors);
-  for (std::size_t stage_index = 0; stage_index < params.loads_Pa.size(); ++stage_index) {
-    const double load = params.loads_Pa[stage_index];
-    system.wall(indenter_id).servo.target_force_N_per_m = load * width;
-    LoadStage stage;
-    stage.load_Pa = load;
-    stage.bed_weight_N_per_m = weight;
-    std::size_t steps = 0;
-    while (steps < params.max_steps_per_load) {
-      system.step(200);
-      steps += 200;
-      const double pressure = system.wall(indenter_id).pushing_force_N_per_m({0.0, -1.0}) / width;
-      if (std::abs(pressure / load - 1.0) < params.pressure_tolerance &&
-          system.settling_ratio() < params.settled_ratio) {
-        break;
-      }
-      report_progress(
-          progress,
-          (1.0 + static_cast<double>(stage_index) +
-           0.9 * static_cast<double>(steps) / static_cast<double>(params.max_steps_per_load)) /
-              n_stages,
-          "pressure test: loading");
-    }
-    const double bed_height = system.wall(indenter_id).vertices_m[0].y;
-    const double radial_step = bed_height / static_cast<double>(params.n_radial_sensors);
-    std::vector<double> radial(params.n_radial_sensors, 0.0);
-    std::vector<double> axial(params.n_axial_sensors, 0.0);
-    const double samples = static_cast<double>(std::max<std::size_t>(params.n_samples, 1));
-    for (std::size_t sample = 0; sample < std::max<std::size_t>(params.n_samples, 1); ++sample) {
-      system.step(params.sample_interval_steps);
-      steps += params.sample_interval_steps;
-      for (std::size_t k = 0; k < params.n_radial_sensors; ++k) {
-        const double y0 = radial_step * static_cast<double>(k);
-        const double left = read_sensor(system, {box.left, y0, y0 + radial_step}).pressure_Pa;
-        const double right = read_sensor(system, {box.right, y0, y0 + radial_step}).pressure_Pa;
-        radial[k] += 0.5 * (left + right) / samples;
-      }
-      for (std::size_t k = 0; k < params.n_axial_sensors; ++k) {
-        const double r0 = axial_step * static_cast<double>(k);
-        const double right =
-            read_sensor(system, {box.bottom, 0.5 * width + r0, 0.5 * width + r0 + axial_step})
-                .pressure_Pa;
-        const double left =
-            read_sensor(system, {box.bottom, 0.5 * width - r0 - axial_step, 0.5 * width - r0})
-                .pressure_Pa;
-        axial[k] += 0.5 * (left + right) / samples;
-      }
-      stage.indenter_force_N_per_m +=
-          system.wall(indenter_id).pushing_force_N_per_m({0.0, -1.0}) / samples;
-      stage.bottom_force_N_per_m +=
-          system.wall(box.bottom).pushing_force_N_per_m({0.0, 1.0}) / samples;
-      stage.side_wall_support_N_per_m +=
-          (system.wall(box.left).pushing_force_N_per_m({0.0, 1.0}) +
-           system.wall(box.right).pushing_force_N_per_m({0.0, 1.0})) /
-          samples;
-    }
-    stage.indenter_pressure_Pa = stage.indenter_force_N_per_m / width;
-    stage.settling_ratio = system.settling_ratio();
-    stage.n_steps = steps;
-    if (params.keep_contacts) stage.contacts = contact_list(system);
-    for (std::size_t k = 0; k < params.n_radial_sensors; ++k) {
-      result.sensors.push_back({load, k + 1, SensorKind::radial,
-                                radial_step * (static_cast<double>(k) + 0.5), radial[k]});
-    }
-    for (std::size_t k = 0; k < params.n_axial_sensors; ++k) {
-      result.sensors.push_back(
-          {load, k + 1, SensorKind::axial, axial_step * (static_cast<double>(k) + 0.5), axial[k]});
-    }
-    result.stages.push_back(std::move(stage));
-    report_progress(progress, (2.0 + static_cast<double>(stage_index)) / n_stages,
-                    "pressure test: load done");
-  }
+  SliceRig rig(box, indenter_id, params.n_axial_sensors);
+  load_stage_by_stage(rig, params, progress, result.sensors,
+                      [&](const PressureStageAverages& averages) {
+                        LoadStage stage;
+                        stage.load_Pa = averages.load_Pa;
+                        stage.indenter_pressure_Pa = averages.indenter_pressure_Pa;
+                        stage.indenter_force_N_per_m = averages.forces.indenter;
+                        stage.bottom_force_N_per_m = averages.forces.bottom;
+                        stage.side_wall_support_N_per_m = averages.forces.wall_support;
+                        stage.bed_weight_N_per_m = weight;
+                        stage.settling_ratio = averages.settling_ratio;
+                        stage.n_steps = averages.n_steps;
+                        if (params.keep_contacts) stage.contacts = contact_list(system);
+                        result.stages.push_back(std::move(stage));
+                      });
   return result;
 }
 

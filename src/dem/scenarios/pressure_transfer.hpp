@@ -12,34 +12,13 @@
 #include "dem/measurements.hpp"
 #include "dem/progress.hpp"
 #include "dem/scenarios/box_bed.hpp"
+#include "dem/scenarios/pressure_loading.hpp"
 
 namespace hgmf::dem {
 
-/// What the case sets has no default (pressure_test.*, io/bed_from_case.hpp); the servo's
-/// and the sampling's numerical knobs keep theirs.
-struct PressureTransferParams {
+/// The slice's box and the loading (pressure_loading.hpp).
+struct PressureTransferParams : PressureLoadingParams {
   BoxBedParams box{};
-  std::vector<double> loads_Pa;
-  std::size_t n_radial_sensors{};
-  std::size_t n_axial_sensors{};
-  double servo_max_speed_m_per_s{};
-  double servo_relaxation = 0.2;     ///< fraction of the force error removed per step
-  double pressure_tolerance = 0.02;  ///< |indenter pressure / load - 1| to accept a load
-  double settled_ratio = 5e-3;       ///< settling_ratio() to accept a load
-  std::size_t max_steps_per_load = 400000;
-  std::size_t n_samples = 10;  ///< readings averaged per load
-  std::size_t sample_interval_steps = 200;
-  bool keep_contacts = true;  ///< store the contact list per load (force chains)
-};
-
-enum class SensorKind { radial, axial };
-
-struct PressureSensorReading {
-  double load_Pa = 0.0;
-  std::size_t sensor = 0;  ///< 1-based within its kind
-  SensorKind kind = SensorKind::radial;
-  double position_m = 0.0;  ///< radial: height above the bottom; axial: distance from the axis
-  double pressure_Pa = 0.0;
 };
 
 struct LoadStage {

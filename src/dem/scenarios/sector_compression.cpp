@@ -76,7 +76,8 @@ SectorBed make_sector_bed(const SectorBedParams& params, const ProgressCallback&
   settings.periodic_sector_rad = params.axis == SectorAxis::core ? params.sector_angle_rad : 0.0;
   SectorBed bed{SphereSystem(settings), 0, container, {}};
   bed.material = bed.system.add_material(params.material);
-  (void)add_sector_container(bed.system, container, params.wall, params.wall);
+  bed.floor_wall = bed.system.walls().size();  // add_sector_container adds the floor first
+  bed.chamber_wall = add_sector_container(bed.system, container, params.wall, params.wall);
   bed.bed = generate_sphere_bed(bed.system, bed.material, schedule, container, progress);
   return bed;
 }

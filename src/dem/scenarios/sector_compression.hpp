@@ -42,6 +42,8 @@ struct SectorBed {
   MaterialIndex material = 0;
   SectorContainer container{};
   BedReport bed;
+  std::size_t floor_wall = 0;    ///< the floor's plane wall
+  std::size_t chamber_wall = 0;  ///< the chamber's revolved wall
 };
 
 /// The container (walls tall enough for the loose placement of the last layer) and its bed.
