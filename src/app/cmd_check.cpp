@@ -24,7 +24,7 @@ std::string sector_estimates(const io::LoadedCase& loaded) {
   return fmt::format(
       "# sector bed ({:.4g} deg, axis closed by {}): about {:.0f} spheres and {:.0f} MB in the "
       "run's chamber (bed.height; bed.generation {}); hgmf compress: {:.0f} "
-      "spheres, about {:.0f} MB\n",
+      "spheres, about {:.0f} MB; hgmf pressure-test: {:.0f} spheres, about {:.0f} MB\n",
       loaded.spec.bed.sector_angle_rad * 180.0 / pi,
       loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
       resolved.sector_chamber_estimate.n_spheres,
@@ -32,7 +32,9 @@ std::string sector_estimates(const io::LoadedCase& loaded) {
       loaded.spec.bed.generation == "lattice" ? "lattice: its sites"
                                               : "under_compaction: at bed.sphere_target_porosity",
       resolved.sector_compression_estimate.n_spheres,
-      resolved.sector_compression_estimate.memory_bytes * 1e-6);
+      resolved.sector_compression_estimate.memory_bytes * 1e-6,
+      resolved.sector_pressure_test_estimate.n_spheres,
+      resolved.sector_pressure_test_estimate.memory_bytes * 1e-6);
 }
 
 /// The beds the commands would make, as TOML comments: their particle counts and memory.

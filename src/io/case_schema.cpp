@@ -315,10 +315,10 @@ std::vector<KeyDeclaration> declare_all() {
               "a bed estimated at more particles than this is refused before it is made "
               "(hgmf check prints the estimate and its memory)"),
       choice("bed.geometry", &B::geometry, bed, {"slice", "sector"},
-             "the bed of hgmf run, compress and calibrate: the planar 2D slice of disks, or a "
-             "sector of the round cylinder filled with spheres (docs/dem.md, \"The round "
-             "bed\"; hgmf run's mirror planes close the 90 deg quadrant only; pressure-test and "
-             "sweep refuse the sector, and a sector run cannot be resumed, for now)"),
+             "the bed of hgmf run, compress, calibrate and pressure-test: the planar 2D slice of "
+             "disks, or a sector of the round cylinder filled with spheres (docs/dem.md, \"The "
+             "round bed\"; hgmf run's mirror planes close the 90 deg quadrant only; sweep "
+             "refuses the sector, and a sector run cannot be resumed, for now)"),
       quantity("bed.sector_angle", &B::sector_angle_rad, bed, "rad", "90 deg",
                Range{0.0, pi, false, true},
                "angle Theta of the round bed's sector, in (0, 180] deg; with a core its radius "
@@ -431,7 +431,9 @@ std::vector<KeyDeclaration> declare_all() {
       quantity("pressure_test.cylinder_diameter", &R::cylinder_diameter_m, pressure_test, "m",
                "40 mm", between(1e-3, 2.0), "inner diameter of the cylinder (assumed)"),
       integer("pressure_test.particles", &R::n_particles, pressure_test, "28800",
-              between(10, 10000000), "particles in the cylinder's 2D slice (source: about 28,800)"),
+              between(10, 10000000),
+              "particles in the cylinder's 2D slice (source: about 28,800); with bed.geometry = "
+              "\"sector\", the sector's spheres"),
       integer("pressure_test.layers", &R::n_layers, pressure_test, "10", between(1, 100),
               "layers of the bed generation"),
       quantity_list("pressure_test.loads", &R::loads_Pa, pressure_test, "Pa",

@@ -41,6 +41,12 @@ ResolvedCase resolve_case(const LoadedCase& loaded) {
     resolved.sector_compression_estimate.n_spheres = static_cast<double>(bed.bed.n_particles);
     resolved.sector_compression_estimate.memory_bytes =
         static_cast<double>(bed.bed.n_particles) * dem::estimated_bytes_per_sphere();
+    resolved.sector_pressure_test =
+        make_sector_pressure_test_params(loaded, resolved.pressure_test);
+    const std::size_t n_pressure = resolved.sector_pressure_test->bed.bed.n_particles;
+    resolved.sector_pressure_test_estimate.n_spheres = static_cast<double>(n_pressure);
+    resolved.sector_pressure_test_estimate.memory_bytes =
+        static_cast<double>(n_pressure) * dem::estimated_bytes_per_sphere();
   }
   return resolved;
 }

@@ -10,6 +10,7 @@
 #include "dem/scenarios/confined_compression.hpp"
 #include "dem/scenarios/pressure_transfer.hpp"
 #include "dem/scenarios/sector_compression.hpp"
+#include "dem/scenarios/sector_pressure_transfer.hpp"
 #include "fe/conical_tooling.hpp"
 #include "fe/scenarios/bulge.hpp"
 #include "flc/forming_limit_curve.hpp"
@@ -34,8 +35,11 @@ struct ResolvedCase {
   /// bed.geometry = "sector": hgmf compress's sector bed, and the estimates of the sector
   /// beds in the run's chamber and the compression cylinder (hgmf check).
   std::optional<dem::SectorCompressionParams> sector_compression;
+  /// bed.geometry = "sector": hgmf pressure-test's sector bed.
+  std::optional<dem::SectorPressureTransferParams> sector_pressure_test;
   SectorBedEstimate sector_chamber_estimate{};
   SectorBedEstimate sector_compression_estimate{};
+  SectorBedEstimate sector_pressure_test_estimate{};
 };
 
 }  // namespace hgmf::io

@@ -101,6 +101,15 @@ dem::SectorCompressionParams make_sector_compression_params(
   return params;
 }
 
+dem::SectorPressureTransferParams make_sector_pressure_test_params(
+    const LoadedCase& loaded, const dem::PressureTransferParams& slice) {
+  dem::SectorPressureTransferParams params;
+  static_cast<dem::PressureLoadingParams&>(params) = slice;
+  params.bed =
+      make_sector_bed_params(loaded, slice.box.bed, slice.box.width_m, slice.box.bed.n_particles);
+  return params;
+}
+
 coupling::SectorBedParameters make_run_sector_parameters(const LoadedCase& loaded) {
   const BedSpec& bed = loaded.spec.bed;
   require_sphere_stiffnesses(loaded);

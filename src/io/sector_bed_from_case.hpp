@@ -7,7 +7,9 @@
 
 #include "coupling/sector_bed.hpp"
 #include "dem/scenarios/confined_compression.hpp"
+#include "dem/scenarios/pressure_transfer.hpp"
 #include "dem/scenarios/sector_compression.hpp"
+#include "dem/scenarios/sector_pressure_transfer.hpp"
 #include "io/case_reader.hpp"
 
 namespace hgmf::io {
@@ -24,6 +26,11 @@ namespace hgmf::io {
 /// `hgmf compress` in the round: the slice's compression.* settings on a sector bed.
 [[nodiscard]] dem::SectorCompressionParams make_sector_compression_params(
     const LoadedCase& loaded, const dem::ConfinedCompressionParams& slice);
+
+/// `hgmf pressure-test` in the round: the slice's pressure_test.* settings (loads, sensors,
+/// servo, the cylinder's diameter, the count as spheres) on a sector bed.
+[[nodiscard]] dem::SectorPressureTransferParams make_sector_pressure_test_params(
+    const LoadedCase& loaded, const dem::PressureTransferParams& slice);
 
 /// The coupled run's sector bed (hgmf run with bed.geometry = "sector"): the axis
 /// (bed.sector_axis "core": periodic faces and a core; "mirror": the quadrant's mirror

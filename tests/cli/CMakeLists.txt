@@ -91,8 +91,9 @@ hgmf_cli_test(calibrate_small 0 "fitted kn = " calibrate ${small_compression} --
 hgmf_cli_test(calibrate_needs_measured 2 "--measured" calibrate --out ${out}/calibrate_none)
 # The round bed (bed.geometry = "sector", docs/dem.md "The round bed"): a small quadrant of
 # spheres compressed; the sphere stiffnesses are required, a sector too narrow for its core
-# is refused naming bed.sector_angle; calibrate fits the spheres' kn; pressure-test takes the
-# slice only.
+# is refused naming bed.sector_angle; calibrate fits the spheres' kn; pressure-test runs in
+# a small quadrant (sensors.csv in the slice's columns, stages.csv with the ring's forces in N)
+# and hgmf check gives its sphere count.
 set(sphere_stiffness --set bed.geometry=sector --set "bed.sphere_normal_stiffness=1e5 N/m"
     --set "bed.sphere_shear_stiffness=4e4 N/m")
 hgmf_cli_test(compress_sector_small 0 "compressed to axial strain 0.004" compress ${small_compression}
@@ -100,6 +101,17 @@ hgmf_cli_test(compress_sector_small 0 "compressed to axial strain 0.004" compres
               --out ${out}/compress_sector --force)
 hgmf_cli_test(check_sector_estimate 0 "sector bed .90 deg, axis closed by mirror planes.: about [0-9]+ spheres"
               check ${sphere_stiffness})
+hgmf_cli_test(check_sector_pressure_test_estimate 0 "hgmf pressure-test: 300 spheres"
+              check ${sphere_stiffness} --set pressure_test.particles=300)
+hgmf_cli_test(pressure_test_sector_small 0 "force balance .the ring.: indenter [0-9.]+ N = bottom"
+              pressure-test ${sphere_stiffness} --set pressure_test.particles=300
+              --set "pressure_test.cylinder_diameter=3 mm" --set pressure_test.layers=2
+              --set "pressure_test.loads=1 MPa" --set pressure_test.radial_sensors=3
+              --set pressure_test.axial_sensors=3 --out ${out}/pressure_test_sector --force)
+set_tests_properties(cli.pressure_test_sector_small PROPERTIES FIXTURES_SETUP pressure_test_sector_small)
+add_test(NAME cli.pressure_test_sector_small_outputs COMMAND ${expect} 0 "sector sensors ok" -- bash -c
+         "cd ${out}/pressure_test_sector && test \"$(head -1 sensors.csv)\" = load_MPa,sensor,kind,position_mm,pressure_MPa && test $(grep -c ',radial,' sensors.csv) = 3 && test $(grep -c ',axial,' sensors.csv) = 3 && head -1 stages.csv | grep -q indenter_force_N,bottom_force_N,wall_support_N && echo sector sensors ok")
+set_tests_properties(cli.pressure_test_sector_small_outputs PROPERTIES FIXTURES_REQUIRED pressure_test_sector_small LABELS cli)
 hgmf_cli_test(sector_needs_sphere_stiffness 2 "key 'bed.sphere_normal_stiffness': a sector bed"
               check --set bed.geometry=sector)
 hgmf_cli_test(sector_too_narrow 2 "key 'bed.sector_angle': a sector of 2 deg is too narrow.*at least 9.327 deg"
