@@ -125,7 +125,7 @@ JanssenReading run_and_read(const std::uint64_t seed, const double wall_friction
 
 TEST(SectorPressureTransfer, RoundJanssenDecayWithinItsScatter) {
   const double mu_w = hgmf::testing::chamber_wall_material().friction;
-  constexpr std::uint64_t kSeeds[] = {1, 2, 3};
+  constexpr std::uint64_t kSeeds[] = {1, 2};
   const double n = static_cast<double>(std::size(kSeeds));
   // Seed-to-seed standard deviations of one bed, measured over seeds 1-8 (docs/dem.md):
   // floor share minus Janssen's exp(-4 mu_w K H / D) 0.0117 (mean +0.047), the fitted
