@@ -120,6 +120,7 @@ def main():
         ("thinnest wall [mm]", lambda s: s.get("min_thickness_mm")),
         ("its initial radius [mm]", lambda s: s.get("min_thickness_initial_radius_mm")),
         ("D_w/D0", lambda s: s.get("flange_diameter_ratio")),
+        ("largest FLC ratio (1: the forming limit)", lambda s: s.get("max_flc_ratio")),
         ("largest punch force [kN]", lambda s: s.get("punch_force_max_kN")),
         ("force-balance error, median", lambda s: s.get("median_force_balance_error")),
         ("force-balance error, largest", lambda s: s.get("max_force_balance_error")),
@@ -127,6 +128,14 @@ def main():
     ]
     for name, get in rows:
         print(f"| {name} | " + " | ".join(fmt(get(s)) for _, s, _, _ in runs) + " |")
+    # The balance's error past the first 5 mm, where the bed is loaded throughout (the first
+    # rows, with a punch force of a few kN, give errors near 1 that say little).
+    past = [abs(h["balance_error"][h["stroke_mm"] > 5.0]) if "balance_error" in h else np.array([])
+            for _, _, h, _ in runs]
+    for name, q in (("median", 50), ("90th percentile", 90)):
+        print(f"| force-balance error past 5 mm of stroke, {name} | "
+              + " | ".join(fmt(float(np.percentile(e, q)) if e.size else math.nan) for e in past)
+              + " |")
     per_stroke = [
         ("punch force", "punch_force_kN", "kN"),
         ("bead load on the sheet", "sheet_load_kN", "kN"),
