@@ -19,6 +19,7 @@
 #include "core/vec2.hpp"
 #include "dem/bed_generation.hpp"
 #include "dem/particle_store.hpp"
+#include "dem/spheres/sphere_system_state.hpp"
 
 namespace hgmf::coupling {
 
@@ -34,21 +35,29 @@ struct ParticleRecord {
 };
 
 struct BedState {
-  std::vector<ParticleRecord> particles;  ///< in the DEM's stored order, with their ids
-  double top_m = 0.0;                     ///< the highest particle's top: the punch starts here
-  double porosity = 0.0;                  ///< over the bed's height (measure_porosity)
-  double porosity_spread = 0.0;           ///< standard deviation over 5 height bands
-  long settling_steps = 0;                ///< the generation's DEM steps
-  bool settled = true;                    ///< the generation reached its settling criteria
+  std::vector<ParticleRecord> particles;  ///< the slice: in the DEM's stored order, with ids
+  /// The sphere sector (bed_geometry = sector): its sphere system as the generation left it,
+  /// the punch face placed on its top, captured right after a list rebuild with the contact
+  /// springs (sector_model_for_state puts it back); `particles` is then empty.
+  std::optional<dem::SphereSystemState> spheres;
+  double top_m = 0.0;            ///< the highest particle's top: the punch starts here
+  double porosity = 0.0;         ///< over the bed's height (measure_porosity)
+  double porosity_spread = 0.0;  ///< standard deviation over 5 height bands
+  long settling_steps = 0;       ///< the generation's DEM steps
+  bool settled = true;           ///< the generation reached its settling criteria
   /// The under-compaction's stages, their steps and times: a generated bed only (the
   /// cache does not keep it).
   std::optional<dem::BedReport> report;
 };
 
 /// The layout of a stored bed (io/bed_cache.cpp); part of the cache key.
-inline constexpr std::uint32_t bed_cache_format_version = 1;
+/// 2: a kind byte (slice or spheres) before the bed, the sphere system's state for a sector.
+inline constexpr std::uint32_t bed_cache_format_version = 2;
 
-/// Every value the bed generation reads, one "name = value" line each (doubles exactly,
+/// Every value the bed generation reads, one "name = value" line each; for a sector of
+/// spheres (generated in the run's own chamber, sector_model.cpp) also the chamber's lower
+/// end (the holder's gap and round, the blank's edge, the core's foot below the cone) and
+/// the sheet's face at the mesh's nodes, which its walls' saved state holds (doubles exactly,
 /// as the shortest text that reads back to the same number), after a header line with the
 /// cache format, the program's version and the SHA-256 of the bed's sources (src/core,
 /// src/dem, src/coupling at build time: a build whose bed code differs generates its own

@@ -133,21 +133,33 @@ StageSnapshot snapshot(const ProcessModel& model) {
   return shot;
 }
 
-/// The slice's bed from the bed cache, or generated (and handed to the cache), in its model.
-std::unique_ptr<ProcessModel> slice_model_from_cache_or_generation(const CoupledSpec& spec,
-                                                                   const RunCallbacks& callbacks,
-                                                                   RunOutcome& outcome) {
+/// The bed (the slice's or the sector's) from the bed cache, or generated (and handed to the
+/// cache), in its model.  A cached bed that its model does not take (a sphere state that
+/// the sector's system refuses) is said and generated again, as a damaged entry is.
+std::unique_ptr<ProcessModel> model_from_cache_or_generation(const CoupledSpec& spec,
+                                                             const RunCallbacks& callbacks,
+                                                             RunOutcome& outcome) {
   std::string note;
   std::optional<BedState> bed = callbacks.find_bed ? callbacks.find_bed(note) : std::nullopt;
-  if (!note.empty()) say(callbacks.log, "bed cache: " + note);
-  outcome.bed_source = bed ? "reused" : "generated";
-  if (!bed) {
-    bed = generate_bed_state(spec, callbacks.bed_progress, callbacks.interrupt_requested);
-    if (callbacks.store_bed) note = callbacks.store_bed(*bed);
+  if (bed) {
+    try {
+      std::unique_ptr<ProcessModel> model = model_from_bed(spec, *bed);
+      outcome.bed_source = "reused";
+      say(callbacks.log, fmt::format("bed cache: key {}, bed reused", outcome.bed_cache_key));
+      return model;
+    } catch (const InputError& unusable) {
+      note = fmt::format("the cached bed is not usable: {}; generating the bed again",
+                         unusable.what());
+    }
   }
-  say(callbacks.log, fmt::format("bed cache: key {}, bed {}{}", outcome.bed_cache_key,
-                                 outcome.bed_source, note.empty() ? std::string() : "; " + note));
-  return model_from_bed(spec, *bed);
+  if (!note.empty()) say(callbacks.log, "bed cache: " + note);
+  outcome.bed_source = "generated";
+  const BedState generated =
+      generate_bed_state(spec, callbacks.bed_progress, callbacks.interrupt_requested);
+  note = callbacks.store_bed ? callbacks.store_bed(generated) : std::string();
+  say(callbacks.log, fmt::format("bed cache: key {}, bed generated{}", outcome.bed_cache_key,
+                                 note.empty() ? std::string() : "; " + note));
+  return model_from_bed(spec, generated);
 }
 
 /// The flange against the wrinkling model, and its restraint handed to the sheet.
@@ -189,7 +201,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
   const bool sphere_bed = spec.bed_geometry == BedGeometry::sector;
   const bool keep_checkpoints = static_cast<bool>(callbacks.on_checkpoint);
   std::string last_safe_point;
-  if (!sphere_bed) outcome.bed_cache_key = bed_cache_key(spec);
+  outcome.bed_cache_key = bed_cache_key(spec);
   if (checkpoint) {
     CheckpointData data = parse_checkpoint(*checkpoint);
     if (data.identity.fingerprint != identity.fingerprint) {
@@ -222,13 +234,7 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
     }
     const Clock::time_point bed_start = Clock::now();
     try {
-      if (sphere_bed) {
-        // Generated in its model: the bed cache keeps planar beds only.
-        outcome.bed_source = "generated";
-        model = build_sector_model(spec, callbacks.bed_progress, callbacks.interrupt_requested);
-      } else {
-        model = slice_model_from_cache_or_generation(spec, callbacks, outcome);
-      }
+      model = model_from_cache_or_generation(spec, callbacks, outcome);
     } catch (const Interrupted& stop) {
       outcome.status = RunStatus::interrupted;
       outcome.interrupted_during = stop.what();
@@ -250,10 +256,6 @@ RunOutcome run_coupled(const CoupledSpec& spec, const flc::FormingLimitCurve& fl
                     sphere_bed ? " by volume" : "", model->porosity_spread,
                     model->bed_settled ? "settled" : "NOT settled", model->settling_steps,
                     record.bed_seconds));
-    if (sphere_bed) {
-      say(callbacks.log,
-          "bed: generated for this run and kept nowhere (the bed cache keeps planar beds only)");
-    }
     if (model->bed_report) {
       say(callbacks.log,
           fmt::format("bed: at the end of its generation the container carries {:.0f} % of its "

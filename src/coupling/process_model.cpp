@@ -489,6 +489,8 @@ void generate_lattice(ProcessModel& model, const CoupledSpec& spec, const SliceG
 
 BedState generate_bed_state(const CoupledSpec& spec, const dem::ProgressCallback& progress,
                             const dem::InterruptCheck& interrupted) {
+  if (spec.bed_geometry == BedGeometry::sector)
+    return generate_sector_bed_state(spec, progress, interrupted);
   auto box = generation_box(spec);
   const SliceGeometry slice = slice_geometry(spec);
   if (spec.bed.generation == BedParameters::Generation::under_compaction) {
@@ -516,7 +518,10 @@ BedState generate_bed_state(const CoupledSpec& spec, const dem::ProgressCallback
 }
 
 std::unique_ptr<ProcessModel> model_from_bed(const CoupledSpec& spec, const BedState& bed) {
-  auto model = rebuild_process_model(spec, bed.particles, bed.top_m);
+  if ((spec.bed_geometry == BedGeometry::sector) != bed.spheres.has_value())
+    throw InputError("the bed is of the other geometry (a slice's for a sector, or the reverse)");
+  auto model = bed.spheres ? sector_model_for_state(spec, *bed.spheres, bed.top_m, bed.top_m, 0.0)
+                           : rebuild_process_model(spec, bed.particles, bed.top_m);
   model->porosity = bed.porosity;
   model->porosity_spread = bed.porosity_spread;
   model->settling_steps = bed.settling_steps;
@@ -528,8 +533,6 @@ std::unique_ptr<ProcessModel> model_from_bed(const CoupledSpec& spec, const BedS
 std::unique_ptr<ProcessModel> build_process_model(const CoupledSpec& spec,
                                                   const dem::ProgressCallback& progress,
                                                   const dem::InterruptCheck& interrupted) {
-  if (spec.bed_geometry == BedGeometry::sector)
-    return build_sector_model(spec, progress, interrupted);
   return model_from_bed(spec, generate_bed_state(spec, progress, interrupted));
 }
 

@@ -218,7 +218,8 @@ struct ProcessModel {
 /// under-compaction method (dem/bed_generation.hpp), or the particles' sizes drawn by
 /// number ratio (seeded), laid on a triangular lattice of the largest diameter up to the
 /// bed height, then settled under raised gravity and then normal gravity
-/// (docs/coupling.md).  Reads only what bed_inputs lists.  `progress` hears the
+/// (docs/coupling.md).  A sector of spheres (bed_geometry = sector):
+/// generate_sector_bed_state.  Reads only what bed_inputs lists.  `progress` hears the
 /// generation's stages; `interrupted` is polled at least every few hundred steps and stops
 /// the generation with hgmf::Interrupted (a seeded bed generated again is the same).
 [[nodiscard]] BedState generate_bed_state(const CoupledSpec& spec,
@@ -227,8 +228,10 @@ struct ProcessModel {
 
 /// The run's model with `bed` in the chamber: the tools, the sheet and the walls built, the
 /// particles put in (their stored order, ids, velocities and spins; no contact springs:
-/// the first step finds the contacts afresh) and the punch placed on the bed.  The one way
-/// from a bed to a model, for a generated bed and a cached one alike.
+/// the first step finds the contacts afresh) and the punch placed on the bed; a sector's
+/// sphere state by sector_model_for_state (its springs kept).  The one way from a bed to a
+/// model, for a generated bed and a cached one alike.  Throws InputError for a bed of the
+/// other geometry, or a sphere state the sector's system does not take.
 [[nodiscard]] std::unique_ptr<ProcessModel> model_from_bed(const CoupledSpec& spec,
                                                            const BedState& bed);
 
@@ -261,7 +264,15 @@ void validate_sector(const CoupledSpec& spec);
     const CoupledSpec& spec, const dem::SphereSystemState& state, double punch_start_y_m,
     double punch_y_m, double punch_speed_m_per_s);
 
-/// The slice: generate_bed_state, then model_from_bed; the sector: build_sector_model.
+/// The sector's bed as the bed cache keeps it: build_sector_model, then its sphere system's
+/// state right after a list rebuild (the punch on its top), with the porosity, the steps and
+/// the generation's report.  model_from_bed makes the run's model of it by
+/// sector_model_for_state, for a bed generated now and a cached one alike.
+[[nodiscard]] BedState generate_sector_bed_state(const CoupledSpec& spec,
+                                                 const dem::ProgressCallback& progress = {},
+                                                 const dem::InterruptCheck& interrupted = {});
+
+/// generate_bed_state, then model_from_bed (the slice and the sector alike).
 [[nodiscard]] std::unique_ptr<ProcessModel> build_process_model(
     const CoupledSpec& spec, const dem::ProgressCallback& progress = {},
     const dem::InterruptCheck& interrupted = {});

@@ -348,3 +348,25 @@ std::unique_ptr<ProcessModel> sector_model_for_state(const CoupledSpec& spec,
 }
 
 }  // namespace hgmf::coupling
+
+namespace hgmf::coupling {
+
+BedState generate_sector_bed_state(const CoupledSpec& spec, const dem::ProgressCallback& progress,
+                                   const dem::InterruptCheck& interrupted) {
+  std::unique_ptr<ProcessModel> model = build_sector_model(spec, progress, interrupted);
+  auto& sector = static_cast<SectorBed&>(*model->bed);
+  // The state is taken right after a list rebuild (dem::SphereSystem::capture_state); the
+  // run then starts from it whether the bed was generated now or read from the cache.
+  sector.spheres.rebuild_lists();
+  BedState bed;
+  bed.spheres = sector.spheres.capture_state();
+  bed.top_m = model->punch_start_y_m;
+  bed.porosity = model->porosity;
+  bed.porosity_spread = model->porosity_spread;
+  bed.settling_steps = model->settling_steps;
+  bed.settled = model->bed_settled;
+  bed.report = model->bed_report;
+  return bed;
+}
+
+}  // namespace hgmf::coupling

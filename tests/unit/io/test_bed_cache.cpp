@@ -9,13 +9,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "core/byte_stream.hpp"
 #include "core/errors.hpp"
+#include "dem/spheres/sphere_state_bytes.hpp"
 #include "io/case_reader.hpp"
 
 namespace hgmf::io {
@@ -50,6 +53,46 @@ void expect_same(const coupling::BedState& a, const coupling::BedState& b) {
   EXPECT_EQ(a.porosity_spread, b.porosity_spread);
   EXPECT_EQ(a.settling_steps, b.settling_steps);
   EXPECT_EQ(a.settled, b.settled);
+}
+
+/// A sector's bed as the cache keeps it: a small sphere system's state (three spheres, a
+/// plane wall, a revolved wall, springs), with the numbers the run log reads.
+coupling::BedState some_sphere_bed() {
+  coupling::BedState bed;
+  dem::SphereSystemState state;
+  state.time_s = 0.125;
+  state.time_step_s = 2.5e-7;
+  state.neighbour_skin_m = 1e-4;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const double x = 1e-3 * (k + 1);
+    state.id.push_back(2 - k);
+    state.position_m.push_back({x, 2e-3 + 0.1 * x, 0.3 * x});
+    state.velocity_m_per_s.push_back({1e-6 * k, -2e-6, 3e-7});
+    state.angular_velocity_rad_per_s.push_back({0.5 * k, 0.0, -0.25});
+    state.force_N.push_back({0.0, -1e-3 * k, 0.0});
+    state.torque_N_m.push_back({1e-9, 0.0, 0.0});
+    state.radius_m.push_back(4e-4 + 1e-5 * k);
+    state.material.push_back(0);
+  }
+  state.plane_walls.push_back({{0.0, 1e3, 0.0}, {0.0, 0.0, 0.0}});
+  state.revolved_walls.push_back(
+      {{{0.0, 3e-3}, {4e-2, 3e-3}}, {{0.0, 0.0}, {0.0, 0.0}}, {0.0, -1.0}, {}});
+  state.pair_springs_N = {{1e-4, 2e-4, 3e-4}};
+  state.pair_turns = {0};
+  state.revolved_wall_springs_N = {{5e-5, 0.0, 0.0}, {0.0, 6e-5, 0.0}};
+  bed.spheres = state;
+  bed.top_m = 3.5e-3;
+  bed.porosity = 0.37;
+  bed.porosity_spread = 0.02;
+  bed.settling_steps = 54321;
+  bed.settled = false;
+  return bed;
+}
+
+std::string state_bytes(const dem::SphereSystemState& state) {
+  ByteWriter out;
+  dem::write_sphere_state(out, state);
+  return out.take();
 }
 
 class BedCacheFolder : public ::testing::Test {
@@ -94,6 +137,56 @@ TEST(BedCacheEntry, EveryDamagedByteAndEveryCutIsRefused) {
   }
   for (std::size_t n = 0; n < bytes.size(); ++n)
     EXPECT_THROW((void)parse_bed(bytes.substr(0, n), "inputs"), InputError) << n << " bytes";
+}
+
+// A sector's entry: its sphere state back bit for bit (every array, wall and spring), and
+// refused for any one damaged byte or cut as the slice's is.
+TEST(BedCacheEntry, ASphereBedRoundTripsBitForBit) {
+  const coupling::BedState bed = some_sphere_bed();
+  const coupling::BedState back = parse_bed(serialize_bed(bed, "inputs"), "inputs");
+  ASSERT_TRUE(back.spheres);
+  EXPECT_TRUE(back.particles.empty());
+  EXPECT_EQ(state_bytes(*back.spheres), state_bytes(*bed.spheres));
+  EXPECT_EQ(back.top_m, bed.top_m);
+  EXPECT_EQ(back.porosity, bed.porosity);
+  EXPECT_EQ(back.porosity_spread, bed.porosity_spread);
+  EXPECT_EQ(back.settling_steps, bed.settling_steps);
+  EXPECT_EQ(back.settled, bed.settled);
+  // A slice's entry stays a slice's.
+  EXPECT_FALSE(parse_bed(serialize_bed(some_bed(), "inputs"), "inputs").spheres);
+}
+
+TEST(BedCacheEntry, EveryDamagedByteAndEveryCutOfASphereBedIsRefused) {
+  const std::string bytes = serialize_bed(some_sphere_bed(), "inputs");
+  for (std::size_t k = 0; k < bytes.size(); ++k) {
+    std::string damaged = bytes;
+    damaged[k] = static_cast<char>(damaged[k] ^ 0x10);
+    EXPECT_THROW((void)parse_bed(damaged, "inputs"), InputError) << "byte " << k;
+  }
+  for (std::size_t n = 0; n < bytes.size(); ++n)
+    EXPECT_THROW((void)parse_bed(bytes.substr(0, n), "inputs"), InputError) << n << " bytes";
+}
+
+// Values no generation writes, behind a right checksum (an entry written wrong): refused
+// with the reason, as the slice's.
+TEST(BedCacheEntry, ASphereBedOfImpossibleValuesIsRefused) {
+  const auto reason = [](const coupling::BedState& bed) {
+    try {
+      (void)parse_bed(serialize_bed(bed, "inputs"), "inputs");
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  coupling::BedState twice = some_sphere_bed();
+  twice.spheres->id[0] = twice.spheres->id[1];
+  EXPECT_NE(reason(twice).find("ids are not 0..n-1"), std::string::npos) << reason(twice);
+  coupling::BedState nan = some_sphere_bed();
+  nan.spheres->velocity_m_per_s[1].z = std::nan("");
+  EXPECT_NE(reason(nan).find("not finite"), std::string::npos) << reason(nan);
+  coupling::BedState empty = some_sphere_bed();
+  empty.spheres = dem::SphereSystemState{};
+  EXPECT_NE(reason(empty).find("particle count"), std::string::npos) << reason(empty);
 }
 
 TEST(BedCacheEntry, AnEntryOfOtherInputsIsRefused) {
