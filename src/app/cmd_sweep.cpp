@@ -275,7 +275,7 @@ int run_sweep(const SweepOptions& options) {
     combined.overrides.insert(combined.overrides.end(), cases[i].assignments.begin(),
                               cases[i].assignments.end());
     try {
-      require_slice_bed_for_run(load_case(combined));
+      require_runnable_sector_bed(load_case(combined));
     } catch (const InputError& error) {
       outcomes[i].status = "invalid";
       invalid_messages[i] = error.what();

@@ -46,14 +46,6 @@ void add_bed_cache_option(CLI::App& command, CommonOptions& options) {
                    "else ~/.cache/hgmf/beds; docs/bed_cache.md)");
 }
 
-void require_slice_bed_for_run(const io::LoadedCase& loaded) {
-  if (loaded.spec.bed.geometry == "sector") {
-    io::fail_at(loaded, {"bed.geometry"},
-                "hgmf sweep takes the slice only for now: the round bed runs in hgmf run, "
-                "compress and calibrate (docs/dem.md, \"The round bed\")");
-  }
-}
-
 void require_runnable_sector_bed(const io::LoadedCase& loaded) {
   const io::BedSpec& bed = loaded.spec.bed;
   if (bed.geometry != "sector") return;

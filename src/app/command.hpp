@@ -37,14 +37,9 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// applied before the --set values (so that --set still wins).  Throws hgmf::InputError.
 [[nodiscard]] io::LoadedCase load_case(const CommonOptions& options);
 
-/// Each case of hgmf sweep takes the planar slice only for now (its bed cache and its
-/// checkpoints are the slice's): a case with bed.geometry = "sector" is refused (io::fail_at names
-/// the key), rather than run silently with the slice.  Throws hgmf::InputError.
-void require_slice_bed_for_run(const io::LoadedCase& loaded);
-
-/// hgmf run with bed.geometry = "sector": mirror planes at another angle than the
-/// quadrant's 90 deg are refused (io::fail_at names the key): the run's sphere bed has the
-/// quadrant's two planes only.  Throws hgmf::InputError.
+/// hgmf run and each case of hgmf sweep with bed.geometry = "sector": mirror planes at another
+/// angle than the quadrant's 90 deg are refused (io::fail_at names the key): the run's sphere bed
+/// has the quadrant's two planes only.  Throws hgmf::InputError.
 void require_runnable_sector_bed(const io::LoadedCase& loaded);
 
 /// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;

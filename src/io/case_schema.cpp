@@ -315,10 +315,10 @@ std::vector<KeyDeclaration> declare_all() {
               "a bed estimated at more particles than this is refused before it is made "
               "(hgmf check prints the estimate and its memory)"),
       choice("bed.geometry", &B::geometry, bed, {"slice", "sector"},
-             "the bed of hgmf run, compress and calibrate: the planar 2D slice of disks, or a "
-             "sector of the round cylinder filled with spheres (docs/dem.md, \"The round "
-             "bed\"; hgmf run's mirror planes close the 90 deg quadrant only; pressure-test and "
-             "sweep refuse the sector, and a sector run cannot be resumed, for now)"),
+             "the bed of hgmf run, sweep, compress and calibrate: the planar 2D slice of "
+             "disks, or a sector of the round cylinder filled with spheres (docs/dem.md, \"The "
+             "round bed\"; hgmf run's mirror planes close the 90 deg quadrant only; "
+             "pressure-test refuses the sector for now)"),
       quantity("bed.sector_angle", &B::sector_angle_rad, bed, "rad", "90 deg",
                Range{0.0, pi, false, true},
                "angle Theta of the round bed's sector, in (0, 180] deg; with a core its radius "

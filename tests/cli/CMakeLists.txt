@@ -111,13 +111,9 @@ hgmf_cli_test(calibrate_sector_small 0 "fitted kn = [0-9.e+]+ N/m, ks" calibrate
               --set compression.calibrate_ks=false --set compression.calibration_search_steps=2
               --set compression.calibration_rounds=1 --measured ${cases}/measured_compression.csv
               --out ${out}/calibrate_sector --force)
-# Each case of hgmf sweep refuses the round bed (not run silently as the slice).
-hgmf_cli_test(sweep_sector_refused 1 "key 'bed.geometry': hgmf sweep takes the slice only for now"
-              sweep ${sphere_stiffness} --vary "sheet.blank_diameter=125 mm,124 mm"
-              --out ${out}/sweep_sector --force)
 # hgmf run with the round bed: a small quadrant of spheres (beads 15 times their size, about
 # 5,600 spheres, filled by the under-compaction) forms the part; its summary and log say
-# which bed ran and that it is kept nowhere; spheres.pvd holds each stage's spheres with the
+# which bed ran and where it came from (the bed cache); spheres.pvd holds each stage's spheres with the
 # quadrant's four copies round the axis.  Mirror planes at another angle than 90 deg are
 # refused naming the key.
 set(small_sector --set "bed.height=20 mm" --set bed.size_amplification=15 --set sheet.elements=50
@@ -128,7 +124,7 @@ hgmf_cli_test(run_sector_small 0 "in the sphere sector section" run ${small_sect
               --out ${out}/run_sector --force)
 set_tests_properties(cli.run_sector_small PROPERTIES FIXTURES_SETUP run_sector_small)
 add_test(NAME cli.run_sector_small_outputs COMMAND ${expect} 0 "sector outputs ok" -- bash -c
-         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'kept nowhere' run.log && test -s sheet.csv && test -s history.csv && p=$(grep -o '\"particles\": [0-9]*' summary.json | grep -o '[0-9]*$') && grep -aq \"NumberOfPoints=.$((4 * p)).\" spheres/stage_1.vtp && grep -aq 'Name=.copy.' spheres/stage_0.vtp && grep -q 'spheres/stage_1.vtp' spheres.pvd && echo sector outputs ok")
+         "cd ${out}/run_sector && grep -q '\"bed_geometry\": \"sector\"' summary.json && grep -q 'porosity 0.[3-4][0-9]* by volume' run.log && grep -q 'bed cache: key [0-9a-f]*, bed \\(generated\\|reused\\)' run.log && test -s sheet.csv && test -s history.csv && p=$(grep -o '\"particles\": [0-9]*' summary.json | grep -o '[0-9]*$') && grep -aq \"NumberOfPoints=.$((4 * p)).\" spheres/stage_1.vtp && grep -aq 'Name=.copy.' spheres/stage_0.vtp && grep -q 'spheres/stage_1.vtp' spheres.pvd && echo sector outputs ok")
 set_tests_properties(cli.run_sector_small_outputs PROPERTIES FIXTURES_REQUIRED run_sector_small LABELS cli)
 # --resume reads the sphere bed's checkpoint (bit for bit: tests/verification/coupling
 # test_resume.cpp); a finished run has nothing to resume.
@@ -283,7 +279,7 @@ set_tests_properties(cli.run_tiny_amplification cli.run_amplification_hang cli.r
 find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(HGMF_PYTHON3_CLI NAMES python3)
 foreach(group folders resume_refusals resume_signals interrupt_generation sweep toml report
-              bed_cache)
+              bed_cache sector_bed_cache)
   add_test(NAME cli.safety_${group}
            COMMAND ${HGMF_PYTHON3_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/test_safety.py
                    $<TARGET_FILE:hgmf> ${CMAKE_CURRENT_BINARY_DIR}/safety/${group} ${group})
@@ -295,4 +291,4 @@ endforeach()
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${cli_tests} APPEND PROPERTY ENVIRONMENT
              "HGMF_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/bed-cache")
-set_tests_properties(cli.safety_bed_cache PROPERTIES TIMEOUT 900)
+set_tests_properties(cli.safety_bed_cache cli.safety_sector_bed_cache PROPERTIES TIMEOUT 900)

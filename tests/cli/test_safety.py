@@ -9,10 +9,10 @@ folders.  Each group is its own CTest test.
     python3 tests/cli/test_safety.py HGMF WORK_DIR GROUP
 
 GROUP: folders, resume_refusals, resume_signals, interrupt_generation, sweep, toml, report,
-bed_cache.
+bed_cache, sector_bed_cache.
 
 Each group's bed cache is a folder of its own (HGMF_CACHE_DIR), never the user's.  The groups
-other than bed_cache run without it (--no-bed-cache in SMALL): they stop runs during the bed
+other than bed_cache and sector_bed_cache run without it (--no-bed-cache in SMALL): they stop runs during the bed
 generation, which a reused bed would skip.
 """
 import json
@@ -542,6 +542,76 @@ def group_bed_cache():
     check(len(list(cache.glob("bed-*.bin"))) == 3, f"cache after the sweeps: {list(cache.iterdir())}")
 
 
+# The small sphere sector of cli.run_sector_small (a quadrant, beads 15 times their size,
+# about 5,600 spheres filled by the under-compaction), 2 mm of forming height.
+SECTOR = ["--set", "bed.height=20 mm", "--set", "bed.size_amplification=15",
+          "--set", "sheet.elements=50", "--set", "sheet.thickness_points=5",
+          "--set", "process.target_forming_height=2 mm",
+          "--set", "process.simulated_punch_speed=1 m/s", "--set", "bed.geometry=sector",
+          "--set", "bed.sphere_normal_stiffness=1e6 N/m",
+          "--set", "bed.sphere_shear_stiffness=4e5 N/m", "--threads", "1", "--quiet"]
+
+
+def group_sector_bed_cache():
+    # The sector's bed in the cache as the slice's: generated and stored once, reused by the
+    # next run with the same files, untouched by --no-bed-cache, a damaged entry said and
+    # replaced; a sweep generates it once before its cases, which each equal a single run.
+    cache = pathlib.Path(os.environ["HGMF_CACHE_DIR"])
+    shutil.rmtree(cache, ignore_errors=True)
+    generated = fresh("sector_generated")
+    expect(0, None, "run", *SECTOR, "--out", generated)
+    check("bed generated; stored in" in bed_line(generated), f"first run: {bed_line(generated)}")
+    summary = json.loads((generated / "summary.json").read_text())
+    check(summary["bed"]["source"] == "generated", f"summary.json bed: {summary['bed']}")
+    entries = sorted(cache.glob("bed-*.bin"))
+    check(len(entries) == 1 and summary["bed"]["cache_key"] in entries[0].name,
+          f"cache after one run: {list(cache.iterdir())}")
+    reused = fresh("sector_reused")
+    expect(0, None, "run", *SECTOR, "--out", reused)
+    check("bed reused" in bed_line(reused), f"second run: {bed_line(reused)}")
+    check(json.loads((reused / "summary.json").read_text())["bed"]["source"] == "reused",
+          "summary.json does not say reused")
+    compare_runs(reused, generated, "sector, reused bed")
+
+    os.environ["HGMF_PYTHON"] = "true"  # no plots from here on (covered above)
+    before = snapshot(cache)
+    uncached = fresh("sector_uncached")
+    expect(0, None, "run", *SECTOR, "--no-bed-cache", "--out", uncached)
+    check("bed generated" in bed_line(uncached) and "stored" not in bed_line(uncached),
+          f"--no-bed-cache: {bed_line(uncached)}")
+    compare_runs(uncached, generated, "sector, --no-bed-cache", with_plots=False)
+    check(snapshot(cache) == before, "--no-bed-cache changed the cache")
+
+    damaged = bytearray(entries[0].read_bytes())
+    damaged[len(damaged) // 2] ^= 0x40
+    entries[0].write_bytes(bytes(damaged))
+    repaired = fresh("sector_repaired")
+    expect(0, None, "run", *SECTOR, "--out", repaired)
+    log = (repaired / "run.log").read_text()
+    check("checksum" in log and "generating the bed again" in log and "replaced" in log,
+          f"sector, damaged entry: run.log says\n{log[:600]}")
+    compare_runs(repaired, generated, "sector, damaged entry", with_plots=False)
+
+    # A sweep of two temperatures, side by side (the temperature is no bed input): one bed
+    # generated before the cases (with every core), each case reuses it and writes a single
+    # run's files: the default 250 degC the first run's (its bed generated on one thread),
+    # 300 degC those of a run of its own.
+    shutil.rmtree(cache, ignore_errors=True)
+    sweep = fresh("sector_sweep")
+    loud = [a for a in SECTOR if a != "--quiet"]
+    output = expect(0, "2 of 2 cases", "sweep", *loud, "--jobs", "2", "--vary",
+                    "process.temperature=250 degC,300 degC", "--out", sweep)
+    check(output.count("sweep: generating bed") == 1, f"sector sweep generated beds:\n{output}")
+    check(len(list(cache.glob("bed-*.bin"))) == 1, f"cache after the sweep: {list(cache.iterdir())}")
+    cases = sorted(p for p in sweep.iterdir() if p.is_dir())
+    check(len(cases) == 2, f"sector sweep cases: {cases}")
+    single = fresh("sector_single_300")
+    expect(0, None, "run", *SECTOR, "--set", "process.temperature=300 degC", "--out", single)
+    for case, reference in zip(cases, (generated, single)):
+        check("bed reused" in bed_line(case), f"{case.name}: {bed_line(case)}")
+        compare_runs(case, reference, f"sector sweep case {case.name}", with_plots=False)
+
+
 # --- TOML nesting --------------------------------------------------------------------------
 
 def group_toml():
@@ -605,7 +675,8 @@ def group_report():
 GROUPS = {"folders": group_folders, "resume_refusals": group_resume_refusals,
           "resume_signals": group_resume_signals,
           "interrupt_generation": group_interrupt_generation, "sweep": group_sweep,
-          "toml": group_toml, "report": group_report, "bed_cache": group_bed_cache}
+          "toml": group_toml, "report": group_report, "bed_cache": group_bed_cache,
+          "sector_bed_cache": group_sector_bed_cache}
 
 
 def main():
