@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <optional>
 #include <set>
 #include <string>
@@ -17,9 +18,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/byte_stream.hpp"
 #include "core/errors.hpp"
 #include "coupling/bed_state.hpp"
 #include "coupling/process_model.hpp"
+#include "dem/spheres/sphere_state_bytes.hpp"
 #include "io/case_reader.hpp"
 #include "io/case_schema.hpp"
 
@@ -30,10 +33,18 @@ namespace {
 const std::vector<std::string> small_bed{"bed.height=8 mm", "bed.size_amplification=10",
                                          "bed.layers=2"};
 
+/// A sector's sphere state as bytes: every array, wall and spring, bit for bit.
+std::string state_bytes(const dem::SphereSystemState& state) {
+  ByteWriter out;
+  dem::write_sphere_state(out, state);
+  return out.take();
+}
+
 bool same_bed(const coupling::BedState& a, const coupling::BedState& b) {
   if (a.particles.size() != b.particles.size() || a.top_m != b.top_m || a.porosity != b.porosity ||
-      a.settling_steps != b.settling_steps)
+      a.settling_steps != b.settling_steps || a.spheres.has_value() != b.spheres.has_value())
     return false;
+  if (a.spheres && state_bytes(*a.spheres) != state_bytes(*b.spheres)) return false;
   for (std::size_t k = 0; k < a.particles.size(); ++k) {
     const coupling::ParticleRecord& p = a.particles[k];
     const coupling::ParticleRecord& q = b.particles[k];
@@ -120,16 +131,27 @@ std::set<std::string> check_every_key(const std::vector<std::string>& overrides)
   const LoadedCase base = load_case(std::nullopt, overrides);
   const std::string base_key = coupling::bed_cache_key(base.resolved.coupled);
   const coupling::BedState base_bed = bed_of(base);
-  std::printf("the small bed: %zu particles\n", base_bed.particles.size());
+  std::printf("the small bed: %zu particles\n",
+              base_bed.spheres ? base_bed.spheres->n_spheres() : base_bed.particles.size());
   std::set<std::string> in_key;
   std::vector<std::string> untested;
   for (const KeyDeclaration& key : case_schema()) {
     std::optional<LoadedCase> changed;
+    std::optional<coupling::BedState> changed_bed;
     std::string used;
     for (const std::string& value : candidates(key, key.read(base.spec))) {
       used = key.key + "=" + value;
       changed = with(overrides, used);
-      if (changed && !(key.read(changed->spec) == key.read(base.spec))) break;
+      if (changed && !(key.read(changed->spec) == key.read(base.spec))) {
+        // A value whose bed the generation refuses (a sphere within reach of its image in
+        // the narrow sector) tests nothing: the next value is tried.
+        try {
+          changed_bed = bed_of(*changed);
+          break;
+        } catch (const std::exception& refused) {
+          std::printf("%s: not generated (%s)\n", used.c_str(), refused.what());
+        }
+      }
       changed.reset();
     }
     if (!changed) {
@@ -137,7 +159,7 @@ std::set<std::string> check_every_key(const std::vector<std::string>& overrides)
       continue;
     }
     const bool key_changed = coupling::bed_cache_key(changed->resolved.coupled) != base_key;
-    const bool bed_changed = !same_bed(bed_of(*changed), base_bed);
+    const bool bed_changed = !same_bed(*changed_bed, base_bed);
     EXPECT_FALSE(bed_changed && !key_changed)
         << used << " changes the bed but not its cache key: a run would reuse a wrong bed";
     EXPECT_FALSE(key_changed && !bed_changed)
@@ -148,12 +170,15 @@ std::set<std::string> check_every_key(const std::vector<std::string>& overrides)
               fmt::format("{}", fmt::join(in_key, " ")).c_str(),
               fmt::format("{}", fmt::join(untested, " ")).c_str());
   // Only file names go untested, the two choices whose other value needs a file (a
-  // tabulated flow curve, a measured FLC): no bed key names a file; and bed.geometry, whose
-  // other value (a sector of spheres) needs the sphere stiffnesses set, and which the
-  // slice's bed (this cache's) does not read.
+  // tabulated flow curve, a measured FLC): no bed key names a file; for the slice
+  // bed.geometry, whose other value (a sector of spheres) needs the sphere stiffnesses set;
+  // for the narrow sector bed.sector_axis, whose other value (mirror planes) closes 90 deg
+  // only (bed.sector_angle is tested).
+  const bool sector = base.resolved.coupled.bed_geometry == coupling::BedGeometry::sector;
   for (const std::string& name : untested)
     EXPECT_TRUE(find_key(name)->kind == KeyKind::path || name == "sheet.flow_model" ||
-                name == "flc.method" || name == "bed.geometry")
+                name == "flc.method" || (name == "bed.geometry" && !sector) ||
+                (name == "bed.sector_axis" && sector))
         << name << " was not tested";
   return in_key;
 }
@@ -179,6 +204,40 @@ TEST(BedCacheKey, ChangesExactlyWithTheLatticeBed) {
     EXPECT_EQ(in_key.count(own), 1U) << own;
   for (const char* shared : {"bed.layers", "bed.target_porosity", "bed.generation_local_damping",
                              "tools.holder_gap_ratio", "process.temperature"})
+    EXPECT_EQ(in_key.count(shared), 0U) << shared;
+}
+
+// The sector of spheres (a small quadrant filled by the under-compaction, as `hgmf run
+// --set bed.geometry=sector` makes it).  Its bed is generated in the run's own chamber, so
+// the holder's gap and round, the blank's edge and the sheet's mesh (the sheet face's
+// vertices) are bed inputs; the slice's stiffnesses [N/m^2] and its section are not, the
+// spheres' [N/m] and the volume porosity are; a slice's key is never a sector's.
+// A narrow periodic sector (20 deg, its core 2 d / Theta) of beads 20 times their size, two
+// layers: about 340 spheres (hgmf check also fits the sector to compress's cylinder, widened
+// here).
+const std::vector<std::string> small_sector{"bed.geometry=sector",
+                                            "bed.sector_axis=core",
+                                            "bed.sector_angle=20 deg",
+                                            "bed.height=15 mm",
+                                            "bed.size_amplification=20",
+                                            "bed.layers=2",
+                                            "sheet.elements=20",
+                                            "bed.sphere_normal_stiffness=1e6 N/m",
+                                            "bed.sphere_shear_stiffness=4e5 N/m",
+                                            "bed.sphere_wall_normal_stiffness=1e6 N/m",
+                                            "compression.cylinder_diameter=60 mm"};
+
+TEST(BedCacheKey, ChangesExactlyWithTheSphereSectorBed) {
+  const std::set<std::string> in_key = check_every_key(small_sector);
+  // The core's wall reaches below the cone (tools.cone_depth).
+  for (const char* own :
+       {"bed.geometry", "bed.sphere_normal_stiffness", "bed.sphere_wall_normal_stiffness",
+        "bed.sphere_target_porosity", "bed.sector_angle", "bed.seed", "bed.size_amplification",
+        "bed.height", "tools.chamber_diameter", "tools.holder_gap_ratio", "sheet.elements",
+        "tools.cone_depth"})
+    EXPECT_EQ(in_key.count(own), 1U) << own;
+  for (const char* shared : {"process.temperature", "bed.normal_stiffness", "bed.slice",
+                             "bed.target_porosity", "sheet.thickness_points"})
     EXPECT_EQ(in_key.count(shared), 0U) << shared;
 }
 
