@@ -287,6 +287,12 @@ std::unique_ptr<SectorBed> settled_sector_lattice(ProcessModel& model, const Cou
 
 }  // namespace
 
+std::vector<double> sector_bulk_porosity_by_inset(const CoupledSpec& spec,
+                                                  const dem::SphereStore& spheres) {
+  constexpr std::size_t bulk_insets = 5;
+  return dem::bulk_porosity_by_inset(spheres, sector_container(spec), bulk_insets);
+}
+
 std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
                                                  const dem::ProgressCallback& progress,
                                                  const dem::InterruptCheck& interrupted) {
@@ -308,9 +314,7 @@ std::unique_ptr<ProcessModel> build_sector_model(const CoupledSpec& spec,
   model->porosity = measured.porosity;
   model->porosity_spread = measured.porosity_spread;
   // The bulk away from the wall layers, at insets of 0 to 4 largest diameters.
-  constexpr std::size_t bulk_insets = 5;
-  model->bulk_porosity_by_inset =
-      dem::bulk_porosity_by_inset(bed->spheres.spheres(), sector_container(spec), bulk_insets);
+  model->bulk_porosity_by_inset = sector_bulk_porosity_by_inset(spec, bed->spheres.spheres());
 
   // The punch on the bed's top, then the sheet mass-scaled to the bed's step.
   double top = slice_geometry(spec).sheet_top_m;
@@ -350,6 +354,28 @@ std::unique_ptr<ProcessModel> sector_model_for_state(const CoupledSpec& spec,
   sector.spheres.restore_state(state);
   sector.restore_punch(punch_y_m, punch_speed_m_per_s);
   return model;
+}
+
+}  // namespace hgmf::coupling
+
+namespace hgmf::coupling {
+
+BedState generate_sector_bed_state(const CoupledSpec& spec, const dem::ProgressCallback& progress,
+                                   const dem::InterruptCheck& interrupted) {
+  std::unique_ptr<ProcessModel> model = build_sector_model(spec, progress, interrupted);
+  auto& sector = static_cast<SectorBed&>(*model->bed);
+  // The state is taken right after a list rebuild (dem::SphereSystem::capture_state); the
+  // run then starts from it whether the bed was generated now or read from the cache.
+  sector.spheres.rebuild_lists();
+  BedState bed;
+  bed.spheres = sector.spheres.capture_state();
+  bed.top_m = model->punch_start_y_m;
+  bed.porosity = model->porosity;
+  bed.porosity_spread = model->porosity_spread;
+  bed.settling_steps = model->settling_steps;
+  bed.settled = model->bed_settled;
+  bed.report = model->bed_report;
+  return bed;
 }
 
 }  // namespace hgmf::coupling
