@@ -23,6 +23,11 @@ hgmf_cli_test(check_quiet_error 2 "wrong_unit.toml:2: key 'sheet.thickness'" che
 hgmf_cli_test(unknown_option 2 "--bogus" check --bogus)
 hgmf_cli_test(show_default 0 "blank_diameter = \"125 mm\"" show-default)
 hgmf_cli_test(show_default_quiet 0 "blank_diameter = \"125 mm\"" show-default --quiet)
+# cases/default.toml is the built-in case as show-default writes it, every key with its help:
+# a key added to the schema must be added there too.
+add_test(NAME cli.default_case_file_is_show_default
+         COMMAND sh -c "$<TARGET_FILE:hgmf> show-default --quiet | diff - ${PROJECT_SOURCE_DIR}/cases/default.toml")
+set_tests_properties(cli.default_case_file_is_show_default PROPERTIES LABELS cli)
 hgmf_cli_test(check_default 0 "temperature = \"250 degC\"" check)
 hgmf_cli_test(check_valid 0 "max_stroke = \"0.05 m\"" check ${cases}/valid.toml)
 hgmf_cli_test(unknown_key 2 "unknown_key.toml:3: key 'sheet.blank_diamter': unknown key. did you mean 'sheet.blank_diameter'" check ${cases}/unknown_key.toml)
