@@ -40,6 +40,24 @@ long long integer(const std::size_t value) { return static_cast<long long>(value
 /// generate_sector_under_compaction, settled_sector_lattice, build_sector_model).  Its bed is
 /// generated in the run's own chamber, so the chamber's lower end and the sheet's face enter
 /// (their vertices are in the walls' saved state); its stiffnesses are the spheres' [N/m].
+/// The multi-layer under-compaction's schedule (dem/layered_generation.hpp), the same for
+/// disks and spheres: each line in the order both keys have always listed them.
+void add_under_compaction_schedule(InputLines& lines, const dem::BedGenerationParams& g) {
+  lines.add("generation.bottom_under_compaction", g.bottom_under_compaction);
+  lines.add("generation.platen_speed", g.platen_speed_m_per_s);
+  lines.add("generation.platen_final_speed", g.platen_final_speed_m_per_s);
+  lines.add("generation.slow_down_diameters", g.slow_down_diameters);
+  lines.add("generation.platen_release_speed", g.platen_release_speed_m_per_s);
+  lines.add("generation.hold_settled_ratio", g.hold_settled_ratio);
+  lines.add("generation.max_hold_periods", g.max_hold_periods);
+  lines.add("generation.placement_solid_fraction", g.placement_solid_fraction);
+  lines.add("generation.settled_ratio", g.settled_ratio);
+  lines.add("generation.max_final_settle_periods", g.max_final_settle_periods);
+  lines.add("generation.max_steps_per_stage", integer(g.max_steps_per_stage));
+  lines.add("generation.time_step_safety", g.time_step_safety);
+  lines.add("generation.local_damping", g.local_damping);
+}
+
 std::string sector_bed_inputs(const CoupledSpec& spec) {
   InputLines lines;
   lines.add_text("hgmf sphere bed",
@@ -101,19 +119,7 @@ std::string sector_bed_inputs(const CoupledSpec& spec) {
     lines.add_text("generation", "under_compaction");
     lines.add("generation.target_volume_porosity", sector.target_porosity);
     lines.add("generation.n_layers", integer(g.n_layers));
-    lines.add("generation.bottom_under_compaction", g.bottom_under_compaction);
-    lines.add("generation.platen_speed", g.platen_speed_m_per_s);
-    lines.add("generation.platen_final_speed", g.platen_final_speed_m_per_s);
-    lines.add("generation.slow_down_diameters", g.slow_down_diameters);
-    lines.add("generation.platen_release_speed", g.platen_release_speed_m_per_s);
-    lines.add("generation.hold_settled_ratio", g.hold_settled_ratio);
-    lines.add("generation.max_hold_periods", g.max_hold_periods);
-    lines.add("generation.placement_solid_fraction", g.placement_solid_fraction);
-    lines.add("generation.settled_ratio", g.settled_ratio);
-    lines.add("generation.max_final_settle_periods", g.max_final_settle_periods);
-    lines.add("generation.max_steps_per_stage", integer(g.max_steps_per_stage));
-    lines.add("generation.time_step_safety", g.time_step_safety);
-    lines.add("generation.local_damping", g.local_damping);
+    add_under_compaction_schedule(lines, g);
   }
   // The porosity's bands, measured after either filling.
   lines.add("generation.n_porosity_bands", integer(g.n_porosity_bands));
@@ -186,19 +192,7 @@ std::string bed_inputs(const CoupledSpec& spec) {
     lines.add_text("generation", "under_compaction");
     lines.add("generation.n_layers", integer(g.n_layers));
     lines.add("generation.target_porosity", g.target_porosity);
-    lines.add("generation.bottom_under_compaction", g.bottom_under_compaction);
-    lines.add("generation.platen_speed", g.platen_speed_m_per_s);
-    lines.add("generation.platen_final_speed", g.platen_final_speed_m_per_s);
-    lines.add("generation.slow_down_diameters", g.slow_down_diameters);
-    lines.add("generation.platen_release_speed", g.platen_release_speed_m_per_s);
-    lines.add("generation.hold_settled_ratio", g.hold_settled_ratio);
-    lines.add("generation.max_hold_periods", g.max_hold_periods);
-    lines.add("generation.placement_solid_fraction", g.placement_solid_fraction);
-    lines.add("generation.settled_ratio", g.settled_ratio);
-    lines.add("generation.max_final_settle_periods", g.max_final_settle_periods);
-    lines.add("generation.max_steps_per_stage", integer(g.max_steps_per_stage));
-    lines.add("generation.time_step_safety", g.time_step_safety);
-    lines.add("generation.local_damping", g.local_damping);
+    add_under_compaction_schedule(lines, g);
     lines.add("generation.n_porosity_bands", integer(g.n_porosity_bands));
   }
   return lines.take();
