@@ -113,8 +113,12 @@ void check_plane_packs_against_scalar(const bool tension_cutoff, const bool larg
         break;
     }
   }
+  // One material per wall, in the walls' order, as SphereSystem builds its table: the
+  // table's rows are material x wall.
+  std::vector<SphereWallMaterial> material_of_each_wall;
+  for (const PlaneWall& plane : planes) material_of_each_wall.push_back(plane.material);
   const SphereContactTable table = make_sphere_contact_table(
-      materials, wall_materials, DampingParams{0.0, 0.3, 0.2, tension_cutoff});
+      materials, material_of_each_wall, DampingParams{0.0, 0.3, 0.2, tension_cutoff});
   const double dt = 1e-7;
   SphereWallList packed = list;
   const std::size_t n_packed =
