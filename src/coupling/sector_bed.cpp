@@ -65,10 +65,14 @@ void SectorBed::set_sheet_face(const std::span<const Vec2> positions_m,
 }
 
 void SectorBed::sheet_ring_loads(std::vector<Vec2>& loads) const {
-  const std::vector<dem::RingLoad> rings =
-      dem::sector_ring_loads(spheres.revolved_walls()[sheet_wall].vertex_force, sector_angle_rad);
-  loads.resize(rings.size());
-  for (std::size_t k = 0; k < rings.size(); ++k) loads[k] = {rings[k].radial_N, rings[k].axial_N};
+  // Called every coupling step: the ring loads (dem::sector_ring_loads' f 2 pi / Theta, the
+  // same product) straight into the caller's vector, with no list of its own.
+  const std::vector<dem::CylindricalForce>& forces =
+      spheres.revolved_walls()[sheet_wall].vertex_force;
+  const double scale = dem::rings_per_sector(sector_angle_rad);
+  loads.resize(forces.size());
+  for (std::size_t k = 0; k < forces.size(); ++k)
+    loads[k] = {scale * forces[k].radial_N, scale * forces[k].axial_N};
 }
 
 std::vector<PressurePoint> SectorBed::sheet_pressure(const int n_elements) const {

@@ -20,6 +20,10 @@ struct RingLoad {
   double hoop_N = 0.0;  ///< the sector's hoop force scaled as the others; 0 for a round bed
 };
 
+/// 2 pi / Theta: how many sectors make the ring.  Throws InputError for Theta outside
+/// (0, 2 pi].
+[[nodiscard]] double rings_per_sector(double sector_angle_rad);
+
 /// f 2 pi / Theta per vertex.  Throws InputError for Theta outside (0, 2 pi].
 [[nodiscard]] std::vector<RingLoad> sector_ring_loads(
     std::span<const CylindricalForce> vertex_force_N, double sector_angle_rad);
