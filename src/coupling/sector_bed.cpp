@@ -21,7 +21,9 @@ void SectorBed::add_punch(const double y_m, const dem::SphereWallMaterial& mater
   punch_velocities_m_per_s_.assign(2, Vec2{});
   dem::Wall profile = dem::make_polyline_wall(punch_vertices_m_, {});
   profile.drive = dem::WallDrive::external;
-  punch_wall = spheres.add_revolved_wall(dem::make_revolved_wall(profile, material));
+  // From the axis outwards, the spheres below: on its right (a one-sided wall).
+  punch_wall = spheres.add_revolved_wall(
+      dem::make_revolved_wall(profile, material, dem::ProfileSide::right));
   has_punch = true;
 }
 

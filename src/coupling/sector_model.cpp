@@ -125,14 +125,17 @@ std::unique_ptr<SectorBed> sector_bed_with_tools(const CoupledSpec& spec,
        bed_parameters.particle.friction, bed_parameters.particle.density_kg_per_m3,
        bed_parameters.particle.youngs_modulus_Pa, bed_parameters.particle.poisson_ratio});
   const dem::SphereWallMaterial frictionless = sphere_wall_material(spec, 0.0);
-  bed->chamber_walls.push_back(bed->spheres.add_revolved_wall(
-      dem::make_revolved_wall(dem::make_polyline_wall(chamber_polyline(spec, geometry), {}),
-                              sphere_wall_material(spec, bed_parameters.chamber_wall.friction))));
+  // The walls are one-sided (revolved_wall.hpp): the chamber's profile runs from its top down
+  // the inner face, round the holder's edge and out under the holder, the spheres on its
+  // right; the core's runs upwards, the spheres on its right (rho > r_core).
+  bed->chamber_walls.push_back(bed->spheres.add_revolved_wall(dem::make_revolved_wall(
+      dem::make_polyline_wall(chamber_polyline(spec, geometry), {}),
+      sphere_wall_material(spec, bed_parameters.chamber_wall.friction), dem::ProfileSide::right)));
   if (periodic) {
     bed->chamber_walls.push_back(bed->spheres.add_revolved_wall(dem::make_revolved_wall(
         dem::make_segment_wall({bed->core_radius_m, geometry.bottom_m},
                                {bed->core_radius_m, geometry.wall_top_m}, {}),
-        frictionless)));
+        frictionless, dem::ProfileSide::right)));
   } else {
     bed->mirror_planes.push_back(
         bed->spheres.add_wall(dem::make_plane_wall({}, {0.0, 0.0, 1.0}, frictionless)));
@@ -147,8 +150,10 @@ std::unique_ptr<SectorBed> sector_bed_with_tools(const CoupledSpec& spec,
     face.push_back({mesh.r_m[static_cast<std::size_t>(node)], spec.tooling.sheet_thickness_m});
   dem::Wall sheet_profile = dem::make_polyline_wall(face, {});
   sheet_profile.drive = dem::WallDrive::external;
+  // From the axis outwards, the spheres above: on its left.
   bed->sheet_wall = bed->spheres.add_revolved_wall(dem::make_revolved_wall(
-      sheet_profile, sphere_wall_material(spec, bed_parameters.sheet_friction)));
+      sheet_profile, sphere_wall_material(spec, bed_parameters.sheet_friction),
+      dem::ProfileSide::left));
   return bed;
 }
 

@@ -298,14 +298,17 @@ std::size_t add_sector_container(SphereSystem& system, const SectorContainer& co
   const double y0 = container.floor_y_m;
   const double y1 = y0 + container.height_m;
   (void)system.add_wall(make_plane_wall({0.0, y0, 0.0}, {0.0, 1.0, 0.0}, floor));
-  const std::size_t chamber_wall = system.add_revolved_wall(make_revolved_wall(
-      make_segment_wall({container.radius_m, y0}, {container.radius_m, y1}, {}), chamber));
+  // Walked upwards, the chamber's spheres are on its left (rho < R), the core's on its right
+  // (rho > r_core): both walls are one-sided.
+  const std::size_t chamber_wall = system.add_revolved_wall(
+      make_revolved_wall(make_segment_wall({container.radius_m, y0}, {container.radius_m, y1}, {}),
+                         chamber, ProfileSide::left));
   SphereWallMaterial frictionless = chamber;
   frictionless.friction = 0.0;
   if (container.axis == SectorAxis::core) {
     (void)system.add_revolved_wall(make_revolved_wall(
         make_segment_wall({container.core_radius_m, y0}, {container.core_radius_m, y1}, {}),
-        frictionless));
+        frictionless, ProfileSide::right));
   } else {
     (void)system.add_wall(make_plane_wall({}, {0.0, 0.0, 1.0}, frictionless));  // phi = 0
     if (container.sector_angle_rad < pi) {

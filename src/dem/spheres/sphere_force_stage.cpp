@@ -146,8 +146,10 @@ struct RevolvedGeometry {
   std::size_t first_table_wall;  ///< the revolved walls follow the planes in the table
   [[nodiscard]] WallTouch operator()(const SphereWallList& list, const std::size_t e,
                                      const Vec3 centre, const double radius) const {
-    const Wall& profile = walls[list.wall[e]].profile;
-    const RevolvedWallContact c = revolved_wall_contact(profile, list.segment[e], centre, radius);
+    const RevolvedWall& wall = walls[list.wall[e]];
+    const Wall& profile = wall.profile;
+    const RevolvedWallContact c =
+        revolved_wall_contact(profile, list.segment[e], centre, radius, wall.sphere_side);
     return {c.normal, c.overlap_m, c.wall_velocity_m_per_s, c.parameter,
             profile.active && c.overlap_m > 0.0 && c.owned};
   }

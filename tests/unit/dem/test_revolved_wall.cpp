@@ -1,7 +1,8 @@
 // A wall of revolution answers a sphere's contact with its 2D profile's, in the sphere's
 // meridian plane, turned to the sphere's azimuth (revolved_wall.hpp).  Checked against
 // closed forms (a cylinder, a flat face) and against a brute-force search of the 3D surface
-// (a cone), which does not use the meridian reduction at all.
+// (a cone), which does not use the meridian reduction at all.  A one-sided wall pushes a
+// centre that has passed its profile back (r + depth), and is the two-sided wall elsewhere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +128,116 @@ TEST(RevolvedWall, ConvexVertexCountsOnce) {
   EXPECT_EQ(first.owned + second.owned, 1);
 }
 
+// The core of a periodic sector, rho = r_core walked upwards, its spheres on the right.  A
+// centre pushed a depth d past the profile (rho = r_core - d): the two-sided wall measures
+// the distance d and so gives the overlap r - d with the normal towards the profile line,
+// outwards, which pushes the sphere on inwards (the limit of a two-sided wall, as of the 2D
+// segment wall); the one-sided wall gives r + d, the normal into the core.
+TEST(RevolvedWall, OneSidedWallPushesBackACentrePastItsProfile) {
+  const double core = 2e-3;
+  const Wall profile = polyline({{core, 0.0}, {core, 0.02}});
+  const double r = 1.5e-4;
+  const double phi = 0.2;
+  const Vec3 e_rho{std::cos(phi), 0.0, std::sin(phi)};
+  for (const double depth : {0.3 * r, 1.5 * r}) {
+    SCOPED_TRACE(depth / r);
+    const Vec3 centre = (core - depth) * e_rho + Vec3{0.0, 0.005, 0.0};
+    const RevolvedWallContact two_sided = revolved_wall_contact(profile, 0, centre, r);
+    EXPECT_NEAR(two_sided.overlap_m, r - depth, 1e-18);
+    EXPECT_NEAR(dot(two_sided.normal, e_rho), 1.0, 1e-15);
+    const RevolvedWallContact one_sided =
+        revolved_wall_contact(profile, 0, centre, r, ProfileSide::right);
+    EXPECT_NEAR(one_sided.overlap_m, r + depth, 1e-18);
+    EXPECT_NEAR(dot(one_sided.normal, e_rho), -1.0, 1e-15);
+    EXPECT_NEAR(one_sided.normal.y, 0.0, 1e-15);
+    EXPECT_EQ(one_sided.parameter, two_sided.parameter);
+    EXPECT_TRUE(one_sided.owned);
+    // Walked the other way the same spheres are on its left.
+    const Wall downwards = polyline({{core, 0.02}, {core, 0.0}});
+    EXPECT_NEAR(revolved_wall_contact(downwards, 0, centre, r, ProfileSide::left).overlap_m,
+                r + depth, 1e-18);
+  }
+  // Exactly on the profile: the overlap is r, the normal into the core.
+  const RevolvedWallContact on_line =
+      revolved_wall_contact(profile, 0, {core, 0.005, 0.0}, r, ProfileSide::right);
+  EXPECT_EQ(on_line.overlap_m, r);
+  EXPECT_EQ(on_line.normal, (Vec3{-1.0, 0.0, 0.0}));
+}
+
+// In front of the profile, and beyond its end vertices (a centre that went round the top of
+// the core, not through it), a one-sided wall is the two-sided one bit for bit: runs where no
+// centre passes a profile keep their results.
+TEST(RevolvedWall, OneSidedWallIsTheTwoSidedOneInFrontAndPastItsEnds) {
+  // Up the core, then out and up along (1, 2): the spheres on the right, at rho > 2 mm and
+  // below the second segment.
+  const Wall profile = polyline({{2e-3, 0.0}, {2e-3, 0.01}, {3e-3, 0.012}});
+  const double r = 1.5e-4;
+  struct Probe {
+    Vec2 point;
+    std::size_t segment;
+  };
+  const Probe probes[] = {
+      {{2.1e-3, 0.004}, 0},  {{2.0001e-3, 0.009}, 0}, {{2.3e-3, 5e-4}, 0},  // in front
+      {{1.95e-3, -1e-4}, 0}, {{1.9e-3, 0.0101}, 0},  // inside the core, past its ends
+      {{2.3e-3, 0.0105}, 1}, {{2.9e-3, 0.0115}, 1},  // in front
+      {{3.1e-3, 0.0121}, 1}, {{2.1e-3, 0.004}, 1},    {{0.0, 0.003}, 1}};  // past its ends
+  for (const Probe& probe : probes) {
+    const Vec2 p = probe.point;
+    SCOPED_TRACE(testing::Message() << p.x << ", " << p.y << ", segment " << probe.segment);
+    const Vec3 centre{p.x * std::cos(0.3), p.y, p.x * std::sin(0.3)};
+    const RevolvedWallContact two_sided = revolved_wall_contact(profile, probe.segment, centre, r);
+    const RevolvedWallContact one_sided =
+        revolved_wall_contact(profile, probe.segment, centre, r, ProfileSide::right);
+    EXPECT_EQ(one_sided.overlap_m, two_sided.overlap_m);
+    EXPECT_EQ(one_sided.normal, two_sided.normal);
+    EXPECT_EQ(one_sided.owned, two_sided.owned);
+    EXPECT_EQ(one_sided.parameter, two_sided.parameter);
+  }
+}
+
+// A profile that turns back by more than a right angle (a blade's edge: down the face x = 4
+// mm, then up and out along (2, 1)), the spheres on its right (x < 4 mm, and below the
+// second segment).  A centre below the blade, beyond the face's line but in front of the
+// second segment, is on the spheres' side: the face takes it as a two-sided wall does.  One
+// inside the blade is behind both and pushed back out through the face.
+TEST(RevolvedWall, OneSidedWallKnowsTheSpheresSideOfABladesEdge) {
+  const Wall blade = polyline({{4e-3, 2e-3}, {4e-3, 1e-3}, {6e-3, 2e-3}});
+  const double r = 1.5e-4;
+  const Vec3 under{4.3e-3, 1.1e-3, 0.0};
+  EXPECT_EQ(revolved_wall_contact(blade, 0, under, r, ProfileSide::right).overlap_m,
+            revolved_wall_contact(blade, 0, under, r).overlap_m);
+  const Vec3 inside{4.3e-3, 1.5e-3, 0.0};
+  const RevolvedWallContact c = revolved_wall_contact(blade, 0, inside, r, ProfileSide::right);
+  EXPECT_NEAR(c.overlap_m, r + 0.3e-3, 1e-18);
+  EXPECT_EQ(c.normal, (Vec3{1.0, 0.0, 0.0}));
+}
+
+// An arc, counter-clockwise: its left side is the circle's inside.  A punch nose (the
+// spheres outside, on its right) with a centre inside the circle, a depth d from it: r + d,
+// the normal towards the arc's centre; a fillet (the spheres inside, on its left) with a
+// centre outside: r + d, the normal away from it.
+TEST(RevolvedWall, OneSidedArcKnowsItsInsideFromItsOutside) {
+  const Arc nose_arc{{3e-3, 0.0}, 2e-3, 0.5 * pi, pi};  // the left half of the circle
+  const Wall nose = make_arc_wall(nose_arc, WallMaterial{});
+  const double r = 1.5e-4;
+  const double d = 1e-4;
+  const Vec3 inside{3e-3 - (2e-3 - d), 0.0, 0.0};  // at the angle pi, a depth d inside
+  const RevolvedWallContact pushed_out =
+      revolved_wall_contact(nose, 0, inside, r, ProfileSide::right);
+  EXPECT_NEAR(pushed_out.overlap_m, r + d, 1e-18);
+  EXPECT_NEAR(pushed_out.normal.x, 1.0, 1e-15);
+  EXPECT_NEAR(revolved_wall_contact(nose, 0, inside, r).overlap_m, r - d, 1e-18);
+  EXPECT_EQ(revolved_wall_contact(nose, 0, inside, r, ProfileSide::left).overlap_m,
+            revolved_wall_contact(nose, 0, inside, r).overlap_m);
+  const Vec3 outside{3e-3 - (2e-3 + d), 0.0, 0.0};
+  const RevolvedWallContact pushed_in =
+      revolved_wall_contact(nose, 0, outside, r, ProfileSide::left);
+  EXPECT_NEAR(pushed_in.overlap_m, r + d, 1e-18);
+  EXPECT_NEAR(pushed_in.normal.x, -1.0, 1e-15);
+  EXPECT_EQ(revolved_wall_contact(nose, 0, outside, r, ProfileSide::right).overlap_m,
+            revolved_wall_contact(nose, 0, outside, r).overlap_m);
+}
+
 TEST(RevolvedWall, RefusesWhatIsNotASurfaceOfRevolution) {
   EXPECT_THROW((void)make_revolved_wall(polyline({{-1e-3, 0.0}, {0.01, 0.0}}), test_material()),
                InputError);
@@ -148,6 +259,11 @@ TEST(RevolvedWall, RefusesWhatIsNotASurfaceOfRevolution) {
       make_revolved_wall(make_arc_wall(nose, WallMaterial{}), test_material());
   EXPECT_EQ(wall.vertex_force.size(), 2U);
   EXPECT_EQ(wall.segment_force.size(), 1U);
+  EXPECT_EQ(wall.sphere_side, ProfileSide::both);
+  EXPECT_EQ(
+      make_revolved_wall(make_arc_wall(nose, WallMaterial{}), test_material(), ProfileSide::right)
+          .sphere_side,
+      ProfileSide::right);
 }
 
 }  // namespace
