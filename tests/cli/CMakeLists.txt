@@ -182,9 +182,25 @@ set_tests_properties(cli.run_to_fracture PROPERTIES FIXTURES_SETUP to_fracture)
 add_test(NAME cli.run_to_fracture_outputs COMMAND ${expect} 0 "limit ok" -- bash -c
          "grep -q '\"limited_by\": \"fracture\"' ${out}/to_fracture/summary.json && grep -q '\"lower_bound\": false' ${out}/to_fracture/summary.json && grep -q 'stop_at_fracture = true' ${out}/to_fracture/case.toml && grep -q 'target_forming_height = \"0.07 m\"' ${out}/to_fracture/case.toml && grep -q 'max_stroke = \"0.02 m\"' ${out}/to_fracture/case.toml && echo limit ok")
 set_tests_properties(cli.run_to_fracture_outputs PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
-# The punch-force budget of history.csv closes: free + backed sheet = the sheet's load.
 find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(HGMF_PYTHON3_CLI NAMES python3)
+# A narrow sector with a core, soft beads and a deep stroke (443 spheres, 10 s): a bead pinched
+# between the holder's round and the sheet was pushed through the sheet's face while the walls
+# of revolution were two-sided (docs/dem.md, "One-sided walls"); every stage's centres must
+# stay outside the core and above the sheet (check_sphere_containment.py).  The compression
+# and pressure-test chambers are widened to the run's: the case check fits the sector to them.
+hgmf_cli_test(run_sector_core_narrow 0 "forming height" run ${small_sector}
+              --set bed.sector_axis=core --set "bed.sector_angle=10 deg"
+              --set "bed.sphere_normal_stiffness=1e5 N/m" --set "bed.sphere_shear_stiffness=4e4 N/m"
+              --set "process.target_forming_height=8 mm" --set "compression.cylinder_diameter=90 mm"
+              --set "pressure_test.cylinder_diameter=90 mm" --out ${out}/run_sector_core --force)
+set_tests_properties(cli.run_sector_core_narrow PROPERTIES FIXTURES_SETUP run_sector_core_narrow)
+add_test(NAME cli.run_sector_core_narrow_contained COMMAND ${expect} 0 "spheres contained" --
+         ${HGMF_PYTHON3_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/check_sphere_containment.py
+         ${out}/run_sector_core)
+set_tests_properties(cli.run_sector_core_narrow_contained PROPERTIES
+                     FIXTURES_REQUIRED run_sector_core_narrow LABELS cli)
+# The punch-force budget of history.csv closes: free + backed sheet = the sheet's load.
 add_test(NAME cli.run_force_budget COMMAND ${expect} 0 "budget ok" -- ${HGMF_PYTHON3_CLI}
          ${CMAKE_CURRENT_SOURCE_DIR}/check_force_budget.py ${out}/to_fracture)
 set_tests_properties(cli.run_force_budget PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
