@@ -55,6 +55,12 @@ std::vector<Vec2> chamber_polyline(const CoupledSpec& spec, const SliceGeometry&
 
 namespace {
 
+/// `wall` with its disks on `side` (a one-sided wall, wall.hpp).
+dem::Wall one_sided(dem::Wall wall, const dem::ProfileSide side) {
+  wall.particle_side = side;
+  return wall;
+}
+
 /// The walls' stiffness with another friction (the sheet, the punch, the symmetry wall).
 dem::WallMaterial wall_material(const BedParameters& bed, const double friction) {
   dem::WallMaterial material = bed.chamber_wall;
@@ -75,18 +81,26 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
 
   // The axis: a frictionless symmetry wall in the half section; the full section has the
   // chamber wall's mirror image instead.
+  // Every wall of the slice is one-sided (wall.hpp, particle_side): a disk pushed past one
+  // is pushed back, never on through.
   if (bed->section == SliceSection::half) {
-    bed->axis_wall = bed->dem.add_wall(dem::make_segment_wall(
-        {0.0, slice.bottom_m}, {0.0, slice.wall_top_m}, wall_material(spec.bed, 0.0)));
+    // Upwards at x = 0, the disks at x > 0: on its right.
+    bed->axis_wall = bed->dem.add_wall(
+        one_sided(dem::make_segment_wall({0.0, slice.bottom_m}, {0.0, slice.wall_top_m},
+                                         wall_material(spec.bed, 0.0)),
+                  dem::ProfileSide::right));
   }
+  // From the chamber's top down its inner face, round the holder's edge and out under the
+  // holder: the disks on its right; its mirror image runs down at x = -R, the disks on its
+  // left.
   std::vector<Vec2> chamber = chamber_polyline(spec, slice);
   const dem::WallMaterial& chamber_material = spec.bed.chamber_wall;
-  bed->chamber_walls.push_back(
-      bed->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+  bed->chamber_walls.push_back(bed->dem.add_wall(
+      one_sided(dem::make_polyline_wall(chamber, chamber_material), dem::ProfileSide::right)));
   if (bed->section == SliceSection::full) {
     std::transform(chamber.begin(), chamber.end(), chamber.begin(), mirror_through_axis);
-    bed->chamber_walls.push_back(
-        bed->dem.add_wall(dem::make_polyline_wall(chamber, chamber_material)));
+    bed->chamber_walls.push_back(bed->dem.add_wall(
+        one_sided(dem::make_polyline_wall(chamber, chamber_material), dem::ProfileSide::left)));
   }
 
   // The sheet's upper face at the start: flat at z = t0 over the mesh's nodes.
@@ -104,6 +118,7 @@ std::unique_ptr<ProcessModel> assemble(const CoupledSpec& spec) {
   dem::Wall sheet_wall =
       dem::make_polyline_wall(face_across, wall_material(spec.bed, spec.bed.sheet_friction));
   sheet_wall.drive = dem::WallDrive::external;
+  sheet_wall.particle_side = dem::ProfileSide::left;  // x increasing, the disks above
   bed->sheet_wall = bed->dem.add_wall(std::move(sheet_wall));
   model->bed = std::move(bed);
   return model;
@@ -129,20 +144,28 @@ std::unique_ptr<ProcessModel> generation_box(const CoupledSpec& spec) {
   const double radius = slice.chamber_radius_m;
   const double floor = slice.sheet_top_m;
   const double top = slice.wall_top_m;
+  // One-sided, as the run's walls (assemble): the disks to the right of the axis wall
+  // (upwards) and of the chamber wall (downwards at x = R), to the left of its mirror image
+  // (downwards at x = -R) and of the floor (x increasing).
   if (box->section == SliceSection::half) {
     box->axis_wall = box->dem.add_wall(
-        dem::make_segment_wall({0.0, floor}, {0.0, top}, wall_material(spec.bed, 0.0)));
+        one_sided(dem::make_segment_wall({0.0, floor}, {0.0, top}, wall_material(spec.bed, 0.0)),
+                  dem::ProfileSide::right));
   }
   box->chamber_walls.push_back(box->dem.add_wall(
-      dem::make_segment_wall({radius, top}, {radius, floor}, spec.bed.chamber_wall)));
+      one_sided(dem::make_segment_wall({radius, top}, {radius, floor}, spec.bed.chamber_wall),
+                dem::ProfileSide::right)));
   if (box->section == SliceSection::full) {
     box->chamber_walls.push_back(box->dem.add_wall(
-        dem::make_segment_wall({-radius, top}, {-radius, floor}, spec.bed.chamber_wall)));
+        one_sided(dem::make_segment_wall({-radius, top}, {-radius, floor}, spec.bed.chamber_wall),
+                  dem::ProfileSide::left)));
   }
   const double past = largest(spec.bed.diameters_m());
   const double x_left = box->section == SliceSection::full ? -radius - past : 0.0;
-  box->sheet_wall = box->dem.add_wall(dem::make_segment_wall(
-      {x_left, floor}, {radius + past, floor}, wall_material(spec.bed, spec.bed.sheet_friction)));
+  box->sheet_wall = box->dem.add_wall(
+      one_sided(dem::make_segment_wall({x_left, floor}, {radius + past, floor},
+                                       wall_material(spec.bed, spec.bed.sheet_friction)),
+                dem::ProfileSide::left));
   model->bed = std::move(box);
   return model;
 }
@@ -186,6 +209,7 @@ void add_punch(ProcessModel& model, const CoupledSpec& spec, const double punch_
   dem::Wall wall =
       dem::make_polyline_wall(punch, wall_material(spec.bed, spec.bed.particle.friction));
   wall.drive = dem::WallDrive::velocity;
+  wall.particle_side = dem::ProfileSide::right;  // x increasing, the disks below
   bed.punch_wall = bed.dem.add_wall(std::move(wall));
 }
 

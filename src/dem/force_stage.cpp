@@ -543,7 +543,8 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles,
     const Vec2 centre{body[body_x], body[body_y]};
     const double radius = particles.radius_m[p];
     const WallPoint closest = wall_closest_point(wall, list.segment[e], centre);
-    const ContactGeometry geometry = disk_point_geometry(centre, radius, closest.point_m);
+    const ContactGeometry geometry =
+        wall_contact_geometry(wall, list.segment[e], centre, radius, closest);
     list.contact_point_m[e] = closest.point_m;
     list.parameter[e] = closest.parameter;
     if (!wall.active || geometry.overlap_m <= 0.0 ||

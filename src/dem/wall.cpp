@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "core/check.hpp"
 #include "core/errors.hpp"
@@ -60,6 +62,65 @@ WallPoint wall_closest_point(const Wall& wall, const std::size_t segment, const 
   const Vec2 velocity = (1.0 - t) * wall.vertex_velocity_m_per_s[segment] +
                         t * wall.vertex_velocity_m_per_s[segment + 1];
   return {closest.point, velocity, t};
+}
+
+namespace {
+
+/// Where `point` lies behind the profile, seen from `particle_side` (left or right), and
+/// projects inside the segment (or the arc's sweep): the unit normal into the wall there.
+/// Nothing beyond a segment's ends: a centre past an end vertex has gone round the
+/// profile's edge (over the top of a core, say), not through it, and meets the vertex as a
+/// two-sided wall does.
+std::optional<Vec2> into_wall_behind(const Wall& profile, const std::size_t segment,
+                                     const Vec2 point, const WallPoint& closest,
+                                     const ProfileSide particle_side) {
+  if (!(closest.parameter > 0.0 && closest.parameter < 1.0)) return std::nullopt;
+  if (profile.shape == WallShape::arc) {
+    // Counter-clockwise, the left side is the circle's inside.
+    const Vec2 offset = point - profile.arc.centre_m;
+    const double from_centre = norm(offset);
+    const Vec2 outward = from_centre > 0.0 ? offset / from_centre : Vec2{1.0, 0.0};
+    if (particle_side == ProfileSide::left) {
+      return from_centre >= profile.arc.radius_m ? std::optional<Vec2>(outward) : std::nullopt;
+    }
+    return from_centre <= profile.arc.radius_m ? std::optional<Vec2>(-outward) : std::nullopt;
+  }
+  const std::vector<Vec2>& v = profile.vertices_m;
+  // The segment j's normal towards the particles (not of unit length).
+  const auto towards_particles = [&](const std::size_t j) {
+    const Vec2 edge = v[j + 1] - v[j];
+    const Vec2 left{-edge.y, edge.x};
+    return particle_side == ProfileSide::left ? left : -left;
+  };
+  const Vec2 normal = towards_particles(segment);
+  if (dot(point - v[segment], normal) > 0.0) return std::nullopt;
+  // Behind this segment's line but in front of a neighbour it projects onto: the particles'
+  // side of a vertex where the profile turns back by more than a right angle (a blade's
+  // edge), not the wall's.
+  for (const std::size_t j : {segment - 1, segment + 1}) {
+    if (j >= v.size() - 1) continue;  // no such segment (segment - 1 wraps for the first)
+    const double t = segment_projection_parameter(point, v[j], v[j + 1]);
+    if (t >= 0.0 && t <= 1.0 && dot(point - v[j], towards_particles(j)) > 0.0) return std::nullopt;
+  }
+  return -normal / norm(normal);
+}
+
+}  // namespace
+
+ContactGeometry wall_contact_geometry(const Wall& wall, const std::size_t segment, const Vec2 point,
+                                      const double radius, const WallPoint& closest) {
+  ContactGeometry geometry = disk_point_geometry(point, radius, closest.point_m);
+  if (wall.particle_side == ProfileSide::both) return geometry;
+  if (const std::optional<Vec2> into_wall =
+          into_wall_behind(wall, segment, point, closest, wall.particle_side)) {
+    // The centre has passed the line into the wall's solid: the particle overlaps it by its
+    // radius plus the centre's depth, along the wall's normal, as it would a half-plane.  The
+    // distance alone would give r - depth and the normal towards the line, which pushes the
+    // particle on through once the depth is > 0.
+    geometry.normal = *into_wall;
+    geometry.overlap_m = radius + geometry.distance_m;
+  }
+  return geometry;
 }
 
 bool wall_segment_owns_contact(const Wall& wall, const std::size_t segment, const Vec2 point,

@@ -26,6 +26,13 @@ enum class WallDrive {
 
 enum class WallShape { polyline, arc };
 
+/// The side of a wall the particles are on, walking it from its first vertex to its last
+/// (an arc: counter-clockwise).  In the plane (x to the right, y up; the meridian plane of a
+/// wall of revolution: x = rho) `left` is the side of the normal (-t_y, t_x) of the
+/// direction of travel t, `right` that of (t_y, -t_x).  `both`: a two-sided wall (a capsule
+/// of zero radius).
+enum class ProfileSide : unsigned char { both, left, right };
+
 /// The closest point of one wall segment to a point.
 struct WallPoint {
   Vec2 point_m;
@@ -43,6 +50,13 @@ struct Wall {
   Vec2 velocity_m_per_s{};  ///< rigid-wall velocity (drive velocity; the servo writes it)
   ServoControl servo{};
   bool active = true;  ///< removed walls stay in the list (ids stay valid) but do nothing
+  /// Where the particles are.  With `left` or `right` the wall is one-sided: a particle
+  /// whose centre has passed the line (projecting inside a segment, or inside an arc's
+  /// sweep) overlaps it by its radius plus the centre's depth behind the line, along the
+  /// wall's normal, so the wall pushes it back.  With `both` the overlap is the radius minus
+  /// the distance either way: past an overlap of one radius the normal flips and the wall
+  /// pushes the particle on through.
+  ProfileSide particle_side = ProfileSide::both;
 
   // Results of the last step: forces the particles exert on the wall [N/m].
   Vec2 force_N_per_m{};
@@ -72,6 +86,14 @@ struct Wall {
 
 /// Closest point of segment `segment` of `wall` to `point`.
 [[nodiscard]] WallPoint wall_closest_point(const Wall& wall, std::size_t segment, Vec2 point);
+
+/// A disk of `radius` at `point` against segment `segment` whose closest point is `closest`
+/// (wall_closest_point): disk_point_geometry, and, for a one-sided wall (particle_side),
+/// the push back of a centre behind the line.  In front of the wall, and past a segment's
+/// end vertices, it is disk_point_geometry itself, bit for bit.
+[[nodiscard]] ContactGeometry wall_contact_geometry(const Wall& wall, std::size_t segment,
+                                                    Vec2 point, double radius,
+                                                    const WallPoint& closest);
 
 /// At a convex vertex of a polyline two segments meet the same closest point; only one of
 /// them may count it.  A contact at the start vertex of a segment belongs to the previous

@@ -8,8 +8,8 @@
 // half-plane, so the 3D distance is the 2D one and the 3D normal is (n_rho cos phi, n_y,
 // n_rho sin phi).  The profile geometry is the 2D wall's own (wall_closest_point,
 // wall_segment_owns_contact, disk_point_geometry); nothing here is a second geometry.
-// A wall that knows its spheres' side (RevolvedWall::sphere_side) is one-sided, as a plane
-// wall is: a centre pushed past the profile is pushed back, never on through.
+// A wall that knows its spheres' side (its profile's particle_side, wall.hpp) is one-sided,
+// as a plane wall is: a centre pushed past the profile is pushed back, never on through.
 #include <cstddef>
 #include <vector>
 
@@ -20,12 +20,6 @@
 
 namespace hgmf::dem {
 
-/// The side of a profile the spheres are on, walking it from its first vertex to its last
-/// (an arc: counter-clockwise).  In the meridian plane (x = rho to the right, y up) `left`
-/// is the side of the normal (-t_y, t_x) of the direction of travel t, `right` that of
-/// (t_y, -t_x).  `both`: a two-sided wall (the 2D segment wall's capsule of zero radius).
-enum class ProfileSide : unsigned char { both, left, right };
-
 struct RevolvedWall {
   /// The meridian profile (x = rho, y = y).  Its drive: fixed, velocity (a rigid
   /// translation along y: velocity_m_per_s.x must be 0) or external (a polyline whose vertex
@@ -33,13 +27,7 @@ struct RevolvedWall {
   /// Its 2D material is not read: `material` is the wall's.
   Wall profile;
   SphereWallMaterial material{};
-  /// Where the spheres are.  With `left` or `right` the wall is one-sided: where a sphere's
-  /// centre has passed the profile line (projecting inside a segment, or inside an arc's
-  /// sweep) the overlap is the radius plus the centre's depth behind the line and the normal
-  /// points into the wall, so the wall pushes the sphere back.  With `both` the overlap is
-  /// the radius minus the distance to the profile either way: past an overlap of one radius
-  /// the normal flips and the wall pushes the sphere on through.
-  ProfileSide sphere_side = ProfileSide::both;
+  // Where the spheres are: profile.particle_side (wall.hpp; one-sided with left or right).
 
   // What the spheres exert on it in the last step [N], each contact's force taken in its
   // own cylindrical frame (radial, axial, hoop) at the sphere's azimuth, summed over the
@@ -55,12 +43,13 @@ struct RevolvedWall {
 /// A revolved wall from its profile.  Throws InputError for a profile with a point at
 /// rho < 0, a servo drive (not supported for spheres yet), a rigid velocity with a radial
 /// part (not a rigid motion of a surface of revolution); ParameterError<MaterialField> for
-/// an invalid material.
+/// an invalid material.  `sphere_side`: where the spheres are (it becomes the profile's
+/// particle_side).
 [[nodiscard]] RevolvedWall make_revolved_wall(const Wall& profile,
                                               const SphereWallMaterial& material,
                                               ProfileSide sphere_side = ProfileSide::both);
 
-/// A sphere's contact with one profile segment of a wall whose spheres are on `sphere_side`.
+/// A sphere's contact with one profile segment (one-sided where profile.particle_side says).
 struct RevolvedWallContact {
   Vec3 normal{};         ///< unit, from the sphere's centre towards the wall
   double overlap_m = 0;  ///< radius minus the distance; > 0 when touching
@@ -69,9 +58,8 @@ struct RevolvedWallContact {
   bool owned = true;     ///< false where a neighbouring segment counts this contact
   MeridianPoint at{};    ///< the sphere's meridian point (its azimuth)
 };
-[[nodiscard]] RevolvedWallContact revolved_wall_contact(
-    const Wall& profile, std::size_t segment, Vec3 centre_m, double radius_m,
-    ProfileSide sphere_side = ProfileSide::both);
+[[nodiscard]] RevolvedWallContact revolved_wall_contact(const Wall& profile, std::size_t segment,
+                                                        Vec3 centre_m, double radius_m);
 
 /// The number of vertices a profile reports forces at (a polyline's vertices; an arc's two
 /// ends).

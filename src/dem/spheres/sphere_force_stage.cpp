@@ -148,8 +148,7 @@ struct RevolvedGeometry {
                                      const Vec3 centre, const double radius) const {
     const RevolvedWall& wall = walls[list.wall[e]];
     const Wall& profile = wall.profile;
-    const RevolvedWallContact c =
-        revolved_wall_contact(profile, list.segment[e], centre, radius, wall.sphere_side);
+    const RevolvedWallContact c = revolved_wall_contact(profile, list.segment[e], centre, radius);
     return {c.normal, c.overlap_m, c.wall_velocity_m_per_s, c.parameter,
             profile.active && c.overlap_m > 0.0 && c.owned};
   }

@@ -67,7 +67,8 @@ std::size_t SphereSystem::add_wall(const PlaneWall& wall) {
 
 std::size_t SphereSystem::add_revolved_wall(const RevolvedWall& wall) {
   // Checked again: a RevolvedWall is a plain struct the caller may have edited.
-  revolved_walls_.push_back(make_revolved_wall(wall.profile, wall.material, wall.sphere_side));
+  revolved_walls_.push_back(
+      make_revolved_wall(wall.profile, wall.material, wall.profile.particle_side));
   table_stale_ = true;
   lists_stale_ = true;
   return revolved_walls_.size() - 1;

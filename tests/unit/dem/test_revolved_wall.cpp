@@ -15,6 +15,12 @@
 namespace hgmf::dem {
 namespace {
 
+/// `profile` with its spheres on `side` (a one-sided wall).
+Wall sided(Wall profile, const ProfileSide side) {
+  profile.particle_side = side;
+  return profile;
+}
+
 SphereWallMaterial test_material() { return {1e5, 4e4, 0.3, 7e10, 0.25}; }
 
 Wall polyline(std::initializer_list<Vec2> vertices) {
@@ -146,7 +152,7 @@ TEST(RevolvedWall, OneSidedWallPushesBackACentrePastItsProfile) {
     EXPECT_NEAR(two_sided.overlap_m, r - depth, 1e-18);
     EXPECT_NEAR(dot(two_sided.normal, e_rho), 1.0, 1e-15);
     const RevolvedWallContact one_sided =
-        revolved_wall_contact(profile, 0, centre, r, ProfileSide::right);
+        revolved_wall_contact(sided(profile, ProfileSide::right), 0, centre, r);
     EXPECT_NEAR(one_sided.overlap_m, r + depth, 1e-18);
     EXPECT_NEAR(dot(one_sided.normal, e_rho), -1.0, 1e-15);
     EXPECT_NEAR(one_sided.normal.y, 0.0, 1e-15);
@@ -154,12 +160,12 @@ TEST(RevolvedWall, OneSidedWallPushesBackACentrePastItsProfile) {
     EXPECT_TRUE(one_sided.owned);
     // Walked the other way the same spheres are on its left.
     const Wall downwards = polyline({{core, 0.02}, {core, 0.0}});
-    EXPECT_NEAR(revolved_wall_contact(downwards, 0, centre, r, ProfileSide::left).overlap_m,
+    EXPECT_NEAR(revolved_wall_contact(sided(downwards, ProfileSide::left), 0, centre, r).overlap_m,
                 r + depth, 1e-18);
   }
   // Exactly on the profile: the overlap is r, the normal into the core.
   const RevolvedWallContact on_line =
-      revolved_wall_contact(profile, 0, {core, 0.005, 0.0}, r, ProfileSide::right);
+      revolved_wall_contact(sided(profile, ProfileSide::right), 0, {core, 0.005, 0.0}, r);
   EXPECT_EQ(on_line.overlap_m, r);
   EXPECT_EQ(on_line.normal, (Vec3{-1.0, 0.0, 0.0}));
 }
@@ -187,7 +193,7 @@ TEST(RevolvedWall, OneSidedWallIsTheTwoSidedOneInFrontAndPastItsEnds) {
     const Vec3 centre{p.x * std::cos(0.3), p.y, p.x * std::sin(0.3)};
     const RevolvedWallContact two_sided = revolved_wall_contact(profile, probe.segment, centre, r);
     const RevolvedWallContact one_sided =
-        revolved_wall_contact(profile, probe.segment, centre, r, ProfileSide::right);
+        revolved_wall_contact(sided(profile, ProfileSide::right), probe.segment, centre, r);
     EXPECT_EQ(one_sided.overlap_m, two_sided.overlap_m);
     EXPECT_EQ(one_sided.normal, two_sided.normal);
     EXPECT_EQ(one_sided.owned, two_sided.owned);
@@ -204,10 +210,11 @@ TEST(RevolvedWall, OneSidedWallKnowsTheSpheresSideOfABladesEdge) {
   const Wall blade = polyline({{4e-3, 2e-3}, {4e-3, 1e-3}, {6e-3, 2e-3}});
   const double r = 1.5e-4;
   const Vec3 under{4.3e-3, 1.1e-3, 0.0};
-  EXPECT_EQ(revolved_wall_contact(blade, 0, under, r, ProfileSide::right).overlap_m,
+  EXPECT_EQ(revolved_wall_contact(sided(blade, ProfileSide::right), 0, under, r).overlap_m,
             revolved_wall_contact(blade, 0, under, r).overlap_m);
   const Vec3 inside{4.3e-3, 1.5e-3, 0.0};
-  const RevolvedWallContact c = revolved_wall_contact(blade, 0, inside, r, ProfileSide::right);
+  const RevolvedWallContact c =
+      revolved_wall_contact(sided(blade, ProfileSide::right), 0, inside, r);
   EXPECT_NEAR(c.overlap_m, r + 0.3e-3, 1e-18);
   EXPECT_EQ(c.normal, (Vec3{1.0, 0.0, 0.0}));
 }
@@ -223,18 +230,18 @@ TEST(RevolvedWall, OneSidedArcKnowsItsInsideFromItsOutside) {
   const double d = 1e-4;
   const Vec3 inside{3e-3 - (2e-3 - d), 0.0, 0.0};  // at the angle pi, a depth d inside
   const RevolvedWallContact pushed_out =
-      revolved_wall_contact(nose, 0, inside, r, ProfileSide::right);
+      revolved_wall_contact(sided(nose, ProfileSide::right), 0, inside, r);
   EXPECT_NEAR(pushed_out.overlap_m, r + d, 1e-18);
   EXPECT_NEAR(pushed_out.normal.x, 1.0, 1e-15);
   EXPECT_NEAR(revolved_wall_contact(nose, 0, inside, r).overlap_m, r - d, 1e-18);
-  EXPECT_EQ(revolved_wall_contact(nose, 0, inside, r, ProfileSide::left).overlap_m,
+  EXPECT_EQ(revolved_wall_contact(sided(nose, ProfileSide::left), 0, inside, r).overlap_m,
             revolved_wall_contact(nose, 0, inside, r).overlap_m);
   const Vec3 outside{3e-3 - (2e-3 + d), 0.0, 0.0};
   const RevolvedWallContact pushed_in =
-      revolved_wall_contact(nose, 0, outside, r, ProfileSide::left);
+      revolved_wall_contact(sided(nose, ProfileSide::left), 0, outside, r);
   EXPECT_NEAR(pushed_in.overlap_m, r + d, 1e-18);
   EXPECT_NEAR(pushed_in.normal.x, -1.0, 1e-15);
-  EXPECT_EQ(revolved_wall_contact(nose, 0, outside, r, ProfileSide::right).overlap_m,
+  EXPECT_EQ(revolved_wall_contact(sided(nose, ProfileSide::right), 0, outside, r).overlap_m,
             revolved_wall_contact(nose, 0, outside, r).overlap_m);
 }
 
@@ -259,10 +266,10 @@ TEST(RevolvedWall, RefusesWhatIsNotASurfaceOfRevolution) {
       make_revolved_wall(make_arc_wall(nose, WallMaterial{}), test_material());
   EXPECT_EQ(wall.vertex_force.size(), 2U);
   EXPECT_EQ(wall.segment_force.size(), 1U);
-  EXPECT_EQ(wall.sphere_side, ProfileSide::both);
+  EXPECT_EQ(wall.profile.particle_side, ProfileSide::both);
   EXPECT_EQ(
       make_revolved_wall(make_arc_wall(nose, WallMaterial{}), test_material(), ProfileSide::right)
-          .sphere_side,
+          .profile.particle_side,
       ProfileSide::right);
 }
 
