@@ -1,6 +1,6 @@
 // `hgmf check [CASE]`: validate a case (every check any command makes) and print it
-// resolved, every key in SI, after the estimated size of its beds (or, with --json, the case
-// or the error as JSON).
+// resolved, every key in SI, after the estimated size of its beds and the commands that
+// refuse it (or, with --json, the case or the error as JSON).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -17,10 +17,31 @@
 namespace hgmf::app {
 namespace {
 
+/// The refusals as TOML comments, one line each.
+std::string refusal_lines(const std::vector<io::CommandRefusal>& refusals) {
+  std::string lines;
+  for (const io::CommandRefusal& refusal : refusals)
+    lines +=
+        fmt::format("# hgmf {} refuses this case: {}\n", refusal.commands, refusal.error.what());
+  return lines;
+}
+
 /// bed.geometry = "sector": the round bed's sphere counts and memory.
 std::string sector_estimates(const io::LoadedCase& loaded) {
   if (loaded.spec.bed.geometry != "sector") return {};
   const io::ResolvedCase& resolved = loaded.resolved;
+  if (resolved.run_sector_refusal) {
+    // No count in a chamber that cannot hold the sector.
+    return fmt::format(
+        "# sector bed ({:.4g} deg, axis closed by {}): hgmf compress: {:.0f} spheres, about "
+        "{:.0f} MB; hgmf pressure-test: {:.0f} spheres, about {:.0f} MB\n",
+        loaded.spec.bed.sector_angle_rad * 180.0 / pi,
+        loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
+        resolved.sector_compression_estimate.n_spheres,
+        resolved.sector_compression_estimate.memory_bytes * 1e-6,
+        resolved.sector_pressure_test_estimate.n_spheres,
+        resolved.sector_pressure_test_estimate.memory_bytes * 1e-6);
+  }
   return fmt::format(
       "# sector bed ({:.4g} deg, axis closed by {}): about {:.0f} spheres and {:.0f} MB in the "
       "run's chamber (bed.height; bed.generation {}); hgmf compress: {:.0f} "
@@ -46,18 +67,22 @@ std::string bed_estimates(const io::LoadedCase& loaded) {
   const double run_particles = static_cast<double>(resolved.bed_estimate.n_particles);
   const double compression = static_cast<double>(resolved.compression.box.bed.n_particles);
   const double pressure = static_cast<double>(resolved.pressure_test.box.bed.n_particles);
-  return fmt::format(
-             "# bed of hgmf run: about {:.0f} particles in the {} section, about {:.0f} MB of "
-             "memory "
-             "(bed.max_particles = {})\n"
+  const std::string run_bed =
+      resolved.run_sector_refusal
+          ? std::string("# bed of hgmf run: none (hgmf run refuses the sector, below)\n")
+          : fmt::format(
+                "# bed of hgmf run: about {:.0f} particles in the {} section, about {:.0f} MB "
+                "of memory (bed.max_particles = {})\n",
+                run_particles,
+                loaded.spec.bed.geometry == "sector" ? "sphere sector" : loaded.spec.bed.slice,
+                resolved.bed_estimate.memory_bytes * 1e-6, loaded.spec.bed.max_particles);
+  return run_bed +
+         fmt::format(
              "# beds of hgmf compress / calibrate: {:.0f} particles, about {:.0f} MB; "
              "pressure-test: "
              "{:.0f} particles, about {:.0f} MB\n",
-             run_particles,
-             loaded.spec.bed.geometry == "sector" ? "sphere sector" : loaded.spec.bed.slice,
-             resolved.bed_estimate.memory_bytes * 1e-6, loaded.spec.bed.max_particles, compression,
-             memory(compression), pressure, memory(pressure)) +
-         sector_estimates(loaded);
+             compression, memory(compression), pressure, memory(pressure)) +
+         sector_estimates(loaded) + refusal_lines(io::command_refusals(resolved));
 }
 
 }  // namespace
@@ -86,7 +111,10 @@ Command register_check(CLI::App& parent) {
                 return 2;
               }
             }
-            // load_case resolves the case: every check of every command has passed here.
+            // load_case resolves the case: every check of every command has passed here but
+            // those that refuse one command's bed (a sector too narrow for its chamber or
+            // cylinder), which the case keeps as that command's refusal: the report names
+            // them, and the commands that run the case are not held up by another's cylinder.
             const io::LoadedCase loaded = load_case(*options);
             // --quiet: only the exit status says that the case is valid (errors still print).
             if (options->quiet) return 0;

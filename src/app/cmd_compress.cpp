@@ -2,6 +2,7 @@
 // (compression.csv), and `hgmf calibrate [CASE] --measured FILE`: kn and ks fitted to a
 // measured curve (calibration.json and the fitted curve).
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -40,6 +41,10 @@ int run_compress(const CommonOptions& options) {
   const io::LoadedCase loaded = load_case(options);
   dem::ConfinedCompressionParams params = loaded.resolved.compression;
   params.box.dem.n_threads = options.threads;
+  // The round bed (bed.geometry = "sector"): refused, if its cylinder cannot hold the sector,
+  // before anything is written.
+  std::optional<dem::SectorCompressionParams> sector;
+  if (loaded.resolved.sector_compression) sector = loaded.resolved.sector_compression->runnable();
   io::OutputFolder folder = prepare_output_folder(options, "compress");
   const auto& out = folder.path();
   io::write_file_atomically(folder.track("case.toml"), io::resolved_case_toml(loaded.spec));
@@ -48,11 +53,9 @@ int run_compress(const CommonOptions& options) {
     progress.update(fraction, what);
   };
   dem::ConfinedCompressionResult result;
-  if (loaded.resolved.sector_compression) {
-    // The round bed: a sector of spheres (bed.geometry = "sector").
-    dem::SectorCompressionParams sector = *loaded.resolved.sector_compression;
-    sector.bed.settings.n_threads = options.threads;
-    result = dem::run_sector_compression(sector, shown);
+  if (sector) {
+    sector->bed.settings.n_threads = options.threads;
+    result = dem::run_sector_compression(*sector, shown);
   } else {
     result = dem::run_confined_compression(params, shown);
   }
@@ -81,6 +84,10 @@ int run_calibrate(const CalibrateOptions& options) {
   const io::LoadedCase loaded = load_case(options.common);
   dem::CalibrationParams params = loaded.resolved.calibration;
   params.compression.box.dem.n_threads = options.common.threads;
+  // The round bed: refused, if its cylinder cannot hold the sector, before anything is read.
+  std::optional<dem::SectorCompressionParams> sector_compression;
+  if (loaded.resolved.sector_compression)
+    sector_compression = loaded.resolved.sector_compression->runnable();
   const io::CsvColumns measured_table =
       io::read_csv_table(options.measured_file, {"axial_strain", "axial_stress_MPa"});
   std::vector<dem::MeasuredPoint> measured(measured_table.n_rows);
@@ -104,12 +111,12 @@ int run_calibrate(const CalibrateOptions& options) {
   const auto shown = [&](const double fraction, const std::string_view what) {
     progress.update(fraction, what);
   };
-  const bool sector = loaded.resolved.sector_compression.has_value();
+  const bool sector = sector_compression.has_value();
   dem::CalibrationResult result;
   if (sector) {
     // The round bed: the sphere kn searched a decade either side of the case's
     // bed.sphere_normal_stiffness (the initial guess), ks/kn over the case's ratio range.
-    dem::SectorCompressionParams compression = *loaded.resolved.sector_compression;
+    dem::SectorCompressionParams& compression = *sector_compression;
     compression.bed.settings.n_threads = options.common.threads;
     const double kn = compression.bed.material.normal_stiffness_N_per_m;
     const dem::StiffnessSearch search{0.1 * kn,

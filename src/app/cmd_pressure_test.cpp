@@ -40,7 +40,7 @@ void print_bed_stages(const dem::BedReport& bed) {
 /// The round chamber's test (bed.geometry = "sector"): the same sensors.csv; stages.csv with
 /// the whole ring's forces [N].
 int run_sector_pressure_test(const CommonOptions& options, const io::LoadedCase& loaded) {
-  dem::SectorPressureTransferParams params = *loaded.resolved.sector_pressure_test;
+  dem::SectorPressureTransferParams params = loaded.resolved.sector_pressure_test->runnable();
   params.bed.settings.n_threads = options.threads;
   io::OutputFolder folder = prepare_output_folder(options, "pressure-test");
   const auto& out = folder.path();

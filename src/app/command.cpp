@@ -47,15 +47,7 @@ void add_bed_cache_option(CLI::App& command, CommonOptions& options) {
 }
 
 void require_runnable_sector_bed(const io::LoadedCase& loaded) {
-  const io::BedSpec& bed = loaded.spec.bed;
-  if (bed.geometry != "sector") return;
-  if (bed.sector_axis == "mirror" && std::abs(bed.sector_angle_rad - 0.5 * pi) > 1e-12) {
-    io::fail_at(loaded, {"bed.sector_angle", "bed.sector_axis"},
-                fmt::format("hgmf run closes the axis by mirror planes for the quadrant only "
-                            "(bed.sector_angle = 90 deg), not {:.6g} deg: set 90 deg, or "
-                            "bed.sector_axis = \"core\"",
-                            bed.sector_angle_rad * 180.0 / pi));
-  }
+  if (loaded.resolved.run_sector_refusal) throw *loaded.resolved.run_sector_refusal;
 }
 
 io::LoadedCase load_case(const CommonOptions& options) {

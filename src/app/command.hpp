@@ -37,9 +37,10 @@ void add_common_options(CLI::App& command, CommonOptions& options, bool writes_r
 /// applied before the --set values (so that --set still wins).  Throws hgmf::InputError.
 [[nodiscard]] io::LoadedCase load_case(const CommonOptions& options);
 
-/// hgmf run and each case of hgmf sweep with bed.geometry = "sector": mirror planes at another
-/// angle than the quadrant's 90 deg are refused (io::fail_at names the key): the run's sphere bed
-/// has the quadrant's two planes only.  Throws hgmf::InputError.
+/// hgmf run and each case of hgmf sweep with bed.geometry = "sector": throws the run's refusal
+/// of the sector that resolve_case kept (io::run_sector_refusal: a sector the chamber cannot
+/// hold, mirror planes at another angle than the quadrant's 90 deg), an hgmf::InputError
+/// naming the keys.
 void require_runnable_sector_bed(const io::LoadedCase& loaded);
 
 /// What --to-fracture sets, from the case it applies to: process.stop_at_fracture = true;

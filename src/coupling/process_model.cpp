@@ -311,7 +311,9 @@ BedEstimate estimate_bed(const CoupledSpec& spec) {
   return estimate;
 }
 
-void validate(const CoupledSpec& spec) {
+namespace {
+
+void validate_checks(const CoupledSpec& spec, const bool sector_bed_checked) {
   using Field = CoupledField;
   const auto require = [](const bool ok, std::vector<Field> fields, const std::string& what) {
     if (!ok) throw ParameterError<Field>(std::move(fields), what);
@@ -336,14 +338,18 @@ void validate(const CoupledSpec& spec) {
           fmt::format("the gap between sheet and holder ({:.3g} mm) would let particles of "
                       "{:.3g} mm under the holder",
                       clearance * 1e3, d_min * 1e3));
-  const BedEstimate estimate = estimate_bed(spec);
-  require(static_cast<double>(estimate.n_particles) <= static_cast<double>(bed.max_particles),
-          {Field::particle_sizes, Field::bed_height, Field::chamber, Field::slice,
-           Field::max_particles},
-          fmt::format("the bed would hold about {:.4g} particles (about {:.3g} GB of memory), "
-                      "more than the limit of {}",
-                      static_cast<double>(estimate.n_particles), estimate.memory_bytes * 1e-9,
-                      bed.max_particles));
+  // A sector the chamber cannot hold has no count (its core may pass the wall).
+  const bool sector = spec.bed_geometry == BedGeometry::sector;
+  if (!sector || sector_bed_checked) {
+    const BedEstimate estimate = estimate_bed(spec);
+    require(static_cast<double>(estimate.n_particles) <= static_cast<double>(bed.max_particles),
+            {Field::particle_sizes, Field::bed_height, Field::chamber, Field::slice,
+             Field::max_particles},
+            fmt::format("the bed would hold about {:.4g} particles (about {:.3g} GB of memory), "
+                        "more than the limit of {}",
+                        static_cast<double>(estimate.n_particles), estimate.memory_bytes * 1e-9,
+                        bed.max_particles));
+  }
   require(spec.sheet.n_elements >= 4, {Field::n_elements},
           fmt::format("{} elements: at least 4 are needed", spec.sheet.n_elements));
   require(spec.process.press_punch_speed_m_per_s > 0.0, {Field::press_punch_speed},
@@ -372,8 +378,14 @@ void validate(const CoupledSpec& spec) {
                       "({:.4g} mm)",
                       spec.process.limits.target_forming_height_m * 1e3,
                       spec.tooling.cone_depth_m * 1e3));
-  if (spec.bed_geometry == BedGeometry::sector) validate_sector(spec);
+  if (sector && sector_bed_checked) validate_sector(spec);
 }
+
+}  // namespace
+
+void validate(const CoupledSpec& spec) { validate_checks(spec, true); }
+
+void validate_except_sector_bed(const CoupledSpec& spec) { validate_checks(spec, false); }
 
 namespace {
 

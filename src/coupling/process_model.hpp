@@ -178,6 +178,12 @@ struct BedEstimate {
 /// validated.
 void validate(const CoupledSpec& spec);
 
+/// validate()'s checks less those of the sector bed itself (validate_sector and its sphere
+/// count against max_particles), for bed_geometry = sector where the caller has refused the
+/// sector already (hgmf run refuses a sector its chamber cannot hold, io::run_sector_refusal)
+/// and other commands, which do not make the run's bed, still need the rest checked.
+void validate_except_sector_bed(const CoupledSpec& spec);
+
 /// The assembled model.  Build with build_process_model (a generated bed) or
 /// rebuild_process_model (particles from a checkpoint).  The bed sits behind the seam of
 /// bed_model.hpp: the schemes and the run reach it only through `bed`.

@@ -7,6 +7,23 @@
 
 namespace hgmf::io {
 
+namespace {
+
+nlohmann::ordered_json error_detail(const InputError& error) {
+  nlohmann::ordered_json detail;
+  detail["file"] =
+      error.file().empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(error.file());
+  detail["line"] =
+      error.line() > 0 ? nlohmann::ordered_json(error.line()) : nlohmann::ordered_json(nullptr);
+  detail["key"] =
+      error.key().empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(error.key());
+  detail["message"] = error.detail();
+  detail["text"] = error.what();
+  return detail;
+}
+
+}  // namespace
+
 std::string case_json(const LoadedCase& loaded) {
   nlohmann::ordered_json keys = nlohmann::ordered_json::object();
   for (const KeyDeclaration& declaration : case_schema()) {
@@ -27,22 +44,18 @@ std::string case_json(const LoadedCase& loaded) {
   json["valid"] = true;
   json["case"] = loaded.label;
   json["keys"] = std::move(keys);
+  // The commands that refuse the case's sector (io::command_refusals); the others run it.
+  nlohmann::ordered_json refusals = nlohmann::ordered_json::array();
+  for (const CommandRefusal& refusal : command_refusals(loaded.resolved))
+    refusals.push_back({{"commands", refusal.commands}, {"error", error_detail(refusal.error)}});
+  json["refusals"] = std::move(refusals);
   return json.dump(2) + "\n";
 }
 
 std::string input_error_json(const InputError& error) {
-  nlohmann::ordered_json detail;
-  detail["file"] =
-      error.file().empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(error.file());
-  detail["line"] =
-      error.line() > 0 ? nlohmann::ordered_json(error.line()) : nlohmann::ordered_json(nullptr);
-  detail["key"] =
-      error.key().empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(error.key());
-  detail["message"] = error.detail();
-  detail["text"] = error.what();
   nlohmann::ordered_json json;
   json["valid"] = false;
-  json["error"] = std::move(detail);
+  json["error"] = error_detail(error);
   return json.dump(2) + "\n";
 }
 

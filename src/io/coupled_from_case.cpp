@@ -71,7 +71,16 @@ coupling::CoupledSpec make_coupled_spec(const LoadedCase& loaded, const BedPiece
                                   ? coupling::FlangeWrinklingModel::indicator
                                   : coupling::FlangeWrinklingModel::restraint);
   coupled.n_threads = 0;
-  with_case_keys<coupling::CoupledField>(loaded, [&] { coupling::validate(coupled); });
+  // A sector the run's chamber cannot hold is hgmf run's refusal alone (resolve_case keeps
+  // it): the other commands still need the rest of the case checked.
+  const bool sector_refused = run_sector_refusal(loaded).has_value();
+  with_case_keys<coupling::CoupledField>(loaded, [&] {
+    if (sector_refused) {
+      coupling::validate_except_sector_bed(coupled);
+    } else {
+      coupling::validate(coupled);
+    }
+  });
   return coupled;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -50,6 +52,41 @@ void require_sphere_stiffnesses(const LoadedCase& loaded) {
   }
 }
 
+/// A sector that no cylinder holds (an angle outside (0, 180] deg, mirror planes at another
+/// angle than 90 or 180 deg: dem::make_sector_container's rules that do not depend on the
+/// radius) is bad input for every command: throws fail_at's InputError.
+void require_sector_shape(const LoadedCase& loaded) {
+  const BedSpec& bed = loaded.spec.bed;
+  try {
+    (void)dem::make_sector_container(std::numeric_limits<double>::max(), 0.0, 1.0,
+                                     bed.sector_angle_rad, sector_axis(bed),
+                                     largest_bead_diameter_m(bed));
+  } catch (const InputError& error) {
+    fail_at(loaded, {"bed.sector_angle", "bed.sector_axis", "bed.geometry"}, error.what());
+  }
+}
+
+/// The refusal (fail_at's InputError, naming the sector's keys and the cylinder's,
+/// `diameter_key`) of a sector that a cylinder of this radius cannot hold
+/// (dem::make_sector_container's rules: with a core, two bead diameters left to the wall),
+/// or none.
+std::optional<InputError> sector_fit_refusal(const LoadedCase& loaded, const double radius_m,
+                                             const std::string& diameter_key) {
+  const BedSpec& bed = loaded.spec.bed;
+  try {
+    (void)dem::make_sector_container(radius_m, 0.0, 1.0, bed.sector_angle_rad, sector_axis(bed),
+                                     largest_bead_diameter_m(bed));
+  } catch (const InputError& error) {
+    try {
+      fail_at(loaded, {"bed.sector_angle", "bed.sector_axis", "bed.geometry", diameter_key},
+              error.what());
+    } catch (const InputError& refusal) {
+      return refusal;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
@@ -58,6 +95,7 @@ dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
                                             const std::size_t n_particles) {
   const BedSpec& bed = loaded.spec.bed;
   require_sphere_stiffnesses(loaded);
+  require_sector_shape(loaded);
   dem::SectorBedParams params;
   params.material = {bed.sphere_normal_stiffness_N_per_m,
                      bed.sphere_shear_stiffness_N_per_m,
@@ -80,50 +118,44 @@ dem::SectorBedParams make_sector_bed_params(const LoadedCase& loaded,
   params.radius_m = 0.5 * cylinder_diameter_m;
   params.sector_angle_rad = bed.sector_angle_rad;
   params.axis = sector_axis(bed);
-  try {
-    (void)dem::make_sector_container(params.radius_m, 0.0, 1.0, params.sector_angle_rad,
-                                     params.axis, largest_bead_diameter_m(bed));
-  } catch (const InputError& error) {
-    fail_at(loaded, {"bed.sector_angle", "bed.sector_axis", "bed.geometry"}, error.what());
-  }
   return params;
 }
 
-dem::SectorCompressionParams make_sector_compression_params(
+Refusable<dem::SectorCompressionParams> make_sector_compression_params(
     const LoadedCase& loaded, const dem::ConfinedCompressionParams& slice) {
-  dem::SectorCompressionParams params;
+  Refusable<dem::SectorCompressionParams> refusable;
+  dem::SectorCompressionParams& params = refusable.params;
   params.bed =
       make_sector_bed_params(loaded, slice.box.bed, slice.box.width_m, slice.box.bed.n_particles);
   params.indenter_speed_m_per_s = slice.indenter_speed_m_per_s;
   params.max_axial_strain = slice.max_axial_strain;
   params.max_axial_stress_Pa = slice.max_axial_stress_Pa;
   params.n_points = slice.n_points;
-  return params;
+  refusable.refusal =
+      sector_fit_refusal(loaded, params.bed.radius_m, "compression.cylinder_diameter");
+  return refusable;
 }
 
-dem::SectorPressureTransferParams make_sector_pressure_test_params(
+Refusable<dem::SectorPressureTransferParams> make_sector_pressure_test_params(
     const LoadedCase& loaded, const dem::PressureTransferParams& slice) {
-  dem::SectorPressureTransferParams params;
+  Refusable<dem::SectorPressureTransferParams> refusable;
+  dem::SectorPressureTransferParams& params = refusable.params;
   static_cast<dem::PressureLoadingParams&>(params) = slice;
   params.bed =
       make_sector_bed_params(loaded, slice.box.bed, slice.box.width_m, slice.box.bed.n_particles);
-  return params;
+  refusable.refusal =
+      sector_fit_refusal(loaded, params.bed.radius_m, "pressure_test.cylinder_diameter");
+  return refusable;
 }
 
 coupling::SectorBedParameters make_run_sector_parameters(const LoadedCase& loaded) {
   const BedSpec& bed = loaded.spec.bed;
   require_sphere_stiffnesses(loaded);
+  require_sector_shape(loaded);
   coupling::SectorBedParameters sector;
   // A mirrored sector runs as the quadrant (hgmf run refuses another angle by name).
   sector.axis = bed.sector_axis == "core" ? coupling::SectorBedParameters::Axis::periodic_core
                                           : coupling::SectorBedParameters::Axis::mirror_quadrant;
-  try {
-    (void)dem::make_sector_container(0.5 * loaded.spec.tools.chamber_diameter_m, 0.0, 1.0,
-                                     bed.sector_angle_rad, sector_axis(bed),
-                                     largest_bead_diameter_m(bed));
-  } catch (const InputError& error) {
-    fail_at(loaded, {"bed.sector_angle", "bed.sector_axis", "bed.geometry"}, error.what());
-  }
   sector.sector_angle_rad = bed.sector_angle_rad;
   sector.particle_normal_stiffness_N_per_m = bed.sphere_normal_stiffness_N_per_m;
   sector.particle_shear_stiffness_N_per_m = bed.sphere_shear_stiffness_N_per_m;
@@ -133,6 +165,27 @@ coupling::SectorBedParameters make_run_sector_parameters(const LoadedCase& loade
       wall_or_sphere(bed.sphere_wall_shear_stiffness_N_per_m, bed.sphere_shear_stiffness_N_per_m);
   sector.target_porosity = bed.sphere_target_porosity;
   return sector;
+}
+
+std::optional<InputError> run_sector_refusal(const LoadedCase& loaded) {
+  const BedSpec& bed = loaded.spec.bed;
+  if (bed.geometry != "sector") return std::nullopt;
+  if (auto refusal = sector_fit_refusal(loaded, 0.5 * loaded.spec.tools.chamber_diameter_m,
+                                        "tools.chamber_diameter"))
+    return refusal;
+  // The run's sphere bed has the quadrant's two mirror planes only.
+  if (bed.sector_axis == "mirror" && std::abs(bed.sector_angle_rad - 0.5 * pi) > 1e-12) {
+    try {
+      fail_at(loaded, {"bed.sector_angle", "bed.sector_axis"},
+              fmt::format("hgmf run closes the axis by mirror planes for the quadrant only "
+                          "(bed.sector_angle = 90 deg), not {:.6g} deg: set 90 deg, or "
+                          "bed.sector_axis = \"core\"",
+                          bed.sector_angle_rad * 180.0 / pi));
+    } catch (const InputError& refusal) {
+      return refusal;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace hgmf::io

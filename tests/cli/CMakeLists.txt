@@ -123,8 +123,11 @@ add_test(NAME cli.pressure_test_sector_small_outputs COMMAND ${expect} 0 "sector
 set_tests_properties(cli.pressure_test_sector_small_outputs PROPERTIES FIXTURES_REQUIRED pressure_test_sector_small LABELS cli)
 hgmf_cli_test(sector_needs_sphere_stiffness 2 "key 'bed.sphere_normal_stiffness': a sector bed"
               check --set bed.geometry=sector)
-hgmf_cli_test(sector_too_narrow 2 "key 'bed.sector_angle': a sector of 2 deg is too narrow.*at least 9.327 deg"
+hgmf_cli_test(sector_too_narrow 0 "^# hgmf compress / calibrate refuses this case: --set: key 'bed.sector_angle': a sector of 2 deg is too narrow.*at least 9.327 deg"
               check ${sphere_stiffness} --set bed.sector_axis=core --set "bed.sector_angle=2 deg")
+hgmf_cli_test(compress_sector_too_narrow 2 "key 'bed.sector_angle': a sector of 2 deg is too narrow.*at least 9.327 deg"
+              compress ${sphere_stiffness} --set bed.sector_axis=core --set "bed.sector_angle=2 deg"
+              --out ${out}/compress_sector_narrow --force)
 hgmf_cli_test(sector_mirror_angle 2 "key 'bed.sector_angle': mirror planes close a sector of 90 or 180 deg only"
               check ${sphere_stiffness} --set "bed.sector_angle=60 deg")
 hgmf_cli_test(calibrate_sector_small 0 "fitted kn = [0-9.e+]+ N/m, ks" calibrate ${small_compression}
@@ -154,6 +157,8 @@ hgmf_cli_test(run_sector_resume_finished 0 "holds a finished run. nothing to res
 set_tests_properties(cli.run_sector_resume_finished PROPERTIES FIXTURES_REQUIRED run_sector_small)
 hgmf_cli_test(run_sector_mirror_half 2 "key 'bed.sector_angle': hgmf run closes the axis by mirror planes for the quadrant only"
               run ${small_sector} --set "bed.sector_angle=180 deg" --out ${out}/run_sector_half --force)
+hgmf_cli_test(check_sector_mirror_half 0 "^# hgmf run / sweep refuses this case: --set: key 'bed.sector_angle': hgmf run closes the axis by mirror planes for the quadrant only"
+              check ${small_sector} --set "bed.sector_angle=180 deg")
 hgmf_cli_test(calibrate_bad_measured 2 "bad_measured_compression.csv:3" calibrate --measured ${cases}/bad_measured_compression.csv --out ${out}/calibrate_bad)
 hgmf_cli_test(pressure_test_small 0 "force balance" pressure-test --set pressure_test.particles=300
               --set "pressure_test.cylinder_diameter=6 mm" --set pressure_test.layers=3 --set "pressure_test.loads=1 MPa"
@@ -184,16 +189,33 @@ add_test(NAME cli.run_to_fracture_outputs COMMAND ${expect} 0 "limit ok" -- bash
 set_tests_properties(cli.run_to_fracture_outputs PROPERTIES FIXTURES_REQUIRED to_fracture LABELS cli)
 find_program(HGMF_PYTHON3_CLI NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(HGMF_PYTHON3_CLI NAMES python3)
+# Each command refuses only the sector it makes: a 10 deg sector with a core fits the run's
+# chamber (90 mm) but not the default compression (10 mm) or pressure-test (40 mm) cylinders.
+# hgmf run forms it with those cylinders as they are; hgmf compress is refused naming its
+# cylinder's key, and writes nothing; hgmf check takes the case and names each command that
+# refuses it, and why, above the resolved case.
+set(core_narrow ${small_sector} --set bed.sector_axis=core --set "bed.sector_angle=10 deg")
+hgmf_cli_test(run_sector_core_default_cylinders 0 "forming height" run ${core_narrow}
+              --out ${out}/run_sector_core_cylinders --force)
+hgmf_cli_test(compress_sector_core_narrow 2 "key 'bed.sector_angle': a sector of 10 deg is too narrow.*R = 5 mm.*compression.cylinder_diameter"
+              compress ${core_narrow} --out ${out}/compress_sector_core --force)
+add_test(NAME cli.compress_sector_core_narrow_writes_nothing
+         COMMAND sh -c "test ! -e ${out}/compress_sector_core")
+set_tests_properties(cli.compress_sector_core_narrow_writes_nothing PROPERTIES
+                     DEPENDS cli.compress_sector_core_narrow LABELS cli)
+hgmf_cli_test(check_sector_core_narrow 0 "^# hgmf compress / calibrate refuses this case: .*R = 5 mm.*compression.cylinder_diameter"
+              check ${core_narrow})
+hgmf_cli_test(check_sector_core_narrow_run_estimate 0 "^# bed of hgmf run: about [0-9]+ particles in the sphere sector section"
+              check ${core_narrow})
+hgmf_cli_test(check_sector_core_narrow_pressure_test 0 "^# hgmf pressure-test refuses this case: .*R = 20 mm.*pressure_test.cylinder_diameter"
+              check ${core_narrow})
 # A narrow sector with a core, soft beads and a deep stroke (443 spheres, 10 s): a bead pinched
 # between the holder's round and the sheet was pushed through the sheet's face while the walls
 # of revolution were two-sided (docs/dem.md, "One-sided walls"); every stage's centres must
-# stay outside the core and above the sheet (check_sphere_containment.py).  The compression
-# and pressure-test chambers are widened to the run's: the case check fits the sector to them.
-hgmf_cli_test(run_sector_core_narrow 0 "forming height" run ${small_sector}
-              --set bed.sector_axis=core --set "bed.sector_angle=10 deg"
+# stay outside the core and above the sheet (check_sphere_containment.py).
+hgmf_cli_test(run_sector_core_narrow 0 "forming height" run ${core_narrow}
               --set "bed.sphere_normal_stiffness=1e5 N/m" --set "bed.sphere_shear_stiffness=4e4 N/m"
-              --set "process.target_forming_height=8 mm" --set "compression.cylinder_diameter=90 mm"
-              --set "pressure_test.cylinder_diameter=90 mm" --out ${out}/run_sector_core --force)
+              --set "process.target_forming_height=8 mm" --out ${out}/run_sector_core --force)
 set_tests_properties(cli.run_sector_core_narrow PROPERTIES FIXTURES_SETUP run_sector_core_narrow)
 add_test(NAME cli.run_sector_core_narrow_contained COMMAND ${expect} 0 "spheres contained" --
          ${HGMF_PYTHON3_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/check_sphere_containment.py
@@ -261,6 +283,12 @@ set_tests_properties(cli.check_json PROPERTIES LABELS cli)
 add_test(NAME cli.check_json_error COMMAND ${expect} 0 "json error ok" -- bash -c
          "out=$($<TARGET_FILE:hgmf> check --json --set sheet.thickness=1kg); test $? -eq 2 && echo \"$out\" | ${HGMF_PYTHON3_CLI} -c 'import json,sys; d=json.load(sys.stdin); assert not d[\"valid\"] and d[\"error\"][\"key\"] == \"sheet.thickness\" and d[\"error\"][\"file\"] == \"--set\"; print(\"json error ok\")'")
 set_tests_properties(cli.check_json_error PROPERTIES LABELS cli)
+# A sector too narrow for the compression and pressure-test cylinders (10 deg with a core,
+# beads 15 times their size):
+# valid, with the two commands that refuse it and their errors.
+add_test(NAME cli.check_json_refusals COMMAND ${expect} 0 "json refusals ok" -- bash -c
+         "$<TARGET_FILE:hgmf> check --json --set bed.geometry=sector --set bed.sector_axis=core --set bed.sector_angle=10deg --set bed.size_amplification=15 --set bed.sphere_normal_stiffness=1e5N/m --set bed.sphere_shear_stiffness=4e4N/m | ${HGMF_PYTHON3_CLI} -c 'import json,sys; d=json.load(sys.stdin); r=d[\"refusals\"]; assert d[\"valid\"] and [x[\"commands\"] for x in r] == [\"compress / calibrate\", \"pressure-test\"] and r[0][\"error\"][\"key\"] == \"bed.sector_angle\" and \"compression.cylinder_diameter\" in r[0][\"error\"][\"text\"]; print(\"json refusals ok\")'")
+set_tests_properties(cli.check_json_refusals PROPERTIES LABELS cli)
 add_test(NAME cli.summary_json COMMAND ${expect} 0 "json ok" -- bash -c
          "$<TARGET_FILE:hgmf> summary ${out}/run_small --json | ${HGMF_PYTHON3_CLI} -c 'import json,sys; d=json.load(sys.stdin); assert d[\"forming_height_mm\"] > 0 and \"program\" in d; print(\"json ok\")'")
 set_tests_properties(cli.summary_json PROPERTIES FIXTURES_REQUIRED run_small LABELS cli)

@@ -213,8 +213,8 @@ TEST(BedCacheKey, ChangesExactlyWithTheLatticeBed) {
 // vertices) are bed inputs; the slice's stiffnesses [N/m^2] and its section are not, the
 // spheres' [N/m] and the volume porosity are; a slice's key is never a sector's.
 // A narrow periodic sector (20 deg, its core 2 d / Theta) of beads 20 times their size, two
-// layers: about 340 spheres (the case checks also fit the sector to compress's and
-// pressure-test's cylinders, widened here).
+// layers: about 340 spheres (compress's and pressure-test's cylinders, too narrow for it,
+// refuse only their own commands).
 const std::vector<std::string> small_sector{"bed.geometry=sector",
                                             "bed.sector_axis=core",
                                             "bed.sector_angle=20 deg",
@@ -224,9 +224,7 @@ const std::vector<std::string> small_sector{"bed.geometry=sector",
                                             "sheet.elements=20",
                                             "bed.sphere_normal_stiffness=1e6 N/m",
                                             "bed.sphere_shear_stiffness=4e5 N/m",
-                                            "bed.sphere_wall_normal_stiffness=1e6 N/m",
-                                            "compression.cylinder_diameter=60 mm",
-                                            "pressure_test.cylinder_diameter=60 mm"};
+                                            "bed.sphere_wall_normal_stiffness=1e6 N/m"};
 
 TEST(BedCacheKey, ChangesExactlyWithTheSphereSectorBed) {
   const std::set<std::string> in_key = check_every_key(small_sector);
