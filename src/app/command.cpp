@@ -3,14 +3,12 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 #include <string_view>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "app/python_tools.hpp"
-#include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/nearest_name.hpp"
 
