@@ -26,33 +26,28 @@ std::string refusal_lines(const std::vector<io::CommandRefusal>& refusals) {
   return lines;
 }
 
-/// bed.geometry = "sector": the round bed's sphere counts and memory.
+/// bed.geometry = "sector": the round bed's sphere counts and memory (none in a chamber that
+/// cannot hold the sector).
 std::string sector_estimates(const io::LoadedCase& loaded) {
   if (loaded.spec.bed.geometry != "sector") return {};
   const io::ResolvedCase& resolved = loaded.resolved;
-  if (resolved.run_sector_refusal) {
-    // No count in a chamber that cannot hold the sector.
-    return fmt::format(
-        "# sector bed ({:.4g} deg, axis closed by {}): hgmf compress: {:.0f} spheres, about "
-        "{:.0f} MB; hgmf pressure-test: {:.0f} spheres, about {:.0f} MB\n",
-        loaded.spec.bed.sector_angle_rad * 180.0 / pi,
-        loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
-        resolved.sector_compression_estimate.n_spheres,
-        resolved.sector_compression_estimate.memory_bytes * 1e-6,
-        resolved.sector_pressure_test_estimate.n_spheres,
-        resolved.sector_pressure_test_estimate.memory_bytes * 1e-6);
-  }
+  const std::string chamber =
+      resolved.run_sector_refusal
+          ? std::string()
+          : fmt::format(
+                "about {:.0f} spheres and {:.0f} MB in the run's chamber (bed.height; "
+                "bed.generation {}); ",
+                resolved.sector_chamber_estimate.n_spheres,
+                resolved.sector_chamber_estimate.memory_bytes * 1e-6,
+                loaded.spec.bed.generation == "lattice"
+                    ? "lattice: its sites"
+                    : "under_compaction: at bed.sphere_target_porosity");
   return fmt::format(
-      "# sector bed ({:.4g} deg, axis closed by {}): about {:.0f} spheres and {:.0f} MB in the "
-      "run's chamber (bed.height; bed.generation {}); hgmf compress: {:.0f} "
-      "spheres, about {:.0f} MB; hgmf pressure-test: {:.0f} spheres, about {:.0f} MB\n",
+      "# sector bed ({:.4g} deg, axis closed by {}): {}hgmf compress: {:.0f} spheres, about "
+      "{:.0f} MB; hgmf pressure-test: {:.0f} spheres, about {:.0f} MB\n",
       loaded.spec.bed.sector_angle_rad * 180.0 / pi,
       loaded.spec.bed.sector_axis == "core" ? "periodic faces and a core" : "mirror planes",
-      resolved.sector_chamber_estimate.n_spheres,
-      resolved.sector_chamber_estimate.memory_bytes * 1e-6,
-      loaded.spec.bed.generation == "lattice" ? "lattice: its sites"
-                                              : "under_compaction: at bed.sphere_target_porosity",
-      resolved.sector_compression_estimate.n_spheres,
+      chamber, resolved.sector_compression_estimate.n_spheres,
       resolved.sector_compression_estimate.memory_bytes * 1e-6,
       resolved.sector_pressure_test_estimate.n_spheres,
       resolved.sector_pressure_test_estimate.memory_bytes * 1e-6);
