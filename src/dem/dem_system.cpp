@@ -154,8 +154,15 @@ void DemSystem::prepare_first_step() {
   }
 }
 
+int DemSystem::step_threads() const {
+  return particles_.size() < settings_.min_particles_for_threads ? 1
+         : settings_.n_threads > 0                               ? settings_.n_threads
+                                                                 : omp_get_max_threads();
+}
+
 void DemSystem::rebuild_lists() {
   prepare_first_step();
+  const int threads = step_threads();
   const double skin = settings_.neighbour_skin_m;
   double max_radius = 0.0;
   for (const double r : particles_.radius_m) max_radius = std::max(max_radius, r);
@@ -165,14 +172,14 @@ void DemSystem::rebuild_lists() {
     // New index k holds the particle listed k-th by the grid: cells become contiguous
     // runs of indices, so neighbours are near each other in memory.
     const std::vector<std::uint32_t> new_to_old = grid_.particles;
-    particles_.permute(new_to_old);
+    particles_.permute(new_to_old, threads);
     for (std::size_t k = 0; k < grid_.particles.size(); ++k) {
       grid_.particles[k] = static_cast<std::uint32_t>(k);
     }
   }
   // Built into the spare list, whose arrays keep their capacity from an earlier build.
-  build_pair_list(particles_, grid_, skin, spare_pairs_);
-  transfer_pair_history(pairs_, old_ids, particles_, spare_pairs_);
+  build_pair_list(particles_, grid_, skin, spare_pairs_, threads);
+  transfer_pair_history(pairs_, old_ids, particles_, spare_pairs_, threads);
   std::swap(pairs_, spare_pairs_);
   WallContactList new_walls;
   build_wall_list(particles_, grid_, walls_, skin, new_walls);
@@ -225,9 +232,7 @@ double DemSystem::wall_displacement_since_build_m() const {
 void DemSystem::step(const std::size_t n_steps) {
   if (particles_.size() == 0) throw InputError("DemSystem::step: no particles");
   prepare_first_step();
-  const int threads = particles_.size() < settings_.min_particles_for_threads ? 1
-                      : settings_.n_threads > 0                               ? settings_.n_threads
-                                                : omp_get_max_threads();
+  const int threads = step_threads();
   const double dt = settings_.time_step_s;
   const double skin = settings_.neighbour_skin_m;
   for (std::size_t s = 0; s < n_steps; ++s) {

@@ -144,6 +144,8 @@ class DemSystem {
 
  private:
   void prepare_first_step();
+  /// The threads a step (and a list build) runs on: one for small systems.
+  [[nodiscard]] int step_threads() const;
   [[nodiscard]] double wall_displacement_since_build_m() const;
 
   DemSettings settings_;

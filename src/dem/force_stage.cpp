@@ -326,10 +326,16 @@ inline double sum_and_integrate_one(const IntegrationParams& integration, const 
       integration, {{body[body_x], body[body_y]}, {body[body_vx], body[body_vy]}, body[body_spin]},
       force, torque, body[body_inv_mass], body[body_inv_inertia]);
   if (a.publish) {
-    a.net_force[p] = force;
+    // Component by component: a whole-Vec2 copy made GCC 12 spill `moved` as two scalars
+    // and reload it as one 16-byte vector, a failed store forwarding that cost a third of
+    // this function in the coupled run (perf annotate).
+    a.net_force[p].x = force.x;
+    a.net_force[p].y = force.y;
     a.net_torque[p] = torque;
-    a.position[p] = moved.position_m;
-    a.velocity[p] = moved.velocity_m_per_s;
+    a.position[p].x = moved.position_m.x;
+    a.position[p].y = moved.position_m.y;
+    a.velocity[p].x = moved.velocity_m_per_s.x;
+    a.velocity[p].y = moved.velocity_m_per_s.y;
     a.spin[p] = moved.spin_rad_per_s;
   }
   body[body_x] = moved.position_m.x;

@@ -92,9 +92,10 @@ struct WallContactList {
 };
 
 /// Builds the pair list (topology only; springs zero).  The grid must bin the current
-/// positions with cells at least 2 r_max + skin wide.
+/// positions with cells at least 2 r_max + skin wide.  The list is the same for any
+/// `n_threads`.
 void build_pair_list(const ParticleStore& particles, const CellGrid& grid, double skin_m,
-                     PairList& list);
+                     PairList& list, int n_threads = 1);
 
 /// Builds the wall list (topology only).
 void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
@@ -104,7 +105,8 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
 /// old_ids: particle id of each old index (before any reordering); the new list is indexed
 /// by `particles` (after reordering).
 void transfer_pair_history(const PairList& old_list, std::span<const ParticleId> old_ids,
-                           const ParticleStore& particles, PairList& new_list);
+                           const ParticleStore& particles, PairList& new_list,
+                           int n_threads = 1);
 void transfer_wall_history(const WallContactList& old_list, std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, WallContactList& new_list);
 

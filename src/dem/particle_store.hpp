@@ -53,7 +53,7 @@ struct ParticleStore {
 
   /// Reorders every per-particle array: new index k holds the particle at old index
   /// new_to_old[k].  new_to_old must be a permutation of 0..size()-1.
-  void permute(std::span<const std::uint32_t> new_to_old);
+  void permute(std::span<const std::uint32_t> new_to_old, int n_threads = 1);
 };
 
 }  // namespace hgmf::dem

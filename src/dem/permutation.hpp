@@ -8,9 +8,14 @@
 namespace hgmf::dem {
 
 template <class T>
-void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old) {
+void apply_permutation(std::vector<T>& values, const std::span<const std::uint32_t> new_to_old,
+                       const int n_threads = 1) {
   std::vector<T> reordered(values.size());
-  for (std::size_t k = 0; k < values.size(); ++k) reordered[k] = values[new_to_old[k]];
+  const auto n = static_cast<long>(values.size());
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (n_threads > 1)
+  for (long k = 0; k < n; ++k) {
+    reordered[static_cast<std::size_t>(k)] = values[new_to_old[static_cast<std::size_t>(k)]];
+  }
   values.swap(reordered);
 }
 
