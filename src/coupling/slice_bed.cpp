@@ -100,14 +100,24 @@ void SliceBed::measure_bed_forces(ForceBalance& balance) const {
     balance.chamber_N -= ring_y(chamber);
     balance.slice_chamber_N_per_m -= dem.wall(chamber).force_N_per_m.y;
   }
+  // Every step: the DEM's own sum of the net forces, not a pass over the particles (which
+  // would pull every particle's force from the core that integrated it, docs/dem.md).
+  const double net_y = dem.net_particle_force_N_per_m().y;
+  balance.slice_bed_carried_N_per_m = -net_y - slice_weight_N_per_m();
+}
+
+double SliceBed::slice_weight_N_per_m() const {
   const dem::ParticleStore& particles = dem.particles();
-  double net_y = 0.0;
-  double weight = 0.0;
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    net_y += particles.force_N_per_m[k].y;
-    weight -= particles.mass_kg_per_m[k] * dem.settings().gravity_m_per_s2.y;
+  const double gravity_y = dem.settings().gravity_m_per_s2.y;
+  if (particles.size() != weighed_particles_ || gravity_y != weighed_gravity_) {
+    double weight = 0.0;
+    for (std::size_t k = 0; k < particles.size(); ++k)
+      weight -= particles.mass_kg_per_m[k] * gravity_y;
+    slice_weight_N_per_m_ = weight;
+    weighed_particles_ = particles.size();
+    weighed_gravity_ = gravity_y;
   }
-  balance.slice_bed_carried_N_per_m = -net_y - weight;
+  return slice_weight_N_per_m_;
 }
 
 double SliceBed::weight_N(const double gravity_m_per_s2) const {

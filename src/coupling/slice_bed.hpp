@@ -66,6 +66,13 @@ class SliceBed final : public BedModel {
   void rebuild_lists() override { dem.rebuild_lists(); }
 
  private:
+  /// The slice's weight per metre [N/m], computed again only when the particles or gravity
+  /// change (the force balance asks for it every step).
+  [[nodiscard]] double slice_weight_N_per_m() const;
+
+  mutable double slice_weight_N_per_m_ = 0.0;
+  mutable std::size_t weighed_particles_ = 0;
+  mutable double weighed_gravity_ = 0.0;
   std::vector<Vec2> face_across_axis_m_;  ///< scratch: the sheet's face over the slice's width
   std::vector<Vec2> face_velocity_across_axis_m_per_s_;
 };

@@ -181,6 +181,8 @@ void DemSystem::rebuild_lists() {
   build_pair_list(particles_, grid_, skin, spare_pairs_, threads);
   transfer_pair_history(pairs_, old_ids, particles_, spare_pairs_, threads);
   std::swap(pairs_, spare_pairs_);
+  // The last step's sums stay what net_particle_force_N_per_m reports until the next step.
+  pairs_.chunk_net_force_N_per_m = spare_pairs_.chunk_net_force_N_per_m;
   WallContactList new_walls;
   build_wall_list(particles_, grid_, walls_, skin, new_walls);
   transfer_wall_history(wall_contacts_, old_ids, particles_, new_walls);
@@ -271,6 +273,16 @@ void DemSystem::step(const std::size_t n_steps) {
           "DEM diverged (non-finite particle position) at t = " + std::to_string(time_s_) + " s");
     }
   }
+}
+
+Vec2 DemSystem::net_particle_force_N_per_m() const noexcept {
+  Vec2 sum{};
+  if (pairs_.chunk_net_force_N_per_m.empty()) {
+    for (const Vec2 force : particles_.force_N_per_m) sum += force;
+    return sum;
+  }
+  for (const Vec2 chunk : pairs_.chunk_net_force_N_per_m) sum += chunk;
+  return sum;
 }
 
 double DemSystem::settling_ratio() const {

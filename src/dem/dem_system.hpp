@@ -123,6 +123,14 @@ class DemSystem {
   /// an overlap of 1 % of the smallest radius).  [s]
   [[nodiscard]] double recommended_time_step_s(double safety) const;
 
+  /// The sum of the particles' net forces (contacts, walls and gravity, without the local
+  /// damping) at the last step that published, the last of a step() call [N/m]: summed in
+  /// chunks of net_force_chunk particles in index order, then chunk by chunk, by the force
+  /// stage, so the same bits for any thread count, and read without touching every
+  /// particle's force (which the step's threads have just written).  Before any step, the
+  /// sum of particles().force_N_per_m.
+  [[nodiscard]] Vec2 net_particle_force_N_per_m() const noexcept;
+
   /// Settling measure: mean unbalanced force over mean contact force (both over the last
   /// step).  A bed in equilibrium tends to 0; +infinity when there is no contact.
   [[nodiscard]] double settling_ratio() const;

@@ -90,6 +90,9 @@ struct PairArrays {
   /// Whether this step writes what callers read (particles' state and net forces, the
   /// entries' forces); otherwise only the bodies and the springs are kept.
   bool publish;
+  /// With publish: per chunk of net_force_chunk particles, the sum of their net forces
+  /// (PairList::chunk_net_force_N_per_m).
+  Vec2* chunk_net_force;
 };
 
 // BodyState's lanes.
@@ -358,6 +361,14 @@ double sum_and_integrate_slots(const IntegrationParams& integration, const PairA
     max_displacement2 =
         std::max(max_displacement2, sum_and_integrate_one<Slots>(integration, a, ring, p));
   }
+  if (a.publish) {
+    // The chunk's net force, its particles in index order (sweep_block hands over whole
+    // chunks): read back by the caller as a few hundred sums instead of every particle's
+    // force, which another thread has just written.
+    Vec2 sum{};
+    for (std::size_t k = begin; k < end; ++k) sum += a.net_force[k];
+    a.chunk_net_force[begin / net_force_chunk] = sum;
+  }
   return max_displacement2;
 }
 
@@ -422,7 +433,9 @@ void place_early_records(const PairArrays& a, const Block& block, const std::uin
 template <class PairLaw>
 double sweep_block(const PairLaw& law, const IntegrationParams& integration, const PairArrays& a,
                    const Block& block) {
-  constexpr std::size_t chunk_particles = 64;  // the ring's size assumes at most this
+  // The ring's size assumes at most 64; the chunks are those of the net-force sums.
+  constexpr std::size_t chunk_particles = net_force_chunk;
+  static_assert(chunk_particles <= 64);
   const double dt = integration.time_step_s;
   const RingSink sink{block.ring[0].lane};
   double max_displacement2 = 0.0;
@@ -444,6 +457,7 @@ double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& inte
                                const int n_threads, const bool publish, ParticleStore& particles,
                                PairList& list, const WallContactList& wall_contacts) {
   const std::size_t n = particles.size();
+  list.chunk_net_force_N_per_m.resize((n + net_force_chunk - 1) / net_force_chunk);
   const PairArrays a{particles.position_m.data(),
                      particles.velocity_m_per_s.data(),
                      particles.spin_rad_per_s.data(),
@@ -466,7 +480,8 @@ double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& inte
                      wall_contacts.offset.data(),
                      wall_contacts.force_N_per_m.data(),
                      wall_contacts.torque_N.data(),
-                     publish};
+                     publish,
+                     list.chunk_net_force_N_per_m.data()};
   // The rings start (and every step leaves them) all padding.
   const std::size_t ring_size = std::size_t{list.ring_particles} * list.slots_per_particle;
   const auto n_rings = static_cast<std::size_t>(std::max(n_threads, 1));
@@ -482,7 +497,10 @@ double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& inte
   {
     const auto n_blocks = static_cast<std::size_t>(omp_get_num_threads());
     const auto b = static_cast<std::size_t>(omp_get_thread_num());
-    const auto block_begin = [&](const std::size_t k) { return k * n / n_blocks; };
+    // Blocks of whole net-force chunks (the last one ends at n).
+    const auto block_begin = [&](const std::size_t k) {
+      return k >= n_blocks ? n : k * n / n_blocks / net_force_chunk * net_force_chunk;
+    };
     Block block{block_begin(b), block_begin(b + 1), 0, list.rings[b].data(), nullptr};
     // The entries whose partner lies beyond this block (another thread integrates it) are
     // all among those of the block's last `reach` owners: evaluate these first, from the

@@ -19,6 +19,9 @@
 
 namespace hgmf::dem {
 
+/// Particles per chunk of the force stage's sweep, and of its net-force sums.
+inline constexpr std::size_t net_force_chunk = 64;
+
 /// A contribution to a particle's force as the force stage writes and sums it: one 32-byte
 /// record (force x, force y [N/m], torque [N m/m], and a lane not summed).
 struct alignas(32) PairForce {
@@ -67,6 +70,9 @@ struct PairList {
   /// Workspace of the force stage: a ring per thread, and per thread the records of the
   /// entries it evaluates before the others (kept until its sweep reaches them).
   std::vector<std::vector<PairForce>> rings;
+  /// Per chunk of net_force_chunk particles (by index), the sum of their net forces [N/m]
+  /// at the last step that published (force_stage.hpp), in index order within the chunk.
+  std::vector<Vec2> chunk_net_force_N_per_m;
   std::vector<std::vector<PairForce>> early_records;
 
   [[nodiscard]] std::size_t n_entries() const noexcept { return partner.size(); }
