@@ -558,8 +558,10 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles,
                const std::span<const BodyState> bodies, const double time_step_s,
                const int n_threads, const std::span<const Wall> walls, WallContactList& list) {
   const std::size_t m = list.n_entries();
-  // Wall contacts are few (the boundary layer): threads only pay off for many of them.
-#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 4096)
+  // Wall contacts are few (the boundary layer), but a static split of them follows the
+  // particles' order, so each thread mostly reads bodies it integrates itself (the default
+  // case's 700 or so: 3-8 % less DEM time on 2 threads than on one).
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 256)
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t p = list.particle[e];
     const Wall& wall = walls[list.wall[e]];
