@@ -1,6 +1,7 @@
 #include "coupling/process_model.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -177,6 +178,8 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
       fe::flat_sheet_mesh(0.5 * spec.tooling.blank_diameter_m, spec.sheet.n_elements,
                           0.5 * spec.tooling.sheet_thickness_m);
   fe::SheetSolverSettings fe_settings = spec.sheet.solver;
+  // The element loop on the run's threads, as the DEM (the same results for any count).
+  fe_settings.n_threads = spec.n_threads > 0 ? spec.n_threads : omp_get_max_threads();
   // stable_time_step_s = safety x critical; 2 % margin over the DEM step.
   fe_settings.mass_scaling_target_step_s =
       1.02 * model.bed->time_step_s() / fe_settings.stable_step_safety;

@@ -28,8 +28,7 @@ std::pair<std::size_t, std::size_t> thread_range(const std::size_t n, const int 
 // follow entry order.  With several threads each counts the partners of its own run of
 // entries first; a thread's first slot of particle j is then the count of j's entries in the
 // runs before it, so the slots are those of one thread's pass over all entries in order.
-void assign_contribution_slots(const std::size_t n_particles, PairList& list,
-                               const int n_threads) {
+void assign_contribution_slots(const std::size_t n_particles, PairList& list, const int n_threads) {
   const std::size_t m = list.partner.size();
   const int threads = std::max(n_threads, 1);
   std::vector<std::vector<std::uint32_t>> seen(static_cast<std::size_t>(threads));
@@ -115,8 +114,8 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
     std::vector<std::uint32_t> candidates;
     const auto consider = [&](const std::size_t i, const Vec2 xi, const double reach_i,
                               const std::size_t cell, const std::uint32_t from) {
-      for (std::uint32_t k = std::max(grid.cell_start[cell], from);
-           k < grid.cell_start[cell + 1]; ++k) {
+      for (std::uint32_t k = std::max(grid.cell_start[cell], from); k < grid.cell_start[cell + 1];
+           ++k) {
         const std::uint32_t j = grid.particles[k];
         if (j <= i) continue;
         const double reach = reach_i + particles.radius_m[j];
@@ -162,8 +161,8 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
   list.sqrt_effective_mass.resize(m);
   list.bodies.resize(n);
   std::uint32_t reach = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) \
-    reduction(max : reach)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(max \
+                                                                                          : reach)
   for (std::size_t i = 0; i < n; ++i) {
     const double mi = particles.mass_kg_per_m[i];
     for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {

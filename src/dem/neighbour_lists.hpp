@@ -111,8 +111,7 @@ void build_wall_list(const ParticleStore& particles, const CellGrid& grid,
 /// old_ids: particle id of each old index (before any reordering); the new list is indexed
 /// by `particles` (after reordering).
 void transfer_pair_history(const PairList& old_list, std::span<const ParticleId> old_ids,
-                           const ParticleStore& particles, PairList& new_list,
-                           int n_threads = 1);
+                           const ParticleStore& particles, PairList& new_list, int n_threads = 1);
 void transfer_wall_history(const WallContactList& old_list, std::span<const ParticleId> old_ids,
                            const ParticleStore& particles, WallContactList& new_list);
 

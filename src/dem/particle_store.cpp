@@ -26,8 +26,7 @@ ParticleId ParticleStore::add(const Vec2 position, const double radius,
   return new_id;
 }
 
-void ParticleStore::permute(const std::span<const std::uint32_t> new_to_old,
-                            const int n_threads) {
+void ParticleStore::permute(const std::span<const std::uint32_t> new_to_old, const int n_threads) {
   HGMF_ASSERT(new_to_old.size() == size());
   apply_permutation(position_m, new_to_old, n_threads);
   apply_permutation(velocity_m_per_s, new_to_old, n_threads);
