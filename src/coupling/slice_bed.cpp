@@ -110,9 +110,12 @@ double SliceBed::slice_weight_N_per_m() const {
   const dem::ParticleStore& particles = dem.particles();
   const double gravity_y = dem.settings().gravity_m_per_s2.y;
   if (particles.size() != weighed_particles_ || gravity_y != weighed_gravity_) {
+    // In the order of the particles' ids, which the list builds' reordering leaves alone:
+    // the same bits whenever it is computed (a resumed run computes it later than the run
+    // it continues).
     double weight = 0.0;
-    for (std::size_t k = 0; k < particles.size(); ++k)
-      weight -= particles.mass_kg_per_m[k] * gravity_y;
+    for (std::size_t id = 0; id < particles.index_of_id.size(); ++id)
+      weight -= particles.mass_kg_per_m[particles.index_of_id[id]] * gravity_y;
     slice_weight_N_per_m_ = weight;
     weighed_particles_ = particles.size();
     weighed_gravity_ = gravity_y;
