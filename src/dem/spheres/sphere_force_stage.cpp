@@ -213,6 +213,19 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration,
                             const SpherePairList& pairs, const SphereWallList& plane_contacts,
                             const SphereWallList& revolved_contacts, SphereStore& s) {
   const auto n = static_cast<std::int64_t>(s.size());
+  // The lists' arrays as pointers, read once: through the lists (and a loop over the two wall
+  // lists) GCC reloaded them for every sphere, a seventh of this loop's time (perf).
+  const std::uint32_t* const partner_offset = pairs.partner_offset.data();
+  const SpherePairList::PartnerShare* const share = pairs.partner_share.data();
+  const std::uint32_t* const offset = pairs.offset.data();
+  const Vec3* const pair_force = pairs.force_N.data();
+  const Vec3* const pair_torque = pairs.owner_torque_N_m.data();
+  const std::uint32_t* const plane_offset = plane_contacts.offset.data();
+  const Vec3* const plane_force = plane_contacts.force_N.data();
+  const Vec3* const plane_torque = plane_contacts.torque_N_m.data();
+  const std::uint32_t* const revolved_offset = revolved_contacts.offset.data();
+  const Vec3* const revolved_force = revolved_contacts.force_N.data();
+  const Vec3* const revolved_torque = revolved_contacts.torque_N_m.data();
   double max_displacement2 = 0.0;
 #pragma omp parallel for schedule(static) num_threads(n_threads) reduction(max : max_displacement2)
   for (std::int64_t k = 0; k < n; ++k) {
@@ -220,19 +233,21 @@ double gather_and_integrate(const IntegrationParamsOf<Vec3>& integration,
     Vec3 force = s.mass_kg[p] * integration.gravity_m_per_s2;
     Vec3 torque{};
     // The entries where p is the partner, in entry order, their shares in one sweep.
-    for (std::uint32_t t = pairs.partner_offset[p]; t < pairs.partner_offset[p + 1]; ++t) {
-      force -= pairs.partner_share[t].force_on_owner_N;
-      torque += pairs.partner_share[t].torque_N_m;
+    for (std::uint32_t t = partner_offset[p]; t < partner_offset[p + 1]; ++t) {
+      force -= share[t].force_on_owner_N;
+      torque += share[t].torque_N_m;
     }
-    for (std::uint32_t e = pairs.offset[p]; e < pairs.offset[p + 1]; ++e) {
-      force += pairs.force_N[e];
-      torque += pairs.owner_torque_N_m[e];
+    for (std::uint32_t e = offset[p]; e < offset[p + 1]; ++e) {
+      force += pair_force[e];
+      torque += pair_torque[e];
     }
-    for (const SphereWallList* const walls : {&plane_contacts, &revolved_contacts}) {
-      for (std::uint32_t e = walls->offset[p]; e < walls->offset[p + 1]; ++e) {
-        force += walls->force_N[e];
-        torque += walls->torque_N_m[e];
-      }
+    for (std::uint32_t e = plane_offset[p]; e < plane_offset[p + 1]; ++e) {
+      force += plane_force[e];
+      torque += plane_torque[e];
+    }
+    for (std::uint32_t e = revolved_offset[p]; e < revolved_offset[p + 1]; ++e) {
+      force += revolved_force[e];
+      torque += revolved_torque[e];
     }
     const ParticleMotionOf<Vec3, Vec3> moved =
         advance_sphere(integration, damping_frame,

@@ -13,6 +13,33 @@ namespace {
 
 using namespace packs;
 
+/// shares[slot[k]] = {force of lane k, torque of lane k} for every lane k.
+HGMF_INLINE void store_shares(const Vec3Pack& force, const Vec3Pack& torque,
+                              SpherePairList::PartnerShare* const shares,
+                              const std::uint32_t* const slot) {
+  static_assert(sizeof(SpherePairList::PartnerShare) == 6 * sizeof(double));
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    // Lane k's six numbers as column k of an 8 x 8 transpose, written by one masked store of
+    // six doubles.  (Written through a stack copy of the packs and then copied 48 bytes a
+    // lane, the copies' loads waited on the packs' stores.)
+    const auto as_pd = [](const SimdDouble& v) { return static_cast<__m512d>(v); };
+    __m512d rows[8] = {as_pd(force.x),  as_pd(force.y),  as_pd(force.z),   as_pd(torque.x),
+                       as_pd(torque.y), as_pd(torque.z), _mm512_setzero_pd(), _mm512_setzero_pd()};
+    transpose_8x8(rows);
+    for (std::size_t k = 0; k < width; ++k) {
+      _mm512_mask_storeu_pd(&shares[slot[k]].force_on_owner_N.x, 0x3f, rows[k]);
+    }
+    return;
+  }
+#endif
+  Vec3 forces[width];
+  Vec3 torques[width];
+  store(force, forces);
+  store(torque, torques);
+  for (std::size_t k = 0; k < width; ++k) shares[slot[k]] = {forces[k], torques[k]};
+}
+
 /// AxialTurn's operator() (meridian.hpp), lane by lane with each lane's cosine and sine.
 HGMF_INLINE Vec3Pack turned(const SimdDouble& cos_a, const SimdDouble& sin_a, const Vec3Pack& v) {
   return {cos_a * v.x - sin_a * v.z, v.y, sin_a * v.x + cos_a * v.z};
@@ -109,12 +136,8 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
     partner_force = back_to_partner(turns, partner_force);
     partner_torque = back_to_partner(turns, partner_torque);
   }
-  Vec3 forces[width];
-  Vec3 torques[width];
-  store(partner_force, forces);
-  store(select(touching, partner_torque, zero), torques);
-  const std::uint32_t* const slot = list.partner_slot.data() + first;
-  for (std::size_t k = 0; k < width; ++k) list.partner_share[slot[k]] = {forces[k], torques[k]};
+  store_shares(partner_force, select(touching, partner_torque, zero), list.partner_share.data(),
+               list.partner_slot.data() + first);
 }
 
 #undef HGMF_INLINE
