@@ -105,6 +105,34 @@ HGMF_INLINE Vec3Pack gather(const std::uint32_t* index, const std::vector<Vec3>&
           gather(index, [&](const std::uint32_t p) { return values[p].z; })};
 }
 
+/// Lanes whose indices all lie in one window [base, base + width) of the arrays: a pack's
+/// owners, in the rows' order, nearly always do (about five entries a row).  Then their
+/// values are one contiguous load and a permutation, not a gather: `valid` says whether the
+/// window holds (and AVX-512 is there); otherwise the caller gathers.
+struct IndexWindow {
+  bool valid = false;
+  std::uint32_t base = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  __m512i place{};  ///< index[k] - base, lane by lane
+#endif
+};
+HGMF_INLINE IndexWindow index_window(const std::uint32_t* index, const std::size_t n_values) {
+  IndexWindow window;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    window.base = index[0];
+    window.valid = index[width - 1] - index[0] < width && std::size_t{index[0]} + width <= n_values;
+    window.place = _mm512_sub_epi64(
+        _mm512_cvtepu32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index))),
+        _mm512_set1_epi64(index[0]));
+  }
+#else
+  (void)index;
+  (void)n_values;
+#endif
+  return window;
+}
+
 /// The vectors in[0 .. width) (entries in a row).
 HGMF_INLINE Vec3Pack load(const Vec3* in) {
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -164,6 +192,39 @@ HGMF_INLINE void store(const Vec3Pack& pack, Vec3* out) {
   pack.y.copy_to(y, stdx::vector_aligned);
   pack.z.copy_to(z, stdx::vector_aligned);
   for (std::size_t k = 0; k < width; ++k) out[k] = {x[k], y[k], z[k]};
+}
+
+/// values[index[k]] of the lanes k, through the window where it holds.
+HGMF_INLINE SimdDouble gather(const std::uint32_t* index, const IndexWindow& window,
+                              const std::vector<double>& values) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    if (window.valid) {
+      return SimdDouble(
+          _mm512_permutexvar_pd(window.place, _mm512_loadu_pd(values.data() + window.base)));
+    }
+  }
+#else
+  (void)window;
+#endif
+  return gather(index, [&](const std::uint32_t p) { return values[p]; });
+}
+HGMF_INLINE Vec3Pack gather(const std::uint32_t* index, const IndexWindow& window,
+                            const std::vector<Vec3>& values) {
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (shuffles) {
+    if (window.valid) {
+      const Vec3Pack in_window = load(values.data() + window.base);
+      const auto pick = [&](const SimdDouble& v) {
+        return SimdDouble(_mm512_permutexvar_pd(window.place, static_cast<__m512d>(v)));
+      };
+      return {pick(in_window.x), pick(in_window.y), pick(in_window.z)};
+    }
+  }
+#else
+  (void)window;
+#endif
+  return gather(index, values);
 }
 
 /// rotate_shear_into_tangent_plane (contact_history.hpp), lane by lane.

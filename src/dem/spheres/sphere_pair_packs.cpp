@@ -90,10 +90,12 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   const LinearLawPack law = linear_law_pack(table.linear_pairs, row, table.n_materials == 1);
 
   // The kinematics of sphere_force_stage.cpp's evaluate_pairs.
-  const SimdDouble ri = gather(owner, [&](const std::uint32_t p) { return s.radius_m[p]; });
+  // The owners' values through their window (index_window); the partners' gathered.
+  const IndexWindow owners = index_window(owner, s.size());
+  const SimdDouble ri = gather(owner, owners, s.radius_m);
   const SimdDouble rj = gather(partner, [&](const std::uint32_t p) { return s.radius_m[p]; });
   const Vec3Pack centre_to_centre =
-      partners(gather(partner, s.position_m)) - gather(owner, s.position_m);
+      partners(gather(partner, s.position_m)) - gather(owner, owners, s.position_m);
   const SimdDouble distance2 = dot(centre_to_centre, centre_to_centre);
   const SimdDouble reach = ri + rj;
   const SimdMask touching = distance2 < reach * reach && distance2 != 0.0;
@@ -103,10 +105,10 @@ void evaluate_pack(const SphereContactTable& table, const SphereStore& s, const 
   const SimdDouble overlap = reach - distance;
   const SimdDouble arm_i = ri - 0.5 * overlap;
   const SimdDouble arm_j = rj - 0.5 * overlap;
-  const Vec3Pack spin_i = gather(owner, s.angular_velocity_rad_per_s);
+  const Vec3Pack spin_i = gather(owner, owners, s.angular_velocity_rad_per_s);
   const Vec3Pack spin_j = partners(gather(partner, s.angular_velocity_rad_per_s));
   const Vec3Pack relative =
-      (gather(owner, s.velocity_m_per_s) - partners(gather(partner, s.velocity_m_per_s))) +
+      (gather(owner, owners, s.velocity_m_per_s) - partners(gather(partner, s.velocity_m_per_s))) +
       cross(scaled(spin_i, arm_i) + scaled(spin_j, arm_j), normal);
   const SimdDouble approach = dot(relative, normal);
   const Vec3Pack tangential = relative - scaled(normal, approach);
