@@ -330,8 +330,8 @@ inline double sum_and_integrate_one(const IntegrationParams& integration, const 
       force, torque, body[body_inv_mass], body[body_inv_inertia]);
   if (a.publish) {
     // Component by component: a whole-Vec2 copy made GCC 12 spill `moved` as two scalars
-    // and reload it as one 16-byte vector, a failed store forwarding that cost a third of
-    // this function in the coupled run (perf annotate).
+    // and reload it as one 16-byte vector, a failed store forwarding (perf annotate; the
+    // function's samples fell by about 8 %).
     a.net_force[p].x = force.x;
     a.net_force[p].y = force.y;
     a.net_torque[p] = torque;
@@ -560,7 +560,7 @@ void wall_loop(const Kernel kernel, const ParticleStore& particles,
   const std::size_t m = list.n_entries();
   // Wall contacts are few (the boundary layer), but a static split of them follows the
   // particles' order, so each thread mostly reads bodies it integrates itself (the default
-  // case's 700 or so: 3-8 % less DEM time on 2 threads than on one).
+  // case's 700 or so: 3-8 % less DEM time on 2 threads than with the old 4096 threshold).
 #pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 256)
   for (std::size_t e = 0; e < m; ++e) {
     const std::uint32_t p = list.particle[e];

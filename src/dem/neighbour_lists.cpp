@@ -14,9 +14,9 @@ namespace hgmf::dem {
 
 namespace {
 
-// Particle p's share [begin, end) of `n` when `n_threads` threads split it into contiguous
-// ranges: the same ranges in every loop of a build, so each thread's entries are a
-// contiguous run too.
+// Thread `thread`'s share [begin, end) of `n` particles when `n_threads` threads split them
+// into contiguous ranges: the same ranges in every loop of a build, so each thread's
+// entries are a contiguous run too.
 std::pair<std::size_t, std::size_t> thread_range(const std::size_t n, const int thread,
                                                  const int n_threads) noexcept {
   const auto t = static_cast<std::size_t>(thread);
