@@ -1,7 +1,6 @@
 #include "coupling/process_model.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "core/check.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/thread_count.hpp"
 #include "coupling/model_assembly.hpp"
 #include "coupling/ring_loads.hpp"
 #include "dem/bed_generation.hpp"
@@ -179,7 +179,7 @@ void add_sheet(ProcessModel& model, const CoupledSpec& spec) {
                           0.5 * spec.tooling.sheet_thickness_m);
   fe::SheetSolverSettings fe_settings = spec.sheet.solver;
   // The element loop on the run's threads, as the DEM (the same results for any count).
-  fe_settings.n_threads = spec.n_threads > 0 ? spec.n_threads : omp_get_max_threads();
+  fe_settings.n_threads = resolved_thread_count(spec.n_threads);
   // stable_time_step_s = safety x critical; 2 % margin over the DEM step.
   fe_settings.mass_scaling_target_step_s =
       1.02 * model.bed->time_step_s() / fe_settings.stable_step_safety;

@@ -1,12 +1,12 @@
 #include "dem/dem_system.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/thread_count.hpp"
 #include "dem/force_stage.hpp"
 
 namespace hgmf::dem {
@@ -155,9 +155,9 @@ void DemSystem::prepare_first_step() {
 }
 
 int DemSystem::step_threads() const {
-  return particles_.size() < settings_.min_particles_for_threads ? 1
-         : settings_.n_threads > 0                               ? settings_.n_threads
-                                                                 : omp_get_max_threads();
+  return particles_.size() < settings_.min_particles_for_threads
+             ? 1
+             : resolved_thread_count(settings_.n_threads);
 }
 
 void DemSystem::rebuild_lists() {

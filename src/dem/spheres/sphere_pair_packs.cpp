@@ -24,7 +24,7 @@ HGMF_INLINE void store_shares(const Vec3Pack& force, const Vec3Pack& torque,
     // six doubles.  (Written through a stack copy of the packs and then copied 48 bytes a
     // lane, the copies' loads waited on the packs' stores.)
     const auto as_pd = [](const SimdDouble& v) { return static_cast<__m512d>(v); };
-    __m512d rows[8] = {as_pd(force.x),  as_pd(force.y),  as_pd(force.z),   as_pd(torque.x),
+    __m512d rows[8] = {as_pd(force.x),  as_pd(force.y),  as_pd(force.z),      as_pd(torque.x),
                        as_pd(torque.y), as_pd(torque.z), _mm512_setzero_pd(), _mm512_setzero_pd()};
     transpose_8x8(rows);
     for (std::size_t k = 0; k < width; ++k) {

@@ -1,7 +1,6 @@
 #include "dem/spheres/sphere_system.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <variant>
 
 #include "core/errors.hpp"
+#include "core/thread_count.hpp"
 #include "dem/spheres/sphere_force_stage.hpp"
 
 namespace hgmf::dem {
@@ -250,9 +250,9 @@ double SphereSystem::wall_displacement_since_build_m() const {
 void SphereSystem::step(const std::size_t n_steps) {
   if (spheres_.size() == 0) throw InputError("SphereSystem::step: no spheres");
   prepare_first_step();
-  const int threads = spheres_.size() < settings_.min_spheres_for_threads ? 1
-                      : settings_.n_threads > 0                           ? settings_.n_threads
-                                                                          : omp_get_max_threads();
+  const int threads = spheres_.size() < settings_.min_spheres_for_threads
+                          ? 1
+                          : resolved_thread_count(settings_.n_threads);
   const PeriodicSector* const sector = sector_ ? &*sector_ : nullptr;
   for (std::size_t s = 0; s < n_steps; ++s) {
     if (table_stale_) prepare_first_step();
