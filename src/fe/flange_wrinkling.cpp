@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace hgmf::fe {
 namespace {
@@ -50,16 +51,26 @@ struct ModeMatrices {
   Matrix membrane;  // G: V = (pi/2) c^T G c
 };
 
-ModeMatrices mode_matrices(const std::span<const FlangeElement> flange, const double hinge_radius_m,
-                           const double span_outer_radius_m, const ModeBasis& basis,
-                           const int n_waves, const double poisson_ratio) {
+// What the matrices need at one quadrature point of the span, for every wave number alike:
+// the basis functions there and their derivatives in r.  Evaluated once per analysis and
+// reused for each N (the basis evaluations were most of the search's time over N = 2 ...
+// 1000; the matrices' arithmetic is as before, so are their bits).
+struct SpanPoint {
+  double r = 0.0;
+  double weight = 0.0;  // r dr
+  double bending_stiffness_N_m = 0.0;
+  double radial_force_N_per_m = 0.0;
+  double hoop_force_N_per_m = 0.0;
+  Vector phi, dphi, k_rr;
+};
+
+std::vector<SpanPoint> span_points(const std::span<const FlangeElement> flange,
+                                   const double hinge_radius_m, const double span_outer_radius_m,
+                                   const ModeBasis& basis) {
+  std::vector<SpanPoint> points;
   const auto n = static_cast<Eigen::Index>(std::clamp(basis.n_terms, 1, max_terms));
-  ModeMatrices matrices{Matrix::Zero(n, n), Matrix::Zero(n, n)};
   const double width_m = span_outer_radius_m - hinge_radius_m;
-  if (width_m <= 0.0) return matrices;
-  const double waves = static_cast<double>(n_waves);
-  const double waves2 = waves * waves;
-  Vector phi(n), k_rr(n), k_tt(n), k_rt(n), dphi(n);
+  if (width_m <= 0.0) return points;
   for (const FlangeElement& element : flange) {
     const double r_a = std::max(element.inner_radius_m, hinge_radius_m);
     const double r_b = std::min(element.outer_radius_m, span_outer_radius_m);
@@ -67,31 +78,75 @@ ModeMatrices mode_matrices(const std::span<const FlangeElement> flange, const do
     const double half = 0.5 * (r_b - r_a);
     const double middle = 0.5 * (r_a + r_b);
     for (std::size_t q = 0; q < gauss_points.size(); ++q) {
-      const double r = middle + half * gauss_points[q];
-      const double weight = half * gauss_weights[q] * r;  // r dr
-      const double xi = (r - hinge_radius_m) / width_m;
+      SpanPoint point;
+      point.r = middle + half * gauss_points[q];
+      point.weight = half * gauss_weights[q] * point.r;
+      point.bending_stiffness_N_m = element.bending_stiffness_N_m;
+      point.radial_force_N_per_m = element.radial_force_N_per_m;
+      point.hoop_force_N_per_m = element.hoop_force_N_per_m;
+      point.phi.resize(n);
+      point.dphi.resize(n);
+      point.k_rr.resize(n);
+      const double xi = (point.r - hinge_radius_m) / width_m;
       for (Eigen::Index i = 0; i < n; ++i) {
         const ShapeValue shape = mode_basis_function(basis, static_cast<int>(i), xi);
-        phi[i] = shape.phi;
-        dphi[i] = shape.dphi_dxi / width_m;
-        k_rr[i] = shape.d2phi_dxi2 / (width_m * width_m);
-        k_tt[i] = dphi[i] / r - waves2 * phi[i] / (r * r);
-        k_rt[i] = waves * (dphi[i] / r - phi[i] / (r * r));
+        point.phi[i] = shape.phi;
+        point.dphi[i] = shape.dphi_dxi / width_m;
+        point.k_rr[i] = shape.d2phi_dxi2 / (width_m * width_m);
       }
-      // The energy densities as symmetric bilinear forms of two shapes.
-      const Vector trace = k_rr + k_tt;
-      const double D = element.bending_stiffness_N_m;
-      matrices.bending.noalias() +=
-          weight * D *
-          (trace * trace.transpose() -
-           (1.0 - poisson_ratio) *
-               (k_rr * k_tt.transpose() + k_tt * k_rr.transpose() - 2.0 * k_rt * k_rt.transpose()));
-      matrices.membrane.noalias() +=
-          weight * (element.radial_force_N_per_m * dphi * dphi.transpose() +
-                    element.hoop_force_N_per_m * waves2 / (r * r) * phi * phi.transpose());
+      points.push_back(point);
     }
   }
+  return points;
+}
+
+ModeMatrices mode_matrices(const std::span<const SpanPoint> points, const ModeBasis& basis,
+                           const int n_waves, const double poisson_ratio) {
+  const auto n = static_cast<Eigen::Index>(std::clamp(basis.n_terms, 1, max_terms));
+  ModeMatrices matrices{Matrix::Zero(n, n), Matrix::Zero(n, n)};
+  const double waves = static_cast<double>(n_waves);
+  const double waves2 = waves * waves;
+  Vector k_tt(n), k_rt(n);
+  for (const SpanPoint& point : points) {
+    const double r = point.r;
+    const Vector& phi = point.phi;
+    const Vector& dphi = point.dphi;
+    const Vector& k_rr = point.k_rr;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      k_tt[i] = dphi[i] / r - waves2 * phi[i] / (r * r);
+      k_rt[i] = waves * (dphi[i] / r - phi[i] / (r * r));
+    }
+    // The energy densities as symmetric bilinear forms of two shapes.
+    const Vector trace = k_rr + k_tt;
+    const double D = point.bending_stiffness_N_m;
+    matrices.bending.noalias() +=
+        point.weight * D *
+        (trace * trace.transpose() -
+         (1.0 - poisson_ratio) *
+             (k_rr * k_tt.transpose() + k_tt * k_rr.transpose() - 2.0 * k_rt * k_rt.transpose()));
+    matrices.membrane.noalias() +=
+        point.weight * (point.radial_force_N_per_m * dphi * dphi.transpose() +
+                        point.hoop_force_N_per_m * waves2 / (r * r) * phi * phi.transpose());
+  }
   return matrices;
+}
+
+// The most critical shape with n_waves waves from the span's points.
+RadialMode critical_mode_at(const std::span<const SpanPoint> points, const ModeBasis& basis,
+                            const int n_waves, const double poisson_ratio) {
+  RadialMode mode;
+  const ModeMatrices m = mode_matrices(points, basis, n_waves, poisson_ratio);
+  if (m.bending.size() == 0 || points.empty()) return mode;
+  // The largest lambda of (-G) c = lambda K c; K is positive definite for D > 0.
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(-m.membrane, m.bending);
+  if (solver.info() != Eigen::Success) return mode;
+  const Eigen::Index last = solver.eigenvalues().size() - 1;
+  const double ratio = solver.eigenvalues()[last];
+  if (!(ratio > 0.0)) return mode;
+  mode.load_ratio = ratio;
+  const Vector c = solver.eigenvectors().col(last);
+  mode.coefficients.assign(c.data(), c.data() + c.size());
+  return mode;
 }
 
 double shape_at(const ModeBasis& basis, const std::vector<double>& coefficients, const double xi) {
@@ -135,20 +190,8 @@ RadialMode critical_radial_mode(const std::span<const FlangeElement> flange,
                                 const double hinge_radius_m, const double span_outer_radius_m,
                                 const ModeBasis& basis, const int n_waves,
                                 const double poisson_ratio) {
-  RadialMode mode;
-  const ModeMatrices m =
-      mode_matrices(flange, hinge_radius_m, span_outer_radius_m, basis, n_waves, poisson_ratio);
-  if (m.bending.size() == 0) return mode;
-  // The largest lambda of (-G) c = lambda K c; K is positive definite for D > 0.
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(-m.membrane, m.bending);
-  if (solver.info() != Eigen::Success) return mode;
-  const Eigen::Index last = solver.eigenvalues().size() - 1;
-  const double ratio = solver.eigenvalues()[last];
-  if (!(ratio > 0.0)) return mode;
-  mode.load_ratio = ratio;
-  const Vector c = solver.eigenvectors().col(last);
-  mode.coefficients.assign(c.data(), c.data() + c.size());
-  return mode;
+  return critical_mode_at(span_points(flange, hinge_radius_m, span_outer_radius_m, basis), basis,
+                          n_waves, poisson_ratio);
 }
 
 FlangeWrinkling analyse_flange_wrinkling(const std::span<const FlangeElement> flange,
@@ -169,10 +212,11 @@ FlangeWrinkling analyse_flange_wrinkling(const std::span<const FlangeElement> fl
   if (n_span == 0 || result.span_outer_radius_m <= hinge_radius_m) return result;
   const std::span<const FlangeElement> span = flange.first(n_span);
 
+  const std::vector<SpanPoint> points =
+      span_points(span, hinge_radius_m, result.span_outer_radius_m, result.basis);
   RadialMode best;
   for (int n = 2; n <= max_waves; ++n) {
-    RadialMode mode = critical_radial_mode(span, hinge_radius_m, result.span_outer_radius_m,
-                                           result.basis, n, poisson_ratio);
+    RadialMode mode = critical_mode_at(points, result.basis, n, poisson_ratio);
     if (mode.load_ratio > best.load_ratio) {
       best = std::move(mode);
       result.n_waves = n;
