@@ -1,3 +1,7 @@
 add_executable(bench_sheet bench_sheet.cpp)
 target_link_libraries(bench_sheet PRIVATE hgmf_fe hgmf_test_support)
 hgmf_set_warnings(bench_sheet)
+
+add_executable(bench_flange_wrinkling bench_flange_wrinkling.cpp)
+target_link_libraries(bench_flange_wrinkling PRIVATE hgmf_fe benchmark::benchmark)
+hgmf_set_warnings(bench_flange_wrinkling)
