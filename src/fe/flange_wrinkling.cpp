@@ -53,8 +53,8 @@ struct ModeMatrices {
 
 // What the matrices need at one quadrature point of the span, for every wave number alike:
 // the basis functions there and their derivatives in r.  Evaluated once per analysis and
-// reused for each N (the basis evaluations were most of the search's time over N = 2 ...
-// 1000; the matrices' arithmetic is as before, so are their bits).
+// reused for each N (evaluated for every N, they took a third of the search's time over
+// N = 2 ... 1000).
 struct SpanPoint {
   double r = 0.0;
   double weight = 0.0;  // r dr
@@ -124,9 +124,9 @@ ModeMatrices mode_matrices(const std::span<const SpanPoint> points, const ModeBa
     //   bending   w D [trace trace^T - (1 - nu) (k_rr k_tt^T + k_tt k_rr^T - 2 k_rt k_rt^T)],
     //   membrane  w [N_r dphi dphi^T + N_theta N^2 / r^2 phi phi^T].
     // Each entry's terms are symmetric in (i, j) as written, so both matrices are exactly
-    // symmetric and only their upper triangles are computed.  (Written as Eigen outer
-    // products, 18 Dec 2026, the same sums took 3.5 times as long and rounded in another
-    // order: the load ratios' last bits differ from that form's.)
+    // symmetric and only their upper triangles are computed.  (As Eigen outer products,
+    // before 18 Dec 2026, the same sums took three to four times as long and rounded in
+    // another order: the load ratios' last bits differ from that form's.)
     const double weighted_stiffness = point.weight * point.bending_stiffness_N_m;
     const double hoop = point.hoop_force_N_per_m * waves2 / (r * r);
     for (Eigen::Index i = 0; i < n; ++i) {
