@@ -52,6 +52,36 @@ class Columns(unittest.TestCase):
             results.read_table(WORK / "absent.csv")
 
 
+    def test_all_number_tables_read_alike_by_either_reader(self):
+        # A file of numbers only takes numpy's reader; the same data behind a comment line
+        # takes the general one: the same columns, the same values (CRLF and a BOM too).
+        body = "a_mm,b,c\r\n1.5,-2e-3,7\r\n3,inf,0.1\r\n-0.0,1e300,nan\r\n"
+        fast = WORK / "numbers.csv"
+        fast.write_bytes(("\ufeff" + body).encode("utf-8"))
+        general = WORK / "numbers_commented.csv"
+        general.write_text("# the same numbers\n" + body.replace("\r\n", "\n"), encoding="utf-8")
+        a = results.read_table(fast, required=("b",))
+        b = results.read_table(general)
+        self.assertEqual(list(a.columns), ["a_mm", "b", "c"])
+        self.assertEqual(list(a.columns), list(b.columns))
+        for name in a.columns:
+            self.assertEqual(a[name].dtype, np.float64)
+            np.testing.assert_array_equal(a[name], b[name])
+        self.assertEqual(str(a["a_mm"][2]), "-0.0")
+        with self.assertRaises(results.ResultError) as caught:
+            results.read_table(fast, required=("z_mm",))
+        self.assertIn("z_mm", str(caught.exception))
+        # Ragged rows, empty cells and a header alone go the general way, as before.
+        ragged = WORK / "ragged.csv"
+        ragged.write_text("a,b\n1,2\n3\n4,\n", encoding="utf-8")
+        table = results.read_table(ragged)
+        np.testing.assert_array_equal(table["a"], [1.0, 3.0, 4.0])
+        self.assertTrue(math.isnan(table["b"][1]) and math.isnan(table["b"][2]))
+        header_only = WORK / "header_only.csv"
+        header_only.write_text("a,b\n", encoding="utf-8")
+        self.assertEqual(len(results.read_table(header_only)), 0)
+
+
 class ResolvedCase(unittest.TestCase):
     def test_every_key_reads_back_as_the_schema_holds_it(self):
         case = hgmf.Case()
