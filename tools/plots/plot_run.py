@@ -15,6 +15,8 @@ whose input is missing is skipped with a note; a malformed input is an error (st
 """
 import argparse
 import math
+import multiprocessing
+import os
 import pathlib
 import re
 import sys
@@ -456,40 +458,64 @@ def common_force_scale(contact_sets):
     return peak if peak > 0 else 1.0
 
 
+def _stage_of(path):
+    return int(re.fullmatch(r"contacts_stage(\d+)\.csv", path.name).group(1))
+
+
+def _read_stage_contacts(path):
+    return (_stage_of(path), path) + read_contacts(path)
+
+
+def _force_chain_figure(job):
+    """One stage's force-chain figure (a job of plot_force_chains); returns its path."""
+    stage, contacts, mean, total, peak, where, out = job
+    norm = plt.Normalize(0.0, peak)
+    force = contacts["force_N_per_m"]
+    segments = np.stack([np.column_stack([contacts["x1_mm"], contacts["y1_mm"]]),
+                         np.column_stack([contacts["x2_mm"], contacts["y2_mm"]])], axis=1)
+    fig, ax = plt.subplots(figsize=(7.0, 7.0))
+    lines = LineCollection(segments, linewidths=0.3 + 2.5 * force / peak, cmap="inferno_r",
+                           norm=norm)
+    lines.set_array(force)
+    ax.add_collection(lines)
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.grid(False)
+    fig.colorbar(lines, ax=ax, shrink=0.8).set_label(
+        "normal force (N/m), also line width: one scale for all stages")
+    ax.set_xlabel("r (mm), the slice's horizontal axis (x < 0: the mirror side)")
+    ax.set_ylabel("z (mm), die face at 0")
+    at = f", stroke {where[0]:.3g} mm, H = {where[1]:.3g} mm" if where else ""
+    if stage == 0 and not where:
+        at = ": the settled bed before the stroke"
+    ax.set_title(f"Force chains, stage {stage}{at}\n{force.size} of {total} contacts: those "
+                 f"above the mean force {mean:.3g} N/m", fontsize=10)
+    return pc.save(fig, out, f"force_chains_stage{stage}.png", [])
+
+
+def _in_parallel(function, jobs):
+    """function over jobs, in order, on the cores this process may use (forked workers: the
+    figures are the same files as drawn one after the other; a run's stage files are read
+    and drawn at once on both cores of a 2-core machine, which halves the time of the
+    plots' largest part)."""
+    jobs = list(jobs)
+    workers = min(len(jobs), len(os.sched_getaffinity(0)))
+    if workers < 2:
+        return [function(job) for job in jobs]
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        return pool.map(function, jobs, chunksize=1)
+
+
 def plot_force_chains(paths, positions, out, written):
     """One figure per stage, every stage on the same colour (and width) scale: the largest
     contact force of all stages."""
-    stages = []
-    for path in paths:
-        stage = int(re.fullmatch(r"contacts_stage(\d+)\.csv", path.name).group(1))
-        stages.append((stage, path) + read_contacts(path))
+    stages = _in_parallel(_read_stage_contacts, paths)
     if not stages:
         return
     peak = common_force_scale([contacts for _, _, contacts, _, _ in stages])
-    norm = plt.Normalize(0.0, peak)
-    for stage, path, contacts, mean, total in stages:
-        force = contacts["force_N_per_m"]
-        segments = np.stack([np.column_stack([contacts["x1_mm"], contacts["y1_mm"]]),
-                             np.column_stack([contacts["x2_mm"], contacts["y2_mm"]])], axis=1)
-        fig, ax = plt.subplots(figsize=(7.0, 7.0))
-        lines = LineCollection(segments, linewidths=0.3 + 2.5 * force / peak, cmap="inferno_r",
-                               norm=norm)
-        lines.set_array(force)
-        ax.add_collection(lines)
-        ax.autoscale()
-        ax.set_aspect("equal")
-        ax.grid(False)
-        fig.colorbar(lines, ax=ax, shrink=0.8).set_label(
-            "normal force (N/m), also line width: one scale for all stages")
-        ax.set_xlabel("r (mm), the slice's horizontal axis (x < 0: the mirror side)")
-        ax.set_ylabel("z (mm), die face at 0")
-        where = positions.get(stage)
-        at = f", stroke {where[0]:.3g} mm, H = {where[1]:.3g} mm" if where else ""
-        if stage == 0 and not where:
-            at = ": the settled bed before the stroke"
-        ax.set_title(f"Force chains, stage {stage}{at}\n{force.size} of {total} contacts: those "
-                     f"above the mean force {mean:.3g} N/m", fontsize=10)
-        pc.save(fig, out, f"force_chains_stage{stage}.png", written)
+    jobs = [(stage, contacts, mean, total, peak, positions.get(stage), out)
+            for stage, _, contacts, mean, total in stages]
+    written.extend(_in_parallel(_force_chain_figure, jobs))
 
 
 def main():
