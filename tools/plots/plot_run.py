@@ -458,12 +458,16 @@ def common_force_scale(contact_sets):
     return peak if peak > 0 else 1.0
 
 
+CONTACT_STAGE_FILE = re.compile(r"contacts_stage(\d+)\.csv")
+
+
 def _stage_of(path):
-    return int(re.fullmatch(r"contacts_stage(\d+)\.csv", path.name).group(1))
+    """N of a contacts_stage<N>.csv."""
+    return int(CONTACT_STAGE_FILE.fullmatch(path.name).group(1))
 
 
 def _read_stage_contacts(path):
-    return (_stage_of(path), path) + read_contacts(path)
+    return (_stage_of(path),) + read_contacts(path)
 
 
 def _force_chain_figure(job):
@@ -512,9 +516,9 @@ def plot_force_chains(paths, positions, out, written):
     stages = _in_parallel(_read_stage_contacts, paths)
     if not stages:
         return
-    peak = common_force_scale([contacts for _, _, contacts, _, _ in stages])
+    peak = common_force_scale([contacts for _, contacts, _, _ in stages])
     jobs = [(stage, contacts, mean, total, peak, positions.get(stage), out)
-            for stage, _, contacts, mean, total in stages]
+            for stage, contacts, mean, total in stages]
     written.extend(_in_parallel(_force_chain_figure, jobs))
 
 
@@ -567,8 +571,7 @@ def main():
         if pc.n_rows(pressure):
             plot_pressure(pressure, out, written)
     contact_files = sorted((path for path in result_dir.glob("contacts_stage*.csv")
-                            if re.fullmatch(r"contacts_stage(\d+)\.csv", path.name)),
-                           key=lambda path: int(re.sub(r"\D", "", path.name)))
+                            if CONTACT_STAGE_FILE.fullmatch(path.name)), key=_stage_of)
     plot_force_chains(contact_files, stage_positions([sheet, pressure]), out, written)
     return written
 
