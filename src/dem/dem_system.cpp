@@ -256,12 +256,10 @@ void DemSystem::step(const std::size_t n_steps) {
     for (Wall& w : walls_) {
       if (w.active) update_wall_velocity(w);
     }
-    compute_wall_forces(settings_.contact_model, table_, particles_, pairs_.bodies, dt, threads,
-                        walls_, wall_contacts_);
-    const double max_displacement2 = compute_pair_forces_and_integrate(
+    const double max_displacement2 = compute_forces_and_integrate(
         settings_.contact_model, table_,
         {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads,
-        s + 1 == n_steps, particles_, pairs_, wall_contacts_);
+        s + 1 == n_steps, particles_, pairs_, walls_, wall_contacts_);
     max_displacement_m_ = std::sqrt(max_displacement2);
     for (Wall& w : walls_) {
       if (w.active) advance_rigid_wall(w, dt);

@@ -452,10 +452,82 @@ double sweep_block(const PairLaw& law, const IntegrationParams& integration, con
   return max_displacement2;
 }
 
-template <class PairLaw>
-double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& integration,
-                               const int n_threads, const bool publish, ParticleStore& particles,
-                               PairList& list, const WallContactList& wall_contacts) {
+// The wall kernels: the full (vector) laws, one wall contact at a time.
+struct LinearWallKernel {
+  const ContactParameterTable& table;
+  ContactResult operator()(const std::size_t mi, double /*radius*/,
+                           const WallMaterial& wall_material,
+                           const ContactKinematics& state) const noexcept {
+    return linear_pfc_contact(prepare_linear_contact(linear_wall_params(
+                                  table.materials[mi], wall_material, table.damping)),
+                              state);
+  }
+};
+
+struct HertzWallKernel {
+  const ContactParameterTable& table;
+  ContactResult operator()(const std::size_t mi, const double radius,
+                           const WallMaterial& wall_material,
+                           const ContactKinematics& state) const noexcept {
+    return hertz_mindlin_contact(
+        hertz_wall_params(table.materials[mi], wall_material, radius, table.damping), state);
+  }
+};
+
+// The wall entries [first, last), from the start-of-step state of their particles.  The
+// list is sorted by particle, so a block's particles own one run of entries: the thread
+// that integrates a block evaluates its walls too, in the same parallel region, and
+// reads only bodies it integrates itself.
+template <class Kernel>
+void evaluate_wall_entries(const Kernel& kernel, const ParticleStore& particles,
+                           const BodyState* const bodies, const double time_step_s,
+                           const std::span<const Wall> walls, WallContactList& list,
+                           const std::uint32_t first, const std::uint32_t last) {
+  for (std::uint32_t e = first; e < last; ++e) {
+    const std::uint32_t p = list.particle[e];
+    const Wall& wall = walls[list.wall[e]];
+    const double* const body = bodies[p].lane;
+    const Vec2 centre{body[body_x], body[body_y]};
+    const double radius = particles.radius_m[p];
+    const WallPoint closest = wall_closest_point(wall, list.segment[e], centre);
+    const ContactGeometry geometry =
+        wall_contact_geometry(wall, list.segment[e], centre, radius, closest);
+    list.contact_point_m[e] = closest.point_m;
+    list.parameter[e] = closest.parameter;
+    if (!wall.active || geometry.overlap_m <= 0.0 ||
+        !wall_segment_owns_contact(wall, list.segment[e], centre, closest.parameter)) {
+      list.shear_N_per_m[e] = Vec2{};
+      list.force_N_per_m[e] = Vec2{};
+      list.normal_force_N_per_m[e] = 0.0;
+      list.torque_N[e] = 0.0;
+      continue;
+    }
+    const Vec2 normal = geometry.normal;
+    const double arm = radius - 0.5 * geometry.overlap_m;
+    const Vec2 relative = Vec2{body[body_vx], body[body_vy]} +
+                          body[body_spin] * arm * perp(normal) - closest.velocity_m_per_s;
+    const double approach = dot(relative, normal);
+    const ContactKinematics state{geometry.overlap_m,
+                                  normal,
+                                  approach,
+                                  relative - approach * normal,
+                                  std::sqrt(particles.mass_kg_per_m[p]),
+                                  rotate_shear_into_tangent_plane(list.shear_N_per_m[e], normal),
+                                  time_step_s};
+    const ContactResult result = kernel(particles.material[p], radius, wall.material, state);
+    list.shear_N_per_m[e] = result.shear_force_N_per_m;
+    list.force_N_per_m[e] = result.force_on_i_N_per_m;
+    list.normal_force_N_per_m[e] = result.normal_force_N_per_m;
+    list.torque_N[e] = arm * cross(normal, result.force_on_i_N_per_m);
+  }
+}
+
+template <class PairLaw, class WallKernel>
+double walls_pairs_and_integrate(const PairLaw& law, const WallKernel& wall_kernel,
+                                 const IntegrationParams& integration, const int n_threads,
+                                 const bool publish, ParticleStore& particles, PairList& list,
+                                 const std::span<const Wall> walls,
+                                 WallContactList& wall_contacts) {
   const std::size_t n = particles.size();
   list.chunk_net_force_N_per_m.resize((n + net_force_chunk - 1) / net_force_chunk);
   const PairArrays a{particles.position_m.data(),
@@ -502,6 +574,11 @@ double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& inte
       return k >= n_blocks ? n : k * n / n_blocks / net_force_chunk * net_force_chunk;
     };
     Block block{block_begin(b), block_begin(b + 1), 0, list.rings[b].data(), nullptr};
+    // One parallel region a step: a region of their own for the wall contacts cost each
+    // step a wake-up and a join of the threads (microseconds each where they sleep while
+    // waiting, docs/dem.md "Threads on a busy machine").
+    evaluate_wall_entries(wall_kernel, particles, list.bodies.data(), dt, walls, wall_contacts,
+                          wall_contacts.offset[block.begin], wall_contacts.offset[block.end]);
     // The entries whose partner lies beyond this block (another thread integrates it) are
     // all among those of the block's last `reach` owners: evaluate these first, from the
     // start-of-step state, before any thread integrates a particle, and give the partners
@@ -531,76 +608,6 @@ double pair_loop_and_integrate(const PairLaw& law, const IntegrationParams& inte
   return max_displacement2;
 }
 
-// The wall kernels: the full (vector) laws, one wall contact at a time.
-struct LinearWallKernel {
-  const ContactParameterTable& table;
-  ContactResult operator()(const std::size_t mi, double /*radius*/,
-                           const WallMaterial& wall_material,
-                           const ContactKinematics& state) const noexcept {
-    return linear_pfc_contact(prepare_linear_contact(linear_wall_params(
-                                  table.materials[mi], wall_material, table.damping)),
-                              state);
-  }
-};
-
-struct HertzWallKernel {
-  const ContactParameterTable& table;
-  ContactResult operator()(const std::size_t mi, const double radius,
-                           const WallMaterial& wall_material,
-                           const ContactKinematics& state) const noexcept {
-    return hertz_mindlin_contact(
-        hertz_wall_params(table.materials[mi], wall_material, radius, table.damping), state);
-  }
-};
-
-template <class Kernel>
-void wall_loop(const Kernel kernel, const ParticleStore& particles,
-               const std::span<const BodyState> bodies, const double time_step_s,
-               const int n_threads, const std::span<const Wall> walls, WallContactList& list) {
-  const std::size_t m = list.n_entries();
-  // Wall contacts are few (the boundary layer), but a static split of them follows the
-  // particles' order, so each thread mostly reads bodies it integrates itself (the default
-  // case's 700 or so: 3-8 % less DEM time on 2 threads than with the old 4096 threshold).
-#pragma omp parallel for schedule(static) num_threads(n_threads) if (m > 256)
-  for (std::size_t e = 0; e < m; ++e) {
-    const std::uint32_t p = list.particle[e];
-    const Wall& wall = walls[list.wall[e]];
-    const double* const body = bodies[p].lane;
-    const Vec2 centre{body[body_x], body[body_y]};
-    const double radius = particles.radius_m[p];
-    const WallPoint closest = wall_closest_point(wall, list.segment[e], centre);
-    const ContactGeometry geometry =
-        wall_contact_geometry(wall, list.segment[e], centre, radius, closest);
-    list.contact_point_m[e] = closest.point_m;
-    list.parameter[e] = closest.parameter;
-    if (!wall.active || geometry.overlap_m <= 0.0 ||
-        !wall_segment_owns_contact(wall, list.segment[e], centre, closest.parameter)) {
-      list.shear_N_per_m[e] = Vec2{};
-      list.force_N_per_m[e] = Vec2{};
-      list.normal_force_N_per_m[e] = 0.0;
-      list.torque_N[e] = 0.0;
-      continue;
-    }
-    const Vec2 normal = geometry.normal;
-    const double arm = radius - 0.5 * geometry.overlap_m;
-    const Vec2 relative = Vec2{body[body_vx], body[body_vy]} +
-                          body[body_spin] * arm * perp(normal) - closest.velocity_m_per_s;
-    const double approach = dot(relative, normal);
-    const ContactKinematics state{geometry.overlap_m,
-                                  normal,
-                                  approach,
-                                  relative - approach * normal,
-                                  std::sqrt(particles.mass_kg_per_m[p]),
-                                  rotate_shear_into_tangent_plane(list.shear_N_per_m[e], normal),
-                                  time_step_s};
-    const ContactResult result = kernel(particles.material[p], radius, wall.material, state);
-    list.shear_N_per_m[e] = result.shear_force_N_per_m;
-    list.force_N_per_m[e] = result.force_on_i_N_per_m;
-    list.normal_force_N_per_m[e] = result.normal_force_N_per_m;
-    list.torque_N[e] = arm * cross(normal, result.force_on_i_N_per_m);
-  }
-}
-
 void accumulate_wall_results(const WallContactList& list, const std::span<Wall> walls) {
   for (Wall& wall : walls) {
     wall.force_N_per_m = {};
@@ -623,23 +630,32 @@ void accumulate_wall_results(const WallContactList& list, const std::span<Wall> 
 
 }  // namespace
 
-double compute_pair_forces_and_integrate(const ContactModel& model,
-                                         const ContactParameterTable& table,
-                                         const IntegrationParams& integration, const int n_threads,
-                                         const bool publish, ParticleStore& particles,
-                                         PairList& pairs, const WallContactList& wall_contacts) {
-  const auto run = [&](const auto& law) {
-    return pair_loop_and_integrate(law, integration, n_threads, publish, particles, pairs,
-                                   wall_contacts);
+double compute_forces_and_integrate(const ContactModel& model, const ContactParameterTable& table,
+                                    const IntegrationParams& integration, const int n_threads,
+                                    const bool publish, ParticleStore& particles, PairList& pairs,
+                                    const std::span<Wall> walls, WallContactList& wall_contacts) {
+  const auto run = [&](const auto& law, const auto& wall_kernel) {
+    return walls_pairs_and_integrate(law, wall_kernel, integration, n_threads, publish, particles,
+                                     pairs, walls, wall_contacts);
   };
   const bool uniform = table.n_materials == 1;
   const MaterialIndex* const material = particles.material.data();
+  double max_displacement2 = 0.0;
   if (std::holds_alternative<HertzMindlinModel>(model)) {
-    return uniform ? run(UniformHertzPairs{table.hertz.front()})
-                   : run(TabulatedHertzPairs{table.hertz.data(), table.n_materials, material});
+    const HertzWallKernel wall_kernel{table};
+    max_displacement2 =
+        uniform ? run(UniformHertzPairs{table.hertz.front()}, wall_kernel)
+                : run(TabulatedHertzPairs{table.hertz.data(), table.n_materials, material},
+                      wall_kernel);
+  } else {
+    const LinearWallKernel wall_kernel{table};
+    max_displacement2 =
+        uniform ? run(UniformLinearPairs{table.linear.front()}, wall_kernel)
+                : run(TabulatedLinearPairs{table.linear.data(), table.n_materials, material},
+                      wall_kernel);
   }
-  return uniform ? run(UniformLinearPairs{table.linear.front()})
-                 : run(TabulatedLinearPairs{table.linear.data(), table.n_materials, material});
+  accumulate_wall_results(wall_contacts, walls);
+  return max_displacement2;
 }
 
 void publish_particle_state(const PairList& pairs, ParticleStore& particles) noexcept {
@@ -649,18 +665,6 @@ void publish_particle_state(const PairList& pairs, ParticleStore& particles) noe
     particles.velocity_m_per_s[p] = {body[body_vx], body[body_vy]};
     particles.spin_rad_per_s[p] = body[body_spin];
   }
-}
-
-void compute_wall_forces(const ContactModel& model, const ContactParameterTable& table,
-                         const ParticleStore& particles, const std::span<const BodyState> bodies,
-                         const double time_step_s, const int n_threads, const std::span<Wall> walls,
-                         WallContactList& list) {
-  if (std::holds_alternative<HertzMindlinModel>(model)) {
-    wall_loop(HertzWallKernel{table}, particles, bodies, time_step_s, n_threads, walls, list);
-  } else {
-    wall_loop(LinearWallKernel{table}, particles, bodies, time_step_s, n_threads, walls, list);
-  }
-  accumulate_wall_results(list, walls);
 }
 
 }  // namespace hgmf::dem

@@ -11,8 +11,9 @@
 // has moved when i's entries are evaluated, and all entries where p is the partner belong
 // to owners before p.  The chunk's data stays in the core's cache between the two halves,
 // and the slots live in a small ring that stays there too.  With T threads the particles
-// are cut into T blocks; the entries that reach into the next block are evaluated first,
-// before a barrier, and each thread then sweeps its own block.
+// are cut into T blocks; each thread first evaluates the wall contacts of its block's
+// particles and the entries that reach into the next block, then, after a barrier, sweeps
+// its own block: one parallel region a step.
 //
 // Determinism for any number of threads (style R6): particle p's force is always summed in
 // one order, gravity, then the entries where p is the partner (in entry order), then its
@@ -34,22 +35,16 @@ namespace hgmf::dem {
 // entry's force (what callers read).  A run of steps publishes at its last step only, and
 // before a list rebuild (publish_particle_state), so the steps between write less.
 
-/// Evaluates every wall contact at the bodies' positions (stored per entry) and fills each
-/// wall's force, per-segment and per-vertex results.  Call before the pair stage.
-void compute_wall_forces(const ContactModel& model, const ContactParameterTable& table,
-                         const ParticleStore& particles, std::span<const BodyState> bodies,
-                         double time_step_s, int n_threads, std::span<Wall> walls,
-                         WallContactList& list);
-
-/// Evaluates every pair contact, sums each particle's force (pairs + the wall forces of
-/// `wall_contacts` + gravity) and integrates the particles over one step; with `publish`,
-/// also writes the state, particles.force_N_per_m / torque_N and the entries' forces.
-/// Returns the largest squared displacement since the lists were built [m^2].
-double compute_pair_forces_and_integrate(const ContactModel& model,
-                                         const ContactParameterTable& table,
-                                         const IntegrationParams& integration, int n_threads,
-                                         bool publish, ParticleStore& particles, PairList& pairs,
-                                         const WallContactList& wall_contacts);
+/// Evaluates every wall contact and every pair contact at the bodies' positions (the wall
+/// entries' results stored per entry), sums each particle's force (pairs + walls +
+/// gravity) and integrates the particles over one step, all in one parallel region; then
+/// fills each wall's force, per-segment and per-vertex results.  With `publish`, also
+/// writes the state, particles.force_N_per_m / torque_N and the entries' forces.  Returns
+/// the largest squared displacement since the lists were built [m^2].
+double compute_forces_and_integrate(const ContactModel& model, const ContactParameterTable& table,
+                                    const IntegrationParams& integration, int n_threads,
+                                    bool publish, ParticleStore& particles, PairList& pairs,
+                                    std::span<Wall> walls, WallContactList& wall_contacts);
 
 /// Writes the bodies' positions, velocities and spins to the particle store.
 void publish_particle_state(const PairList& pairs, ParticleStore& particles) noexcept;
