@@ -5,7 +5,8 @@
 // user's own cache is never used), generating and storing it first when it is not there.
 // Then starts the stroke as `hgmf run` does (the punch at the default simulated speed, the
 // sheet's face copied into the bed's sheet wall before every step) and times K single steps
-// of the bed, as the concurrent scheme takes them, with no sheet solver in between.  Prints
+// of the bed as the concurrent scheme takes them between two records (step_for_loads, the
+// last one a step), with no sheet solver in between.  Prints
 // the milliseconds per step, the list builds and `stroke_dem_particle_steps_per_s X` last.
 // Prints figures; asserts nothing.
 #include <fmt/core.h>
@@ -69,7 +70,11 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   for (long s = 0; s < steps; ++s) {
     hgmf::coupling::update_sheet_wall(*model, true);
-    model->bed->step(1);
+    if (s + 1 < steps) {
+      model->bed->step_for_loads(1);
+    } else {
+      model->bed->step(1);
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -35,6 +35,11 @@ class BedModel {
 
   /// Advances the bed by n_steps DEM steps.
   virtual void step(std::size_t n_steps) = 0;
+  /// The same steps, for the steps of a stroke between two records: afterwards only the
+  /// loads on the sheet and the tools need be current (sheet_ring_loads, measure_bed_forces,
+  /// punch_y_m, punch_mean_stress_Pa); anything else is read after a step().  A bed that
+  /// can skip writing the rest does (the slice: dem::StepOutput); the others step.
+  virtual void step_for_loads(std::size_t n_steps) { step(n_steps); }
   /// The DEM step [s].
   [[nodiscard]] virtual double time_step_s() const = 0;
   /// Number of beads.

@@ -38,7 +38,12 @@ void advance_concurrent(ProcessModel& model, const CoupledSpec& spec, const doub
     }
     const Clock::time_point dem_start = Clock::now();
     update_sheet_wall(model, true);
-    model.bed->step(1);
+    // Between records only the loads are read; the last step writes everything.
+    if (step + 1 < n_steps) {
+      model.bed->step_for_loads(1);
+    } else {
+      model.bed->step(1);
+    }
     timers.dem_s += seconds_since(dem_start);
     const Clock::time_point fe_start = Clock::now();
     apply_bed_loads(model);

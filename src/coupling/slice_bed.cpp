@@ -107,7 +107,8 @@ void SliceBed::measure_bed_forces(ForceBalance& balance) const {
 }
 
 double SliceBed::slice_weight_N_per_m() const {
-  const dem::ParticleStore& particles = dem.particles();
+  // Masses and ids only: valid after any step (measure_bed_forces runs after every step).
+  const dem::ParticleStore& particles = dem.particle_properties();
   const double gravity_y = dem.settings().gravity_m_per_s2.y;
   if (particles.size() != weighed_particles_ || gravity_y != weighed_gravity_) {
     // In the order of the particles' ids, which the list builds' reordering leaves alone:

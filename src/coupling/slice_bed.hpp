@@ -49,8 +49,13 @@ class SliceBed final : public BedModel {
   [[nodiscard]] Vec2 ring_load_on_node(std::size_t node) const;
 
   void step(std::size_t n_steps) override { dem.step(n_steps); }
+  void step_for_loads(std::size_t n_steps) override {
+    dem.step(n_steps, dem::StepOutput::walls_and_net_force);
+  }
   [[nodiscard]] double time_step_s() const override { return dem.time_step_s(); }
-  [[nodiscard]] std::size_t n_particles() const override { return dem.particles().size(); }
+  [[nodiscard]] std::size_t n_particles() const override {
+    return dem.particle_properties().size();
+  }
   [[nodiscard]] double punch_y_m() const override;
   void set_punch_speed(double down_m_per_s) override;
   [[nodiscard]] double punch_mean_stress_Pa() const override;

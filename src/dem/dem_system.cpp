@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/thread_count.hpp"
@@ -161,6 +162,9 @@ int DemSystem::step_threads() const {
 }
 
 void DemSystem::rebuild_lists() {
+  // After a step that wrote only the walls' results the store's state is an older step's:
+  // the bodies hold the current one.
+  if (!everything_written_) publish_particle_state(pairs_, particles_);
   prepare_first_step();
   const int threads = step_threads();
   const double skin = settings_.neighbour_skin_m;
@@ -231,7 +235,16 @@ double DemSystem::wall_displacement_since_build_m() const {
   return std::sqrt(largest2);
 }
 
-void DemSystem::step(const std::size_t n_steps) {
+void DemSystem::require_everything_written(const char* what) const {
+  if (!everything_written_) {
+    throw std::logic_error(fmt::format(
+        "DemSystem::{} after a step that wrote only the walls' results and the net force "
+        "(StepOutput::walls_and_net_force): step once with StepOutput::everything first",
+        what));
+  }
+}
+
+void DemSystem::step(const std::size_t n_steps, const StepOutput output) {
   if (particles_.size() == 0) throw InputError("DemSystem::step: no particles");
   prepare_first_step();
   const int threads = step_threads();
@@ -259,7 +272,8 @@ void DemSystem::step(const std::size_t n_steps) {
     const double max_displacement2 = compute_forces_and_integrate(
         settings_.contact_model, table_,
         {settings_.gravity_m_per_s2, settings_.damping.local_damping, dt}, threads,
-        s + 1 == n_steps, particles_, pairs_, walls_, wall_contacts_);
+        s + 1 == n_steps && output == StepOutput::everything, particles_, pairs_, walls_,
+        wall_contacts_);
     max_displacement_m_ = std::sqrt(max_displacement2);
     for (Wall& w : walls_) {
       if (w.active) advance_rigid_wall(w, dt);
@@ -271,6 +285,7 @@ void DemSystem::step(const std::size_t n_steps) {
           "DEM diverged (non-finite particle position) at t = " + std::to_string(time_s_) + " s");
     }
   }
+  if (n_steps > 0) everything_written_ = output == StepOutput::everything;
 }
 
 Vec2 DemSystem::net_particle_force_N_per_m() const noexcept {
@@ -284,6 +299,7 @@ Vec2 DemSystem::net_particle_force_N_per_m() const noexcept {
 }
 
 double DemSystem::settling_ratio() const {
+  require_everything_written("settling_ratio()");
   double unbalanced = 0.0;
   for (const Vec2 force : particles_.force_N_per_m) unbalanced += norm(force);
   double contact = 0.0;
@@ -306,6 +322,7 @@ double DemSystem::settling_ratio() const {
 }
 
 double DemSystem::kinetic_energy_J_per_m() const {
+  require_everything_written("kinetic_energy_J_per_m()");
   double energy = 0.0;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     energy += 0.5 * particles_.mass_kg_per_m[p] * norm2(particles_.velocity_m_per_s[p]) +

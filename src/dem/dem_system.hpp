@@ -68,6 +68,18 @@ enum class DemSettingsField {
 /// or a time-step safety outside (0, 1].
 void validate(const DemSettings& settings);
 
+/// What a step() call leaves current after its last step.
+enum class StepOutput {
+  /// Everything: the particles' state and net forces, the entries' forces, the walls.
+  everything,
+  /// Only what a coupled run reads after every step: the walls' results (forces, per
+  /// segment and per vertex; wall_contacts()) and net_particle_force_N_per_m().  The rest is
+  /// not written (5-9 % of a coupled step on one thread, docs/dem.md): until a step with
+  /// `everything`, particles(), edit_particles(), pair_contacts(), settling_ratio() and
+  /// kinetic_energy_J_per_m() throw std::logic_error rather than answer from an older step.
+  walls_and_net_force,
+};
+
 class DemSystem {
  public:
   /// The first step throws hgmf::InputError (no key: io validated the case's settings) for
@@ -93,17 +105,30 @@ class DemSystem {
   void set_wall_vertices(WallId id, std::span<const Vec2> positions_m,
                          std::span<const Vec2> velocities_m_per_s);
 
-  /// Advances n_steps time steps.
-  void step(std::size_t n_steps = 1);
+  /// Advances n_steps time steps; `output` says what the last one writes (StepOutput).  The
+  /// motion is the same bit for bit whatever it writes.
+  void step(std::size_t n_steps = 1, StepOutput output = StepOutput::everything);
 
-  [[nodiscard]] const ParticleStore& particles() const noexcept { return particles_; }
+  /// The particles after the last step (throws std::logic_error after a step that wrote
+  /// only StepOutput::walls_and_net_force).
+  [[nodiscard]] const ParticleStore& particles() const {
+    require_everything_written("particles()");
+    return particles_;
+  }
+  /// The particles' fixed properties (count, radius, mass, inertia, material, id) at any
+  /// time; their state and forces may be an earlier step's (particles() is the checked view).
+  [[nodiscard]] const ParticleStore& particle_properties() const noexcept { return particles_; }
   /// Write access to the particle state (positions, velocities...).  Marks the neighbour
   /// lists stale, so the next step rebuilds them.
-  [[nodiscard]] ParticleStore& edit_particles() noexcept {
+  [[nodiscard]] ParticleStore& edit_particles() {
+    require_everything_written("edit_particles()");
     lists_stale_ = true;
     return particles_;
   }
-  [[nodiscard]] const PairList& pair_contacts() const noexcept { return pairs_; }
+  [[nodiscard]] const PairList& pair_contacts() const {
+    require_everything_written("pair_contacts()");
+    return pairs_;
+  }
   [[nodiscard]] const WallContactList& wall_contacts() const noexcept { return wall_contacts_; }
 
   [[nodiscard]] double time_s() const noexcept { return time_s_; }
@@ -124,7 +149,7 @@ class DemSystem {
   [[nodiscard]] double recommended_time_step_s(double safety) const;
 
   /// The sum of the particles' net forces (contacts, walls and gravity, without the local
-  /// damping) at the last step that published, the last of a step() call [N/m]: summed in
+  /// damping) at the last step, whatever it wrote [N/m]: summed in
   /// chunks of net_force_chunk particles in index order, then chunk by chunk, by the force
   /// stage, so the same bits for any thread count, and read without touching every
   /// particle's force (which the step's threads have just written).  Before any step, the
@@ -152,6 +177,8 @@ class DemSystem {
 
  private:
   void prepare_first_step();
+  /// Throws std::logic_error naming `what` when the last step did not write everything.
+  void require_everything_written(const char* what) const;
   /// The threads a step (and a list build) runs on: one for small systems.
   [[nodiscard]] int step_threads() const;
   [[nodiscard]] double wall_displacement_since_build_m() const;
@@ -169,6 +196,8 @@ class DemSystem {
   PairList spare_pairs_;  ///< the previous build's list, reused by the next build
   WallContactList wall_contacts_;
   bool lists_stale_ = true;
+  /// Whether the last step wrote StepOutput::everything (or none has run).
+  bool everything_written_ = true;
   double max_displacement_m_ = 0.0;
   double time_s_ = 0.0;
   std::size_t n_list_builds_ = 0;

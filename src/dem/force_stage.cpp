@@ -90,7 +90,7 @@ struct PairArrays {
   /// Whether this step writes what callers read (particles' state and net forces, the
   /// entries' forces); otherwise only the bodies and the springs are kept.
   bool publish;
-  /// With publish: per chunk of net_force_chunk particles, the sum of their net forces
+  /// Per chunk of net_force_chunk particles, the sum of their net forces, every step
   /// (PairList::chunk_net_force_N_per_m).
   Vec2* chunk_net_force;
 };
@@ -317,14 +317,17 @@ inline PairForce particle_sums(const IntegrationParams& integration, const PairA
   return result;
 }
 
-// Sums and integrates one particle.  Returns its squared displacement since the build.
+// Sums and integrates one particle and adds its net force to its chunk's sum.  Returns its
+// squared displacement since the build.
 template <std::size_t Slots>
 inline double sum_and_integrate_one(const IntegrationParams& integration, const PairArrays& a,
-                                    PairForce* const ring, const std::size_t p) noexcept {
+                                    PairForce* const ring, const std::size_t p,
+                                    Vec2& chunk_net_force) noexcept {
   const PairForce sums = particle_sums<Slots>(integration, a, ring, p);
   double* const body = a.bodies[p].lane;
   const Vec2 force{sums.lane[0], sums.lane[1]};
   const double torque = sums.lane[2];
+  chunk_net_force += force;
   const ParticleMotion moved = advance_particle(
       integration, {{body[body_x], body[body_y]}, {body[body_vx], body[body_vy]}, body[body_spin]},
       force, torque, body[body_inv_mass], body[body_inv_inertia]);
@@ -356,19 +359,16 @@ double sum_and_integrate_slots(const IntegrationParams& integration, const PairA
                                PairForce* const ring, const std::size_t begin,
                                const std::size_t end) {
   double max_displacement2 = 0.0;
-  std::size_t p = begin;
-  for (; p < end; ++p) {
-    max_displacement2 =
-        std::max(max_displacement2, sum_and_integrate_one<Slots>(integration, a, ring, p));
+  // The chunk's net force, its particles in index order (sweep_block hands over whole
+  // chunks), every step: read back by the caller as a few hundred sums instead of every
+  // particle's force, which another thread has just written (and a step that does not
+  // publish does not write).
+  Vec2 chunk_net_force{};
+  for (std::size_t p = begin; p < end; ++p) {
+    max_displacement2 = std::max(
+        max_displacement2, sum_and_integrate_one<Slots>(integration, a, ring, p, chunk_net_force));
   }
-  if (a.publish) {
-    // The chunk's net force, its particles in index order (sweep_block hands over whole
-    // chunks): read back by the caller as a few hundred sums instead of every particle's
-    // force, which another thread has just written.
-    Vec2 sum{};
-    for (std::size_t k = begin; k < end; ++k) sum += a.net_force[k];
-    a.chunk_net_force[begin / net_force_chunk] = sum;
-  }
+  a.chunk_net_force[begin / net_force_chunk] = chunk_net_force;
   return max_displacement2;
 }
 

@@ -38,8 +38,9 @@ namespace hgmf::dem {
 /// Evaluates every wall contact and every pair contact at the bodies' positions (the wall
 /// entries' results stored per entry), sums each particle's force (pairs + walls +
 /// gravity) and integrates the particles over one step, all in one parallel region; then
-/// fills each wall's force, per-segment and per-vertex results.  With `publish`, also
-/// writes the state, particles.force_N_per_m / torque_N and the entries' forces.  Returns
+/// fills each wall's force, per-segment and per-vertex results, and (every step) the
+/// chunks' net forces.  With `publish`, also writes the state, particles.force_N_per_m /
+/// torque_N and the entries' forces.  Returns
 /// the largest squared displacement since the lists were built [m^2].
 double compute_forces_and_integrate(const ContactModel& model, const ContactParameterTable& table,
                                     const IntegrationParams& integration, int n_threads,

@@ -71,7 +71,7 @@ struct PairList {
   /// entries it evaluates before the others (kept until its sweep reaches them).
   std::vector<std::vector<PairForce>> rings;
   /// Per chunk of net_force_chunk particles (by index), the sum of their net forces [N/m]
-  /// at the last step that published (force_stage.hpp), in index order within the chunk.
+  /// at the last step (force_stage.hpp), in index order within the chunk.
   std::vector<Vec2> chunk_net_force_N_per_m;
   std::vector<std::vector<PairForce>> early_records;
 

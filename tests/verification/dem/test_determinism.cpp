@@ -6,6 +6,7 @@
 // before (one thread, the same for both) makes the state contact-rich.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -108,6 +109,61 @@ TEST(Determinism, RestoredSpringsContinueBitForBit) {
   EXPECT_TRUE(wiped_differs);
   EXPECT_THROW(restored.rebuild_lists_with_springs(std::vector<double>(3, 0.0), wall_springs),
                InputError);
+}
+
+}  // namespace
+}  // namespace hgmf::dem
+
+namespace hgmf::dem {
+namespace {
+
+// Steps that write only the walls' results and the net force (StepOutput, what the coupled
+// run's stroke takes between records) move the bed exactly as steps that write everything,
+// on one and on two threads, through list rebuilds; the walls' forces and the net force
+// are the same after every step.  Until a step writes everything again, the readers of
+// what was not written refuse.
+void expect_light_steps_move_the_bed_alike(const int n_threads) {
+  DemSystem full = poured_bed();
+  full.set_n_threads(n_threads);
+  DemSystem light = full;
+  const std::size_t builds_before = full.n_list_builds();
+  for (int s = 0; s < 1200; ++s) {
+    full.step(1);
+    light.step(1, StepOutput::walls_and_net_force);
+    ASSERT_EQ(full.net_particle_force_N_per_m(), light.net_particle_force_N_per_m()) << s;
+    for (std::size_t w = 0; w < full.n_walls(); ++w) {
+      ASSERT_EQ(full.walls()[w].force_N_per_m, light.walls()[w].force_N_per_m) << s;
+      ASSERT_EQ(full.walls()[w].vertex_force_N_per_m, light.walls()[w].vertex_force_N_per_m) << s;
+    }
+  }
+  EXPECT_GT(full.n_list_builds(), builds_before + 2)
+      << "builds " << full.n_list_builds() - builds_before;  // rebuilds between light steps
+  EXPECT_EQ(full.n_list_builds(), light.n_list_builds());
+  EXPECT_THROW((void)light.particles(), std::logic_error);
+  EXPECT_THROW((void)light.edit_particles(), std::logic_error);
+  EXPECT_THROW((void)light.pair_contacts(), std::logic_error);
+  EXPECT_THROW((void)light.settling_ratio(), std::logic_error);
+  EXPECT_THROW((void)light.kinetic_energy_J_per_m(), std::logic_error);
+  EXPECT_EQ(light.particle_properties().size(), full.particles().size());
+  full.step(1);
+  light.step(1);  // writes everything again
+  const auto a = determinism::state_by_id(full.particles());
+  const auto b = determinism::state_by_id(light.particles());
+  for (std::size_t k = 0; k < a.position.size(); ++k) {
+    EXPECT_EQ(a.position[k], b.position[k]) << "particle " << k;
+    EXPECT_EQ(a.velocity[k], b.velocity[k]) << "particle " << k;
+    EXPECT_EQ(a.spin[k], b.spin[k]) << "particle " << k;
+  }
+  EXPECT_EQ(full.pair_contacts().force_N_per_m, light.pair_contacts().force_N_per_m);
+  EXPECT_EQ(full.particles().force_N_per_m, light.particles().force_N_per_m);
+  EXPECT_EQ(full.settling_ratio(), light.settling_ratio());
+}
+
+TEST(Determinism, StepsWritingOnlyTheWallsMoveTheBedAlikeOnOneThread) {
+  expect_light_steps_move_the_bed_alike(1);
+}
+TEST(Determinism, StepsWritingOnlyTheWallsMoveTheBedAlikeOnTwoThreads) {
+  expect_light_steps_move_the_bed_alike(2);
 }
 
 }  // namespace
