@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   if (folder.empty()) {
     folder = std::filesystem::canonical("/proc/self/exe").parent_path() / "bed-cache";
   }
-  for (int k = 1; k + 1 < argc; k += 2) {
+  bool usable = argc % 2 == 1;  // options come in pairs
+  for (int k = 1; usable && k + 1 < argc; k += 2) {
     const std::string argument = argv[k];
     if (argument == "--threads") {
       threads = std::atoi(argv[k + 1]);
@@ -40,11 +41,10 @@ int main(int argc, char** argv) {
     } else if (argument == "--cache") {
       folder = argv[k + 1];
     } else {
-      fmt::print(stderr, "usage: stroke_dem_bench [--threads N] [--steps K] [--cache DIR]\n");
-      return 2;
+      usable = false;
     }
   }
-  if (argc % 2 == 0 || threads < 1 || steps < 1) {
+  if (!usable || threads < 1 || steps < 1) {
     fmt::print(stderr, "usage: stroke_dem_bench [--threads N] [--steps K] [--cache DIR]\n");
     return 2;
   }
