@@ -109,7 +109,9 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
   {
     const int thread = omp_get_thread_num();
     const auto [begin, end] = thread_range(n, thread, omp_get_num_threads());
-    std::vector<std::uint32_t>& mine = found[static_cast<std::size_t>(thread)];
+    // The thread's own vector, handed over at the end: `found`'s elements share a cache
+    // line, and growing one in place from each thread made every insert contend for it.
+    std::vector<std::uint32_t> mine;
     mine.reserve(4 * (end - begin));
     std::vector<std::uint32_t> candidates;
     const auto consider = [&](const std::size_t i, const Vec2 xi, const double reach_i,
@@ -148,15 +150,17 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
       mine.insert(mine.end(), candidates.begin(), candidates.end());
       list.offset[i + 1] = static_cast<std::uint32_t>(candidates.size());
     }
+    found[static_cast<std::size_t>(thread)] = std::move(mine);
   }
   for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
   list.partner.clear();
   for (const std::vector<std::uint32_t>& run : found)
     list.partner.insert(list.partner.end(), run.begin(), run.end());
   const std::size_t m = list.partner.size();
-  list.shear_N_per_m.assign(m, 0.0);
-  list.force_N_per_m.assign(m, Vec2{});
-  list.normal_force_N_per_m.assign(m, 0.0);
+  // Sized here, zeroed in the parallel loop below (one pass over each entry's arrays).
+  list.shear_N_per_m.resize(m);
+  list.force_N_per_m.resize(m);
+  list.normal_force_N_per_m.resize(m);
   list.owner.resize(m);
   list.sqrt_effective_mass.resize(m);
   list.bodies.resize(n);
@@ -167,6 +171,9 @@ void build_pair_list(const ParticleStore& particles, const CellGrid& grid, const
     const double mi = particles.mass_kg_per_m[i];
     for (std::uint32_t e = list.offset[i]; e < list.offset[i + 1]; ++e) {
       list.owner[e] = static_cast<std::uint32_t>(i);
+      list.shear_N_per_m[e] = 0.0;
+      list.force_N_per_m[e] = Vec2{};
+      list.normal_force_N_per_m[e] = 0.0;
       const double mj = particles.mass_kg_per_m[list.partner[e]];
       list.sqrt_effective_mass[e] = std::sqrt(mi * mj / (mi + mj));
       reach = std::max(reach, list.partner[e] - static_cast<std::uint32_t>(i));

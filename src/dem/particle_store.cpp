@@ -28,19 +28,20 @@ ParticleId ParticleStore::add(const Vec2 position, const double radius,
 
 void ParticleStore::permute(const std::span<const std::uint32_t> new_to_old, const int n_threads) {
   HGMF_ASSERT(new_to_old.size() == size());
-  apply_permutation(position_m, new_to_old, n_threads);
-  apply_permutation(velocity_m_per_s, new_to_old, n_threads);
-  apply_permutation(spin_rad_per_s, new_to_old, n_threads);
-  apply_permutation(force_N_per_m, new_to_old, n_threads);
-  apply_permutation(torque_N, new_to_old, n_threads);
-  apply_permutation(radius_m, new_to_old, n_threads);
-  apply_permutation(mass_kg_per_m, new_to_old, n_threads);
-  apply_permutation(inv_mass_m_per_kg, new_to_old, n_threads);
-  apply_permutation(inv_inertia, new_to_old, n_threads);
-  apply_permutation(material, new_to_old, n_threads);
-  apply_permutation(id, new_to_old, n_threads);
-  apply_permutation(position_at_build_m, new_to_old, n_threads);
-  for (std::size_t k = 0; k < size(); ++k) index_of_id[id[k]] = static_cast<std::uint32_t>(k);
+  const std::vector<std::uint32_t> moved = moved_indices(new_to_old);
+  apply_permutation(position_m, new_to_old, moved, n_threads);
+  apply_permutation(velocity_m_per_s, new_to_old, moved, n_threads);
+  apply_permutation(spin_rad_per_s, new_to_old, moved, n_threads);
+  apply_permutation(force_N_per_m, new_to_old, moved, n_threads);
+  apply_permutation(torque_N, new_to_old, moved, n_threads);
+  apply_permutation(radius_m, new_to_old, moved, n_threads);
+  apply_permutation(mass_kg_per_m, new_to_old, moved, n_threads);
+  apply_permutation(inv_mass_m_per_kg, new_to_old, moved, n_threads);
+  apply_permutation(inv_inertia, new_to_old, moved, n_threads);
+  apply_permutation(material, new_to_old, moved, n_threads);
+  apply_permutation(id, new_to_old, moved, n_threads);
+  apply_permutation(position_at_build_m, new_to_old, moved, n_threads);
+  for (const std::uint32_t k : moved) index_of_id[id[k]] = k;
 }
 
 }  // namespace hgmf::dem

@@ -28,19 +28,20 @@ ParticleId SphereStore::add(const Vec3 position, const double radius, const doub
 
 void SphereStore::permute(const std::span<const std::uint32_t> new_to_old) {
   HGMF_ASSERT(new_to_old.size() == size());
-  apply_permutation(position_m, new_to_old);
-  apply_permutation(velocity_m_per_s, new_to_old);
-  apply_permutation(angular_velocity_rad_per_s, new_to_old);
-  apply_permutation(force_N, new_to_old);
-  apply_permutation(torque_N_m, new_to_old);
-  apply_permutation(radius_m, new_to_old);
-  apply_permutation(mass_kg, new_to_old);
-  apply_permutation(inv_mass_per_kg, new_to_old);
-  apply_permutation(inv_inertia_per_kg_m2, new_to_old);
-  apply_permutation(material, new_to_old);
-  apply_permutation(id, new_to_old);
-  apply_permutation(position_at_build_m, new_to_old);
-  for (std::size_t k = 0; k < size(); ++k) index_of_id[id[k]] = static_cast<std::uint32_t>(k);
+  const std::vector<std::uint32_t> moved = moved_indices(new_to_old);
+  apply_permutation(position_m, new_to_old, moved);
+  apply_permutation(velocity_m_per_s, new_to_old, moved);
+  apply_permutation(angular_velocity_rad_per_s, new_to_old, moved);
+  apply_permutation(force_N, new_to_old, moved);
+  apply_permutation(torque_N_m, new_to_old, moved);
+  apply_permutation(radius_m, new_to_old, moved);
+  apply_permutation(mass_kg, new_to_old, moved);
+  apply_permutation(inv_mass_per_kg, new_to_old, moved);
+  apply_permutation(inv_inertia_per_kg_m2, new_to_old, moved);
+  apply_permutation(material, new_to_old, moved);
+  apply_permutation(id, new_to_old, moved);
+  apply_permutation(position_at_build_m, new_to_old, moved);
+  for (const std::uint32_t k : moved) index_of_id[id[k]] = k;
 }
 
 }  // namespace hgmf::dem
