@@ -3,9 +3,9 @@
 // case (io::default_case with the overrides, the bed by multi-layer under-compaction,
 // 27,954 particles) and prints the bed's figures: the porosity and its spread over height as
 // the coupled run reports them (summary.json) and as the generation measures them (exact
-// disk-band areas, BedReport), each stage's steps, list builds and seconds, and the
-// generation's wall-clock time.  The last line is `bed_seconds <value>`.  Prints figures;
-// asserts nothing.
+// disk-band areas, BedReport, with each band's porosity), each stage's steps, list builds and
+// seconds, and the generation's wall-clock time.  The last line is `bed_seconds <value>`.  Prints
+// figures; asserts nothing.
 #include <fmt/core.h>
 
 #include <chrono>
@@ -71,8 +71,11 @@ int main(int argc, char** argv) {
              model->porosity, model->porosity_spread);
   if (model->bed_report) {
     const hgmf::dem::BedReport& report = *model->bed_report;
-    fmt::print("porosity {:.4f}, spread {:.4f} over {} bands (the generation's measure)\n",
+    fmt::print("porosity {:.5f}, spread {:.5f} over {} bands (the generation's measure)\n",
                report.porosity, report.porosity_spread, report.band_porosity.size());
+    fmt::print("band porosities, bottom to top:");
+    for (const double band : report.band_porosity) fmt::print(" {:.5f}", band);
+    fmt::print("\n");
     double particle_steps = 0.0;  // the generation's work, whatever the machine's load
     for (const hgmf::dem::BedStageRecord& stage : report.stages)
       particle_steps += static_cast<double>(stage.n_particles) * static_cast<double>(stage.n_steps);
