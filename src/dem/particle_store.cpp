@@ -28,19 +28,9 @@ ParticleId ParticleStore::add(const Vec2 position, const double radius,
 
 void ParticleStore::permute(const std::span<const std::uint32_t> new_to_old, const int n_threads) {
   HGMF_ASSERT(new_to_old.size() == size());
-  const std::vector<std::uint32_t> moved = moved_indices(new_to_old);
-  apply_permutation(position_m, new_to_old, moved, n_threads);
-  apply_permutation(velocity_m_per_s, new_to_old, moved, n_threads);
-  apply_permutation(spin_rad_per_s, new_to_old, moved, n_threads);
-  apply_permutation(force_N_per_m, new_to_old, moved, n_threads);
-  apply_permutation(torque_N, new_to_old, moved, n_threads);
-  apply_permutation(radius_m, new_to_old, moved, n_threads);
-  apply_permutation(mass_kg_per_m, new_to_old, moved, n_threads);
-  apply_permutation(inv_mass_m_per_kg, new_to_old, moved, n_threads);
-  apply_permutation(inv_inertia, new_to_old, moved, n_threads);
-  apply_permutation(material, new_to_old, moved, n_threads);
-  apply_permutation(id, new_to_old, moved, n_threads);
-  apply_permutation(position_at_build_m, new_to_old, moved, n_threads);
+  const std::vector<std::uint32_t> moved = apply_permutation_to_all(
+      new_to_old, n_threads, position_m, velocity_m_per_s, spin_rad_per_s, force_N_per_m, torque_N,
+      radius_m, mass_kg_per_m, inv_mass_m_per_kg, inv_inertia, material, id, position_at_build_m);
   for (const std::uint32_t k : moved) index_of_id[id[k]] = k;
 }
 

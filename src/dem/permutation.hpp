@@ -46,4 +46,14 @@ void apply_permutation(std::vector<T>& values, const std::span<const std::uint32
   }
 }
 
+/// Applies the permutation to every one of `arrays` (one per-particle array each); returns
+/// its moved indices, for what the caller keeps beside them (an id lookup).
+template <class... Arrays>
+std::vector<std::uint32_t> apply_permutation_to_all(const std::span<const std::uint32_t> new_to_old,
+                                                    const int n_threads, Arrays&... arrays) {
+  std::vector<std::uint32_t> moved = moved_indices(new_to_old);
+  (apply_permutation(arrays, new_to_old, moved, n_threads), ...);
+  return moved;
+}
+
 }  // namespace hgmf::dem

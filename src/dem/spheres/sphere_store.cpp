@@ -28,19 +28,9 @@ ParticleId SphereStore::add(const Vec3 position, const double radius, const doub
 
 void SphereStore::permute(const std::span<const std::uint32_t> new_to_old) {
   HGMF_ASSERT(new_to_old.size() == size());
-  const std::vector<std::uint32_t> moved = moved_indices(new_to_old);
-  apply_permutation(position_m, new_to_old, moved);
-  apply_permutation(velocity_m_per_s, new_to_old, moved);
-  apply_permutation(angular_velocity_rad_per_s, new_to_old, moved);
-  apply_permutation(force_N, new_to_old, moved);
-  apply_permutation(torque_N_m, new_to_old, moved);
-  apply_permutation(radius_m, new_to_old, moved);
-  apply_permutation(mass_kg, new_to_old, moved);
-  apply_permutation(inv_mass_per_kg, new_to_old, moved);
-  apply_permutation(inv_inertia_per_kg_m2, new_to_old, moved);
-  apply_permutation(material, new_to_old, moved);
-  apply_permutation(id, new_to_old, moved);
-  apply_permutation(position_at_build_m, new_to_old, moved);
+  const std::vector<std::uint32_t> moved = apply_permutation_to_all(
+      new_to_old, 1, position_m, velocity_m_per_s, angular_velocity_rad_per_s, force_N, torque_N_m,
+      radius_m, mass_kg, inv_mass_per_kg, inv_inertia_per_kg_m2, material, id, position_at_build_m);
   for (const std::uint32_t k : moved) index_of_id[id[k]] = k;
 }
 

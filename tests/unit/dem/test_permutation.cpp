@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
-#include <utility>
 #include <vector>
 
 #include "dem/particle_store.hpp"
@@ -24,19 +23,24 @@ std::vector<double> permuted_directly(const std::vector<double>& values,
   return result;
 }
 
-// A permutation that is the identity except in a few scattered swaps and one rotated run,
-// as a list rebuild's reordering looks when some particles changed cell.
-std::vector<std::uint32_t> mostly_identity(const std::size_t n) {
-  std::vector<std::uint32_t> p(n);
+constexpr std::size_t n_particles = 100;
+
+// A permutation of 0..99 that is the identity except in two swaps and one rotated run, as a
+// list rebuild's reordering looks when some particles changed cell.
+std::vector<std::uint32_t> mostly_identity() {
+  std::vector<std::uint32_t> p(n_particles);
   std::iota(p.begin(), p.end(), 0U);
-  std::swap(p[3], p[17]);
-  std::swap(p[40], p[41]);
-  std::rotate(p.begin() + 60, p.begin() + 61, p.begin() + 90);
+  p[3] = 17;
+  p[17] = 3;
+  p[40] = 41;
+  p[41] = 40;
+  for (std::uint32_t k = 60; k < 89; ++k) p[k] = k + 1;
+  p[89] = 60;
   return p;
 }
 
 TEST(Permutation, MovedIndicesAreThoseThatChange) {
-  const std::vector<std::uint32_t> p = mostly_identity(100);
+  const std::vector<std::uint32_t> p = mostly_identity();
   const std::vector<std::uint32_t> moved = moved_indices(p);
   std::vector<std::uint32_t> expected{3, 17, 40, 41};
   for (std::uint32_t k = 60; k < 90; ++k) expected.push_back(k);
@@ -48,17 +52,17 @@ TEST(Permutation, MovedIndicesAreThoseThatChange) {
 
 TEST(Permutation, CopyingTheMovedIndicesGivesTheWholePermutation) {
   Random random(7);
-  std::vector<double> values(100);
+  std::vector<double> values(n_particles);
   for (double& v : values) v = random.uniform();
   for (const int threads : {1, 2}) {
-    std::vector<std::uint32_t> shuffled(values.size());
+    // A random permutation: the indices sorted by random keys.
+    std::vector<double> keys(n_particles);
+    for (double& key : keys) key = random.uniform();
+    std::vector<std::uint32_t> shuffled(n_particles);
     std::iota(shuffled.begin(), shuffled.end(), 0U);
-    for (std::size_t k = shuffled.size(); k > 1; --k) {
-      const auto other =
-          std::min(static_cast<std::size_t>(random.uniform() * static_cast<double>(k)), k - 1);
-      std::swap(shuffled[k - 1], shuffled[other]);
-    }
-    for (const std::vector<std::uint32_t>& p : {mostly_identity(values.size()), shuffled}) {
+    std::sort(shuffled.begin(), shuffled.end(),
+              [&](const std::uint32_t a, const std::uint32_t b) { return keys[a] < keys[b]; });
+    for (const std::vector<std::uint32_t>& p : {mostly_identity(), shuffled}) {
       std::vector<double> permuted = values;
       apply_permutation(permuted, p, moved_indices(p), threads);
       EXPECT_EQ(permuted, permuted_directly(values, p));
@@ -70,7 +74,7 @@ TEST(Permutation, TheStoreFindsEveryParticleByIdAfterwards) {
   ParticleStore store;
   for (int k = 0; k < 100; ++k)
     store.add(Vec2{1e-3 * k, 0.0}, 1e-4, 2600.0, MaterialIndex{0}, Vec2{}, 0.0);
-  const std::vector<std::uint32_t> p = mostly_identity(store.size());
+  const std::vector<std::uint32_t> p = mostly_identity();
   store.permute(p);
   for (std::size_t k = 0; k < store.size(); ++k) {
     EXPECT_EQ(store.id[k], p[k]);
