@@ -181,6 +181,7 @@ class DiskBed {
   /// the schedule reads the bed (its settling ratio, its top) only between calls, and
   /// the platen's position and contacts are the walls' (StepOutput).
   void step(const std::size_t n) {
+    if (n == 0) return;
     if (n > 1) system_.step(n - 1, StepOutput::walls_and_net_force);
     system_.step(1);
   }
