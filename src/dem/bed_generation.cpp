@@ -177,14 +177,7 @@ class DiskBed {
     system_.set_damping(caller_damping_);
     system_.set_time_step(caller_time_step_s_);
   }
-  /// Only the last of the n steps writes the particles' state and the contacts' forces:
-  /// the schedule reads the bed (its settling ratio, its top) only between calls, and
-  /// the platen's position and contacts are the walls' (StepOutput).
-  void step(const std::size_t n) {
-    if (n == 0) return;
-    if (n > 1) system_.step(n - 1, StepOutput::walls_and_net_force);
-    system_.step(1);
-  }
+  void step(const std::size_t n) { system_.step(n); }
   [[nodiscard]] double settling_ratio() const { return system_.settling_ratio(); }
   [[nodiscard]] std::size_t n_list_builds() const { return system_.n_list_builds(); }
   [[nodiscard]] double time_step_s() const { return system_.time_step_s(); }

@@ -72,8 +72,9 @@ TEST(Permutation, CopyingTheMovedIndicesGivesTheWholePermutation) {
 
 TEST(Permutation, TheStoreFindsEveryParticleByIdAfterwards) {
   ParticleStore store;
-  for (int k = 0; k < 100; ++k)
-    store.add(Vec2{1e-3 * k, 0.0}, 1e-4, 2600.0, MaterialIndex{0}, Vec2{}, 0.0);
+  for (std::size_t k = 0; k < n_particles; ++k)
+    store.add(Vec2{1e-3 * static_cast<double>(k), 0.0}, 1e-4, 2600.0, MaterialIndex{0}, Vec2{},
+              0.0);
   const std::vector<std::uint32_t> p = mostly_identity();
   store.permute(p);
   for (std::size_t k = 0; k < store.size(); ++k) {
